@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(swoop VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SWOOP_WERROR "Treat compiler warnings as errors" OFF)
+option(SWOOP_BUILD_TESTS "Build the unit and end-to-end tests" ON)
+option(SWOOP_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Open3D REQUIRED)  # 0.16.1 in Debian 12; its config rejects version requests
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+
+include(cmake/warnings.cmake)
+
+# Real data lives beside the repository; tests and benchmarks read it from there.
+set(SWOOP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Directory of the real RGB-D recordings")
+
+add_subdirectory(src)
+if(SWOOP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SWOOP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

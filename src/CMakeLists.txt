@@ -1,0 +1,31 @@
+# One library per pipeline stage; a frame flows geometry -> io -> cloud -> grasp.
+swoop_library(core core/error.cpp)
+
+swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp)
+target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
+
+swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/real_data.cpp)
+target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud swoop_grasp nlohmann_json::nlohmann_json
+                      opencv_core opencv_imgcodecs PRIVATE Open3D::Open3D opencv_imgproc)
+target_compile_definitions(swoop_io PRIVATE SWOOP_DEFAULT_DATA_DIR="${SWOOP_DATA_DIR}")
+
+swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud.cpp cloud/voxel_downsample.cpp cloud/radius_outlier_removal.cpp
+              cloud/principal_axes.cpp cloud/cloud_pipeline.cpp)
+target_link_libraries(swoop_cloud PUBLIC swoop_geometry opencv_core PRIVATE opencv_imgproc)
+
+swoop_library(grasp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
+target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
+
+swoop_library(sim sim/synthetic_scene.cpp)
+target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core)
+
+# Open3D implementations of the same steps: the yardstick for equivalence tests and benchmarks.
+swoop_library(reference reference/open3d_reference.cpp)
+target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE OpenMP::OpenMP_CXX opencv_imgproc)
+
+add_executable(swoop app/main.cpp app/plan_command.cpp app/demo_command.cpp app/bench_command.cpp
+               app/overlay.cpp)
+swoop_warnings(swoop)
+target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_sim swoop_reference CLI11::CLI11
+                      opencv_imgproc opencv_imgcodecs)

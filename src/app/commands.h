@@ -1,0 +1,15 @@
+#pragma once
+// The subcommands of `swoop`; each returns its exit status through `exit_code`.
+
+#include <CLI/CLI.hpp>
+
+namespace swoop::app {
+
+void add_plan_command(CLI::App& app, int& exit_code);
+void add_demo_command(CLI::App& app, int& exit_code);
+void add_bench_command(CLI::App& app, int& exit_code);
+
+// Runs `body`, turning any error into one line on stderr ("swoop NAME: error: ...") and exit status 2.
+int run_reporting_errors(const char* name, const std::function<void()>& body);
+
+}  // namespace swoop::app

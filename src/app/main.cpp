@@ -1,0 +1,33 @@
+// swoop: marker-less object localisation and grasp planning for a swooping drone.
+
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/error.h"
+
+namespace swoop::app {
+
+int run_reporting_errors(const char* name, const std::function<void()>& body) {
+  try {
+    body();
+    return 0;
+  } catch (const Error& e) {
+    std::cerr << "swoop " << name << ": error (" << to_string(e.code()) << "): " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "swoop " << name << ": error: " << e.what() << "\n";
+  }
+  return 2;
+}
+
+}  // namespace swoop::app
+
+int main(int argc, char** argv) {
+  CLI::App app{"swoop: find an object in RGB-D frames, localise it and plan a grasp on it"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  swoop::app::add_plan_command(app, exit_code);
+  swoop::app::add_demo_command(app, exit_code);
+  swoop::app::add_bench_command(app, exit_code);
+  CLI11_PARSE(app, argc, argv);
+  return exit_code;
+}

@@ -1,0 +1,97 @@
+// `swoop plan`: one frame (or object cloud) in, one grasp plan out as JSON.
+
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "app/commands.h"
+#include "app/overlay.h"
+#include "core/error.h"
+#include "grasp/grasp_json.h"
+#include "io/cloud_io.h"
+#include "io/image_io.h"
+#include "io/json_config.h"
+
+namespace swoop::app {
+
+namespace {
+
+struct PlanOptions {
+  std::string color, depth, mask, intrinsics, cloud, pose, config, output, save_cloud, save_overlay;
+  std::vector<double> pose_values;
+  bool flipped = false;
+};
+
+DronePose pose_from(const PlanOptions& o) {
+  if (!o.pose.empty()) return load_pose(o.pose);
+  DronePose pose;
+  if (!o.pose_values.empty()) {
+    const auto& v = o.pose_values;
+    pose.position_m = {v[0], v[1], v[2]};
+    pose.attitude = {v[3], v[4], v[5]};
+  }
+  return pose;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out || !(out << text << "\n")) throw Error(ErrorCode::unreadable_file, path + ": cannot write");
+}
+
+void run_plan(const PlanOptions& o) {
+  const PlannerConfig config = o.config.empty() ? PlannerConfig{} : load_planner_config(o.config);
+  const DronePose pose = pose_from(o);
+  const CameraIntrinsics intrinsics = o.intrinsics.empty() ? d455_color_640x480() : load_intrinsics(o.intrinsics);
+  const GraspPlanner planner(config, intrinsics);
+
+  GraspPlan plan;
+  cv::Mat color, depth, mask;
+  if (!o.cloud.empty()) {
+    if (!o.save_overlay.empty()) {
+      throw Error(ErrorCode::invalid_argument, "--save-overlay needs an RGB-D input, not --cloud");
+    }
+    plan = planner.plan(read_point_cloud(o.cloud, o.flipped), pose);
+  } else {
+    if (o.depth.empty() || o.mask.empty() || o.intrinsics.empty()) {
+      throw Error(ErrorCode::invalid_argument, "give --cloud FILE, or --depth, --mask and --intrinsics (and --color)");
+    }
+    depth = read_depth_image(o.depth);
+    mask = read_mask_image(o.mask);
+    if (!o.color.empty()) color = read_color_image(o.color);
+    plan = planner.plan(depth, mask, color, pose);
+  }
+
+  const std::string text = to_json(plan).dump(2);
+  if (o.output.empty()) {
+    std::cout << text << std::endl;
+  } else {
+    write_text(o.output, text);
+  }
+  if (!o.save_cloud.empty()) write_point_cloud(o.save_cloud, annotated_cloud(plan));
+  if (!o.save_overlay.empty()) write_image(o.save_overlay, draw_overlay(color, depth, mask, plan, intrinsics));
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a grasp on one masked RGB-D frame or one object cloud");
+  cmd->add_option("--color", options->color, "colour image (8-bit, BGR/RGB PNG or JPEG)");
+  cmd->add_option("--depth", options->depth, "depth image (16-bit PNG, units of the depth scale)");
+  cmd->add_option("--mask", options->mask, "object mask (non-zero on the object)");
+  cmd->add_option("--intrinsics", options->intrinsics,
+                  "camera intrinsics JSON (Open3D layout or named fields); default: the D455 of the original");
+  cmd->add_option("--cloud", options->cloud, "object cloud (PCD/PLY) in the camera frame instead of an RGB-D frame");
+  cmd->add_flag("--flipped", options->flipped, "the cloud was saved by the original code with every axis negated");
+  auto* pose_file = cmd->add_option("--pose", options->pose, "drone pose JSON {x,y,z,roll,pitch,yaw} (m, rad)");
+  cmd->add_option("--pose-values", options->pose_values, "drone pose as x y z roll pitch yaw (m, rad)")
+      ->expected(6)
+      ->excludes(pose_file);
+  cmd->add_option("--config", options->config, "planner configuration JSON (see config/default.json)");
+  cmd->add_option("--output,-o", options->output, "write the plan JSON here instead of stdout");
+  cmd->add_option("--save-cloud", options->save_cloud, "write the fused cloud with candidates and contacts coloured (PLY)");
+  cmd->add_option("--save-overlay", options->save_overlay, "write the plan drawn on the image (PNG)");
+  cmd->callback([options, &exit_code] { exit_code = run_reporting_errors("plan", [&] { run_plan(*options); }); });
+}
+
+}  // namespace swoop::app

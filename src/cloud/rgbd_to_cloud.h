@@ -1,0 +1,46 @@
+#pragma once
+// Masked RGB-D frame -> cloud of the object's visible surface, in the camera frame.
+
+#include <opencv2/core.hpp>
+
+#include "cloud/point_cloud.h"
+#include "geometry/camera_intrinsics.h"
+
+namespace swoop {
+
+// Depth readings outside [min_m, max_m] are rejected, as are zero and NaN ones.
+struct DepthRange {
+  double min_m = 0.0;
+  double max_m = 3.0;  // the original's truncation distance
+};
+
+// Builds object clouds for one camera. The per-pixel rays (which undo the lens
+// distortion) are computed once here, not per frame.
+class MaskedCloudBuilder {
+ public:
+  explicit MaskedCloudBuilder(const CameraIntrinsics& intrinsics, DepthRange range = {});
+
+  // depth: CV_16UC1 in units of the depth scale, or CV_32FC1 in metres.
+  // mask: CV_8UC1, non-zero on the object. color_bgr: CV_8UC3 or empty (no colours).
+  // Visits only the mask's bounding box. Throws swoop::Error: size_mismatch,
+  // invalid_argument (pixel types), empty_mask, no_valid_depth.
+  PointCloud build(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr = cv::Mat()) const;
+
+  const CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  const DepthRange& range() const { return range_; }
+
+ private:
+  template <class DepthT>
+  void collect(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color, const cv::Rect& box,
+               PointCloud& out) const;
+
+  CameraIntrinsics intrinsics_;
+  DepthRange range_;
+  std::vector<Eigen::Vector2d> rays_;  // row-major, one per pixel
+};
+
+// Checks that depth, mask and colour agree with each other and with the intrinsics.
+void check_frame_sizes(const CameraIntrinsics& intrinsics, const cv::Mat& depth, const cv::Mat& mask,
+                       const cv::Mat& color_bgr);
+
+}  // namespace swoop

@@ -1,0 +1,62 @@
+#include "cloud/voxel_downsample.h"
+
+#include <cmath>
+
+#include "cloud/grid_key.h"
+#include "core/error.h"
+
+namespace swoop {
+
+namespace {
+
+struct VoxelSum {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d color = Eigen::Vector3d::Zero();
+  std::int32_t first_pixel = -1;
+  int count = 0;
+};
+
+}  // namespace
+
+VoxelDownsample::VoxelDownsample(double voxel_size_m) : voxel_size_m_(voxel_size_m) {
+  if (!(voxel_size_m > 0.0) || !std::isfinite(voxel_size_m)) {
+    throw Error(ErrorCode::invalid_argument, "voxel size must be positive, got " + std::to_string(voxel_size_m));
+  }
+}
+
+PointCloud VoxelDownsample::apply(const PointCloud& cloud) const {
+  if (cloud.empty()) return {};
+  Eigen::Vector3d min_bound = cloud.points_m.front(), max_bound = min_bound;
+  for (const auto& p : cloud.points_m) {
+    min_bound = min_bound.cwiseMin(p);
+    max_bound = max_bound.cwiseMax(p);
+  }
+  const Eigen::Vector3d half = Eigen::Vector3d::Constant(voxel_size_m_ * 0.5);
+  const Eigen::Vector3d origin = min_bound - half;
+  detail::require_grid_fits(max_bound + half - origin, voxel_size_m_, "voxel size");
+
+  detail::KeySlotTable index(cloud.size() / 4);
+  std::vector<VoxelSum> sums;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const std::uint64_t key = detail::pack(detail::grid_cell(cloud.points_m[i], origin, voxel_size_m_));
+    bool inserted = false;
+    const std::uint32_t slot = index.find_or_insert(key, static_cast<std::uint32_t>(sums.size()), inserted);
+    if (inserted) sums.emplace_back();
+    VoxelSum& sum = sums[slot];
+    sum.point += cloud.points_m[i];
+    if (cloud.has_colors()) sum.color += cloud.colors_rgb[i].cast<double>();
+    if (sum.count++ == 0 && cloud.has_pixels()) sum.first_pixel = cloud.pixel_index[i];
+  }
+
+  PointCloud out;
+  out.reserve(sums.size());
+  for (const VoxelSum& sum : sums) {
+    const double n = sum.count;
+    out.points_m.push_back(sum.point / n);
+    if (cloud.has_colors()) out.colors_rgb.push_back((sum.color / n).cast<float>());
+    if (cloud.has_pixels()) out.pixel_index.push_back(sum.first_pixel);
+  }
+  return out;
+}
+
+}  // namespace swoop

@@ -1,0 +1,33 @@
+#pragma once
+// The one error type of swoop: a code a caller can branch on, and a message a
+// person can act on (it names the file or value and the problem).
+
+#include <stdexcept>
+#include <string>
+
+namespace swoop {
+
+enum class ErrorCode {
+  file_not_found,
+  unreadable_file,
+  unsupported_format,
+  malformed_json,
+  invalid_config,
+  size_mismatch,
+  empty_mask,
+  no_valid_depth,
+  invalid_argument,
+};
+
+const char* to_string(ErrorCode code);
+
+class Error : public std::runtime_error {
+ public:
+  Error(ErrorCode code, const std::string& message);
+  ErrorCode code() const { return code_; }
+
+ private:
+  ErrorCode code_;
+};
+
+}  // namespace swoop

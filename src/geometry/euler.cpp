@@ -1,0 +1,38 @@
+#include "geometry/euler.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace swoop {
+
+std::string to_string(RotationConvention convention) {
+  return convention == RotationConvention::active ? "active" : "original_passive";
+}
+
+RotationConvention rotation_convention_from_string(const std::string& name) {
+  if (name == "active") return RotationConvention::active;
+  if (name == "original_passive") return RotationConvention::original_passive;
+  throw std::invalid_argument("unknown rotation convention '" + name + "' (expected active or original_passive)");
+}
+
+double degrees_to_radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+double radians_to_degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+
+Eigen::Matrix3d rotation_matrix(const EulerXYZ& a, RotationConvention convention) {
+  const double cr = std::cos(a.roll_rad), sr = std::sin(a.roll_rad);
+  const double cp = std::cos(a.pitch_rad), sp = std::sin(a.pitch_rad);
+  const double cy = std::cos(a.yaw_rad), sy = std::sin(a.yaw_rad);
+  Eigen::Matrix3d rx, ry, rz;
+  rx << 1, 0, 0, 0, cr, -sr, 0, sr, cr;
+  ry << cp, 0, sp, 0, 1, 0, -sp, 0, cp;
+  rz << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
+  if (convention == RotationConvention::original_passive) {
+    rx.transposeInPlace();
+    ry.transposeInPlace();
+    rz.transposeInPlace();
+  }
+  return rz * ry * rx;
+}
+
+}  // namespace swoop

@@ -1,0 +1,31 @@
+#pragma once
+// Euler angles (roll about x, pitch about y, yaw about z) composed as R = Rz * Ry * Rx.
+
+#include <Eigen/Core>
+#include <string>
+
+namespace swoop {
+
+enum class RotationConvention {
+  // Right-handed active rotations: Rx(a) = [[1,0,0],[0,c,-s],[0,s,c]], and so on.
+  active,
+  // The original code's elementary matrices, the transposes of the active ones
+  // (Rx(a) = [[1,0,0],[0,c,s],[0,-s,c]]), still multiplied as Rz * Ry * Rx.
+  original_passive,
+};
+
+std::string to_string(RotationConvention convention);
+RotationConvention rotation_convention_from_string(const std::string& name);  // throws std::invalid_argument
+
+struct EulerXYZ {
+  double roll_rad = 0.0;
+  double pitch_rad = 0.0;
+  double yaw_rad = 0.0;
+};
+
+Eigen::Matrix3d rotation_matrix(const EulerXYZ& angles, RotationConvention convention);
+
+double degrees_to_radians(double degrees);
+double radians_to_degrees(double radians);
+
+}  // namespace swoop

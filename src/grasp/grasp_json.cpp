@@ -1,0 +1,66 @@
+#include "grasp/grasp_json.h"
+
+namespace swoop {
+
+namespace {
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+nlohmann::json contacts_json(const GraspPlan& plan) {
+  if (!plan.contacts) return nullptr;
+  const ContactPair& c = *plan.contacts;
+  nlohmann::json j = {{"camera_m", {vec(c.first_m), vec(c.second_m)}},
+                      {"closing_direction_camera", vec(c.closing_direction)}};
+  if (plan.contacts_world) {
+    j["world_m"] = {vec(plan.contacts_world->first.metres), vec(plan.contacts_world->second.metres)};
+  }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const PrincipalAxes& axes) {
+  return {{"centroid_m", vec(axes.centroid_m)},
+          {"axes", {vec(axes.axes.col(0)), vec(axes.axes.col(1)), vec(axes.axes.col(2))}},
+          {"extents_m", vec(axes.extents_m)},
+          {"box_center_m", vec(axes.box_center_m)}};
+}
+
+nlohmann::json to_json(const GraspPlan& plan) {
+  nlohmann::json candidates = nlohmann::json::array();
+  for (std::size_t i : plan.candidates) candidates.push_back(vec(plan.fused_cloud.points_m[i]));
+  const StageTimings& t = plan.timings;
+  const PointCounts& n = plan.counts;
+  return {
+      {"status", to_string(plan.status)},
+      {"reason", plan.reason},
+      {"target",
+       {{"camera_m", vec(plan.target_camera.metres)},
+        {"body_m", vec(plan.target_body.metres)},
+        {"world_m", vec(plan.target_world.metres)}}},
+      {"visible_axes", to_json(plan.visible_axes)},
+      {"fused_axes", to_json(plan.fused_axes)},
+      {"candidates_camera_m", candidates},
+      {"contacts", contacts_json(plan)},
+      {"grasp_width_m", plan.grasp_width_m},
+      {"grasp_yaw_deg", plan.grasp_yaw_deg},
+      {"grasp_yaw_world_rad", plan.grasp_yaw_world_rad},
+      {"point_counts",
+       {{"masked", n.masked},
+        {"after_voxel", n.after_voxel},
+        {"after_radius", n.after_radius},
+        {"fused", n.fused},
+        {"candidates", n.candidates}}},
+      {"timings_ms",
+       {{"deproject", t.deproject_ms},
+        {"voxel", t.voxel_ms},
+        {"radius", t.radius_ms},
+        {"axes", t.axes_ms},
+        {"mirror", t.mirror_ms},
+        {"slab", t.slab_ms},
+        {"contacts", t.contacts_ms},
+        {"total", t.total_ms}}},
+  };
+}
+
+}  // namespace swoop

@@ -1,0 +1,143 @@
+#include "grasp/grasp_planner.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/stopwatch.h"
+#include "geometry/euler.h"
+#include "grasp/mirror.h"
+#include "grasp/slab.h"
+
+namespace swoop {
+
+std::string to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::ok: return "ok";
+    case PlanStatus::too_few_points: return "too_few_points";
+    case PlanStatus::degenerate_axes: return "degenerate_axes";
+    case PlanStatus::no_contacts: return "no_contacts";
+    case PlanStatus::too_wide: return "too_wide";
+  }
+  return "unknown";
+}
+
+double original_grasp_yaw_deg(const Eigen::Vector2d& first_px, const Eigen::Vector2d& second_px) {
+  const double du = first_px.x() - second_px.x();
+  const double dv = std::abs(first_px.y() - second_px.y());
+  // atan2(du, dv) equals the original's atan(du / dv) for dv > 0 and stays finite at dv = 0.
+  return std::abs(radians_to_degrees(std::atan2(du, dv)) - 90.0);
+}
+
+namespace {
+
+std::string format_m(double metres) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << metres << " m";
+  return s.str();
+}
+
+}  // namespace
+
+GraspPlanner::GraspPlanner(const PlannerConfig& config, const CameraIntrinsics& intrinsics)
+    : config_(config),
+      builder_(intrinsics, config.cloud.depth_range),
+      T_body_camera_(swoop::body_from_camera(config.mounting)) {}
+
+GraspPlan GraspPlanner::plan(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr,
+                             const DronePose& pose) const {
+  Stopwatch total;
+  GraspPlan plan = plan_filtered(run_cloud_stage(builder_, depth, mask, color_bgr, config_.cloud), pose);
+  plan.timings.total_ms = total.elapsed_ms();
+  return plan;
+}
+
+GraspPlan GraspPlanner::plan(PointCloud cloud_camera, const DronePose& pose) const {
+  Stopwatch total;
+  GraspPlan plan = plan_filtered(filter_cloud(std::move(cloud_camera), config_.cloud), pose);
+  plan.timings.total_ms = total.elapsed_ms();
+  return plan;
+}
+
+GraspPlan GraspPlanner::plan_filtered(CloudStageResult stage, const DronePose& pose) const {
+  GraspPlan plan;
+  plan.counts = {stage.points_masked, stage.points_after_voxel, stage.points_after_radius, 0, 0};
+  plan.timings.deproject_ms = stage.deproject_ms;
+  plan.timings.voxel_ms = stage.voxel_ms;
+  plan.timings.radius_ms = stage.radius_ms;
+  plan.timings.axes_ms = stage.axes_ms;
+  plan.object_cloud = std::move(stage.cloud);
+  plan.visible_axes = stage.axes;
+
+  const T_world_camera world_from_camera = world_from_body(pose, config_.pose_convention) * T_body_camera_;
+  plan.target_camera = {plan.visible_axes.centroid_m};
+  plan.target_body = T_body_camera_ * plan.target_camera;
+  plan.target_world = world_from_camera * plan.target_camera;
+
+  const GraspConfig& g = config_.grasp;
+  if (plan.object_cloud.size() < g.min_points) {
+    plan.status = PlanStatus::too_few_points;
+    plan.reason = std::to_string(plan.object_cloud.size()) + " points after filtering, fewer than the " +
+                  std::to_string(g.min_points) + " required";
+    return plan;
+  }
+  if (plan.visible_axes.extents_m[1] < g.min_minor_extent_m) {
+    plan.status = PlanStatus::degenerate_axes;
+    plan.reason = "the cloud is only " + format_m(plan.visible_axes.extents_m[1]) +
+                  " across its largest axis: no orientation can be estimated";
+    return plan;
+  }
+  plan_contacts(plan, world_from_camera);
+  return plan;
+}
+
+void GraspPlanner::plan_contacts(GraspPlan& plan, const T_world_camera& world_from_camera) const {
+  const GraspConfig& g = config_.grasp;
+  Stopwatch mirror_watch;
+  plan.fused_cloud =
+      fuse_with_half_turn(plan.object_cloud, plan.visible_axes.centroid_m, plan.visible_axes.largest_axis());
+  plan.fused_axes = principal_axes(plan.fused_cloud);
+  plan.counts.fused = plan.fused_cloud.size();
+  plan.timings.mirror_ms = mirror_watch.elapsed_ms();
+
+  Stopwatch slab_watch;
+  const Slab slab{plan.fused_axes.centroid_m, plan.fused_axes.largest_axis(), g.slab_thickness_m};
+  plan.candidates = points_in_slab(plan.fused_cloud, slab);
+  plan.counts.candidates = plan.candidates.size();
+  plan.timings.slab_ms = slab_watch.elapsed_ms();
+
+  Stopwatch contacts_watch;
+  if (g.contact_method == ContactMethod::original_farthest_pair) {
+    plan.contacts = contacts_original_farthest_pair(plan.fused_cloud, plan.candidates);
+  } else {
+    const bool across = g.contact_method == ContactMethod::across_line_of_sight;
+    plan.contacts =
+        contacts_along_axis(plan.fused_cloud, plan.candidates, line_of_sight_closing_axis(plan.fused_axes, across));
+  }
+  plan.timings.contacts_ms = contacts_watch.elapsed_ms();
+  if (!plan.contacts) {
+    plan.status = PlanStatus::no_contacts;
+    plan.reason = std::to_string(plan.candidates.size()) + " candidate points in the " +
+                  format_m(g.slab_thickness_m) + " slab: no contact pair";
+    return;
+  }
+
+  const ContactPair& c = *plan.contacts;
+  plan.grasp_width_m = c.width_m;
+  plan.contacts_world = WorldContacts{world_from_camera * Position<CameraFrame>{c.first_m},
+                                      world_from_camera * Position<CameraFrame>{c.second_m}};
+  if (c.first_m.z() > 0.0 && c.second_m.z() > 0.0) {  // behind the camera there is no pixel to measure
+    plan.grasp_yaw_deg = original_grasp_yaw_deg(project(intrinsics(), c.first_m), project(intrinsics(), c.second_m));
+  }
+  const Eigen::Vector3d closing_world = world_from_camera.rotate(c.closing_direction);
+  plan.grasp_yaw_world_rad = std::atan2(closing_world.y(), closing_world.x());
+  if (c.width_m > g.gripper_max_opening_m) {
+    plan.status = PlanStatus::too_wide;
+    plan.reason = "grasp width " + format_m(c.width_m) + " exceeds the gripper opening of " +
+                  format_m(g.gripper_max_opening_m);
+    return;
+  }
+  plan.status = PlanStatus::ok;
+}
+
+}  // namespace swoop

@@ -1,0 +1,272 @@
+#include "io/json_config.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace swoop {
+
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& source, const std::string& problem) {
+  throw Error(ErrorCode::invalid_config, source + ": " + problem);
+}
+
+double number(const json& j, const std::string& key, const std::string& source) {
+  if (!j.contains(key)) fail(source, "missing '" + key + "'");
+  if (!j[key].is_number()) fail(source, "'" + key + "' must be a number");
+  return j[key].get<double>();
+}
+
+int integer(const json& j, const std::string& key, const std::string& source) {
+  if (!j.contains(key)) fail(source, "missing '" + key + "'");
+  if (!j[key].is_number_integer()) fail(source, "'" + key + "' must be an integer");
+  return j[key].get<int>();
+}
+
+std::string text(const json& j, const std::string& key, const std::string& source) {
+  if (!j[key].is_string()) fail(source, "'" + key + "' must be a string");
+  return j[key].get<std::string>();
+}
+
+std::vector<double> numbers(const json& j, const std::string& key, std::size_t count, const std::string& source) {
+  const json& a = j[key];
+  if (!a.is_array() || a.size() != count) fail(source, "'" + key + "' must be an array of " + std::to_string(count));
+  std::vector<double> out;
+  for (const json& v : a) {
+    if (!v.is_number()) fail(source, "'" + key + "' must hold numbers only");
+    out.push_back(v.get<double>());
+  }
+  return out;
+}
+
+Eigen::Vector3d vector3(const json& j, const std::string& key, const std::string& source) {
+  const auto v = numbers(j, key, 3, source);
+  return {v[0], v[1], v[2]};
+}
+
+const char* first_of(const json& j, std::initializer_list<const char*> keys) {
+  for (const char* k : keys) {
+    if (j.contains(k)) return k;
+  }
+  return nullptr;
+}
+
+void reject_unknown(const json& section, const std::set<std::string>& known, const std::string& where) {
+  if (!section.is_object()) fail(where, "must be a JSON object");
+  for (const auto& [key, value] : section.items()) {
+    if (!known.count(key)) fail(where, "unknown key '" + key + "'");
+  }
+}
+
+// Applies `parse(name)` to an enum field, reporting what the parser rejects.
+template <class Parse>
+auto enum_field(const json& j, const std::string& key, const std::string& source, Parse&& parse) {
+  try {
+    return parse(text(j, key, source));
+  } catch (const std::invalid_argument& e) {
+    fail(source, e.what());
+  }
+}
+
+void read_cloud_section(const json& j, CloudStageConfig& c, const std::string& where) {
+  reject_unknown(j, {"min_depth_m", "max_depth_m", "voxel_size_m", "radius_m", "radius_min_neighbours",
+                     "filter_order"},
+                 where);
+  if (j.contains("min_depth_m")) c.depth_range.min_m = number(j, "min_depth_m", where);
+  if (j.contains("max_depth_m")) c.depth_range.max_m = number(j, "max_depth_m", where);
+  if (j.contains("voxel_size_m")) c.voxel_size_m = number(j, "voxel_size_m", where);
+  if (j.contains("radius_m")) c.radius_m = number(j, "radius_m", where);
+  if (j.contains("radius_min_neighbours")) c.radius_min_neighbours = integer(j, "radius_min_neighbours", where);
+  if (j.contains("filter_order")) c.order = enum_field(j, "filter_order", where, filter_order_from_string);
+  if (!(c.depth_range.min_m >= 0.0 && c.depth_range.max_m > c.depth_range.min_m)) {
+    fail(where, "need 0 <= min_depth_m < max_depth_m");
+  }
+  if (!(c.voxel_size_m > 0.0)) fail(where, "voxel_size_m must be positive");
+  if (!(c.radius_m > 0.0)) fail(where, "radius_m must be positive");
+  if (c.radius_min_neighbours < 1) fail(where, "radius_min_neighbours must be at least 1");
+}
+
+void read_grasp_section(const json& j, GraspConfig& g, const std::string& where) {
+  reject_unknown(j, {"slab_thickness_m", "gripper_max_opening_m", "min_points", "min_minor_extent_m",
+                     "contact_method"},
+                 where);
+  if (j.contains("slab_thickness_m")) g.slab_thickness_m = number(j, "slab_thickness_m", where);
+  if (j.contains("gripper_max_opening_m")) g.gripper_max_opening_m = number(j, "gripper_max_opening_m", where);
+  if (j.contains("min_points")) {
+    const int n = integer(j, "min_points", where);
+    if (n < 1) fail(where, "min_points must be at least 1");
+    g.min_points = static_cast<std::size_t>(n);
+  }
+  if (j.contains("min_minor_extent_m")) g.min_minor_extent_m = number(j, "min_minor_extent_m", where);
+  if (j.contains("contact_method")) {
+    g.contact_method = enum_field(j, "contact_method", where, contact_method_from_string);
+  }
+  if (!(g.slab_thickness_m > 0.0)) fail(where, "slab_thickness_m must be positive");
+  if (!(g.gripper_max_opening_m > 0.0)) fail(where, "gripper_max_opening_m must be positive");
+}
+
+void read_mounting_section(const json& j, CameraMounting& m, const std::string& where) {
+  reject_unknown(j, {"axis_map", "rotation_deg", "translation_m", "rotation_convention"}, where);
+  if (j.contains("axis_map")) {
+    const json& rows = j["axis_map"];
+    if (!rows.is_array() || rows.size() != 3) fail(where, "'axis_map' must be 3 rows of 3 numbers");
+    for (int r = 0; r < 3; ++r) {
+      const auto row = numbers(json{{"row", rows[r]}}, "row", 3, where + ".axis_map");
+      for (int c = 0; c < 3; ++c) m.axis_map(r, c) = row[c];
+    }
+    if ((m.axis_map * m.axis_map.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6) {
+      fail(where, "'axis_map' must be orthogonal");
+    }
+  }
+  if (j.contains("rotation_deg")) {
+    const Eigen::Vector3d deg = vector3(j, "rotation_deg", where);
+    m.rotation = {degrees_to_radians(deg.x()), degrees_to_radians(deg.y()), degrees_to_radians(deg.z())};
+  }
+  if (j.contains("translation_m")) m.translation_m = vector3(j, "translation_m", where);
+  if (j.contains("rotation_convention")) {
+    m.convention = enum_field(j, "rotation_convention", where, rotation_convention_from_string);
+  }
+}
+
+void read_pose_convention_section(const json& j, PoseConvention& p, const std::string& where) {
+  reject_unknown(j, {"negate_pitch", "rotation_convention"}, where);
+  if (j.contains("negate_pitch")) {
+    if (!j["negate_pitch"].is_boolean()) fail(where, "'negate_pitch' must be true or false");
+    p.negate_pitch = j["negate_pitch"].get<bool>();
+  }
+  if (j.contains("rotation_convention")) {
+    p.convention = enum_field(j, "rotation_convention", where, rotation_convention_from_string);
+  }
+}
+
+json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+json read_json_file(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(ErrorCode::file_not_found, path + ": no such file");
+  std::ifstream in(path);
+  if (!in) throw Error(ErrorCode::unreadable_file, path + ": cannot be opened for reading");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw Error(ErrorCode::malformed_json, path + ": malformed JSON at byte " + std::to_string(e.byte));
+  }
+}
+
+CameraIntrinsics intrinsics_from_json(const json& j, const std::string& source) {
+  if (!j.is_object()) fail(source, "intrinsics must be a JSON object");
+  CameraIntrinsics k;
+  k.width_px = integer(j, "width", source);
+  k.height_px = integer(j, "height", source);
+  if (j.contains("intrinsic_matrix")) {
+    const auto m = numbers(j, "intrinsic_matrix", 9, source);  // column-major 3x3
+    k.fx_px = m[0];
+    k.fy_px = m[4];
+    k.cx_px = m[6];
+    k.cy_px = m[7];
+  } else {
+    k.fx_px = number(j, "fx", source);
+    k.fy_px = number(j, "fy", source);
+    const char* cx = first_of(j, {"cx", "ppx"});
+    const char* cy = first_of(j, {"cy", "ppy"});
+    k.cx_px = number(j, cx ? cx : "cx", source);
+    k.cy_px = number(j, cy ? cy : "cy", source);
+  }
+  if (const char* key = first_of(j, {"depth_scale_m_per_unit", "depth_png_scale_m_per_unit", "depth_scale"})) {
+    k.depth_scale_m_per_unit = number(j, key, source);
+  }
+  if (const char* key = first_of(j, {"distortion", "model"})) {
+    k.distortion = enum_field(j, key, source, distortion_from_string);
+  }
+  if (j.contains("coeffs")) {
+    const auto c = numbers(j, "coeffs", 5, source);
+    std::copy(c.begin(), c.end(), k.coeffs.begin());
+  }
+  try {
+    validate(k);
+  } catch (const std::invalid_argument& e) {
+    fail(source, e.what());
+  }
+  return k;
+}
+
+CameraIntrinsics load_intrinsics(const std::string& path) { return intrinsics_from_json(read_json_file(path), path); }
+
+json to_json(const CameraIntrinsics& k) {
+  return {{"width", k.width_px},
+          {"height", k.height_px},
+          {"fx", k.fx_px},
+          {"fy", k.fy_px},
+          {"cx", k.cx_px},
+          {"cy", k.cy_px},
+          {"depth_scale_m_per_unit", k.depth_scale_m_per_unit},
+          {"distortion", to_string(k.distortion)},
+          {"coeffs", k.coeffs}};
+}
+
+PlannerConfig planner_config_from_json(const json& j, const std::string& source) {
+  reject_unknown(j, {"cloud", "grasp", "mounting", "pose_convention"}, source);
+  PlannerConfig config;
+  if (j.contains("cloud")) read_cloud_section(j["cloud"], config.cloud, source + ": cloud");
+  if (j.contains("grasp")) read_grasp_section(j["grasp"], config.grasp, source + ": grasp");
+  if (j.contains("mounting")) read_mounting_section(j["mounting"], config.mounting, source + ": mounting");
+  if (j.contains("pose_convention")) {
+    read_pose_convention_section(j["pose_convention"], config.pose_convention, source + ": pose_convention");
+  }
+  return config;
+}
+
+PlannerConfig load_planner_config(const std::string& path) {
+  return planner_config_from_json(read_json_file(path), path);
+}
+
+json to_json(const PlannerConfig& c) {
+  json axis_map = json::array();
+  for (int r = 0; r < 3; ++r) axis_map.push_back(vec(c.mounting.axis_map.row(r).transpose()));
+  const EulerXYZ& rot = c.mounting.rotation;
+  return {{"cloud",
+           {{"min_depth_m", c.cloud.depth_range.min_m},
+            {"max_depth_m", c.cloud.depth_range.max_m},
+            {"voxel_size_m", c.cloud.voxel_size_m},
+            {"radius_m", c.cloud.radius_m},
+            {"radius_min_neighbours", c.cloud.radius_min_neighbours},
+            {"filter_order", to_string(c.cloud.order)}}},
+          {"grasp",
+           {{"slab_thickness_m", c.grasp.slab_thickness_m},
+            {"gripper_max_opening_m", c.grasp.gripper_max_opening_m},
+            {"min_points", c.grasp.min_points},
+            {"min_minor_extent_m", c.grasp.min_minor_extent_m},
+            {"contact_method", to_string(c.grasp.contact_method)}}},
+          {"mounting",
+           {{"axis_map", axis_map},
+            {"rotation_deg",
+             {radians_to_degrees(rot.roll_rad), radians_to_degrees(rot.pitch_rad), radians_to_degrees(rot.yaw_rad)}},
+            {"translation_m", vec(c.mounting.translation_m)},
+            {"rotation_convention", to_string(c.mounting.convention)}}},
+          {"pose_convention",
+           {{"negate_pitch", c.pose_convention.negate_pitch},
+            {"rotation_convention", to_string(c.pose_convention.convention)}}}};
+}
+
+DronePose pose_from_json(const json& j, const std::string& source) {
+  reject_unknown(j, {"x", "y", "z", "roll", "pitch", "yaw"}, source);
+  DronePose pose;
+  pose.position_m = {number(j, "x", source), number(j, "y", source), number(j, "z", source)};
+  pose.attitude = {number(j, "roll", source), number(j, "pitch", source), number(j, "yaw", source)};
+  if (!pose.position_m.allFinite() || !std::isfinite(pose.attitude.roll_rad) ||
+      !std::isfinite(pose.attitude.pitch_rad) || !std::isfinite(pose.attitude.yaw_rad)) {
+    fail(source, "pose values must be finite");
+  }
+  return pose;
+}
+
+DronePose load_pose(const std::string& path) { return pose_from_json(read_json_file(path), path); }
+
+}  // namespace swoop
