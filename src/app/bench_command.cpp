@@ -54,9 +54,21 @@ struct Comparison {
   double ratio() const { return median(theirs) / std::max(median(ours), 1e-9); }
 };
 
+// One warm-up, then `repeat` timed runs in a row, so each implementation runs in its own steady state.
+template <class F>
+std::vector<double> runs(int repeat, F&& work) {
+  time_ms(work);
+  std::vector<double> times;
+  for (int r = 0; r < repeat; ++r) times.push_back(time_ms(work));
+  return times;
+}
+
+void append(std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); }
+
 void bench_frame(const RealFrame& frame, const CloudStageConfig& config, int repeat, std::vector<Comparison>& steps,
                  nlohmann::json& per_frame) {
-  const MaskedCloudBuilder builder(frame.files.intrinsics, config.depth_range);
+  const CameraIntrinsics& k = frame.files.intrinsics;
+  const MaskedCloudBuilder builder(k, config.depth_range);
   const VoxelDownsample voxel(config.voxel_size_m);
   const RadiusOutlierRemoval radius(config.radius_min_neighbours, config.radius_m);
   const PointCloud raw = builder.build(frame.depth, frame.mask, frame.color_bgr);
@@ -66,44 +78,49 @@ void bench_frame(const RealFrame& frame, const CloudStageConfig& config, int rep
   const auto voxelised_o3d = reference::to_open3d(voxelised);
   const auto filtered_o3d = reference::to_open3d(filtered);
   const auto nb = static_cast<std::size_t>(config.radius_min_neighbours);
-  std::vector<double> ours_total, theirs_total;
-  for (int r = 0; r < repeat; ++r) {
-    steps[0].ours.push_back(time_ms([&] { return builder.build(frame.depth, frame.mask, frame.color_bgr).size(); }));
-    steps[1].ours.push_back(time_ms([&] { return voxel.apply(raw).size(); }));
-    steps[1].theirs.push_back(time_ms([&] { return raw_o3d.VoxelDownSample(config.voxel_size_m)->points_.size(); }));
-    steps[2].ours.push_back(time_ms([&] { return radius.inliers(voxelised).size(); }));
-    steps[2].theirs.push_back(
-        time_ms([&] { return std::get<1>(voxelised_o3d.RemoveRadiusOutliers(nb, config.radius_m)).size(); }));
-    steps[3].ours.push_back(time_ms([&] { return principal_axes(filtered).extents_m.size(); }));
-    steps[3].theirs.push_back(time_ms([&] {
-      const auto [mean, covariance] = filtered_o3d.ComputeMeanAndCovariance();
-      return filtered_o3d.GetOrientedBoundingBox(true).extent_.size() + static_cast<std::size_t>(mean.size());
-    }));
-    ours_total.push_back(time_ms([&] {
-      return run_cloud_stage(builder, frame.depth, frame.mask, frame.color_bgr, config).cloud.size();
-    }));
-    theirs_total.push_back(time_ms([&] {
-      return reference::run_cloud_stage(frame.files.intrinsics, frame.depth, frame.mask, frame.color_bgr, config)
-          .points;
-    }));
-  }
-  // Open3D builds its cloud inside its whole-stage call; its share is the total minus its other steps.
-  const std::size_t tail = steps[1].theirs.size() - static_cast<std::size_t>(repeat);
-  for (int r = 0; r < repeat; ++r) {
-    const std::size_t i = tail + static_cast<std::size_t>(r);
-    steps[0].theirs.push_back(
-        std::max(0.0, theirs_total[static_cast<std::size_t>(r)] - steps[1].theirs[i] - steps[2].theirs[i] -
-                          steps[3].theirs[i]));
-  }
-  steps[4].ours.insert(steps[4].ours.end(), ours_total.begin(), ours_total.end());
-  steps[4].theirs.insert(steps[4].theirs.end(), theirs_total.begin(), theirs_total.end());
+  const double max_m = config.depth_range.max_m;
+  using reference::MaskingStyle;
+
+  append(steps[0].ours, runs(repeat, [&] { return builder.build(frame.depth, frame.mask, frame.color_bgr).size(); }));
+  append(steps[0].theirs, runs(repeat, [&] {
+           return reference::build_masked_cloud(k, frame.depth, frame.mask, frame.color_bgr, max_m,
+                                                MaskingStyle::masked_depth)
+               ->points_.size();
+         }));
+  append(steps[1].ours, runs(repeat, [&] { return voxel.apply(raw).size(); }));
+  append(steps[1].theirs, runs(repeat, [&] { return raw_o3d.VoxelDownSample(config.voxel_size_m)->points_.size(); }));
+  append(steps[2].ours, runs(repeat, [&] { return radius.inliers(voxelised).size(); }));
+  append(steps[2].theirs,
+         runs(repeat, [&] { return std::get<1>(voxelised_o3d.RemoveRadiusOutliers(nb, config.radius_m)).size(); }));
+  append(steps[3].ours, runs(repeat, [&] { return principal_axes(filtered).extents_m.size(); }));
+  append(steps[3].theirs, runs(repeat, [&] {
+           const auto [mean, covariance] = filtered_o3d.ComputeMeanAndCovariance();
+           return filtered_o3d.GetOrientedBoundingBox(true).extent_.size() + static_cast<std::size_t>(mean.size());
+         }));
+  const auto ours_total = runs(repeat, [&] {
+    return run_cloud_stage(builder, frame.depth, frame.mask, frame.color_bgr, config).cloud.size();
+  });
+  const auto theirs_total = runs(repeat, [&] {
+    return reference::run_cloud_stage(k, frame.depth, frame.mask, frame.color_bgr, config).points;
+  });
+  const auto original_total = runs(repeat, [&] {
+    return reference::run_cloud_stage(k, frame.depth, frame.mask, frame.color_bgr, config,
+                                      MaskingStyle::original_black_points)
+        .points;
+  });
+  append(steps[4].ours, ours_total);
+  append(steps[4].theirs, theirs_total);
+  append(steps[5].ours, ours_total);
+  append(steps[5].theirs, original_total);
   per_frame.push_back({{"frame", frame.files.name},
                        {"points_masked", raw.size()},
                        {"points_after_voxel", voxelised.size()},
                        {"points_after_radius", filtered.size()},
                        {"ours_median_ms", median(ours_total)},
                        {"open3d_median_ms", median(theirs_total)},
-                       {"ratio", median(theirs_total) / std::max(median(ours_total), 1e-9)}});
+                       {"ratio", median(theirs_total) / std::max(median(ours_total), 1e-9)},
+                       {"open3d_original_way_median_ms", median(original_total)},
+                       {"ratio_original_way", median(original_total) / std::max(median(ours_total), 1e-9)}});
 }
 
 void bench_contacts(const std::string& data_dir, int repeat, Comparison& contacts, nlohmann::json& per_cloud) {
@@ -114,14 +131,11 @@ void bench_contacts(const std::string& data_dir, int repeat, Comparison& contact
     const GraspPlan plan = planner.plan(read_point_cloud(file.path, true), DronePose{});
     if (plan.candidates.size() < 2) continue;
     const ClosingAxis axis = line_of_sight_closing_axis(plan.fused_axes, true);
-    std::vector<double> ours, original;
-    for (int r = 0; r < repeat; ++r) {
-      ours.push_back(time_ms([&] { return contacts_along_axis(plan.fused_cloud, plan.candidates, axis)->first; }));
-      original.push_back(
-          time_ms([&] { return contacts_original_farthest_pair(plan.fused_cloud, plan.candidates)->first; }));
-    }
-    contacts.ours.insert(contacts.ours.end(), ours.begin(), ours.end());
-    contacts.theirs.insert(contacts.theirs.end(), original.begin(), original.end());
+    const auto ours = runs(repeat, [&] { return contacts_along_axis(plan.fused_cloud, plan.candidates, axis)->first; });
+    const auto original =
+        runs(repeat, [&] { return contacts_original_farthest_pair(plan.fused_cloud, plan.candidates)->first; });
+    append(contacts.ours, ours);
+    append(contacts.theirs, original);
     per_cloud.push_back({{"cloud", file.name},
                          {"points", plan.object_cloud.size()},
                          {"candidates", plan.candidates.size()},
@@ -132,12 +146,12 @@ void bench_contacts(const std::string& data_dir, int repeat, Comparison& contact
 }
 
 void print_table(const std::vector<Comparison>& rows) {
-  std::cout << std::left << std::setw(30) << "stage" << std::right << std::setw(14) << "ours ms" << std::setw(16)
+  std::cout << std::left << std::setw(34) << "stage" << std::right << std::setw(10) << "ours ms" << std::setw(16)
             << "baseline ms" << std::setw(10) << "ratio" << "   baseline\n";
   for (const Comparison& c : rows) {
-    std::cout << std::left << std::setw(30) << c.name << std::right << std::fixed << std::setprecision(4)
-              << std::setw(14) << median(c.ours) << std::setw(16) << median(c.theirs) << std::setprecision(1)
-              << std::setw(9) << c.ratio() << "x   " << c.theirs_label << "\n";
+    std::cout << std::left << std::setw(34) << c.name << std::right << std::defaultfloat << std::setprecision(4)
+              << std::setw(10) << median(c.ours) << std::setw(16) << median(c.theirs) << std::fixed
+              << std::setprecision(1) << std::setw(9) << c.ratio() << "x   " << c.theirs_label << "\n";
   }
 }
 
@@ -168,7 +182,8 @@ void run_bench(const BenchOptions& o) {
       {"voxel downsample 1 cm", "VoxelDownsample", "PointCloud::VoxelDownSample", {}, {}},
       {"radius filter 16 in 5 cm", "RadiusOutlierRemoval", "PointCloud::RemoveRadiusOutliers", {}, {}},
       {"centroid + axes", "principal_axes", "ComputeMeanAndCovariance + robust OBB", {}, {}},
-      {"whole cloud stage", "run_cloud_stage", "the same steps with Open3D", {}, {}}};
+      {"whole cloud stage", "run_cloud_stage", "Open3D, masked depth", {}, {}},
+      {"whole cloud stage, original's way", "run_cloud_stage", "Open3D, whole frame then drop black points", {}, {}}};
   nlohmann::json per_frame = nlohmann::json::array();
   std::cout << "swoop bench: " << frames.size() << " real frame(s) from " << data_dir << ", " << o.repeat
             << " runs each, one thread\n";
@@ -186,8 +201,10 @@ void run_bench(const BenchOptions& o) {
     std::cout << "  " << std::left << std::setw(14) << f["frame"].get<std::string>() << std::right << std::setw(7)
               << f["points_masked"].get<std::size_t>() << " pts -> " << std::setw(5)
               << f["points_after_radius"].get<std::size_t>() << "   ours " << std::setprecision(3)
-              << f["ours_median_ms"].get<double>() << " ms, Open3D " << f["open3d_median_ms"].get<double>()
-              << " ms, ratio " << std::setprecision(1) << f["ratio"].get<double>() << "x\n";
+              << f["ours_median_ms"].get<double>() << " ms; Open3D masked depth "
+              << f["open3d_median_ms"].get<double>() << " ms (" << std::setprecision(1) << f["ratio"].get<double>()
+              << "x), original's way " << std::setprecision(3) << f["open3d_original_way_median_ms"].get<double>()
+              << " ms (" << std::setprecision(1) << f["ratio_original_way"].get<double>() << "x)\n";
   }
   if (!contact_rows[0].ours.empty()) {
     std::cout << "\nContact pair search on the original's clouds (the original's Python took 25-45 ms):\n";

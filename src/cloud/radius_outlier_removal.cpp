@@ -14,25 +14,32 @@ namespace {
 // point lies in its own cell or one of the 26 around it.
 class CellGrid {
  public:
-  CellGrid(const PointCloud& cloud, double cell_m) : cell_m_(cell_m), table_(cloud.size()) {
-    Eigen::Vector3d max_bound = cloud.points_m.front();
-    origin_ = max_bound;
-    for (const auto& p : cloud.points_m) {
-      origin_ = origin_.cwiseMin(p);
-      max_bound = max_bound.cwiseMax(p);
-    }
-    origin_ -= Eigen::Vector3d::Constant(cell_m);  // keeps neighbour cells of border points non-negative
-    detail::require_grid_fits(max_bound - origin_, cell_m, "radius");
+  CellGrid(const PointCloud& cloud, double cell_m)
+      : cell_m_(cell_m), origin_(padded_origin(cloud, cell_m)), table_(dims(cloud, cell_m, origin_), cloud.size()) {
     bucket(cloud);
   }
 
   const Eigen::Vector3i& cell_of(std::size_t i) const { return cells_[i]; }
 
+  // One cell of margin keeps the neighbour cells of border points non-negative.
+  static Eigen::Vector3d padded_origin(const PointCloud& cloud, double cell_m) {
+    Eigen::Vector3d lo = cloud.points_m.front();
+    for (const auto& p : cloud.points_m) lo = lo.cwiseMin(p);
+    return lo - Eigen::Vector3d::Constant(cell_m);
+  }
+
+  static Eigen::Vector3i dims(const PointCloud& cloud, double cell_m, const Eigen::Vector3d& origin) {
+    Eigen::Vector3d hi = cloud.points_m.front();
+    for (const auto& p : cloud.points_m) hi = hi.cwiseMax(p);
+    detail::require_grid_fits(hi - origin, cell_m, "radius");
+    return detail::grid_dims(hi - origin, cell_m);
+  }
+
   // Calls visit(point) for the points of a cell until it returns false; returns false if stopped.
   template <class Visit>
   bool for_each_in(const Eigen::Vector3i& cell, Visit&& visit) const {
-    const std::uint32_t slot = table_.find(detail::pack(cell));
-    if (slot == detail::KeySlotTable::kNone) return true;
+    const std::uint32_t slot = table_.find(cell);
+    if (slot == detail::CellIndex::kNone) return true;
     for (std::uint32_t j = starts_[slot]; j < starts_[slot + 1]; ++j) {
       if (!visit(sorted_points_[j])) return false;
     }
@@ -44,11 +51,11 @@ class CellGrid {
     std::vector<std::uint32_t> slot_of(cloud.size());
     std::vector<std::uint32_t> counts;
     cells_.resize(cloud.size());
+    const detail::GridCells cell_of(origin_, cell_m_);
     for (std::size_t i = 0; i < cloud.size(); ++i) {
-      cells_[i] = detail::grid_cell(cloud.points_m[i], origin_, cell_m_);
+      cells_[i] = cell_of(cloud.points_m[i]);
       bool inserted = false;
-      slot_of[i] = table_.find_or_insert(detail::pack(cells_[i]), static_cast<std::uint32_t>(counts.size()),
-                                         inserted);
+      slot_of[i] = table_.find_or_insert(cells_[i], static_cast<std::uint32_t>(counts.size()), inserted);
       if (inserted) counts.push_back(0);
       ++counts[slot_of[i]];
     }
@@ -61,7 +68,7 @@ class CellGrid {
 
   double cell_m_;
   Eigen::Vector3d origin_;
-  detail::KeySlotTable table_;
+  detail::CellIndex table_;
   std::vector<Eigen::Vector3i> cells_;
   std::vector<std::uint32_t> starts_;
   std::vector<Eigen::Vector3d> sorted_points_;

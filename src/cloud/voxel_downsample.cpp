@@ -35,12 +35,14 @@ PointCloud VoxelDownsample::apply(const PointCloud& cloud) const {
   const Eigen::Vector3d origin = min_bound - half;
   detail::require_grid_fits(max_bound + half - origin, voxel_size_m_, "voxel size");
 
-  detail::KeySlotTable index(cloud.size() / 4);
+  // At most one voxel per point.
+  detail::CellIndex index(detail::grid_dims(max_bound - origin, voxel_size_m_), cloud.size());
+  const detail::GridCells cell_of(origin, voxel_size_m_);
   std::vector<VoxelSum> sums;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const std::uint64_t key = detail::pack(detail::grid_cell(cloud.points_m[i], origin, voxel_size_m_));
+    const Eigen::Vector3i cell = cell_of(cloud.points_m[i]);
     bool inserted = false;
-    const std::uint32_t slot = index.find_or_insert(key, static_cast<std::uint32_t>(sums.size()), inserted);
+    const std::uint32_t slot = index.find_or_insert(cell, static_cast<std::uint32_t>(sums.size()), inserted);
     if (inserted) sums.emplace_back();
     VoxelSum& sum = sums[slot];
     sum.point += cloud.points_m[i];

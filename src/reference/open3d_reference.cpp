@@ -65,24 +65,48 @@ OrientedBox robust_oriented_box(const PointCloud& cloud) {
   return box_of(to_open3d(cloud));
 }
 
-CloudStageSummary run_cloud_stage(const CameraIntrinsics& k, const cv::Mat& depth, const cv::Mat& mask,
-                                  const cv::Mat& color_bgr, const CloudStageConfig& config) {
-  cv::Mat masked_depth = cv::Mat::zeros(depth.size(), depth.type());
-  depth.copyTo(masked_depth, mask);
+namespace {
+
+std::shared_ptr<open3d::geometry::PointCloud> cloud_from_rgbd(const open3d::camera::PinholeCameraIntrinsic& pinhole,
+                                                              const cv::Mat& depth, const cv::Mat& color_bgr,
+                                                              double depth_scale, double max_depth_m) {
+  if (color_bgr.empty()) {
+    return open3d::geometry::PointCloud::CreateFromDepthImage(to_open3d_image(depth), pinhole,
+                                                              Eigen::Matrix4d::Identity(), depth_scale, max_depth_m);
+  }
+  cv::Mat rgb;
+  cv::cvtColor(color_bgr, rgb, cv::COLOR_BGR2RGB);
+  const auto rgbd = open3d::geometry::RGBDImage::CreateFromColorAndDepth(to_open3d_image(rgb), to_open3d_image(depth),
+                                                                        depth_scale, max_depth_m, false);
+  return open3d::geometry::PointCloud::CreateFromRGBDImage(*rgbd, pinhole);
+}
+
+}  // namespace
+
+std::shared_ptr<open3d::geometry::PointCloud> build_masked_cloud(const CameraIntrinsics& k, const cv::Mat& depth,
+                                                                 const cv::Mat& mask, const cv::Mat& color_bgr,
+                                                                 double max_depth_m, MaskingStyle style) {
   const open3d::camera::PinholeCameraIntrinsic pinhole(k.width_px, k.height_px, k.fx_px, k.fy_px, k.cx_px, k.cy_px);
   const double depth_scale = 1.0 / k.depth_scale_m_per_unit;
-  std::shared_ptr<open3d::geometry::PointCloud> cloud;
-  if (color_bgr.empty()) {
-    cloud = open3d::geometry::PointCloud::CreateFromDepthImage(to_open3d_image(masked_depth), pinhole,
-                                                               Eigen::Matrix4d::Identity(), depth_scale,
-                                                               config.depth_range.max_m);
-  } else {
-    cv::Mat rgb;
-    cv::cvtColor(color_bgr, rgb, cv::COLOR_BGR2RGB);
-    const auto rgbd = open3d::geometry::RGBDImage::CreateFromColorAndDepth(
-        to_open3d_image(rgb), to_open3d_image(masked_depth), depth_scale, config.depth_range.max_m, false);
-    cloud = open3d::geometry::PointCloud::CreateFromRGBDImage(*rgbd, pinhole);
+  if (style == MaskingStyle::masked_depth || color_bgr.empty()) {
+    cv::Mat masked_depth = cv::Mat::zeros(depth.size(), depth.type());
+    depth.copyTo(masked_depth, mask);
+    return cloud_from_rgbd(pinhole, masked_depth, color_bgr, depth_scale, max_depth_m);
   }
+  cv::Mat masked_color = cv::Mat::zeros(color_bgr.size(), color_bgr.type());
+  color_bgr.copyTo(masked_color, mask);
+  const auto full = cloud_from_rgbd(pinhole, depth, masked_color, depth_scale, max_depth_m);
+  std::vector<std::size_t> coloured;
+  for (std::size_t i = 0; i < full->colors_.size(); ++i) {
+    if (full->colors_[i] != Eigen::Vector3d::Zero()) coloured.push_back(i);
+  }
+  return full->SelectByIndex(coloured);
+}
+
+CloudStageSummary run_cloud_stage(const CameraIntrinsics& k, const cv::Mat& depth, const cv::Mat& mask,
+                                  const cv::Mat& color_bgr, const CloudStageConfig& config, MaskingStyle style) {
+  std::shared_ptr<open3d::geometry::PointCloud> cloud =
+      build_masked_cloud(k, depth, mask, color_bgr, config.depth_range.max_m, style);
   if (config.order == FilterOrder::voxel_then_radius) {
     cloud = cloud->VoxelDownSample(config.voxel_size_m);
     cloud = std::get<0>(cloud->RemoveRadiusOutliers(static_cast<std::size_t>(config.radius_min_neighbours),

@@ -2,6 +2,7 @@
 // The same steps done with Open3D 0.16 calls, the way the original system did
 // them: the yardstick that equivalence tests and benchmarks compare against.
 
+#include <memory>
 #include <opencv2/core.hpp>
 
 #include "cloud/cloud_pipeline.h"
@@ -37,9 +38,25 @@ struct CloudStageSummary {
   OrientedBox box;
 };
 
+// How the masked cloud is made before the filters.
+enum class MaskingStyle {
+  // Depth outside the mask is zeroed first, so Open3D only builds the object's points.
+  masked_depth,
+  // The original's way: the colour image is masked (bitwise and), Open3D builds
+  // the whole frame's cloud, and the black (masked-out) points are dropped.
+  original_black_points,
+};
+
+// The masked cloud as Open3D builds it (no filters).
+std::shared_ptr<open3d::geometry::PointCloud> build_masked_cloud(const CameraIntrinsics& intrinsics,
+                                                                 const cv::Mat& depth, const cv::Mat& mask,
+                                                                 const cv::Mat& color_bgr, double max_depth_m,
+                                                                 MaskingStyle style);
+
 // Masked RGB-D -> Open3D cloud -> VoxelDownSample -> RemoveRadiusOutliers ->
 // ComputeMeanAndCovariance + robust OBB. Open3D's pinhole model ignores lens distortion.
 CloudStageSummary run_cloud_stage(const CameraIntrinsics& intrinsics, const cv::Mat& depth, const cv::Mat& mask,
-                                  const cv::Mat& color_bgr, const CloudStageConfig& config);
+                                  const cv::Mat& color_bgr, const CloudStageConfig& config,
+                                  MaskingStyle style = MaskingStyle::masked_depth);
 
 }  // namespace swoop::reference

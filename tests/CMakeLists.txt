@@ -1,0 +1,28 @@
+# Unit tests per library, plus end-to-end tests that run the real `swoop` binary.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(swoop_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  swoop_warnings(${name})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SWOOP_TEST_DATA_DIR="${SWOOP_DATA_DIR}"
+                             SWOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+swoop_test(geometry_tests SOURCES geometry/camera_intrinsics_test.cpp geometry/frames_test.cpp
+           LIBS swoop_geometry)
+swoop_test(cloud_tests SOURCES cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
+           cloud/radius_outlier_removal_test.cpp cloud/principal_axes_test.cpp cloud/real_data_equivalence_test.cpp
+           LIBS swoop_cloud swoop_io swoop_reference)
+swoop_test(grasp_tests SOURCES grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp
+           LIBS swoop_grasp swoop_io swoop_sim swoop_reference)
+swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
+           LIBS swoop_io swoop_sim)
+swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp LIBS swoop_sim swoop_cloud)
+swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim nlohmann_json::nlohmann_json)
+target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
+add_dependencies(app_tests swoop)

@@ -1,0 +1,192 @@
+// End-to-end: the real `swoop` binary on real files, good and bad.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/cloud_io.h"
+#include "io/image_io.h"
+#include "io/json_config.h"
+#include "sim/synthetic_scene.h"
+#include "support/test_data.h"
+
+namespace swoop {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CliRun swoop(const std::string& args) {
+  static int counter = 0;
+  const fs::path dir = test::temp_dir("cli_run" + std::to_string(counter++));
+  const std::string command = std::string(SWOOP_EXE) + " " + args + " > " + (dir / "out").string() + " 2> " +
+                              (dir / "err").string() + " < /dev/null";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+}
+
+std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+// The synthetic bottle frame written as the files a user would pass.
+struct FrameFiles {
+  fs::path dir;
+  std::string color, depth, mask, intrinsics;
+  std::string args() const {
+    return "--color " + color + " --depth " + depth + " --mask " + mask + " --intrinsics " + intrinsics;
+  }
+};
+
+FrameFiles write_synthetic_frame(const std::string& name) {
+  const SyntheticFrame f = render_bottle_scene();
+  FrameFiles files;
+  files.dir = test::temp_dir(name);
+  files.color = (files.dir / "color.png").string();
+  files.depth = (files.dir / "depth.png").string();
+  files.mask = (files.dir / "mask.png").string();
+  files.intrinsics = (files.dir / "intrinsics.json").string();
+  write_image(files.color, f.color_bgr);
+  write_image(files.depth, f.depth);
+  write_image(files.mask, f.mask);
+  std::ofstream(files.intrinsics) << to_json(f.intrinsics).dump();
+  return files;
+}
+
+void expect_one_line_error(const CliRun& run, const std::string& must_mention) {
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  EXPECT_EQ(lines(run.err), 1u) << run.err;
+  EXPECT_NE(run.err.find(must_mention), std::string::npos) << run.err;
+}
+
+TEST(SwoopPlan, SyntheticFramePlansAndWritesCloudAndOverlay) {
+  const FrameFiles files = write_synthetic_frame("cli_plan");
+  const std::string cloud = (files.dir / "plan.ply").string(), overlay = (files.dir / "plan.png").string();
+  const CliRun run = swoop("plan " + files.args() + " --pose-values 0 0 0.85 0 0 0 --save-cloud " + cloud +
+                        " --save-overlay " + overlay);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto plan = nlohmann::json::parse(run.out);
+  EXPECT_EQ(plan["status"], "ok");
+  EXPECT_NEAR(plan["grasp_width_m"].get<double>(), 0.07, 0.006);
+  EXPECT_NEAR(plan["target"]["world_m"][2].get<double>(), 0.11, 0.03);
+  EXPECT_GT(read_point_cloud(cloud).size(), 100u);
+  EXPECT_EQ(read_color_image(overlay).cols, 640);
+}
+
+TEST(SwoopPlan, OutputFileAndConfigAreHonoured) {
+  const FrameFiles files = write_synthetic_frame("cli_config");
+  const std::string config = (files.dir / "config.json").string(), out = (files.dir / "plan.json").string();
+  std::ofstream(config) << R"({"grasp": {"gripper_max_opening_m": 0.03}})";
+  const CliRun run = swoop("plan " + files.args() + " --config " + config + " -o " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  const auto plan = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(plan["status"], "too_wide");
+  EXPECT_NE(plan["reason"].get<std::string>().find("gripper opening"), std::string::npos);
+}
+
+TEST(SwoopPlan, RealGraspNetFrame) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  const std::string d = test::data_dir() + "/rgbd_6dof_graspnet/";
+  const CliRun run = swoop("plan --color " + d + "mustard_color.png --depth " + d + "mustard_depth_mm.png --mask " + d +
+                        "mustard_object_mask.png --intrinsics " + d + "intrinsics.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out)["status"], "ok");
+}
+
+TEST(SwoopPlan, OriginalCloudFileWithFlippedAxes) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  const CliRun run = swoop("plan --cloud " + test::data_dir() +
+                        "/d455_detectron_realsense/clouds/233_teddy_bear_masked_1.pcd --flipped");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto plan = nlohmann::json::parse(run.out);
+  EXPECT_EQ(plan["status"], "ok");
+  EXPECT_GT(plan["target"]["camera_m"][2].get<double>(), 0.3);
+}
+
+TEST(SwoopPlanErrors, MissingFile) {
+  const FrameFiles files = write_synthetic_frame("cli_missing");
+  expect_one_line_error(swoop("plan --depth /nonexistent/depth.png --mask " + files.mask + " --intrinsics " +
+                              files.intrinsics),
+                        "/nonexistent/depth.png");
+}
+
+TEST(SwoopPlanErrors, CorruptImage) {
+  const FrameFiles files = write_synthetic_frame("cli_corrupt");
+  std::ofstream(files.depth, std::ios::trunc) << "\x89PNG garbage";
+  expect_one_line_error(swoop("plan " + files.args()), "depth.png");
+}
+
+TEST(SwoopPlanErrors, SizeMismatch) {
+  const FrameFiles files = write_synthetic_frame("cli_size");
+  write_image(files.mask, cv::Mat(240, 320, CV_8UC1, cv::Scalar(255)));
+  expect_one_line_error(swoop("plan " + files.args()), "mask is 320x240");
+}
+
+TEST(SwoopPlanErrors, EmptyMask) {
+  const FrameFiles files = write_synthetic_frame("cli_empty");
+  write_image(files.mask, cv::Mat::zeros(480, 640, CV_8UC1));
+  expect_one_line_error(swoop("plan " + files.args()), "empty_mask");
+}
+
+TEST(SwoopPlanErrors, NoValidDepthInMask) {
+  const FrameFiles files = write_synthetic_frame("cli_nodepth");
+  write_image(files.depth, cv::Mat::zeros(480, 640, CV_16UC1));
+  expect_one_line_error(swoop("plan " + files.args()), "no_valid_depth");
+}
+
+TEST(SwoopPlanErrors, MalformedJson) {
+  const FrameFiles files = write_synthetic_frame("cli_json");
+  std::ofstream(files.intrinsics, std::ios::trunc) << "{\"width\": 640,";
+  expect_one_line_error(swoop("plan " + files.args()), "intrinsics.json");
+  const std::string config = (files.dir / "config.json").string();
+  std::ofstream(config) << R"({"cloud": {"voxel": 1}})";
+  const FrameFiles good = write_synthetic_frame("cli_json_good");
+  expect_one_line_error(swoop("plan " + good.args() + " --config " + config), "unknown key 'voxel'");
+}
+
+TEST(SwoopPlanErrors, IncompleteInputsAreExplained) {
+  expect_one_line_error(swoop("plan --depth x.png"), "--cloud");
+}
+
+TEST(SwoopDemo, RunsTheBuiltInSceneAndWritesItsFiles) {
+  const fs::path dir = test::temp_dir("cli_demo");
+  const CliRun run = swoop("demo --no-json --out-dir " + dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("status                    ok"), std::string::npos) << run.out;
+  for (const char* name : {"demo_overlay.png", "demo_cloud.ply", "demo_plan.json", "demo_depth.png"}) {
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "demo_plan.json"))["status"], "ok");
+}
+
+TEST(SwoopBench, PrintsRatiosAndWritesJson) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  const fs::path dir = test::temp_dir("cli_bench");
+  const CliRun run = swoop("bench --repeat 1 --json " + (dir / "bench.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto bench = nlohmann::json::parse(slurp(dir / "bench.json"));
+  ASSERT_EQ(bench["stages"].size(), 6u);
+  for (const auto& stage : bench["stages"]) {
+    EXPECT_GT(stage["ours_median_ms"].get<double>(), 0.0) << stage["stage"];
+    EXPECT_GT(stage["ratio"].get<double>(), 0.0) << stage["stage"];
+  }
+  EXPECT_EQ(bench["per_frame"].size(), 5u);
+  EXPECT_EQ(bench["contacts_per_cloud"].size(), 7u);
+}
+
+}  // namespace
+}  // namespace swoop

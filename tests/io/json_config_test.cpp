@@ -1,0 +1,139 @@
+#include "io/json_config.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "support/test_data.h"
+
+namespace swoop {
+namespace {
+
+std::string write(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
+  const auto path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+ErrorCode code_of(const std::function<void()>& f, std::string* message = nullptr) {
+  try {
+    f();
+  } catch (const Error& e) {
+    if (message) *message = e.what();
+    return e.code();
+  }
+  ADD_FAILURE() << "no swoop::Error thrown";
+  return ErrorCode::invalid_argument;
+}
+
+TEST(IntrinsicsJson, Open3DLayoutIsColumnMajor) {
+  const auto k = intrinsics_from_json(nlohmann::json::parse(R"({"width": 640, "height": 480,
+      "intrinsic_matrix": [622.4, 0, 0, 0, 622.5, 0, 315.7, 250.8, 1]})"), "test");
+  EXPECT_EQ(k.width_px, 640);
+  EXPECT_DOUBLE_EQ(k.fx_px, 622.4);
+  EXPECT_DOUBLE_EQ(k.fy_px, 622.5);
+  EXPECT_DOUBLE_EQ(k.cx_px, 315.7);
+  EXPECT_DOUBLE_EQ(k.cy_px, 250.8);
+  EXPECT_EQ(k.distortion, Distortion::none);
+}
+
+TEST(IntrinsicsJson, NamedLayoutWithDistortionRoundTrips) {
+  const CameraIntrinsics d455 = d455_color_640x480();
+  const CameraIntrinsics back = intrinsics_from_json(to_json(d455), "test");
+  EXPECT_EQ(back.distortion, Distortion::inverse_brown_conrady);
+  EXPECT_EQ(back.coeffs, d455.coeffs);
+  EXPECT_DOUBLE_EQ(back.cy_px, d455.cy_px);
+  const auto rs = intrinsics_from_json(
+      nlohmann::json::parse(R"({"width": 4, "height": 3, "fx": 1, "fy": 1, "ppx": 2, "ppy": 1.5,
+                                "depth_scale": 0.0001, "model": "brown_conrady"})"),
+      "test");
+  EXPECT_DOUBLE_EQ(rs.cx_px, 2.0);
+  EXPECT_DOUBLE_EQ(rs.depth_scale_m_per_unit, 0.0001);
+  EXPECT_EQ(rs.distortion, Distortion::brown_conrady);
+}
+
+TEST(IntrinsicsJson, RealFilesOfBothLayouts) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  const auto graspnet = load_intrinsics(test::data_dir() + "/rgbd_6dof_graspnet/intrinsics.json");
+  EXPECT_NEAR(graspnet.fx_px, 616.365, 1e-3);
+  EXPECT_DOUBLE_EQ(graspnet.depth_scale_m_per_unit, 0.001);
+  const auto annotator = load_intrinsics(test::data_dir() + "/rgbd_realsense_annotator/realsense_intrinsic.json");
+  EXPECT_NEAR(annotator.cx_px, 315.746, 1e-3);
+  EXPECT_NEAR(annotator.cy_px, 250.804, 1e-3);
+}
+
+TEST(IntrinsicsJson, BadFilesGiveNamedErrors) {
+  const auto dir = test::temp_dir("intrinsics");
+  std::string message;
+  EXPECT_EQ(code_of([&] { load_intrinsics((dir / "absent.json").string()); }), ErrorCode::file_not_found);
+  const auto broken = write(dir, "broken.json", R"({"width": 640, "height": )");
+  EXPECT_EQ(code_of([&] { load_intrinsics(broken); }, &message), ErrorCode::malformed_json);
+  EXPECT_NE(message.find("broken.json"), std::string::npos);
+  const auto missing = write(dir, "missing.json", R"({"width": 640, "height": 480, "fx": 500})");
+  EXPECT_EQ(code_of([&] { load_intrinsics(missing); }, &message), ErrorCode::invalid_config);
+  EXPECT_NE(message.find("'fy'"), std::string::npos);
+  const auto negative = write(dir, "negative.json", R"({"width": 640, "height": 480, "fx": -5, "fy": 5, "cx": 1, "cy": 1})");
+  EXPECT_EQ(code_of([&] { load_intrinsics(negative); }), ErrorCode::invalid_config);
+  const auto text = write(dir, "text.json", R"({"width": "640", "height": 480, "fx": 5, "fy": 5, "cx": 1, "cy": 1})");
+  EXPECT_EQ(code_of([&] { load_intrinsics(text); }), ErrorCode::invalid_config);
+  EXPECT_EQ(code_of([&] { intrinsics_from_json(nlohmann::json::array(), "x"); }), ErrorCode::invalid_config);
+}
+
+TEST(PlannerConfigJson, DefaultsAreTheOriginalsAndRoundTrip) {
+  const PlannerConfig defaults;
+  EXPECT_DOUBLE_EQ(defaults.cloud.voxel_size_m, 0.01);
+  EXPECT_EQ(defaults.cloud.radius_min_neighbours, 16);
+  EXPECT_DOUBLE_EQ(defaults.cloud.radius_m, 0.05);
+  EXPECT_DOUBLE_EQ(defaults.cloud.depth_range.max_m, 3.0);
+  EXPECT_DOUBLE_EQ(defaults.grasp.slab_thickness_m, 0.025);
+  const PlannerConfig back = planner_config_from_json(to_json(defaults), "test");
+  EXPECT_EQ(to_json(back), to_json(defaults));
+}
+
+TEST(PlannerConfigJson, ShippedDefaultFileIsTheBuiltInDefault) {
+  const PlannerConfig shipped = load_planner_config(SWOOP_SOURCE_DIR "/config/default.json");
+  EXPECT_EQ(to_json(shipped), to_json(PlannerConfig{}));
+}
+
+TEST(PlannerConfigJson, SectionsOverrideOnlyWhatTheyName) {
+  const auto config = planner_config_from_json(nlohmann::json::parse(R"({
+      "cloud": {"voxel_size_m": 0.02, "filter_order": "radius_then_voxel"},
+      "grasp": {"slab_thickness_m": 0.03, "contact_method": "original_farthest_pair"},
+      "mounting": {"rotation_deg": [0, -45, 0], "axis_map": [[0,0,1],[1,0,0],[0,1,0]], "rotation_convention": "active"},
+      "pose_convention": {"negate_pitch": false}})"),
+                                               "test");
+  EXPECT_DOUBLE_EQ(config.cloud.voxel_size_m, 0.02);
+  EXPECT_EQ(config.cloud.radius_min_neighbours, 16);
+  EXPECT_EQ(config.cloud.order, FilterOrder::radius_then_voxel);
+  EXPECT_EQ(config.grasp.contact_method, ContactMethod::original_farthest_pair);
+  EXPECT_NEAR(config.mounting.rotation.pitch_rad, -M_PI / 4, 1e-12);
+  EXPECT_EQ(config.mounting.axis_map(2, 1), 1.0);
+  EXPECT_EQ(config.mounting.convention, RotationConvention::active);
+  EXPECT_FALSE(config.pose_convention.negate_pitch);
+}
+
+TEST(PlannerConfigJson, MisspeltOrInvalidParametersAreErrors) {
+  std::string message;
+  auto parse = [](const char* text) { planner_config_from_json(nlohmann::json::parse(text), "cfg.json"); };
+  EXPECT_EQ(code_of([&] { parse(R"({"cloud": {"voxel_size": 0.02}})"); }, &message), ErrorCode::invalid_config);
+  EXPECT_NE(message.find("voxel_size"), std::string::npos);
+  EXPECT_EQ(code_of([&] { parse(R"({"clouds": {}})"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(code_of([&] { parse(R"({"cloud": {"voxel_size_m": -1}})"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(code_of([&] { parse(R"({"cloud": {"filter_order": "both"}})"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(code_of([&] { parse(R"({"grasp": {"min_points": 0}})"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(code_of([&] { parse(R"({"mounting": {"axis_map": [[1,1,0],[0,1,0],[0,0,1]]}})"); }),
+            ErrorCode::invalid_config);
+  EXPECT_EQ(code_of([&] { parse(R"({"mounting": {"translation_m": [1, 2]}})"); }), ErrorCode::invalid_config);
+}
+
+TEST(PoseJson, ReadsTheBridgeFields) {
+  const DronePose pose = pose_from_json(
+      nlohmann::json::parse(R"({"x": 1, "y": -2, "z": 0.5, "roll": 0.1, "pitch": -0.2, "yaw": 3})"), "pose");
+  EXPECT_EQ(pose.position_m, Eigen::Vector3d(1, -2, 0.5));
+  EXPECT_DOUBLE_EQ(pose.attitude.pitch_rad, -0.2);
+  EXPECT_EQ(code_of([] { pose_from_json(nlohmann::json::parse(R"({"x": 1})"), "pose"); }), ErrorCode::invalid_config);
+}
+
+}  // namespace
+}  // namespace swoop
