@@ -209,6 +209,12 @@ void run_bench(const BenchOptions& o) {
   if (!contact_rows[0].ours.empty()) {
     std::cout << "\nContact pair search on the original's clouds (the original's Python took 25-45 ms):\n";
     print_table(contact_rows);
+    for (const auto& c : per_cloud) {
+      std::cout << "  " << std::left << std::setw(26) << c["cloud"].get<std::string>() << std::right << std::setw(5)
+                << c["points"].get<std::size_t>() << " pts, " << std::setw(3) << c["candidates"].get<std::size_t>()
+                << " candidates, whole plan " << std::defaultfloat << std::setprecision(3)
+                << c["whole_plan_ms"].get<double>() << " ms\n";
+    }
   }
   if (!o.json_path.empty()) {
     std::ofstream out(o.json_path);
