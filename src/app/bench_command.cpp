@@ -1,13 +1,14 @@
 // `swoop bench`: our perception core against Open3D 0.16 doing the same steps
 // on the same real frames, in one run, single-threaded; medians and ratios.
 
+#include <open3d/geometry/BoundingVolume.h>
+#include <open3d/geometry/PointCloud.h>
+
 #include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <open3d/geometry/BoundingVolume.h>
-#include <open3d/geometry/PointCloud.h>
 
 #include "app/commands.h"
 #include "cloud/radius_outlier_removal.h"
@@ -97,12 +98,10 @@ void bench_frame(const RealFrame& frame, const CloudStageConfig& config, int rep
            const auto [mean, covariance] = filtered_o3d.ComputeMeanAndCovariance();
            return filtered_o3d.GetOrientedBoundingBox(true).extent_.size() + static_cast<std::size_t>(mean.size());
          }));
-  const auto ours_total = runs(repeat, [&] {
-    return run_cloud_stage(builder, frame.depth, frame.mask, frame.color_bgr, config).cloud.size();
-  });
-  const auto theirs_total = runs(repeat, [&] {
-    return reference::run_cloud_stage(k, frame.depth, frame.mask, frame.color_bgr, config).points;
-  });
+  const auto ours_total = runs(
+      repeat, [&] { return run_cloud_stage(builder, frame.depth, frame.mask, frame.color_bgr, config).cloud.size(); });
+  const auto theirs_total = runs(
+      repeat, [&] { return reference::run_cloud_stage(k, frame.depth, frame.mask, frame.color_bgr, config).points; });
   const auto original_total = runs(repeat, [&] {
     return reference::run_cloud_stage(k, frame.depth, frame.mask, frame.color_bgr, config,
                                       MaskingStyle::original_black_points)
@@ -147,7 +146,8 @@ void bench_contacts(const std::string& data_dir, int repeat, Comparison& contact
 
 void print_table(const std::vector<Comparison>& rows) {
   std::cout << std::left << std::setw(34) << "stage" << std::right << std::setw(10) << "ours ms" << std::setw(16)
-            << "baseline ms" << std::setw(10) << "ratio" << "   baseline\n";
+            << "baseline ms" << std::setw(10) << "ratio"
+            << "   baseline\n";
   for (const Comparison& c : rows) {
     std::cout << std::left << std::setw(34) << c.name << std::right << std::defaultfloat << std::setprecision(4)
               << std::setw(10) << median(c.ours) << std::setw(16) << median(c.theirs) << std::fixed
@@ -201,10 +201,10 @@ void run_bench(const BenchOptions& o) {
     std::cout << "  " << std::left << std::setw(14) << f["frame"].get<std::string>() << std::right << std::setw(7)
               << f["points_masked"].get<std::size_t>() << " pts -> " << std::setw(5)
               << f["points_after_radius"].get<std::size_t>() << "   ours " << std::setprecision(3)
-              << f["ours_median_ms"].get<double>() << " ms; Open3D masked depth "
-              << f["open3d_median_ms"].get<double>() << " ms (" << std::setprecision(1) << f["ratio"].get<double>()
-              << "x), original's way " << std::setprecision(3) << f["open3d_original_way_median_ms"].get<double>()
-              << " ms (" << std::setprecision(1) << f["ratio_original_way"].get<double>() << "x)\n";
+              << f["ours_median_ms"].get<double>() << " ms; Open3D masked depth " << f["open3d_median_ms"].get<double>()
+              << " ms (" << std::setprecision(1) << f["ratio"].get<double>() << "x), original's way "
+              << std::setprecision(3) << f["open3d_original_way_median_ms"].get<double>() << " ms ("
+              << std::setprecision(1) << f["ratio_original_way"].get<double>() << "x)\n";
   }
   if (!contact_rows[0].ours.empty()) {
     std::cout << "\nContact pair search on the original's clouds (the original's Python took 25-45 ms):\n";

@@ -89,7 +89,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->excludes(pose_file);
   cmd->add_option("--config", options->config, "planner configuration JSON (see config/default.json)");
   cmd->add_option("--output,-o", options->output, "write the plan JSON here instead of stdout");
-  cmd->add_option("--save-cloud", options->save_cloud, "write the fused cloud with candidates and contacts coloured (PLY)");
+  cmd->add_option("--save-cloud", options->save_cloud,
+                  "write the fused cloud with candidates and contacts coloured (PLY)");
   cmd->add_option("--save-overlay", options->save_overlay, "write the plan drawn on the image (PNG)");
   cmd->callback([options, &exit_code] { exit_code = run_reporting_errors("plan", [&] { run_plan(*options); }); });
 }

@@ -15,8 +15,7 @@ std::string to_string(FilterOrder order) {
 FilterOrder filter_order_from_string(const std::string& name) {
   if (name == "voxel_then_radius") return FilterOrder::voxel_then_radius;
   if (name == "radius_then_voxel") return FilterOrder::radius_then_voxel;
-  throw std::invalid_argument("unknown filter order '" + name +
-                              "' (expected voxel_then_radius or radius_then_voxel)");
+  throw std::invalid_argument("unknown filter order '" + name + "' (expected voxel_then_radius or radius_then_voxel)");
 }
 
 CloudStageResult filter_cloud(PointCloud cloud, const CloudStageConfig& config) {

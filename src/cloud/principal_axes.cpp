@@ -2,9 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <limits>
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <numeric>
 
 #include "core/error.h"
@@ -46,9 +46,8 @@ PrincipalAxes principal_axes(const PointCloud& cloud) {
   const Eigen::Vector3d extents = hi - lo;
   std::array<int, 3> order{0, 1, 2};
   // Ties in extent fall back to the larger variance (higher eigenvalue index).
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return extents[a] > extents[b] || (extents[a] == extents[b] && a > b);
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return extents[a] > extents[b] || (extents[a] == extents[b] && a > b); });
   for (int i = 0; i < 2; ++i) {
     result.axes.col(i) = canonical_sign(eigenvectors.col(order[i]));
     result.extents_m[i] = extents[order[i]];

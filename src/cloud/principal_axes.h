@@ -12,8 +12,8 @@ namespace swoop {
 
 struct PrincipalAxes {
   Eigen::Vector3d centroid_m = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns, unit length
-  Eigen::Vector3d extents_m = Eigen::Vector3d::Zero();  // along each column of `axes`
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();      // columns, unit length
+  Eigen::Vector3d extents_m = Eigen::Vector3d::Zero();     // along each column of `axes`
   Eigen::Vector3d box_center_m = Eigen::Vector3d::Zero();  // centre of the oriented box the extents span
 
   Eigen::Vector3d largest_axis() const { return axes.col(0); }

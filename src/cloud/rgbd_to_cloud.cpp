@@ -25,8 +25,7 @@ void require_size(const cv::Mat& m, int width, int height, const char* what) {
 
 }  // namespace
 
-void check_frame_sizes(const CameraIntrinsics& k, const cv::Mat& depth, const cv::Mat& mask,
-                       const cv::Mat& color_bgr) {
+void check_frame_sizes(const CameraIntrinsics& k, const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr) {
   if (depth.type() != CV_16UC1 && depth.type() != CV_32FC1) {
     throw Error(ErrorCode::invalid_argument, "depth image must be 16-bit single channel or 32-bit float metres");
   }
@@ -51,8 +50,8 @@ MaskedCloudBuilder::MaskedCloudBuilder(const CameraIntrinsics& intrinsics, Depth
 }
 
 template <class DepthT>
-void MaskedCloudBuilder::collect(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color,
-                                 const cv::Rect& box, PointCloud& out) const {
+void MaskedCloudBuilder::collect(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color, const cv::Rect& box,
+                                 PointCloud& out) const {
   const double scale = std::is_floating_point_v<DepthT> ? 1.0 : intrinsics_.depth_scale_m_per_unit;
   const int width = intrinsics_.width_px;
   for (int v = box.y; v < box.y + box.height; ++v) {

@@ -4,15 +4,24 @@ namespace swoop {
 
 const char* to_string(ErrorCode code) {
   switch (code) {
-    case ErrorCode::file_not_found: return "file_not_found";
-    case ErrorCode::unreadable_file: return "unreadable_file";
-    case ErrorCode::unsupported_format: return "unsupported_format";
-    case ErrorCode::malformed_json: return "malformed_json";
-    case ErrorCode::invalid_config: return "invalid_config";
-    case ErrorCode::size_mismatch: return "size_mismatch";
-    case ErrorCode::empty_mask: return "empty_mask";
-    case ErrorCode::no_valid_depth: return "no_valid_depth";
-    case ErrorCode::invalid_argument: return "invalid_argument";
+    case ErrorCode::file_not_found:
+      return "file_not_found";
+    case ErrorCode::unreadable_file:
+      return "unreadable_file";
+    case ErrorCode::unsupported_format:
+      return "unsupported_format";
+    case ErrorCode::malformed_json:
+      return "malformed_json";
+    case ErrorCode::invalid_config:
+      return "invalid_config";
+    case ErrorCode::size_mismatch:
+      return "size_mismatch";
+    case ErrorCode::empty_mask:
+      return "empty_mask";
+    case ErrorCode::no_valid_depth:
+      return "no_valid_depth";
+    case ErrorCode::invalid_argument:
+      return "invalid_argument";
   }
   return "unknown";
 }

@@ -7,9 +7,12 @@ namespace swoop {
 
 std::string to_string(Distortion distortion) {
   switch (distortion) {
-    case Distortion::none: return "none";
-    case Distortion::brown_conrady: return "brown_conrady";
-    case Distortion::inverse_brown_conrady: return "inverse_brown_conrady";
+    case Distortion::none:
+      return "none";
+    case Distortion::brown_conrady:
+      return "brown_conrady";
+    case Distortion::inverse_brown_conrady:
+      return "inverse_brown_conrady";
   }
   return "none";
 }
@@ -51,9 +54,7 @@ CameraIntrinsics d455_color_640x480() {
 
 namespace {
 
-double radial_factor(const std::array<double, 5>& c, double r2) {
-  return 1.0 + ((c[4] * r2 + c[1]) * r2 + c[0]) * r2;
-}
+double radial_factor(const std::array<double, 5>& c, double r2) { return 1.0 + ((c[4] * r2 + c[1]) * r2 + c[0]) * r2; }
 
 // librealsense runs a fixed ten iterations; so do we, for identical results.
 constexpr int kUndistortIterations = 10;
@@ -89,9 +90,12 @@ Eigen::Vector2d undistort_brown_conrady(const std::array<double, 5>& c, Eigen::V
 Eigen::Vector2d pixel_to_ray(const CameraIntrinsics& k, const Eigen::Vector2d& pixel_px) {
   const Eigen::Vector2d ray((pixel_px.x() - k.cx_px) / k.fx_px, (pixel_px.y() - k.cy_px) / k.fy_px);
   switch (k.distortion) {
-    case Distortion::none: return ray;
-    case Distortion::brown_conrady: return undistort_brown_conrady(k.coeffs, ray);
-    case Distortion::inverse_brown_conrady: return undistort_inverse_brown_conrady(k.coeffs, ray);
+    case Distortion::none:
+      return ray;
+    case Distortion::brown_conrady:
+      return undistort_brown_conrady(k.coeffs, ray);
+    case Distortion::inverse_brown_conrady:
+      return undistort_inverse_brown_conrady(k.coeffs, ray);
   }
   return ray;
 }

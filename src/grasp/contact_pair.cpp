@@ -8,9 +8,12 @@ namespace swoop {
 
 std::string to_string(ContactMethod method) {
   switch (method) {
-    case ContactMethod::across_line_of_sight: return "across_line_of_sight";
-    case ContactMethod::along_line_of_sight: return "along_line_of_sight";
-    case ContactMethod::original_farthest_pair: return "original_farthest_pair";
+    case ContactMethod::across_line_of_sight:
+      return "across_line_of_sight";
+    case ContactMethod::along_line_of_sight:
+      return "along_line_of_sight";
+    case ContactMethod::original_farthest_pair:
+      return "original_farthest_pair";
   }
   return "across_line_of_sight";
 }

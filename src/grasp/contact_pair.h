@@ -26,7 +26,7 @@ std::string to_string(ContactMethod method);
 ContactMethod contact_method_from_string(const std::string& name);  // throws std::invalid_argument
 
 struct ContactPair {
-  std::size_t first = 0;   // index into the cloud searched
+  std::size_t first = 0;  // index into the cloud searched
   std::size_t second = 0;
   Eigen::Vector3d first_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d second_m = Eigen::Vector3d::Zero();

@@ -12,11 +12,16 @@ namespace swoop {
 
 std::string to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::ok: return "ok";
-    case PlanStatus::too_few_points: return "too_few_points";
-    case PlanStatus::degenerate_axes: return "degenerate_axes";
-    case PlanStatus::no_contacts: return "no_contacts";
-    case PlanStatus::too_wide: return "too_wide";
+    case PlanStatus::ok:
+      return "ok";
+    case PlanStatus::too_few_points:
+      return "too_few_points";
+    case PlanStatus::degenerate_axes:
+      return "degenerate_axes";
+    case PlanStatus::no_contacts:
+      return "no_contacts";
+    case PlanStatus::too_wide:
+      return "too_wide";
   }
   return "unknown";
 }
@@ -122,8 +127,8 @@ void GraspPlanner::plan_contacts(GraspPlan& plan, const T_world_camera& world_fr
   plan.timings.contacts_ms = contacts_watch.elapsed_ms();
   if (!plan.contacts) {
     plan.status = PlanStatus::no_contacts;
-    plan.reason = std::to_string(plan.candidates.size()) + " candidate points in the " +
-                  format_m(g.slab_thickness_m) + " slab: no contact pair";
+    plan.reason = std::to_string(plan.candidates.size()) + " candidate points in the " + format_m(g.slab_thickness_m) +
+                  " slab: no contact pair";
     return;
   }
 
@@ -138,8 +143,8 @@ void GraspPlanner::plan_contacts(GraspPlan& plan, const T_world_camera& world_fr
   plan.grasp_yaw_world_rad = std::atan2(closing_world.y(), closing_world.x());
   if (c.width_m > g.gripper_max_opening_m) {
     plan.status = PlanStatus::too_wide;
-    plan.reason = "grasp width " + format_m(c.width_m) + " exceeds the gripper opening of " +
-                  format_m(g.gripper_max_opening_m);
+    plan.reason =
+        "grasp width " + format_m(c.width_m) + " exceeds the gripper opening of " + format_m(g.gripper_max_opening_m);
     return;
   }
   plan.status = PlanStatus::ok;

@@ -12,10 +12,10 @@
 namespace swoop {
 
 struct GraspConfig {
-  double slab_thickness_m = 0.025;       // the paper's cutting plane
-  double gripper_max_opening_m = 0.20;   // wider plans are refused
-  std::size_t min_points = 10;           // fewer filtered points: no plan
-  double min_minor_extent_m = 0.002;     // thinner than this across the largest axis: degenerate
+  double slab_thickness_m = 0.025;      // the paper's cutting plane
+  double gripper_max_opening_m = 0.20;  // wider plans are refused
+  std::size_t min_points = 10;          // fewer filtered points: no plan
+  double min_minor_extent_m = 0.002;    // thinner than this across the largest axis: degenerate
   ContactMethod contact_method = ContactMethod::across_line_of_sight;
 };
 

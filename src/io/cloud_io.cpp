@@ -1,9 +1,10 @@
 #include "io/cloud_io.h"
 
-#include <filesystem>
 #include <open3d/geometry/PointCloud.h>
 #include <open3d/io/PointCloudIO.h>
 #include <open3d/utility/Logging.h>
+
+#include <filesystem>
 
 #include "core/error.h"
 
@@ -49,7 +50,8 @@ void write_point_cloud(const std::string& path, const PointCloud& cloud) {
   } catch (const std::exception&) {
     ok = false;
   }
-  if (!ok) throw Error(ErrorCode::unreadable_file, path + ": cannot write point cloud (check the folder and extension)");
+  if (!ok)
+    throw Error(ErrorCode::unreadable_file, path + ": cannot write point cloud (check the folder and extension)");
 }
 
 }  // namespace swoop

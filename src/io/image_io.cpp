@@ -19,7 +19,8 @@ cv::Mat read_any(const std::string& path, int flags) {
   } catch (const cv::Exception&) {
     image.release();
   }
-  if (image.empty()) throw Error(ErrorCode::unreadable_file, path + ": not a decodable image (corrupt or unknown format)");
+  if (image.empty())
+    throw Error(ErrorCode::unreadable_file, path + ": not a decodable image (corrupt or unknown format)");
   return image;
 }
 

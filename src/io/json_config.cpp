@@ -75,8 +75,7 @@ auto enum_field(const json& j, const std::string& key, const std::string& source
 }
 
 void read_cloud_section(const json& j, CloudStageConfig& c, const std::string& where) {
-  reject_unknown(j, {"min_depth_m", "max_depth_m", "voxel_size_m", "radius_m", "radius_min_neighbours",
-                     "filter_order"},
+  reject_unknown(j, {"min_depth_m", "max_depth_m", "voxel_size_m", "radius_m", "radius_min_neighbours", "filter_order"},
                  where);
   if (j.contains("min_depth_m")) c.depth_range.min_m = number(j, "min_depth_m", where);
   if (j.contains("max_depth_m")) c.depth_range.max_m = number(j, "max_depth_m", where);
@@ -93,8 +92,7 @@ void read_cloud_section(const json& j, CloudStageConfig& c, const std::string& w
 }
 
 void read_grasp_section(const json& j, GraspConfig& g, const std::string& where) {
-  reject_unknown(j, {"slab_thickness_m", "gripper_max_opening_m", "min_points", "min_minor_extent_m",
-                     "contact_method"},
+  reject_unknown(j, {"slab_thickness_m", "gripper_max_opening_m", "min_points", "min_minor_extent_m", "contact_method"},
                  where);
   if (j.contains("slab_thickness_m")) g.slab_thickness_m = number(j, "slab_thickness_m", where);
   if (j.contains("gripper_max_opening_m")) g.gripper_max_opening_m = number(j, "gripper_max_opening_m", where);

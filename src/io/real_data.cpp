@@ -42,8 +42,8 @@ void graspnet_frames(const fs::path& dir, std::vector<RealFrameFiles>& out) {
   const CameraIntrinsics k = load_intrinsics((set / "intrinsics.json").string());
   for (const char* object : {"blue_mug", "cheezit", "cylinder", "mustard", "pepper"}) {
     const std::string stem = (set / object).string();
-    out.push_back({object, "rgbd_6dof_graspnet", stem + "_color.png", stem + "_depth_mm.png",
-                   stem + "_object_mask.png", k});
+    out.push_back(
+        {object, "rgbd_6dof_graspnet", stem + "_color.png", stem + "_depth_mm.png", stem + "_object_mask.png", k});
   }
 }
 

@@ -18,7 +18,7 @@ struct RealFrameFiles {
   std::string set;    // folder in the data directory
   std::string color;  // empty when the set has no colour image
   std::string depth;
-  std::string mask;   // empty when the set has no object mask
+  std::string mask;  // empty when the set has no object mask
   CameraIntrinsics intrinsics;
 };
 

@@ -1,13 +1,13 @@
 #include "reference/open3d_reference.h"
 
 #include <omp.h>
-
 #include <open3d/camera/PinholeCameraIntrinsic.h>
 #include <open3d/geometry/BoundingVolume.h>
 #include <open3d/geometry/Image.h>
 #include <open3d/geometry/PointCloud.h>
 #include <open3d/geometry/RGBDImage.h>
 #include <open3d/utility/Logging.h>
+
 #include <opencv2/imgproc.hpp>
 
 namespace swoop::reference {
@@ -77,7 +77,7 @@ std::shared_ptr<open3d::geometry::PointCloud> cloud_from_rgbd(const open3d::came
   cv::Mat rgb;
   cv::cvtColor(color_bgr, rgb, cv::COLOR_BGR2RGB);
   const auto rgbd = open3d::geometry::RGBDImage::CreateFromColorAndDepth(to_open3d_image(rgb), to_open3d_image(depth),
-                                                                        depth_scale, max_depth_m, false);
+                                                                         depth_scale, max_depth_m, false);
   return open3d::geometry::PointCloud::CreateFromRGBDImage(*rgbd, pinhole);
 }
 
@@ -109,11 +109,11 @@ CloudStageSummary run_cloud_stage(const CameraIntrinsics& k, const cv::Mat& dept
       build_masked_cloud(k, depth, mask, color_bgr, config.depth_range.max_m, style);
   if (config.order == FilterOrder::voxel_then_radius) {
     cloud = cloud->VoxelDownSample(config.voxel_size_m);
-    cloud = std::get<0>(cloud->RemoveRadiusOutliers(static_cast<std::size_t>(config.radius_min_neighbours),
-                                                    config.radius_m));
+    cloud = std::get<0>(
+        cloud->RemoveRadiusOutliers(static_cast<std::size_t>(config.radius_min_neighbours), config.radius_m));
   } else {
-    cloud = std::get<0>(cloud->RemoveRadiusOutliers(static_cast<std::size_t>(config.radius_min_neighbours),
-                                                    config.radius_m));
+    cloud = std::get<0>(
+        cloud->RemoveRadiusOutliers(static_cast<std::size_t>(config.radius_min_neighbours), config.radius_m));
     cloud = cloud->VoxelDownSample(config.voxel_size_m);
   }
   CloudStageSummary summary;

@@ -12,7 +12,7 @@ namespace {
 constexpr double kNoHit = std::numeric_limits<double>::infinity();
 
 struct Hit {
-  double t = kNoHit;           // ray parameter; equals the camera-frame depth (the ray has z = 1)
+  double t = kNoHit;  // ray parameter; equals the camera-frame depth (the ray has z = 1)
   Eigen::Vector3d normal_world = Eigen::Vector3d::UnitZ();
   bool on_bottle = false;
 };
@@ -61,7 +61,8 @@ cv::Vec3b shade(const Hit& hit, const Eigen::Vector3d& p_world) {
                      static_cast<uchar>(40 * lambert));
   }
   // A 10 cm checkerboard gives the floor texture.
-  const bool dark = (static_cast<int>(std::floor(p_world.x() * 10)) + static_cast<int>(std::floor(p_world.y() * 10))) % 2;
+  const bool dark =
+      (static_cast<int>(std::floor(p_world.x() * 10)) + static_cast<int>(std::floor(p_world.y() * 10))) % 2;
   const double base = dark ? 110 : 150;
   const auto g = static_cast<uchar>(base * lambert);
   return cv::Vec3b(g, g, static_cast<uchar>(std::min(255.0, g * 1.1)));
@@ -78,8 +79,8 @@ SyntheticFrame render_bottle_scene(const SyntheticSceneConfig& config) {
   const T_world_camera world_from_cam = world_from_body(frame.pose, config.pose_convention) * body_from_cam;
   const Eigen::Vector3d eye = world_from_cam.translation_m();
   // The drone looks along world +x (yaw 0), so the bottle stands ahead of the camera on that line.
-  const Cylinder bottle{{eye.x() + config.horizontal_distance_m, eye.y()}, config.bottle_radius_m,
-                        config.bottle_height_m};
+  const Cylinder bottle{
+      {eye.x() + config.horizontal_distance_m, eye.y()}, config.bottle_radius_m, config.bottle_height_m};
   frame.bottle_center_world = {{bottle.axis_xy.x(), bottle.axis_xy.y(), 0.5 * bottle.height_m}};
 
   frame.color_bgr = cv::Mat(k.height_px, k.width_px, CV_8UC3, cv::Scalar(0, 0, 0));

@@ -17,7 +17,7 @@ struct SyntheticSceneConfig {
   double drone_height_m = 0.85;        // above the floor (world z = 0)
   double bottle_radius_m = 0.035;
   double bottle_height_m = 0.22;
-  double depth_noise_m = 0.0;          // Gaussian, before rounding to the depth unit
+  double depth_noise_m = 0.0;  // Gaussian, before rounding to the depth unit
   std::uint32_t seed = 1;
   CameraIntrinsics intrinsics = d455_color_640x480();
   CameraMounting mounting;

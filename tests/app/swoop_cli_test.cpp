@@ -39,7 +39,9 @@ CliRun swoop(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
 }
 
-std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 // The synthetic bottle frame written as the files a user would pass.
 struct FrameFiles {
@@ -76,7 +78,7 @@ TEST(SwoopPlan, SyntheticFramePlansAndWritesCloudAndOverlay) {
   const FrameFiles files = write_synthetic_frame("cli_plan");
   const std::string cloud = (files.dir / "plan.ply").string(), overlay = (files.dir / "plan.png").string();
   const CliRun run = swoop("plan " + files.args() + " --pose-values 0 0 0.85 0 0 0 --save-cloud " + cloud +
-                        " --save-overlay " + overlay);
+                           " --save-overlay " + overlay);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto plan = nlohmann::json::parse(run.out);
   EXPECT_EQ(plan["status"], "ok");
@@ -102,7 +104,7 @@ TEST(SwoopPlan, RealGraspNetFrame) {
   SWOOP_SKIP_WITHOUT_DATA();
   const std::string d = test::data_dir() + "/rgbd_6dof_graspnet/";
   const CliRun run = swoop("plan --color " + d + "mustard_color.png --depth " + d + "mustard_depth_mm.png --mask " + d +
-                        "mustard_object_mask.png --intrinsics " + d + "intrinsics.json");
+                           "mustard_object_mask.png --intrinsics " + d + "intrinsics.json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(nlohmann::json::parse(run.out)["status"], "ok");
 }
@@ -110,7 +112,7 @@ TEST(SwoopPlan, RealGraspNetFrame) {
 TEST(SwoopPlan, OriginalCloudFileWithFlippedAxes) {
   SWOOP_SKIP_WITHOUT_DATA();
   const CliRun run = swoop("plan --cloud " + test::data_dir() +
-                        "/d455_detectron_realsense/clouds/233_teddy_bear_masked_1.pcd --flipped");
+                           "/d455_detectron_realsense/clouds/233_teddy_bear_masked_1.pcd --flipped");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto plan = nlohmann::json::parse(run.out);
   EXPECT_EQ(plan["status"], "ok");
@@ -119,9 +121,9 @@ TEST(SwoopPlan, OriginalCloudFileWithFlippedAxes) {
 
 TEST(SwoopPlanErrors, MissingFile) {
   const FrameFiles files = write_synthetic_frame("cli_missing");
-  expect_one_line_error(swoop("plan --depth /nonexistent/depth.png --mask " + files.mask + " --intrinsics " +
-                              files.intrinsics),
-                        "/nonexistent/depth.png");
+  expect_one_line_error(
+      swoop("plan --depth /nonexistent/depth.png --mask " + files.mask + " --intrinsics " + files.intrinsics),
+      "/nonexistent/depth.png");
 }
 
 TEST(SwoopPlanErrors, CorruptImage) {
@@ -158,9 +160,7 @@ TEST(SwoopPlanErrors, MalformedJson) {
   expect_one_line_error(swoop("plan " + good.args() + " --config " + config), "unknown key 'voxel'");
 }
 
-TEST(SwoopPlanErrors, IncompleteInputsAreExplained) {
-  expect_one_line_error(swoop("plan --depth x.png"), "--cloud");
-}
+TEST(SwoopPlanErrors, IncompleteInputsAreExplained) { expect_one_line_error(swoop("plan --depth x.png"), "--cloud"); }
 
 TEST(SwoopDemo, RunsTheBuiltInSceneAndWritesItsFiles) {
   const fs::path dir = test::temp_dir("cli_demo");

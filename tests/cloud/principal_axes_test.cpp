@@ -36,9 +36,9 @@ TEST(PrincipalAxes, AxisAlignedBoxHasItsEdgesAsAxes) {
 }
 
 TEST(PrincipalAxes, RotatedBoxRecoversTheRotation) {
-  const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3d r =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   const PrincipalAxes axes = principal_axes(grid_box(r, {0, 0, 1}));
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(std::abs(axes.axes.col(i).dot(r.col(i))), 1.0, 1e-9) << "axis " << i;

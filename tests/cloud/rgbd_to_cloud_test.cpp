@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "support/test_data.h"
 
 namespace swoop {
 namespace {
@@ -21,22 +22,12 @@ CameraIntrinsics tiny_camera() {
   return k;
 }
 
-ErrorCode code_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.code();
-  }
-  ADD_FAILURE() << "no swoop::Error thrown";
-  return ErrorCode::invalid_argument;
-}
-
 TEST(MaskedCloudBuilder, KeepsOnlyMaskedPixelsWithValidDepth) {
   cv::Mat depth = (cv::Mat_<std::uint16_t>(3, 4) << 1000, 0, 2000, 9000,  //
-                   500, 1500, 1500, 1500,                                  //
+                   500, 1500, 1500, 1500,                                 //
                    1000, 1000, 1000, 1000);
   cv::Mat mask = (cv::Mat_<std::uint8_t>(3, 4) << 255, 255, 255, 255,  //
-                  0, 1, 0, 0,                                           //
+                  0, 1, 0, 0,                                          //
                   0, 0, 0, 0);
   cv::Mat color(3, 4, CV_8UC3, cv::Scalar(10, 20, 30));  // BGR
   const MaskedCloudBuilder builder(tiny_camera(), DepthRange{0.6, 3.0});
@@ -55,7 +46,7 @@ TEST(MaskedCloudBuilder, KeepsOnlyMaskedPixelsWithValidDepth) {
 TEST(MaskedCloudBuilder, FloatDepthRejectsNaNAndOutOfRange) {
   const float nan = std::nanf("");
   cv::Mat depth = (cv::Mat_<float>(3, 4) << nan, 1.0f, 0.1f, 2.5f,  //
-                   -1.0f, nan, 4.0f, 1.25f,                          //
+                   -1.0f, nan, 4.0f, 1.25f,                         //
                    0.0f, 0.0f, 0.0f, 0.0f);
   cv::Mat mask(3, 4, CV_8UC1, cv::Scalar(255));
   const MaskedCloudBuilder builder(tiny_camera(), DepthRange{0.2, 3.0});
@@ -69,13 +60,18 @@ TEST(MaskedCloudBuilder, NamedErrorsForBadFrames) {
   const MaskedCloudBuilder builder(tiny_camera());
   const cv::Mat depth(3, 4, CV_16UC1, cv::Scalar(1000));
   const cv::Mat mask(3, 4, CV_8UC1, cv::Scalar(255));
-  EXPECT_EQ(code_of([&] { builder.build(cv::Mat(3, 5, CV_16UC1, cv::Scalar(1)), mask); }), ErrorCode::size_mismatch);
-  EXPECT_EQ(code_of([&] { builder.build(depth, cv::Mat(2, 4, CV_8UC1, cv::Scalar(1))); }), ErrorCode::size_mismatch);
-  EXPECT_EQ(code_of([&] { builder.build(depth, mask, cv::Mat(3, 3, CV_8UC3)); }), ErrorCode::size_mismatch);
-  EXPECT_EQ(code_of([&] { builder.build(depth, cv::Mat::zeros(3, 4, CV_8UC1)); }), ErrorCode::empty_mask);
-  EXPECT_EQ(code_of([&] { builder.build(cv::Mat::zeros(3, 4, CV_16UC1), mask); }), ErrorCode::no_valid_depth);
-  EXPECT_EQ(code_of([&] { builder.build(cv::Mat(3, 4, CV_8UC1, cv::Scalar(1)), mask); }), ErrorCode::invalid_argument);
-  EXPECT_EQ(code_of([&] { builder.build(depth, cv::Mat(3, 4, CV_16UC1, cv::Scalar(1))); }), ErrorCode::invalid_argument);
+  EXPECT_EQ(test::error_code_of([&] { builder.build(cv::Mat(3, 5, CV_16UC1, cv::Scalar(1)), mask); }),
+            ErrorCode::size_mismatch);
+  EXPECT_EQ(test::error_code_of([&] { builder.build(depth, cv::Mat(2, 4, CV_8UC1, cv::Scalar(1))); }),
+            ErrorCode::size_mismatch);
+  EXPECT_EQ(test::error_code_of([&] { builder.build(depth, mask, cv::Mat(3, 3, CV_8UC3)); }), ErrorCode::size_mismatch);
+  EXPECT_EQ(test::error_code_of([&] { builder.build(depth, cv::Mat::zeros(3, 4, CV_8UC1)); }), ErrorCode::empty_mask);
+  EXPECT_EQ(test::error_code_of([&] { builder.build(cv::Mat::zeros(3, 4, CV_16UC1), mask); }),
+            ErrorCode::no_valid_depth);
+  EXPECT_EQ(test::error_code_of([&] { builder.build(cv::Mat(3, 4, CV_8UC1, cv::Scalar(1)), mask); }),
+            ErrorCode::invalid_argument);
+  EXPECT_EQ(test::error_code_of([&] { builder.build(depth, cv::Mat(3, 4, CV_16UC1, cv::Scalar(1))); }),
+            ErrorCode::invalid_argument);
 }
 
 TEST(MaskedCloudBuilder, DistortedCameraUsesUndistortedRays) {

@@ -1,9 +1,10 @@
+#include "geometry/frames.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "geometry/euler.h"
-#include "geometry/frames.h"
 #include "geometry/mounting.h"
 
 namespace swoop {
@@ -48,7 +49,7 @@ TEST(Mounting, OriginalAxisMapSendsCameraAxesToBodyAxes) {
   expect_near(a * Eigen::Vector3d(0, 0, 1), {1, 0, 0});   // forward
   expect_near(a * Eigen::Vector3d(1, 0, 0), {0, 1, 0});   // right
   expect_near(a * Eigen::Vector3d(0, 1, 0), {0, 0, -1});  // image down is body down (z up)
-  EXPECT_NEAR(a.determinant(), -1.0, kTol);                // a reflection, as in the original
+  EXPECT_NEAR(a.determinant(), -1.0, kTol);               // a reflection, as in the original
 }
 
 TEST(Mounting, OriginalBodyFromCameraMatchesHandComputedPoints) {

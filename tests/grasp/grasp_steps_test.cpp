@@ -62,9 +62,9 @@ TEST(Contacts, OriginalFarthestPairMaximisesDistancePlusDepthSquared) {
 
 TEST(Contacts, ClosingDirectionAcrossAndAlongTheLineOfSight) {
   PrincipalAxes fused;
-  fused.centroid_m = {0, 0, 2};                   // straight ahead
-  fused.axes = Eigen::Matrix3d::Identity();       // columns: x is the largest axis
-  fused.axes.col(0) = Eigen::Vector3d(0, 1, 0);   // an upright object (image down)
+  fused.centroid_m = {0, 0, 2};                  // straight ahead
+  fused.axes = Eigen::Matrix3d::Identity();      // columns: x is the largest axis
+  fused.axes.col(0) = Eigen::Vector3d(0, 1, 0);  // an upright object (image down)
   fused.axes.col(1) = Eigen::Vector3d(1, 0, 0);
   fused.axes.col(2) = Eigen::Vector3d(0, 0, -1);
   const ClosingAxis across = line_of_sight_closing_axis(fused, true);

@@ -49,7 +49,8 @@ TEST(CloudIo, ReadsEveryRealCloud) {
     EXPECT_GT(cloud.size(), 100u) << name;
   }
   // The original saved its clouds with every axis negated: z < 0 until flipped back.
-  const PointCloud bottle = read_point_cloud(test::data_dir() + "/d455_detectron_realsense/clouds/pointcloud_bottle_5.pcd", true);
+  const PointCloud bottle =
+      read_point_cloud(test::data_dir() + "/d455_detectron_realsense/clouds/pointcloud_bottle_5.pcd", true);
   EXPECT_EQ(bottle.size(), 195u);
   for (const auto& p : bottle.points_m) EXPECT_GT(p.z(), 0.0);
 }

@@ -11,19 +11,9 @@
 namespace swoop {
 namespace {
 
-ErrorCode code_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.code();
-  }
-  ADD_FAILURE() << "no swoop::Error thrown";
-  return ErrorCode::invalid_argument;
-}
-
 void write_bytes(const std::string& path, const std::vector<uchar>& bytes) {
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                              static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
 TEST(ImageIo, DepthRoundTripsBitExact) {
@@ -49,14 +39,15 @@ TEST(ImageIo, MaskAcceptsColourAndGreyAndBinarises) {
 
 TEST(ImageIo, CorruptTruncatedMissingAndWrongTypeAreNamedErrors) {
   const auto dir = test::temp_dir("bad_images");
-  EXPECT_EQ(code_of([&] { read_color_image((dir / "absent.png").string()); }), ErrorCode::file_not_found);
+  EXPECT_EQ(test::error_code_of([&] { read_color_image((dir / "absent.png").string()); }), ErrorCode::file_not_found);
   write_bytes((dir / "garbage.png").string(), {'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'});
-  EXPECT_EQ(code_of([&] { read_depth_image((dir / "garbage.png").string()); }), ErrorCode::unreadable_file);
+  EXPECT_EQ(test::error_code_of([&] { read_depth_image((dir / "garbage.png").string()); }), ErrorCode::unreadable_file);
   std::vector<uchar> png;
   cv::imencode(".png", cv::Mat(480, 640, CV_16UC1, cv::Scalar(1234)), png);
   png.resize(png.size() / 3);
   write_bytes((dir / "truncated.png").string(), png);
-  EXPECT_EQ(code_of([&] { read_depth_image((dir / "truncated.png").string()); }), ErrorCode::unreadable_file);
+  EXPECT_EQ(test::error_code_of([&] { read_depth_image((dir / "truncated.png").string()); }),
+            ErrorCode::unreadable_file);
   std::vector<uchar> jpeg;
   cv::imencode(".jpg", cv::Mat(64, 64, CV_8UC3, cv::Scalar(1, 2, 3)), jpeg);
   jpeg.resize(jpeg.size() / 2);
@@ -69,9 +60,10 @@ TEST(ImageIo, CorruptTruncatedMissingAndWrongTypeAreNamedErrors) {
     }
   });
   write_image((dir / "eight_bit.png").string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(9)));
-  EXPECT_EQ(code_of([&] { read_depth_image((dir / "eight_bit.png").string()); }), ErrorCode::unsupported_format);
-  EXPECT_EQ(code_of([&] { read_color_image(dir.string()); }), ErrorCode::unreadable_file);
-  EXPECT_EQ(code_of([&] { write_image((dir / "no_folder" / "x.png").string(), cv::Mat(2, 2, CV_8UC1)); }),
+  EXPECT_EQ(test::error_code_of([&] { read_depth_image((dir / "eight_bit.png").string()); }),
+            ErrorCode::unsupported_format);
+  EXPECT_EQ(test::error_code_of([&] { read_color_image(dir.string()); }), ErrorCode::unreadable_file);
+  EXPECT_EQ(test::error_code_of([&] { write_image((dir / "no_folder" / "x.png").string(), cv::Mat(2, 2, CV_8UC1)); }),
             ErrorCode::unreadable_file);
 }
 

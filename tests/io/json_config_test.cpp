@@ -16,20 +16,10 @@ std::string write(const std::filesystem::path& dir, const std::string& name, con
   return path;
 }
 
-ErrorCode code_of(const std::function<void()>& f, std::string* message = nullptr) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (message) *message = e.what();
-    return e.code();
-  }
-  ADD_FAILURE() << "no swoop::Error thrown";
-  return ErrorCode::invalid_argument;
-}
-
 TEST(IntrinsicsJson, Open3DLayoutIsColumnMajor) {
   const auto k = intrinsics_from_json(nlohmann::json::parse(R"({"width": 640, "height": 480,
-      "intrinsic_matrix": [622.4, 0, 0, 0, 622.5, 0, 315.7, 250.8, 1]})"), "test");
+      "intrinsic_matrix": [622.4, 0, 0, 0, 622.5, 0, 315.7, 250.8, 1]})"),
+                                      "test");
   EXPECT_EQ(k.width_px, 640);
   EXPECT_DOUBLE_EQ(k.fx_px, 622.4);
   EXPECT_DOUBLE_EQ(k.fy_px, 622.5);
@@ -44,10 +34,10 @@ TEST(IntrinsicsJson, NamedLayoutWithDistortionRoundTrips) {
   EXPECT_EQ(back.distortion, Distortion::inverse_brown_conrady);
   EXPECT_EQ(back.coeffs, d455.coeffs);
   EXPECT_DOUBLE_EQ(back.cy_px, d455.cy_px);
-  const auto rs = intrinsics_from_json(
-      nlohmann::json::parse(R"({"width": 4, "height": 3, "fx": 1, "fy": 1, "ppx": 2, "ppy": 1.5,
+  const auto rs =
+      intrinsics_from_json(nlohmann::json::parse(R"({"width": 4, "height": 3, "fx": 1, "fy": 1, "ppx": 2, "ppy": 1.5,
                                 "depth_scale": 0.0001, "model": "brown_conrady"})"),
-      "test");
+                           "test");
   EXPECT_DOUBLE_EQ(rs.cx_px, 2.0);
   EXPECT_DOUBLE_EQ(rs.depth_scale_m_per_unit, 0.0001);
   EXPECT_EQ(rs.distortion, Distortion::brown_conrady);
@@ -66,18 +56,20 @@ TEST(IntrinsicsJson, RealFilesOfBothLayouts) {
 TEST(IntrinsicsJson, BadFilesGiveNamedErrors) {
   const auto dir = test::temp_dir("intrinsics");
   std::string message;
-  EXPECT_EQ(code_of([&] { load_intrinsics((dir / "absent.json").string()); }), ErrorCode::file_not_found);
+  EXPECT_EQ(test::error_code_of([&] { load_intrinsics((dir / "absent.json").string()); }), ErrorCode::file_not_found);
   const auto broken = write(dir, "broken.json", R"({"width": 640, "height": )");
-  EXPECT_EQ(code_of([&] { load_intrinsics(broken); }, &message), ErrorCode::malformed_json);
+  EXPECT_EQ(test::error_code_of([&] { load_intrinsics(broken); }, &message), ErrorCode::malformed_json);
   EXPECT_NE(message.find("broken.json"), std::string::npos);
   const auto missing = write(dir, "missing.json", R"({"width": 640, "height": 480, "fx": 500})");
-  EXPECT_EQ(code_of([&] { load_intrinsics(missing); }, &message), ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([&] { load_intrinsics(missing); }, &message), ErrorCode::invalid_config);
   EXPECT_NE(message.find("'fy'"), std::string::npos);
-  const auto negative = write(dir, "negative.json", R"({"width": 640, "height": 480, "fx": -5, "fy": 5, "cx": 1, "cy": 1})");
-  EXPECT_EQ(code_of([&] { load_intrinsics(negative); }), ErrorCode::invalid_config);
+  const auto negative =
+      write(dir, "negative.json", R"({"width": 640, "height": 480, "fx": -5, "fy": 5, "cx": 1, "cy": 1})");
+  EXPECT_EQ(test::error_code_of([&] { load_intrinsics(negative); }), ErrorCode::invalid_config);
   const auto text = write(dir, "text.json", R"({"width": "640", "height": 480, "fx": 5, "fy": 5, "cx": 1, "cy": 1})");
-  EXPECT_EQ(code_of([&] { load_intrinsics(text); }), ErrorCode::invalid_config);
-  EXPECT_EQ(code_of([&] { intrinsics_from_json(nlohmann::json::array(), "x"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([&] { load_intrinsics(text); }), ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([&] { intrinsics_from_json(nlohmann::json::array(), "x"); }),
+            ErrorCode::invalid_config);
 }
 
 TEST(PlannerConfigJson, DefaultsAreTheOriginalsAndRoundTrip) {
@@ -116,15 +108,17 @@ TEST(PlannerConfigJson, SectionsOverrideOnlyWhatTheyName) {
 TEST(PlannerConfigJson, MisspeltOrInvalidParametersAreErrors) {
   std::string message;
   auto parse = [](const char* text) { planner_config_from_json(nlohmann::json::parse(text), "cfg.json"); };
-  EXPECT_EQ(code_of([&] { parse(R"({"cloud": {"voxel_size": 0.02}})"); }, &message), ErrorCode::invalid_config);
-  EXPECT_NE(message.find("voxel_size"), std::string::npos);
-  EXPECT_EQ(code_of([&] { parse(R"({"clouds": {}})"); }), ErrorCode::invalid_config);
-  EXPECT_EQ(code_of([&] { parse(R"({"cloud": {"voxel_size_m": -1}})"); }), ErrorCode::invalid_config);
-  EXPECT_EQ(code_of([&] { parse(R"({"cloud": {"filter_order": "both"}})"); }), ErrorCode::invalid_config);
-  EXPECT_EQ(code_of([&] { parse(R"({"grasp": {"min_points": 0}})"); }), ErrorCode::invalid_config);
-  EXPECT_EQ(code_of([&] { parse(R"({"mounting": {"axis_map": [[1,1,0],[0,1,0],[0,0,1]]}})"); }),
+  EXPECT_EQ(test::error_code_of([&] { parse(R"({"cloud": {"voxel_size": 0.02}})"); }, &message),
             ErrorCode::invalid_config);
-  EXPECT_EQ(code_of([&] { parse(R"({"mounting": {"translation_m": [1, 2]}})"); }), ErrorCode::invalid_config);
+  EXPECT_NE(message.find("voxel_size"), std::string::npos);
+  EXPECT_EQ(test::error_code_of([&] { parse(R"({"clouds": {}})"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([&] { parse(R"({"cloud": {"voxel_size_m": -1}})"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([&] { parse(R"({"cloud": {"filter_order": "both"}})"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([&] { parse(R"({"grasp": {"min_points": 0}})"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([&] { parse(R"({"mounting": {"axis_map": [[1,1,0],[0,1,0],[0,0,1]]}})"); }),
+            ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([&] { parse(R"({"mounting": {"translation_m": [1, 2]}})"); }),
+            ErrorCode::invalid_config);
 }
 
 TEST(PoseJson, ReadsTheBridgeFields) {
@@ -132,7 +126,8 @@ TEST(PoseJson, ReadsTheBridgeFields) {
       nlohmann::json::parse(R"({"x": 1, "y": -2, "z": 0.5, "roll": 0.1, "pitch": -0.2, "yaw": 3})"), "pose");
   EXPECT_EQ(pose.position_m, Eigen::Vector3d(1, -2, 0.5));
   EXPECT_DOUBLE_EQ(pose.attitude.pitch_rad, -0.2);
-  EXPECT_EQ(code_of([] { pose_from_json(nlohmann::json::parse(R"({"x": 1})"), "pose"); }), ErrorCode::invalid_config);
+  EXPECT_EQ(test::error_code_of([] { pose_from_json(nlohmann::json::parse(R"({"x": 1})"), "pose"); }),
+            ErrorCode::invalid_config);
 }
 
 }  // namespace

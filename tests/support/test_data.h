@@ -5,10 +5,12 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <random>
 #include <string>
 
 #include "cloud/point_cloud.h"
+#include "core/error.h"
 
 namespace swoop::test {
 
@@ -41,9 +43,22 @@ inline PointCloud random_cloud(std::size_t n, std::uint32_t seed, double size_m 
   return cloud;
 }
 
+// The code of the swoop::Error that `f` throws (a test failure if it throws none);
+// the message goes to `message` when given.
+inline ErrorCode error_code_of(const std::function<void()>& f, std::string* message = nullptr) {
+  try {
+    f();
+  } catch (const Error& e) {
+    if (message) *message = e.what();
+    return e.code();
+  }
+  ADD_FAILURE() << "no swoop::Error thrown";
+  return ErrorCode::invalid_argument;
+}
+
 }  // namespace swoop::test
 
-#define SWOOP_SKIP_WITHOUT_DATA()                                                                   \
-  do {                                                                                              \
+#define SWOOP_SKIP_WITHOUT_DATA()                                                                        \
+  do {                                                                                                   \
     if (!swoop::test::have_data()) GTEST_SKIP() << "real data not found at " << swoop::test::data_dir(); \
   } while (0)
