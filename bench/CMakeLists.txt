@@ -1,6 +1,8 @@
 # Google Benchmark micro-benchmarks, mirroring the library layout; `swoop bench`
 # is the side-by-side comparison against Open3D on the real frames.
 find_package(benchmark REQUIRED)
-add_executable(swoop_microbench cloud/cloud_benchmarks.cpp grasp/grasp_benchmarks.cpp)
+add_executable(swoop_microbench cloud/cloud_benchmarks.cpp grasp/grasp_benchmarks.cpp
+               segmentation/segmentation_benchmarks.cpp)
 swoop_warnings(swoop_microbench)
-target_link_libraries(swoop_microbench PRIVATE swoop_cloud swoop_grasp swoop_sim swoop_reference benchmark::benchmark_main)
+target_link_libraries(swoop_microbench PRIVATE swoop_cloud swoop_grasp swoop_sim swoop_reference swoop_segmentation swoop_io
+                      benchmark::benchmark_main)

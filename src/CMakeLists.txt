@@ -1,7 +1,7 @@
 # One library per pipeline stage; a frame flows geometry -> io -> cloud -> grasp.
 swoop_library(core core/error.cpp)
 
-swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp)
+swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp geometry/ray_table.cpp)
 target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
 swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/real_data.cpp)
@@ -16,6 +16,9 @@ target_link_libraries(swoop_cloud PUBLIC swoop_geometry opencv_core PRIVATE open
 swoop_library(grasp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
 target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
 
+swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp)
+target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core)
+
 swoop_library(sim sim/synthetic_scene.cpp)
 target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core)
 
@@ -27,5 +30,5 @@ add_executable(swoop app/main.cpp app/plan_command.cpp app/demo_command.cpp app/
                app/overlay.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_sim swoop_reference CLI11::CLI11
+target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_sim swoop_reference CLI11::CLI11
                       opencv_imgproc opencv_imgcodecs)

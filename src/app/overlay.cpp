@@ -23,11 +23,23 @@ void draw_point(cv::Mat& image, const CameraIntrinsics& k, const Eigen::Vector3d
                  marker, 14, 2);
 }
 
+void draw_instances(cv::Mat& image, const std::vector<Instance>& instances) {
+  for (const Instance& instance : instances) {
+    std::vector<std::vector<cv::Point>> outline;
+    cv::findContours(instance.mask.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    cv::drawContours(image, outline, -1, cv::Scalar(255, 0, 255), 1);
+    const std::string label = instance.class_name + " " + std::to_string(instance.score).substr(0, 4);
+    cv::putText(image, label, instance.box_px.tl() + cv::Point(0, -4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                cv::Scalar(255, 0, 255), 1);
+  }
+}
+
 }  // namespace
 
 cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const cv::Mat& mask, const GraspPlan& plan,
-                     const CameraIntrinsics& k) {
+                     const CameraIntrinsics& k, const std::vector<Instance>& instances) {
   cv::Mat image = color_bgr.empty() ? depth_picture(depth) : color_bgr.clone();
+  draw_instances(image, instances);
   std::vector<std::vector<cv::Point>> outline;
   cv::findContours(mask.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   cv::drawContours(image, outline, -1, cv::Scalar(255, 255, 0), 1);

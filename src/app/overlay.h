@@ -5,13 +5,15 @@
 
 #include "geometry/camera_intrinsics.h"
 #include "grasp/grasp_plan.h"
+#include "segmentation/instance.h"
 
 namespace swoop::app {
 
-// On the colour image (or, without one, a false-colour depth image): the mask
-// outline, the projected target, the contacts and the line between them, the status.
+// On the colour image (or, without one, a false-colour depth image): every
+// segmented instance with its label, the target mask's outline, the projected
+// target, the contacts and the line between them, the status.
 cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const cv::Mat& mask, const GraspPlan& plan,
-                     const CameraIntrinsics& intrinsics);
+                     const CameraIntrinsics& intrinsics, const std::vector<Instance>& instances = {});
 
 // The fused cloud: seen points in their colour (grey without), the half-turn
 // copy in blue, slab candidates in red, contacts in green.

@@ -11,6 +11,7 @@
 #include "io/cloud_io.h"
 #include "io/image_io.h"
 #include "io/json_config.h"
+#include "segmentation/geometric_segmenter.h"
 
 namespace swoop::app {
 
@@ -18,6 +19,7 @@ namespace {
 
 struct PlanOptions {
   std::string color, depth, mask, intrinsics, cloud, pose, config, output, save_cloud, save_overlay;
+  std::string segmenter, target_policy = "highest_score";
   std::vector<double> pose_values;
   bool flipped = false;
 };
@@ -38,6 +40,31 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out || !(out << text << "\n")) throw Error(ErrorCode::unreadable_file, path + ": cannot write");
 }
 
+nlohmann::json to_json(const std::vector<Instance>& instances, std::size_t target) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Instance& i : instances) {
+    list.push_back({{"class_name", i.class_name},
+                    {"score", i.score},
+                    {"box_px", {i.box_px.x, i.box_px.y, i.box_px.width, i.box_px.height}},
+                    {"pixels", cv::countNonZero(i.mask)},
+                    {"median_depth_m", i.median_depth_m}});
+  }
+  return {{"backend", "geometric"}, {"instances", list}, {"target_index", target}};
+}
+
+// The target's mask from the geometric segmenter (the only weight-free backend so far).
+cv::Mat segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
+                       std::vector<Instance>& instances, nlohmann::json& report) {
+  if (o.segmenter != "geometric") {
+    throw Error(ErrorCode::invalid_argument, "unknown segmenter '" + o.segmenter + "' (expected geometric)");
+  }
+  instances = GeometricSegmenter(intrinsics).segment(depth);
+  const auto target = select_target(instances, "", target_policy_from_string(o.target_policy));
+  if (!target) throw Error(ErrorCode::empty_mask, o.depth + ": the geometric segmenter found no object");
+  report = to_json(instances, *target);
+  return instances[*target].mask;
+}
+
 void run_plan(const PlanOptions& o) {
   const PlannerConfig config = o.config.empty() ? PlannerConfig{} : load_planner_config(o.config);
   const DronePose pose = pose_from(o);
@@ -46,29 +73,35 @@ void run_plan(const PlanOptions& o) {
 
   GraspPlan plan;
   cv::Mat color, depth, mask;
+  std::vector<Instance> instances;
+  nlohmann::json segmentation;
   if (!o.cloud.empty()) {
     if (!o.save_overlay.empty()) {
       throw Error(ErrorCode::invalid_argument, "--save-overlay needs an RGB-D input, not --cloud");
     }
     plan = planner.plan(read_point_cloud(o.cloud, o.flipped), pose);
   } else {
-    if (o.depth.empty() || o.mask.empty() || o.intrinsics.empty()) {
-      throw Error(ErrorCode::invalid_argument, "give --cloud FILE, or --depth, --mask and --intrinsics (and --color)");
+    if (o.depth.empty() || (o.mask.empty() == o.segmenter.empty()) || o.intrinsics.empty()) {
+      throw Error(ErrorCode::invalid_argument,
+                  "give --cloud FILE, or --depth, --intrinsics and one of --mask or --segment (and --color)");
     }
     depth = read_depth_image(o.depth);
-    mask = read_mask_image(o.mask);
+    mask = o.mask.empty() ? segment_target(o, intrinsics, depth, instances, segmentation) : read_mask_image(o.mask);
     if (!o.color.empty()) color = read_color_image(o.color);
     plan = planner.plan(depth, mask, color, pose);
   }
 
-  const std::string text = to_json(plan).dump(2);
+  nlohmann::json result = to_json(plan);
+  if (!segmentation.is_null()) result["segmentation"] = segmentation;
+  const std::string text = result.dump(2);
   if (o.output.empty()) {
     std::cout << text << std::endl;
   } else {
     write_text(o.output, text);
   }
   if (!o.save_cloud.empty()) write_point_cloud(o.save_cloud, annotated_cloud(plan));
-  if (!o.save_overlay.empty()) write_image(o.save_overlay, draw_overlay(color, depth, mask, plan, intrinsics));
+  if (!o.save_overlay.empty())
+    write_image(o.save_overlay, draw_overlay(color, depth, mask, plan, intrinsics, instances));
 }
 
 }  // namespace
@@ -81,6 +114,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mask", options->mask, "object mask (non-zero on the object)");
   cmd->add_option("--intrinsics", options->intrinsics,
                   "camera intrinsics JSON (Open3D layout or named fields); default: the D455 of the original");
+  cmd->add_option("--segment", options->segmenter, "find the object instead of reading --mask: geometric");
+  cmd->add_option("--target-policy", options->target_policy,
+                  "which instance --segment plans on: highest_score, nearest, largest or first")
+      ->capture_default_str();
   cmd->add_option("--cloud", options->cloud, "object cloud (PCD/PLY) in the camera frame instead of an RGB-D frame");
   cmd->add_flag("--flipped", options->flipped, "the cloud was saved by the original code with every axis negated");
   auto* pose_file = cmd->add_option("--pose", options->pose, "drone pose JSON {x,y,z,roll,pitch,yaw} (m, rad)");

@@ -39,21 +39,13 @@ void check_frame_sizes(const CameraIntrinsics& k, const cv::Mat& depth, const cv
 }
 
 MaskedCloudBuilder::MaskedCloudBuilder(const CameraIntrinsics& intrinsics, DepthRange range)
-    : intrinsics_(intrinsics), range_(range) {
-  validate(intrinsics_);
-  rays_.resize(static_cast<std::size_t>(intrinsics_.width_px) * intrinsics_.height_px);
-  for (int v = 0; v < intrinsics_.height_px; ++v) {
-    for (int u = 0; u < intrinsics_.width_px; ++u) {
-      rays_[static_cast<std::size_t>(v) * intrinsics_.width_px + u] = pixel_to_ray(intrinsics_, {u, v});
-    }
-  }
-}
+    : rays_(intrinsics), range_(range) {}
 
 template <class DepthT>
 void MaskedCloudBuilder::collect(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color, const cv::Rect& box,
                                  PointCloud& out) const {
-  const double scale = std::is_floating_point_v<DepthT> ? 1.0 : intrinsics_.depth_scale_m_per_unit;
-  const int width = intrinsics_.width_px;
+  const double scale = std::is_floating_point_v<DepthT> ? 1.0 : intrinsics().depth_scale_m_per_unit;
+  const int width = intrinsics().width_px;
   for (int v = box.y; v < box.y + box.height; ++v) {
     const auto* mask_row = mask.ptr<std::uint8_t>(v);
     const auto* depth_row = depth.ptr<DepthT>(v);
@@ -64,8 +56,7 @@ void MaskedCloudBuilder::collect(const cv::Mat& depth, const cv::Mat& mask, cons
       // Written so that NaN fails the test.
       if (!(z >= range_.min_m && z <= range_.max_m)) continue;
       const int index = v * width + u;
-      const Eigen::Vector2d& ray = rays_[static_cast<std::size_t>(index)];
-      out.points_m.emplace_back(ray.x() * z, ray.y() * z, z);
+      out.points_m.push_back(rays_.point_m(index, z));
       out.pixel_index.push_back(index);
       if (color_row) {
         const cv::Vec3b& bgr = color_row[u];
@@ -76,7 +67,7 @@ void MaskedCloudBuilder::collect(const cv::Mat& depth, const cv::Mat& mask, cons
 }
 
 PointCloud MaskedCloudBuilder::build(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr) const {
-  check_frame_sizes(intrinsics_, depth, mask, color_bgr);
+  check_frame_sizes(intrinsics(), depth, mask, color_bgr);
   const cv::Rect box = cv::boundingRect(mask);
   if (box.area() == 0) throw Error(ErrorCode::empty_mask, "mask has no object pixels");
   PointCloud cloud;

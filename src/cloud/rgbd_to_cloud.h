@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 
 #include "cloud/point_cloud.h"
-#include "geometry/camera_intrinsics.h"
+#include "geometry/ray_table.h"
 
 namespace swoop {
 
@@ -26,7 +26,7 @@ class MaskedCloudBuilder {
   // invalid_argument (pixel types), empty_mask, no_valid_depth.
   PointCloud build(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr = cv::Mat()) const;
 
-  const CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  const CameraIntrinsics& intrinsics() const { return rays_.intrinsics(); }
   const DepthRange& range() const { return range_; }
 
  private:
@@ -34,9 +34,8 @@ class MaskedCloudBuilder {
   void collect(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color, const cv::Rect& box,
                PointCloud& out) const;
 
-  CameraIntrinsics intrinsics_;
+  RayTable rays_;
   DepthRange range_;
-  std::vector<Eigen::Vector2d> rays_;  // row-major, one per pixel
 };
 
 // Checks that depth, mask and colour agree with each other and with the intrinsics.

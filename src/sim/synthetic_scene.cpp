@@ -77,7 +77,7 @@ SyntheticFrame render_bottle_scene(const SyntheticSceneConfig& config) {
   frame.pose.position_m = {0.0, 0.0, config.drone_height_m};
   const T_body_camera body_from_cam = body_from_camera(config.mounting);
   const T_world_camera world_from_cam = world_from_body(frame.pose, config.pose_convention) * body_from_cam;
-  const Eigen::Vector3d eye = world_from_cam.translation_m();
+  const Eigen::Vector3d& eye = world_from_cam.translation_m();
   // The drone looks along world +x (yaw 0), so the bottle stands ahead of the camera on that line.
   const Cylinder bottle{
       {eye.x() + config.horizontal_distance_m, eye.y()}, config.bottle_radius_m, config.bottle_height_m};

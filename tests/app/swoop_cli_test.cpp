@@ -119,6 +119,33 @@ TEST(SwoopPlan, OriginalCloudFileWithFlippedAxes) {
   EXPECT_GT(plan["target"]["camera_m"][2].get<double>(), 0.3);
 }
 
+TEST(SwoopPlan, GeometricSegmenterFindsTheObjectWithoutAMask) {
+  const FrameFiles files = write_synthetic_frame("cli_segment");
+  const std::string overlay = (files.dir / "segmented.png").string();
+  const CliRun run = swoop("plan --color " + files.color + " --depth " + files.depth + " --intrinsics " +
+                           files.intrinsics + " --segment geometric --target-policy nearest --save-overlay " + overlay);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto plan = nlohmann::json::parse(run.out);
+  EXPECT_EQ(plan["status"], "ok");
+  EXPECT_EQ(plan["segmentation"]["instances"].size(), 1u);
+  EXPECT_NEAR(plan["grasp_width_m"].get<double>(), 0.07, 0.006);
+  EXPECT_TRUE(fs::exists(overlay));
+}
+
+TEST(SwoopPlanErrors, SegmenterThatFindsNothing) {
+  const FrameFiles files = write_synthetic_frame("cli_segment_none");
+  write_image(files.depth, cv::Mat::zeros(480, 640, CV_16UC1));
+  expect_one_line_error(
+      swoop("plan --depth " + files.depth + " --intrinsics " + files.intrinsics + " --segment geometric"),
+      "found no object");
+  expect_one_line_error(
+      swoop("plan --depth " + files.depth + " --intrinsics " + files.intrinsics + " --segment maskrcnn"),
+      "unknown segmenter");
+  expect_one_line_error(swoop("plan --depth " + files.depth + " --intrinsics " + files.intrinsics + " --mask " +
+                              files.mask + " --segment geometric"),
+                        "one of --mask or --segment");
+}
+
 TEST(SwoopPlanErrors, MissingFile) {
   const FrameFiles files = write_synthetic_frame("cli_missing");
   expect_one_line_error(

@@ -51,7 +51,8 @@ TEST_P(DistortionRoundTrip, DeprojectInvertsProjectAcrossTheImage) {
 
 INSTANTIATE_TEST_SUITE_P(AllModels, DistortionRoundTrip,
                          ::testing::Values(Distortion::none, Distortion::brown_conrady,
-                                           Distortion::inverse_brown_conrady));
+                                           Distortion::inverse_brown_conrady),
+                         [](const auto& param_info) { return to_string(param_info.param); });
 
 TEST(CameraIntrinsics, DistortionChangesOffCentreRays) {
   CameraIntrinsics plain = d455_color_640x480();

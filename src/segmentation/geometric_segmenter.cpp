@@ -1,0 +1,308 @@
+#include "segmentation/geometric_segmenter.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "core/error.h"
+
+namespace swoop {
+
+namespace {
+
+struct Sample {
+  Eigen::Vector3d point_m;
+  bool claimed = false;  // by an earlier plane
+};
+
+std::optional<Plane> plane_through(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  if (n.norm() < 1e-9) return std::nullopt;
+  Plane plane{n.normalized(), 0.0};
+  plane.offset_m = -plane.normal.dot(a);
+  if (plane.offset_m < 0.0) {  // the camera (origin) is on the positive side
+    plane.normal = -plane.normal;
+    plane.offset_m = -plane.offset_m;
+  }
+  return plane;
+}
+
+// Least-squares plane through points (the normal is the least-variance direction).
+Plane fit_plane(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov.noalias() += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(cov);
+  Plane plane{solver.eigenvectors().col(0), 0.0};
+  plane.offset_m = -plane.normal.dot(mean);
+  if (plane.offset_m < 0.0) {
+    plane.normal = -plane.normal;
+    plane.offset_m = -plane.offset_m;
+  }
+  return plane;
+}
+
+// Union-find over provisional labels, for two-pass connected components.
+class LabelSets {
+ public:
+  std::int32_t add() {
+    parent_.push_back(static_cast<std::int32_t>(parent_.size()));
+    return parent_.back();
+  }
+  std::int32_t find(std::int32_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void join(std::int32_t a, std::int32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+  std::size_t size() const { return parent_.size(); }
+
+ private:
+  std::vector<std::int32_t> parent_;
+};
+
+struct Cluster {
+  int pixels = 0;
+  int min_u = 1 << 30, min_v = 1 << 30, max_u = -1, max_v = -1;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  std::vector<float> depth_samples;
+  int merged_into = -1;
+
+  cv::Rect box() const { return {min_u, min_v, max_u - min_u + 1, max_v - min_v + 1}; }
+  void absorb(Cluster& other) {
+    pixels += other.pixels;
+    min_u = std::min(min_u, other.min_u), max_u = std::max(max_u, other.max_u);
+    min_v = std::min(min_v, other.min_v), max_v = std::max(max_v, other.max_v);
+    lo = lo.cwiseMin(other.lo), hi = hi.cwiseMax(other.hi);
+    depth_samples.insert(depth_samples.end(), other.depth_samples.begin(), other.depth_samples.end());
+  }
+};
+
+// Parts of one object that a depth step splits apart (a mug's inside and its
+// wall) overlap in the image and in space; distinct objects rarely do both.
+bool same_object(const Cluster& a, const Cluster& b, double margin_m) {
+  if ((a.box() & b.box()).area() == 0) return false;
+  return ((a.lo.array() - margin_m) <= b.hi.array()).all() && ((b.lo.array() - margin_m) <= a.hi.array()).all();
+}
+
+std::string size_class(double extent_m) {
+  if (extent_m < 0.12) return "small_object";
+  if (extent_m < 0.3) return "object";
+  return "large_object";
+}
+
+}  // namespace
+
+GeometricSegmenter::GeometricSegmenter(const CameraIntrinsics& intrinsics, GeometricSegmenterConfig config)
+    : rays_(intrinsics), config_(config) {}
+
+cv::Mat GeometricSegmenter::depth_in_metres(const cv::Mat& depth) const {
+  const CameraIntrinsics& k = rays_.intrinsics();
+  if (depth.cols != k.width_px || depth.rows != k.height_px) {
+    throw Error(ErrorCode::size_mismatch, "depth image is " + std::to_string(depth.cols) + "x" +
+                                              std::to_string(depth.rows) + " but the intrinsics say " +
+                                              std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
+  }
+  cv::Mat metres;
+  if (depth.type() == CV_16UC1) {
+    depth.convertTo(metres, CV_32F, k.depth_scale_m_per_unit);
+  } else if (depth.type() == CV_32FC1) {
+    metres = depth.clone();
+  } else {
+    throw Error(ErrorCode::invalid_argument, "depth image must be 16-bit single channel or 32-bit float metres");
+  }
+  // Out-of-range and NaN readings become 0, "no reading", so later passes test one thing.
+  const auto lo = static_cast<float>(config_.depth_range.min_m), hi = static_cast<float>(config_.depth_range.max_m);
+  for (int v = 0; v < metres.rows; ++v) {
+    float* row = metres.ptr<float>(v);
+    for (int u = 0; u < metres.cols; ++u) {
+      if (!(row[u] >= lo && row[u] <= hi)) row[u] = 0.0f;
+    }
+  }
+  return metres;
+}
+
+std::vector<Plane> GeometricSegmenter::find_planes(const cv::Mat& depth_m) const {
+  const int width = depth_m.cols;
+  std::vector<Sample> samples;
+  for (int v = 0; v < depth_m.rows; v += config_.sample_stride_px) {
+    for (int u = 0; u < width; u += config_.sample_stride_px) {
+      const float z = depth_m.at<float>(v, u);
+      if (z > 0.0f) samples.push_back({rays_.point_m(v * width + u, z)});
+    }
+  }
+  std::vector<Plane> planes;
+  std::mt19937 rng(config_.seed);
+  const std::size_t total = samples.size();
+  for (int p = 0; p < config_.max_planes && total >= 3; ++p) {
+    std::vector<std::size_t> free;
+    for (std::size_t i = 0; i < total; ++i) {
+      if (!samples[i].claimed) free.push_back(i);
+    }
+    if (free.size() < 3) break;
+    std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+    // Every hypothesis is scored on the same random subset: cheap, and fair between hypotheses.
+    std::vector<Eigen::Vector3d> subset;
+    for (int s = 0; s < config_.ransac_subset; ++s) subset.push_back(samples[free[pick(rng)]].point_m);
+    std::optional<Plane> best;
+    std::size_t best_count = 0;
+    for (int it = 0; it < config_.ransac_iterations; ++it) {
+      const auto hypothesis = plane_through(samples[free[pick(rng)]].point_m, samples[free[pick(rng)]].point_m,
+                                            samples[free[pick(rng)]].point_m);
+      if (!hypothesis) continue;
+      std::size_t count = 0;
+      for (const Eigen::Vector3d& q : subset) {
+        count += std::abs(hypothesis->signed_distance_m(q)) < config_.plane_threshold_m;
+      }
+      if (count > best_count) best_count = count, best = hypothesis;
+    }
+    if (!best) break;
+    std::vector<Eigen::Vector3d> inliers;
+    std::vector<std::size_t> inlier_ids;
+    for (std::size_t i : free) {
+      if (std::abs(best->signed_distance_m(samples[i].point_m)) < config_.plane_threshold_m) {
+        inliers.push_back(samples[i].point_m);
+        inlier_ids.push_back(i);
+      }
+    }
+    if (static_cast<double>(inliers.size()) < config_.min_plane_fraction * static_cast<double>(total) ||
+        inliers.size() < 3) {
+      break;
+    }
+    for (std::size_t i : inlier_ids) samples[i].claimed = true;
+    planes.push_back(fit_plane(inliers));
+  }
+  return planes;
+}
+
+std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
+  const cv::Mat z = depth_in_metres(depth);
+  const std::vector<Plane> planes = find_planes(z);
+  const int width = z.cols, height = z.rows;
+  auto free_standing = [&](int index, float depth_m) {
+    const Eigen::Vector3d p = rays_.point_m(index, depth_m);
+    for (const Plane& plane : planes) {
+      if (plane.signed_distance_m(p) <= config_.plane_threshold_m) return false;
+    }
+    return true;
+  };
+  auto continuous = [&](float a, float b) {
+    return std::abs(a - b) < std::max(config_.continuity_min_step_m, config_.continuity_ratio * std::min(a, b));
+  };
+
+  // Pass 1: provisional labels from the left and upper neighbours (-1: not an object pixel).
+  cv::Mat labels(height, width, CV_32SC1, cv::Scalar(-1));
+  LabelSets sets;
+  for (int v = 0; v < height; ++v) {
+    const float* row = z.ptr<float>(v);
+    const float* above = v > 0 ? z.ptr<float>(v - 1) : nullptr;
+    auto* label = labels.ptr<std::int32_t>(v);
+    const auto* label_above = v > 0 ? labels.ptr<std::int32_t>(v - 1) : nullptr;
+    for (int u = 0; u < width; ++u) {
+      if (row[u] <= 0.0f || !free_standing(v * width + u, row[u])) continue;
+      const bool left = u > 0 && label[u - 1] >= 0 && continuous(row[u], row[u - 1]);
+      const bool up = above && label_above[u] >= 0 && continuous(row[u], above[u]);
+      if (left && up) {
+        label[u] = label[u - 1];
+        sets.join(label[u - 1], label_above[u]);
+      } else if (left) {
+        label[u] = label[u - 1];
+      } else if (up) {
+        label[u] = label_above[u];
+      } else {
+        label[u] = sets.add();
+      }
+    }
+  }
+
+  // Pass 2: final labels and per-cluster statistics.
+  std::vector<std::int32_t> cluster_of_root(sets.size(), -1);
+  std::vector<Cluster> clusters;
+  for (int v = 0; v < height; ++v) {
+    const float* row = z.ptr<float>(v);
+    auto* label = labels.ptr<std::int32_t>(v);
+    for (int u = 0; u < width; ++u) {
+      if (label[u] < 0) continue;
+      const std::int32_t r = sets.find(label[u]);
+      if (cluster_of_root[r] < 0) {
+        cluster_of_root[r] = static_cast<std::int32_t>(clusters.size());
+        clusters.emplace_back();
+      }
+      label[u] = cluster_of_root[r];
+      Cluster& cl = clusters[static_cast<std::size_t>(label[u])];
+      ++cl.pixels;
+      cl.min_u = std::min(cl.min_u, u), cl.max_u = std::max(cl.max_u, u);
+      cl.min_v = std::min(cl.min_v, v), cl.max_v = std::max(cl.max_v, v);
+      const Eigen::Vector3d p = rays_.point_m(v * width + u, row[u]);
+      cl.lo = cl.lo.cwiseMin(p), cl.hi = cl.hi.cwiseMax(p);
+      if ((u + v) % 4 == 0) cl.depth_samples.push_back(row[u]);
+    }
+  }
+
+  // Merge the parts of one object, larger clusters absorbing smaller ones.
+  std::vector<std::size_t> order(clusters.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return clusters[a].pixels > clusters[b].pixels; });
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    Cluster& big = clusters[order[i]];
+    if (big.merged_into >= 0 || big.pixels < config_.min_pixels) continue;
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      Cluster& small = clusters[order[j]];
+      if (small.merged_into < 0 && same_object(big, small, config_.continuity_min_step_m)) {
+        big.absorb(small);
+        small.merged_into = static_cast<int>(order[i]);
+      }
+    }
+  }
+  std::vector<std::int32_t> final_cluster(clusters.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    final_cluster[c] = clusters[c].merged_into >= 0 ? clusters[c].merged_into : static_cast<std::int32_t>(c);
+  }
+
+  std::vector<Instance> instances;
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    Cluster& cl = clusters[c];
+    if (cl.merged_into >= 0 || cl.pixels < config_.min_pixels) continue;
+    const bool on_border = cl.min_u == 0 || cl.min_v == 0 || cl.max_u == width - 1 || cl.max_v == height - 1;
+    if (config_.drop_border_clusters && on_border) continue;
+    Eigen::Vector3d extent = cl.hi - cl.lo;
+    std::sort(extent.data(), extent.data() + 3);
+    if (extent[2] < config_.min_extent_m || extent[2] > config_.max_extent_m) continue;
+    Instance inst;
+    inst.class_name = size_class(extent[2]);
+    inst.class_id = 0;
+    inst.box_px = cl.box();
+    const double fill = static_cast<double>(cl.pixels) / inst.box_px.area();
+    double prior = 1.0;
+    if (config_.expected_length_m > 0.0) prior *= std::exp(-std::abs(std::log(extent[2] / config_.expected_length_m)));
+    if (config_.expected_width_m > 0.0) prior *= std::exp(-std::abs(std::log(extent[1] / config_.expected_width_m)));
+    inst.score = static_cast<float>(std::min(1.0, fill * prior));
+    if (!cl.depth_samples.empty()) {
+      auto mid = cl.depth_samples.begin() + static_cast<std::ptrdiff_t>(cl.depth_samples.size() / 2);
+      std::nth_element(cl.depth_samples.begin(), mid, cl.depth_samples.end());
+      inst.median_depth_m = *mid;
+    }
+    inst.mask = cv::Mat::zeros(height, width, CV_8UC1);
+    for (int v = inst.box_px.y; v < inst.box_px.y + inst.box_px.height; ++v) {
+      const auto* label = labels.ptr<std::int32_t>(v);
+      auto* out = inst.mask.ptr<std::uint8_t>(v);
+      for (int u = inst.box_px.x; u < inst.box_px.x + inst.box_px.width; ++u) {
+        if (label[u] >= 0 && final_cluster[static_cast<std::size_t>(label[u])] == static_cast<std::int32_t>(c)) {
+          out[u] = 255;
+        }
+      }
+    }
+    instances.push_back(std::move(inst));
+  }
+  return instances;
+}
+
+}  // namespace swoop

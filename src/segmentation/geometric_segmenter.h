@@ -1,0 +1,58 @@
+#pragma once
+// Instance segmentation without learned weights: remove the dominant support
+// planes (RANSAC on the depth), split what remains into objects by depth
+// continuity in image space, and keep the clusters of object size.
+
+#include <cstdint>
+
+#include "cloud/rgbd_to_cloud.h"
+#include "geometry/ray_table.h"
+#include "segmentation/instance.h"
+
+namespace swoop {
+
+struct Plane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, pointing towards the camera
+  double offset_m = 0.0;                              // normal . p + offset_m = signed distance
+  double signed_distance_m(const Eigen::Vector3d& p) const { return normal.dot(p) + offset_m; }
+};
+
+struct GeometricSegmenterConfig {
+  DepthRange depth_range{0.1, 3.0};
+  int max_planes = 2;
+  double plane_threshold_m = 0.012;  // closer to a plane than this (or behind it): support, not object
+  double min_plane_fraction = 0.2;   // a plane must hold this share of the sampled depth
+  int ransac_iterations = 200;
+  int ransac_subset = 800;         // points each hypothesis is scored on
+  int sample_stride_px = 4;        // depth sampling for plane fitting
+  double continuity_ratio = 0.03;  // neighbours join when |dz| < max(min step, ratio * z)
+  double continuity_min_step_m = 0.01;
+  int min_pixels = 150;
+  double min_extent_m = 0.03;  // largest 3-D extent of a kept cluster
+  double max_extent_m = 0.6;
+  bool drop_border_clusters = true;  // clusters touching the image border are cut off: dropped
+  // Optional size prior (0 = none): the expected largest and smallest extents of the target.
+  double expected_length_m = 0.0;
+  double expected_width_m = 0.0;
+  std::uint32_t seed = 1;
+};
+
+class GeometricSegmenter {
+ public:
+  explicit GeometricSegmenter(const CameraIntrinsics& intrinsics, GeometricSegmenterConfig config = {});
+
+  // depth: CV_16UC1 (units of the depth scale) or CV_32FC1 (metres), at the camera's size.
+  // Throws swoop::Error(size_mismatch / invalid_argument) for other images.
+  std::vector<Instance> segment(const cv::Mat& depth) const;
+
+  // The support planes of a frame, most populous first.
+  std::vector<Plane> find_planes(const cv::Mat& depth_m) const;
+
+ private:
+  cv::Mat depth_in_metres(const cv::Mat& depth) const;
+
+  RayTable rays_;
+  GeometricSegmenterConfig config_;
+};
+
+}  // namespace swoop

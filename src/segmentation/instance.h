@@ -1,0 +1,34 @@
+#pragma once
+// What every segmentation backend returns, and how the target is chosen among it.
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swoop {
+
+struct Instance {
+  std::string class_name;
+  int class_id = -1;
+  float score = 0.0f;           // in [0, 1]
+  cv::Rect box_px;              // tight around the mask
+  cv::Mat mask;                 // CV_8UC1 at the frame's full resolution, 255 on the instance
+  double median_depth_m = 0.0;  // of the mask's valid depth, 0 when unknown
+};
+
+enum class TargetPolicy {
+  first,          // the first instance of the class, as the original did
+  highest_score,  // the default
+  nearest,        // smallest median depth
+  largest,        // most mask pixels
+};
+
+std::string to_string(TargetPolicy policy);
+TargetPolicy target_policy_from_string(const std::string& name);  // throws std::invalid_argument
+
+// Index of the chosen instance among those of `class_name` (any class when empty); nullopt when none.
+std::optional<std::size_t> select_target(const std::vector<Instance>& instances, const std::string& class_name,
+                                         TargetPolicy policy);
+
+}  // namespace swoop
