@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev
   libopencv-dev
   libopen3d-dev
-  nlohmann-json3-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev libzstd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

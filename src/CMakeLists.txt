@@ -16,6 +16,11 @@ target_link_libraries(swoop_cloud PUBLIC swoop_geometry opencv_core PRIVATE open
 swoop_library(grasp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
 target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
 
+# Lossy colour and lossless depth codecs for the camera -> vision stream.
+find_library(ZSTD_LIBRARY zstd REQUIRED)
+swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/color_codec.cpp)
+target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE opencv_imgcodecs ${ZSTD_LIBRARY})
+
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp)
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core)
 
@@ -27,8 +32,8 @@ swoop_library(reference reference/open3d_reference.cpp)
 target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE OpenMP::OpenMP_CXX opencv_imgproc)
 
 add_executable(swoop app/main.cpp app/plan_command.cpp app/demo_command.cpp app/bench_command.cpp
-               app/overlay.cpp)
+               app/bench_codecs.cpp app/overlay.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_sim swoop_reference CLI11::CLI11
+target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim swoop_reference CLI11::CLI11
                       opencv_imgproc opencv_imgcodecs)

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/bench_support.h"
 #include "app/commands.h"
 #include "cloud/radius_outlier_removal.h"
 #include "cloud/voxel_downsample.h"
@@ -29,24 +30,8 @@ struct BenchOptions {
   std::string json_path;
   int repeat = 30;
   bool all_masked = false;
+  bool codecs = false;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// Keeps results alive so the optimiser cannot drop the timed work.
-volatile std::size_t g_sink = 0;
-
-template <class F>
-double time_ms(F&& work) {
-  Stopwatch watch;
-  g_sink = g_sink + work();
-  return watch.elapsed_ms();
-}
 
 struct Comparison {
   std::string name;
@@ -54,17 +39,6 @@ struct Comparison {
   std::vector<double> ours, theirs;
   double ratio() const { return median(theirs) / std::max(median(ours), 1e-9); }
 };
-
-// One warm-up, then `repeat` timed runs in a row, so each implementation runs in its own steady state.
-template <class F>
-std::vector<double> runs(int repeat, F&& work) {
-  time_ms(work);
-  std::vector<double> times;
-  for (int r = 0; r < repeat; ++r) times.push_back(time_ms(work));
-  return times;
-}
-
-void append(std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); }
 
 void bench_frame(const RealFrame& frame, const CloudStageConfig& config, int repeat, std::vector<Comparison>& steps,
                  nlohmann::json& per_frame) {
@@ -172,6 +146,7 @@ nlohmann::json to_json(const std::vector<Comparison>& rows) {
 void run_bench(const BenchOptions& o) {
   reference::use_single_thread();
   const std::string data_dir = o.data_dir.empty() ? default_data_dir() : o.data_dir;
+  if (o.codecs) return run_codec_bench(data_dir, o.repeat, o.json_path);
   std::vector<RealFrameFiles> frames = real_masked_frames(data_dir);
   if (!o.all_masked) std::erase_if(frames, [](const auto& f) { return f.set != "rgbd_6dof_graspnet"; });
   if (frames.empty()) throw Error(ErrorCode::file_not_found, data_dir + ": no masked RGB-D frames found");
@@ -240,6 +215,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--json", options->json_path, "also write the numbers as JSON to this file");
   cmd->add_option("--repeat", options->repeat, "runs per frame")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_flag("--all-masked", options->all_masked, "every masked frame, not only the 6-DoF GraspNet ones");
+  cmd->add_flag("--codecs", options->codecs, "the codec table (ratio, encode and decode time) instead");
   cmd->callback([options, &exit_code] { exit_code = run_reporting_errors("bench", [&] { run_bench(*options); }); });
 }
 

@@ -17,6 +17,9 @@ enum class ErrorCode {
   empty_mask,
   no_valid_depth,
   invalid_argument,
+  truncated_payload,  // a compressed payload ends before its content does
+  corrupt_payload,    // a payload that its decoder cannot make sense of, or whose checksum fails
+  oversized_payload,  // a payload that declares more pixels or bytes than the configured limit
 };
 
 const char* to_string(ErrorCode code);

@@ -1,0 +1,45 @@
+#pragma once
+// Timing helpers shared by the `swoop bench` tables.
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/stopwatch.h"
+
+namespace swoop::app {
+
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Keeps results alive so the optimiser cannot drop the timed work.
+inline volatile std::size_t g_bench_sink = 0;
+
+template <class F>
+double time_ms(F&& work) {
+  Stopwatch watch;
+  g_bench_sink = g_bench_sink + work();
+  return watch.elapsed_ms();
+}
+
+// One warm-up, then `repeat` timed runs in a row, so each implementation runs in its own steady state.
+template <class F>
+std::vector<double> runs(int repeat, F&& work) {
+  time_ms(work);
+  std::vector<double> times;
+  for (int r = 0; r < repeat; ++r) times.push_back(time_ms(work));
+  return times;
+}
+
+inline void append(std::vector<double>& to, const std::vector<double>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+
+void run_codec_bench(const std::string& data_dir, int repeat, const std::string& json_path);
+
+}  // namespace swoop::app

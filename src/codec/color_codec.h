@@ -1,0 +1,19 @@
+#pragma once
+// Lossy colour: JPEG through libjpeg-turbo (OpenCV imgcodecs), quality 95 by
+// default as in the paper. The decoder checks the declared size before decoding.
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <span>
+#include <vector>
+
+#include "codec/depth_codec.h"
+
+namespace swoop {
+
+// bgr: CV_8UC3. Throws swoop::Error(invalid_argument) for other images or a quality outside 1..100.
+std::vector<std::uint8_t> encode_color_jpeg(const cv::Mat& bgr, int quality = 95);
+// JPEG (or PNG) to CV_8UC3 BGR.
+cv::Mat decode_color(std::span<const std::uint8_t> payload, const DecodeLimits& limits = {});
+
+}  // namespace swoop

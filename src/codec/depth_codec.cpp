@@ -1,0 +1,325 @@
+#include "codec/depth_codec.h"
+
+#include <zstd.h>
+#include <zstd_errors.h>
+
+#include <bit>
+#include <cstring>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "codec/image_header.h"
+#include "core/error.h"
+
+namespace swoop {
+
+std::string to_string(DepthCodec codec) {
+  switch (codec) {
+    case DepthCodec::png:
+      return "png";
+    case DepthCodec::rvl:
+      return "rvl";
+    case DepthCodec::rvl_zstd:
+      return "rvl_zstd";
+  }
+  return "rvl_zstd";
+}
+
+DepthCodec depth_codec_from_string(const std::string& name) {
+  for (DepthCodec c : {DepthCodec::png, DepthCodec::rvl, DepthCodec::rvl_zstd}) {
+    if (to_string(c) == name) return c;
+  }
+  throw std::invalid_argument("unknown depth codec '" + name + "' (expected png, rvl or rvl_zstd)");
+}
+
+namespace {
+
+constexpr char kMagic[4] = {'R', 'V', 'L', '1'};
+constexpr std::size_t kHeaderBytes = 16;
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+
+std::uint32_t get_u32(const std::uint8_t* p) {
+  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
+}
+
+void require_depth(const cv::Mat& depth) {
+  if (depth.type() != CV_16UC1 || depth.empty()) {
+    throw Error(ErrorCode::invalid_argument, "depth codecs take a non-empty 16-bit single-channel image");
+  }
+}
+
+void require_within(int width, int height, const DecodeLimits& limits, const char* what) {
+  if (width <= 0 || height <= 0) {
+    throw Error(ErrorCode::corrupt_payload, std::string(what) + " declares an empty image");
+  }
+  if (width > limits.max_width_px || height > limits.max_height_px) {
+    throw Error(ErrorCode::oversized_payload, std::string(what) + " declares " + std::to_string(width) + "x" +
+                                                  std::to_string(height) + " pixels, beyond the limit of " +
+                                                  std::to_string(limits.max_width_px) + "x" +
+                                                  std::to_string(limits.max_height_px));
+  }
+}
+
+// A fast 32-bit checksum of the pixels: four independent multiply-xor lanes over
+// 64-bit words (CRC-32 through zlib cost more than the whole RVL encoding).
+std::uint32_t checksum_of(const cv::Mat& depth) {
+  constexpr std::uint64_t kPrime = 0x9E3779B185EBCA87ull;
+  std::uint64_t lanes[4] = {1, 2, 3, 4};
+  std::uint64_t tail = 0;
+  for (int v = 0; v < depth.rows; ++v) {
+    const auto* row = depth.ptr<std::uint8_t>(v);
+    const std::size_t bytes = static_cast<std::size_t>(depth.cols) * sizeof(std::uint16_t);
+    std::size_t i = 0;
+    for (; i + 32 <= bytes; i += 32) {
+      for (int lane = 0; lane < 4; ++lane) {
+        std::uint64_t word;
+        std::memcpy(&word, row + i + 8 * lane, 8);
+        lanes[lane] = (lanes[lane] ^ word) * kPrime;
+      }
+    }
+    for (; i < bytes; ++i) tail = (tail ^ row[i]) * kPrime;
+  }
+  std::uint64_t h = tail ^ static_cast<std::uint64_t>(depth.cols) << 32 ^ static_cast<std::uint64_t>(depth.rows);
+  for (std::uint64_t lane : lanes) h = (h ^ (lane >> 29) ^ lane) * kPrime;
+  return static_cast<std::uint32_t>(h ^ (h >> 32));
+}
+
+// Wilson's variable-length code: 3 payload bits per nibble, the fourth bit says "more".
+// Words collect in a u32 buffer and are appended as little-endian bytes at the end.
+class NibbleWriter {
+ public:
+  explicit NibbleWriter(std::size_t expected_words) { words_.reserve(expected_words); }
+  void put(std::uint32_t value) {
+    do {
+      std::uint32_t nibble = value & 0x7u;
+      value >>= 3;
+      if (value) nibble |= 0x8u;
+      word_ = word_ << 4 | nibble;
+      if (++nibbles_ == 8) flush();
+    } while (value);
+  }
+  void finish_into(std::vector<std::uint8_t>& out) {
+    if (nibbles_ > 0) {
+      word_ <<= 4 * (8 - nibbles_);
+      flush();
+    }
+    const std::size_t start = out.size();
+    out.resize(start + 4 * words_.size());
+    if constexpr (std::endian::native == std::endian::little) {
+      std::memcpy(out.data() + start, words_.data(), 4 * words_.size());
+    } else {
+      for (std::size_t i = 0; i < words_.size(); ++i) {
+        for (int b = 0; b < 4; ++b) out[start + 4 * i + b] = static_cast<std::uint8_t>(words_[i] >> (8 * b));
+      }
+    }
+  }
+
+ private:
+  void flush() {
+    words_.push_back(word_);
+    word_ = 0;
+    nibbles_ = 0;
+  }
+  std::vector<std::uint32_t> words_;
+  std::uint32_t word_ = 0;
+  int nibbles_ = 0;
+};
+
+class NibbleReader {
+ public:
+  NibbleReader(const std::uint8_t* begin, const std::uint8_t* end) : next_(begin), end_(end) {}
+  std::uint32_t get() {
+    std::uint32_t value = 0;
+    for (int shift = 0;; shift += 3) {
+      if (shift > 30) throw Error(ErrorCode::corrupt_payload, "RVL payload has a run-on number");
+      const std::uint32_t nibble = take();
+      value |= (nibble & 0x7u) << shift;
+      if (!(nibble & 0x8u)) return value;
+    }
+  }
+
+ private:
+  std::uint32_t take() {
+    if (nibbles_ == 0) {
+      if (end_ - next_ < 4) throw Error(ErrorCode::truncated_payload, "RVL payload ends early");
+      word_ = get_u32(next_);
+      next_ += 4;
+      nibbles_ = 8;
+    }
+    const std::uint32_t nibble = word_ >> 28;
+    word_ <<= 4;
+    --nibbles_;
+    return nibble;
+  }
+  const std::uint8_t* next_;
+  const std::uint8_t* end_;
+  std::uint32_t word_ = 0;
+  int nibbles_ = 0;
+};
+
+std::uint32_t zigzag(int delta) { return static_cast<std::uint32_t>((delta << 1) ^ (delta >> 31)); }
+int unzigzag(std::uint32_t v) { return static_cast<int>(v >> 1) ^ -static_cast<int>(v & 1u); }
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_rvl(const cv::Mat& depth) {
+  require_depth(depth);
+  const cv::Mat pixels = depth.isContinuous() ? depth : depth.clone();
+  const auto* p = pixels.ptr<std::uint16_t>();
+  const std::size_t n = pixels.total();
+  std::vector<std::uint8_t> out(kMagic, kMagic + 4);
+  put_u32(out, static_cast<std::uint32_t>(pixels.cols));
+  put_u32(out, static_cast<std::uint32_t>(pixels.rows));
+  put_u32(out, checksum_of(pixels));
+  NibbleWriter writer(n / 4);
+  int previous = 0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t zeros = 0, nonzeros = 0;
+    while (i < n && p[i] == 0) ++i, ++zeros;
+    const std::size_t run_start = i;
+    while (i < n && p[i] != 0) ++i, ++nonzeros;
+    writer.put(static_cast<std::uint32_t>(zeros));
+    writer.put(static_cast<std::uint32_t>(nonzeros));
+    for (std::size_t k = run_start; k < run_start + nonzeros; ++k) {
+      writer.put(zigzag(p[k] - previous));
+      previous = p[k];
+    }
+  }
+  writer.finish_into(out);
+  return out;
+}
+
+cv::Mat decode_rvl(std::span<const std::uint8_t> payload, const DecodeLimits& limits) {
+  if (payload.size() < kHeaderBytes) throw Error(ErrorCode::truncated_payload, "RVL payload shorter than its header");
+  if (std::memcmp(payload.data(), kMagic, 4) != 0) throw Error(ErrorCode::corrupt_payload, "not an RVL payload");
+  const std::uint32_t width = get_u32(payload.data() + 4), height = get_u32(payload.data() + 8);
+  if (width > static_cast<std::uint32_t>(limits.max_width_px) ||
+      height > static_cast<std::uint32_t>(limits.max_height_px)) {
+    throw Error(ErrorCode::oversized_payload, "RVL payload declares " + std::to_string(width) + "x" +
+                                                  std::to_string(height) + " pixels, beyond the limit");
+  }
+  require_within(static_cast<int>(width), static_cast<int>(height), limits, "RVL payload");
+  cv::Mat depth(static_cast<int>(height), static_cast<int>(width), CV_16UC1);
+  auto* p = depth.ptr<std::uint16_t>();
+  const std::size_t n = depth.total();
+  NibbleReader reader(payload.data() + kHeaderBytes, payload.data() + payload.size());
+  int previous = 0;
+  for (std::size_t i = 0; i < n;) {
+    const std::uint32_t zeros = reader.get();
+    if (zeros > n - i) throw Error(ErrorCode::corrupt_payload, "RVL zero run passes the end of the image");
+    std::fill(p + i, p + i + zeros, std::uint16_t{0});
+    i += zeros;
+    const std::uint32_t nonzeros = reader.get();
+    if (nonzeros > n - i) throw Error(ErrorCode::corrupt_payload, "RVL value run passes the end of the image");
+    for (std::uint32_t k = 0; k < nonzeros; ++k, ++i) {
+      previous += unzigzag(reader.get());
+      if (previous <= 0 || previous > 0xFFFF) throw Error(ErrorCode::corrupt_payload, "RVL value out of range");
+      p[i] = static_cast<std::uint16_t>(previous);
+    }
+  }
+  if (checksum_of(depth) != get_u32(payload.data() + 12)) {
+    throw Error(ErrorCode::corrupt_payload, "RVL payload fails its checksum");
+  }
+  return depth;
+}
+
+namespace {
+
+// zstd contexts are costly to set up, so each thread keeps one of each.
+struct ZstdContexts {
+  ZSTD_CCtx* compress = ZSTD_createCCtx();
+  ZSTD_DCtx* decompress = ZSTD_createDCtx();
+  ~ZstdContexts() {
+    ZSTD_freeCCtx(compress);
+    ZSTD_freeDCtx(decompress);
+  }
+};
+
+ZstdContexts& zstd_contexts() {
+  thread_local ZstdContexts contexts;
+  return contexts;
+}
+
+std::vector<std::uint8_t> zstd_compress(const std::vector<std::uint8_t>& in, int level) {
+  std::vector<std::uint8_t> out(ZSTD_compressBound(in.size()));
+  const std::size_t size =
+      ZSTD_compressCCtx(zstd_contexts().compress, out.data(), out.size(), in.data(), in.size(), level);
+  if (ZSTD_isError(size)) throw Error(ErrorCode::invalid_argument, std::string("zstd: ") + ZSTD_getErrorName(size));
+  out.resize(size);
+  return out;
+}
+
+std::vector<std::uint8_t> zstd_decompress(std::span<const std::uint8_t> in, const DecodeLimits& limits) {
+  const unsigned long long declared = ZSTD_getFrameContentSize(in.data(), in.size());
+  if (declared == ZSTD_CONTENTSIZE_ERROR) throw Error(ErrorCode::corrupt_payload, "not a zstd frame");
+  if (declared == ZSTD_CONTENTSIZE_UNKNOWN) throw Error(ErrorCode::corrupt_payload, "zstd frame without a size");
+  // RVL never needs more than 4 bytes per pixel plus its header.
+  const auto limit = static_cast<unsigned long long>(limits.max_width_px) * limits.max_height_px * 4 + 64;
+  if (declared > limit) throw Error(ErrorCode::oversized_payload, "zstd frame declares more bytes than the limit");
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(declared));
+  const std::size_t size =
+      ZSTD_decompressDCtx(zstd_contexts().decompress, out.data(), out.size(), in.data(), in.size());
+  if (ZSTD_isError(size)) {
+    const bool truncated = ZSTD_getErrorCode(size) == ZSTD_error_srcSize_wrong;
+    throw Error(truncated ? ErrorCode::truncated_payload : ErrorCode::corrupt_payload,
+                std::string("zstd: ") + ZSTD_getErrorName(size));
+  }
+  out.resize(size);
+  return out;
+}
+
+cv::Mat decode_png_depth(std::span<const std::uint8_t> payload, const DecodeLimits& limits) {
+  const ImageHeader header = read_image_header(payload);
+  if (header.format != ImageFormat::png) throw Error(ErrorCode::corrupt_payload, "not a PNG payload");
+  require_within(header.width_px, header.height_px, limits, "PNG payload");
+  if (header.bits_per_channel != 16 || header.channels != 1) {
+    throw Error(ErrorCode::corrupt_payload, "PNG depth must be 16-bit greyscale");
+  }
+  cv::Mat depth;
+  try {
+    depth =
+        cv::imdecode(cv::Mat(1, static_cast<int>(payload.size()), CV_8UC1, const_cast<std::uint8_t*>(payload.data())),
+                     cv::IMREAD_ANYDEPTH);
+  } catch (const cv::Exception&) {
+    depth.release();
+  }
+  if (depth.empty()) throw Error(ErrorCode::corrupt_payload, "PNG payload does not decode (truncated or corrupt)");
+  return depth;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_depth(const cv::Mat& depth, DepthCodec codec, const DepthCodecOptions& options) {
+  require_depth(depth);
+  switch (codec) {
+    case DepthCodec::png: {
+      std::vector<std::uint8_t> out;
+      cv::imencode(".png", depth, out, {cv::IMWRITE_PNG_COMPRESSION, options.png_level});
+      return out;
+    }
+    case DepthCodec::rvl:
+      return encode_rvl(depth);
+    case DepthCodec::rvl_zstd:
+      return zstd_compress(encode_rvl(depth), options.zstd_level);
+  }
+  return {};
+}
+
+cv::Mat decode_depth(std::span<const std::uint8_t> payload, DepthCodec codec, const DecodeLimits& limits) {
+  switch (codec) {
+    case DepthCodec::png:
+      return decode_png_depth(payload, limits);
+    case DepthCodec::rvl:
+      return decode_rvl(payload, limits);
+    case DepthCodec::rvl_zstd: {
+      const std::vector<std::uint8_t> rvl = zstd_decompress(payload, limits);
+      return decode_rvl(rvl, limits);
+    }
+  }
+  return {};
+}
+
+}  // namespace swoop

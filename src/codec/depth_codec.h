@@ -1,0 +1,40 @@
+#pragma once
+// Lossless depth codecs: PNG (what the original streamed), RVL (Wilson's
+// run-length / variable-length codec for depth), and RVL followed by zstd.
+// Decoders never trust their input: a truncated, corrupt, oversized or wrongly
+// typed payload is a swoop::Error, never a crash, a hang or a read out of bounds.
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace swoop {
+
+enum class DepthCodec { png, rvl, rvl_zstd };
+
+std::string to_string(DepthCodec codec);
+DepthCodec depth_codec_from_string(const std::string& name);  // throws std::invalid_argument
+
+struct DecodeLimits {
+  int max_width_px = 4096;
+  int max_height_px = 4096;
+};
+
+struct DepthCodecOptions {
+  int png_level = 2;   // the original's
+  int zstd_level = 1;  // fastest; RVL has already removed most redundancy
+};
+
+// depth: CV_16UC1. Throws swoop::Error(invalid_argument) for other images.
+std::vector<std::uint8_t> encode_depth(const cv::Mat& depth, DepthCodec codec, const DepthCodecOptions& options = {});
+// Returns CV_16UC1.
+cv::Mat decode_depth(std::span<const std::uint8_t> payload, DepthCodec codec, const DecodeLimits& limits = {});
+
+// The RVL layer alone. Layout: "RVL1", width and height (u32 little-endian),
+// a 32-bit checksum of the pixels, then the RVL words (u32 little-endian).
+std::vector<std::uint8_t> encode_rvl(const cv::Mat& depth);
+cv::Mat decode_rvl(std::span<const std::uint8_t> payload, const DecodeLimits& limits = {});
+
+}  // namespace swoop
