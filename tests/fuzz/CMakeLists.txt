@@ -1,0 +1,8 @@
+# libFuzzer targets for every decoder; configure with clang++ and -DSWOOP_FUZZ=ON (scripts/fuzz.sh).
+foreach(target fuzz_depth_decoders fuzz_color_decoder)
+  add_executable(${target} ${target}.cpp)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${target} PRIVATE swoop_codec)
+endforeach()
