@@ -3,6 +3,7 @@
 # bounded time (FUZZ_SECONDS, default 30). Usage: bash scripts/fuzz.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/setup.sh
 seconds="${FUZZ_SECONDS:-30}"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSWOOP_FUZZ=ON -DSWOOP_BUILD_TESTS=OFF -DSWOOP_BUILD_BENCH=OFF >/dev/null
