@@ -4,19 +4,19 @@
 
 #include "cloud/radius_outlier_removal.h"
 #include "cloud/voxel_downsample.h"
+#include "core/enum_names.h"
 #include "core/stopwatch.h"
 
 namespace swoop {
 
-std::string to_string(FilterOrder order) {
-  return order == FilterOrder::voxel_then_radius ? "voxel_then_radius" : "radius_then_voxel";
-}
+namespace {
+constexpr EnumNames<FilterOrder, 2> kOrderNames{
+    {{{FilterOrder::voxel_then_radius, "voxel_then_radius"}, {FilterOrder::radius_then_voxel, "radius_then_voxel"}}},
+    "filter order"};
+}  // namespace
 
-FilterOrder filter_order_from_string(const std::string& name) {
-  if (name == "voxel_then_radius") return FilterOrder::voxel_then_radius;
-  if (name == "radius_then_voxel") return FilterOrder::radius_then_voxel;
-  throw std::invalid_argument("unknown filter order '" + name + "' (expected voxel_then_radius or radius_then_voxel)");
-}
+std::string to_string(FilterOrder order) { return kOrderNames.name(order); }
+FilterOrder filter_order_from_string(const std::string& name) { return kOrderNames.parse(name); }
 
 CloudStageResult filter_cloud(PointCloud cloud, const CloudStageConfig& config) {
   const VoxelDownsample voxel(config.voxel_size_m);

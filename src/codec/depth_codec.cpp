@@ -9,28 +9,18 @@
 #include <stdexcept>
 
 #include "codec/image_header.h"
+#include "core/enum_names.h"
 #include "core/error.h"
 
 namespace swoop {
 
-std::string to_string(DepthCodec codec) {
-  switch (codec) {
-    case DepthCodec::png:
-      return "png";
-    case DepthCodec::rvl:
-      return "rvl";
-    case DepthCodec::rvl_zstd:
-      return "rvl_zstd";
-  }
-  return "rvl_zstd";
-}
+namespace {
+constexpr EnumNames<DepthCodec, 3> kCodecNames{
+    {{{DepthCodec::png, "png"}, {DepthCodec::rvl, "rvl"}, {DepthCodec::rvl_zstd, "rvl_zstd"}}}, "depth codec"};
+}  // namespace
 
-DepthCodec depth_codec_from_string(const std::string& name) {
-  for (DepthCodec c : {DepthCodec::png, DepthCodec::rvl, DepthCodec::rvl_zstd}) {
-    if (to_string(c) == name) return c;
-  }
-  throw std::invalid_argument("unknown depth codec '" + name + "' (expected png, rvl or rvl_zstd)");
-}
+std::string to_string(DepthCodec codec) { return kCodecNames.name(codec); }
+DepthCodec depth_codec_from_string(const std::string& name) { return kCodecNames.parse(name); }
 
 namespace {
 

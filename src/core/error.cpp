@@ -20,10 +20,14 @@ const char* to_string(ErrorCode code) {
       return "empty_mask";
     case ErrorCode::no_valid_depth:
       return "no_valid_depth";
-    case ErrorCode::invalid_argument: return "invalid_argument";
-    case ErrorCode::truncated_payload: return "truncated_payload";
-    case ErrorCode::corrupt_payload: return "corrupt_payload";
-    case ErrorCode::oversized_payload: return "oversized_payload";
+    case ErrorCode::invalid_argument:
+      return "invalid_argument";
+    case ErrorCode::truncated_payload:
+      return "truncated_payload";
+    case ErrorCode::corrupt_payload:
+      return "corrupt_payload";
+    case ErrorCode::oversized_payload:
+      return "oversized_payload";
   }
   return "unknown";
 }

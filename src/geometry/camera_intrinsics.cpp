@@ -3,27 +3,19 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
-std::string to_string(Distortion distortion) {
-  switch (distortion) {
-    case Distortion::none:
-      return "none";
-    case Distortion::brown_conrady:
-      return "brown_conrady";
-    case Distortion::inverse_brown_conrady:
-      return "inverse_brown_conrady";
-  }
-  return "none";
-}
+namespace {
+constexpr EnumNames<Distortion, 3> kDistortionNames{{{{Distortion::none, "none"},
+                                                      {Distortion::brown_conrady, "brown_conrady"},
+                                                      {Distortion::inverse_brown_conrady, "inverse_brown_conrady"}}},
+                                                    "distortion model"};
+}  // namespace
 
-Distortion distortion_from_string(const std::string& name) {
-  if (name == "none") return Distortion::none;
-  if (name == "brown_conrady") return Distortion::brown_conrady;
-  if (name == "inverse_brown_conrady") return Distortion::inverse_brown_conrady;
-  throw std::invalid_argument("unknown distortion model '" + name +
-                              "' (expected none, brown_conrady or inverse_brown_conrady)");
-}
+std::string to_string(Distortion distortion) { return kDistortionNames.name(distortion); }
+Distortion distortion_from_string(const std::string& name) { return kDistortionNames.parse(name); }
 
 void validate(const CameraIntrinsics& k) {
   auto require = [](bool ok, const char* what) {

@@ -4,17 +4,18 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
-std::string to_string(RotationConvention convention) {
-  return convention == RotationConvention::active ? "active" : "original_passive";
-}
+namespace {
+constexpr EnumNames<RotationConvention, 2> kConventionNames{
+    {{{RotationConvention::active, "active"}, {RotationConvention::original_passive, "original_passive"}}},
+    "rotation convention"};
+}  // namespace
 
-RotationConvention rotation_convention_from_string(const std::string& name) {
-  if (name == "active") return RotationConvention::active;
-  if (name == "original_passive") return RotationConvention::original_passive;
-  throw std::invalid_argument("unknown rotation convention '" + name + "' (expected active or original_passive)");
-}
+std::string to_string(RotationConvention convention) { return kConventionNames.name(convention); }
+RotationConvention rotation_convention_from_string(const std::string& name) { return kConventionNames.parse(name); }
 
 double degrees_to_radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 double radians_to_degrees(double radians) { return radians * 180.0 / std::numbers::pi; }

@@ -4,27 +4,20 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
-std::string to_string(ContactMethod method) {
-  switch (method) {
-    case ContactMethod::across_line_of_sight:
-      return "across_line_of_sight";
-    case ContactMethod::along_line_of_sight:
-      return "along_line_of_sight";
-    case ContactMethod::original_farthest_pair:
-      return "original_farthest_pair";
-  }
-  return "across_line_of_sight";
-}
+namespace {
+constexpr EnumNames<ContactMethod, 3> kMethodNames{
+    {{{ContactMethod::across_line_of_sight, "across_line_of_sight"},
+      {ContactMethod::along_line_of_sight, "along_line_of_sight"},
+      {ContactMethod::original_farthest_pair, "original_farthest_pair"}}},
+    "contact method"};
+}  // namespace
 
-ContactMethod contact_method_from_string(const std::string& name) {
-  if (name == "across_line_of_sight") return ContactMethod::across_line_of_sight;
-  if (name == "along_line_of_sight") return ContactMethod::along_line_of_sight;
-  if (name == "original_farthest_pair") return ContactMethod::original_farthest_pair;
-  throw std::invalid_argument("unknown contact method '" + name +
-                              "' (expected across_line_of_sight, along_line_of_sight or original_farthest_pair)");
-}
+std::string to_string(ContactMethod method) { return kMethodNames.name(method); }
+ContactMethod contact_method_from_string(const std::string& name) { return kMethodNames.parse(name); }
 
 namespace {
 

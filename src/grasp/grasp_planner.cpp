@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/enum_names.h"
 #include "core/stopwatch.h"
 #include "geometry/euler.h"
 #include "grasp/mirror.h"
@@ -11,19 +12,13 @@
 namespace swoop {
 
 std::string to_string(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::ok:
-      return "ok";
-    case PlanStatus::too_few_points:
-      return "too_few_points";
-    case PlanStatus::degenerate_axes:
-      return "degenerate_axes";
-    case PlanStatus::no_contacts:
-      return "no_contacts";
-    case PlanStatus::too_wide:
-      return "too_wide";
-  }
-  return "unknown";
+  static constexpr EnumNames<PlanStatus, 5> kStatusNames{{{{PlanStatus::ok, "ok"},
+                                                           {PlanStatus::too_few_points, "too_few_points"},
+                                                           {PlanStatus::degenerate_axes, "degenerate_axes"},
+                                                           {PlanStatus::no_contacts, "no_contacts"},
+                                                           {PlanStatus::too_wide, "too_wide"}}},
+                                                         "plan status"};
+  return kStatusNames.name(status);
 }
 
 double original_grasp_yaw_deg(const Eigen::Vector2d& first_px, const Eigen::Vector2d& second_px) {

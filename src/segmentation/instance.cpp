@@ -2,30 +2,20 @@
 
 #include <stdexcept>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
-std::string to_string(TargetPolicy policy) {
-  switch (policy) {
-    case TargetPolicy::first:
-      return "first";
-    case TargetPolicy::highest_score:
-      return "highest_score";
-    case TargetPolicy::nearest:
-      return "nearest";
-    case TargetPolicy::largest:
-      return "largest";
-  }
-  return "highest_score";
-}
+namespace {
+constexpr EnumNames<TargetPolicy, 4> kPolicyNames{{{{TargetPolicy::first, "first"},
+                                                    {TargetPolicy::highest_score, "highest_score"},
+                                                    {TargetPolicy::nearest, "nearest"},
+                                                    {TargetPolicy::largest, "largest"}}},
+                                                  "target policy"};
+}  // namespace
 
-TargetPolicy target_policy_from_string(const std::string& name) {
-  for (TargetPolicy p :
-       {TargetPolicy::first, TargetPolicy::highest_score, TargetPolicy::nearest, TargetPolicy::largest}) {
-    if (to_string(p) == name) return p;
-  }
-  throw std::invalid_argument("unknown target policy '" + name +
-                              "' (expected first, highest_score, nearest or largest)");
-}
+std::string to_string(TargetPolicy policy) { return kPolicyNames.name(policy); }
+TargetPolicy target_policy_from_string(const std::string& name) { return kPolicyNames.parse(name); }
 
 namespace {
 
