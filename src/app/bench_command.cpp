@@ -112,7 +112,7 @@ void bench_contacts(const std::string& data_dir, int repeat, Comparison& contact
     per_cloud.push_back({{"cloud", file.name},
                          {"points", plan.object_cloud.size()},
                          {"candidates", plan.candidates.size()},
-                         {"closing_axis_median_ms", median(ours)},
+                         {"across_line_of_sight_median_ms", median(ours)},
                          {"original_pair_search_median_ms", median(original)},
                          {"whole_plan_ms", plan.timings.total_ms}});
   }
