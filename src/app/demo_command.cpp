@@ -11,6 +11,7 @@
 #include "grasp/grasp_planner.h"
 #include "io/cloud_io.h"
 #include "io/image_io.h"
+#include "segmentation/geometric_segmenter.h"
 #include "sim/synthetic_scene.h"
 
 namespace swoop::app {
@@ -27,6 +28,22 @@ struct DemoOptions {
 void print_vector(const char* label, const Eigen::Vector3d& v) {
   std::cout << "  " << std::left << std::setw(26) << label << std::right << std::fixed << std::setprecision(4)
             << std::setw(9) << v.x() << std::setw(9) << v.y() << std::setw(9) << v.z() << "  m\n";
+}
+
+// The same frame without the rendered mask: the geometric segmenter finds the bottle.
+void print_segmented_plan(const SyntheticFrame& frame, const GraspPlanner& planner) {
+  const auto instances = GeometricSegmenter(frame.intrinsics).segment(frame.depth);
+  const auto target = select_target(instances, "", TargetPolicy::highest_score);
+  if (!target) {
+    std::cout << "  geometric segmenter       found no object\n";
+    return;
+  }
+  const cv::Mat& mask = instances[*target].mask;
+  const double iou = static_cast<double>(cv::countNonZero(mask & frame.mask)) / cv::countNonZero(mask | frame.mask);
+  const GraspPlan plan = planner.plan(frame.depth, mask, frame.color_bgr, frame.pose);
+  std::cout << "  geometric segmenter       " << instances.size() << " instance(s), IoU with the truth "
+            << std::setprecision(3) << iou << ", plan " << to_string(plan.status) << "\n";
+  print_vector("  error on its mask", plan.target_world.metres - frame.bottle_center_world.metres);
 }
 
 void run_demo(const DemoOptions& o) {
@@ -61,6 +78,7 @@ void run_demo(const DemoOptions& o) {
   std::cout << "  points masked/voxel/radius " << plan.counts.masked << " / " << plan.counts.after_voxel << " / "
             << plan.counts.after_radius << ", candidates " << plan.counts.candidates << "\n";
   std::cout << "  planning time             " << std::setprecision(3) << plan.timings.total_ms << " ms\n";
+  print_segmented_plan(frame, planner);
   std::cout << "  wrote " << base << "_{color,depth,mask,overlay}.png, _cloud.ply, _plan.json\n";
   if (!o.quiet_json) std::cout << to_json(plan).dump(2) << "\n";
 }
