@@ -15,7 +15,7 @@ option(SWOOP_BUILD_BENCH "Build the benchmarks" ON)
 option(SWOOP_FUZZ "Build the libFuzzer targets (needs clang++)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 find_package(Open3D REQUIRED)  # 0.16.1 in Debian 12; its config rejects version requests
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

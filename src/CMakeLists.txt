@@ -21,8 +21,9 @@ find_library(ZSTD_LIBRARY zstd REQUIRED)
 swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/color_codec.cpp)
 target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE opencv_imgcodecs ${ZSTD_LIBRARY})
 
-swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp)
-target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core)
+swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp
+              segmentation/mask_rcnn_segmenter.cpp)
+target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core opencv_dnn PRIVATE opencv_imgproc)
 
 swoop_library(sim sim/synthetic_scene.cpp)
 target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core)

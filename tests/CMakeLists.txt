@@ -24,6 +24,7 @@ swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/clou
            LIBS swoop_io swoop_sim)
 swoop_test(codec_tests SOURCES codec/depth_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs)
 swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentation/geometric_segmenter_test.cpp
+           segmentation/mask_rcnn_segmenter_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc)
 swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp LIBS swoop_sim swoop_cloud)
 swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim nlohmann_json::nlohmann_json)

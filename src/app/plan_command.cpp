@@ -12,6 +12,7 @@
 #include "io/image_io.h"
 #include "io/json_config.h"
 #include "segmentation/geometric_segmenter.h"
+#include "segmentation/mask_rcnn_segmenter.h"
 
 namespace swoop::app {
 
@@ -19,7 +20,8 @@ namespace {
 
 struct PlanOptions {
   std::string color, depth, mask, intrinsics, cloud, pose, config, output, save_cloud, save_overlay;
-  std::string segmenter, target_policy = "highest_score";
+  std::string segmenter, target_policy = "highest_score", target_class, maskrcnn_graph, maskrcnn_weights;
+  std::string compute = "cpu";
   std::vector<double> pose_values;
   bool flipped = false;
 };
@@ -49,19 +51,38 @@ nlohmann::json to_json(const std::vector<Instance>& instances, std::size_t targe
                     {"pixels", cv::countNonZero(i.mask)},
                     {"median_depth_m", i.median_depth_m}});
   }
-  return {{"backend", "geometric"}, {"instances", list}, {"target_index", target}};
+  return {{"instances", list}, {"target_index", target}};
 }
 
-// The target's mask from the geometric segmenter (the only weight-free backend so far).
-cv::Mat segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
-                       std::vector<Instance>& instances, nlohmann::json& report) {
-  if (o.segmenter != "geometric") {
-    throw Error(ErrorCode::invalid_argument, "unknown segmenter '" + o.segmenter + "' (expected geometric)");
+std::vector<Instance> run_segmenter(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
+                                    const cv::Mat& color) {
+  if (o.segmenter == "geometric") return GeometricSegmenter(intrinsics).segment(depth);
+  if (o.segmenter != "maskrcnn") {
+    throw Error(ErrorCode::invalid_argument,
+                "unknown segmenter '" + o.segmenter + "' (expected geometric or maskrcnn)");
   }
-  instances = GeometricSegmenter(intrinsics).segment(depth);
-  const auto target = select_target(instances, "", target_policy_from_string(o.target_policy));
-  if (!target) throw Error(ErrorCode::empty_mask, o.depth + ": the geometric segmenter found no object");
+  if (color.empty()) throw Error(ErrorCode::invalid_argument, "--segment maskrcnn needs --color");
+  if (o.maskrcnn_graph.empty()) throw Error(ErrorCode::invalid_argument, "--segment maskrcnn needs --maskrcnn-graph");
+  MaskRcnnConfig config;
+  config.graph_path = o.maskrcnn_graph;
+  config.weights_path = o.maskrcnn_weights;
+  config.compute = o.compute;
+  std::vector<Instance> instances = MaskRcnnSegmenter(config).segment(color);
+  assign_median_depth(instances, depth, intrinsics.depth_scale_m_per_unit);
+  return instances;
+}
+
+// The target's mask from the chosen segmenter, and a report of every instance it found.
+cv::Mat segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
+                       const cv::Mat& color, std::vector<Instance>& instances, nlohmann::json& report) {
+  instances = run_segmenter(o, intrinsics, depth, color);
+  const auto target = select_target(instances, o.target_class, target_policy_from_string(o.target_policy));
+  if (!target) {
+    throw Error(ErrorCode::empty_mask, o.depth + ": the " + o.segmenter + " segmenter found no " +
+                                           (o.target_class.empty() ? "object" : o.target_class));
+  }
   report = to_json(instances, *target);
+  report["backend"] = o.segmenter;
   return instances[*target].mask;
 }
 
@@ -86,8 +107,9 @@ void run_plan(const PlanOptions& o) {
                   "give --cloud FILE, or --depth, --intrinsics and one of --mask or --segment (and --color)");
     }
     depth = read_depth_image(o.depth);
-    mask = o.mask.empty() ? segment_target(o, intrinsics, depth, instances, segmentation) : read_mask_image(o.mask);
     if (!o.color.empty()) color = read_color_image(o.color);
+    mask =
+        o.mask.empty() ? segment_target(o, intrinsics, depth, color, instances, segmentation) : read_mask_image(o.mask);
     plan = planner.plan(depth, mask, color, pose);
   }
 
@@ -114,7 +136,12 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mask", options->mask, "object mask (non-zero on the object)");
   cmd->add_option("--intrinsics", options->intrinsics,
                   "camera intrinsics JSON (Open3D layout or named fields); default: the D455 of the original");
-  cmd->add_option("--segment", options->segmenter, "find the object instead of reading --mask: geometric");
+  cmd->add_option("--segment", options->segmenter, "find the object instead of reading --mask: geometric or maskrcnn");
+  cmd->add_option("--target-class", options->target_class,
+                  "plan on an instance of this class (COCO name for maskrcnn; any when empty)");
+  cmd->add_option("--maskrcnn-graph", options->maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (.pbtxt)");
+  cmd->add_option("--maskrcnn-weights", options->maskrcnn_weights, "its frozen graph (frozen_inference_graph.pb)");
+  cmd->add_option("--compute", options->compute, "where Mask R-CNN runs: cpu, opencl or cuda")->capture_default_str();
   cmd->add_option("--target-policy", options->target_policy,
                   "which instance --segment plans on: highest_score, nearest, largest or first")
       ->capture_default_str();

@@ -12,6 +12,7 @@
 #include "io/json_config.h"
 #include "sim/synthetic_scene.h"
 #include "support/test_data.h"
+#include "support/tiny_mask_rcnn.h"
 
 namespace swoop {
 namespace {
@@ -47,8 +48,9 @@ std::size_t lines(const std::string& text) {
 struct FrameFiles {
   fs::path dir;
   std::string color, depth, mask, intrinsics;
-  std::string args() const {
-    return "--color " + color + " --depth " + depth + " --mask " + mask + " --intrinsics " + intrinsics;
+  std::string args() const { return args_without_mask() + " --mask " + mask; }
+  std::string args_without_mask() const {
+    return "--color " + color + " --depth " + depth + " --intrinsics " + intrinsics;
   }
 };
 
@@ -132,6 +134,29 @@ TEST(SwoopPlan, GeometricSegmenterFindsTheObjectWithoutAMask) {
   EXPECT_TRUE(fs::exists(overlay));
 }
 
+TEST(SwoopPlan, MaskRcnnBackendWithTheTinyModel) {
+  const FrameFiles files = write_synthetic_frame("cli_maskrcnn");
+  // Paint the bottle red, the colour the tiny model "detects", with a prior box around the image centre.
+  const SyntheticFrame f = render_bottle_scene();
+  cv::Mat color = f.color_bgr.clone();
+  color.setTo(cv::Scalar(0, 0, 255), f.mask);
+  write_image(files.color, color);
+  const std::string graph = (files.dir / "tiny.pbtxt").string();
+  std::ofstream(graph) << test::tiny_mask_rcnn_graph(90, 43, 120, 120.0);
+  const CliRun run = swoop("plan " + files.args_without_mask() +
+                           " --segment maskrcnn --target-class bottle --maskrcnn-graph " + graph);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto plan = nlohmann::json::parse(run.out);
+  EXPECT_EQ(plan["segmentation"]["backend"], "maskrcnn");
+  EXPECT_EQ(plan["segmentation"]["instances"][0]["class_name"], "bottle");
+  EXPECT_EQ(plan["status"], "ok") << plan["reason"];
+  // A 15x15 mask blown up to the box loses the bottle's edges: the width comes out a little short.
+  EXPECT_NEAR(plan["grasp_width_m"].get<double>(), 0.065, 0.015);
+  expect_one_line_error(swoop("plan " + files.args_without_mask() +
+                              " --segment maskrcnn --target-class teddy\\ bear --maskrcnn-graph " + graph),
+                        "found no teddy bear");
+}
+
 TEST(SwoopPlanErrors, SegmenterThatFindsNothing) {
   const FrameFiles files = write_synthetic_frame("cli_segment_none");
   write_image(files.depth, cv::Mat::zeros(480, 640, CV_16UC1));
@@ -140,7 +165,9 @@ TEST(SwoopPlanErrors, SegmenterThatFindsNothing) {
       "found no object");
   expect_one_line_error(
       swoop("plan --depth " + files.depth + " --intrinsics " + files.intrinsics + " --segment maskrcnn"),
-      "unknown segmenter");
+      "needs --color");
+  expect_one_line_error(swoop("plan --depth " + files.depth + " --intrinsics " + files.intrinsics + " --segment magic"),
+                        "unknown segmenter");
   expect_one_line_error(swoop("plan --depth " + files.depth + " --intrinsics " + files.intrinsics + " --mask " +
                               files.mask + " --segment geometric"),
                         "one of --mask or --segment");
