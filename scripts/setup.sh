@@ -9,6 +9,7 @@ packages=(
   libopencv-dev
   libopen3d-dev
   nlohmann-json3-dev libcli11-dev libzstd-dev
+  libprotobuf-dev protobuf-compiler
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )

@@ -21,6 +21,15 @@ find_library(ZSTD_LIBRARY zstd REQUIRED)
 swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/color_codec.cpp)
 target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE opencv_imgcodecs ${ZSTD_LIBRARY})
 
+# The links to the other processes: the bridge's Vision.Detection, byte-compatible with the original.
+find_package(Protobuf REQUIRED)
+protobuf_generate_cpp(VISION_PROTO_SRCS VISION_PROTO_HDRS transport/proto/vision_detection.proto)
+add_library(swoop_vision_proto STATIC ${VISION_PROTO_SRCS})
+target_include_directories(swoop_vision_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(swoop_vision_proto PUBLIC protobuf::libprotobuf)
+swoop_library(transport transport/detection_message.cpp)
+target_link_libraries(swoop_transport PUBLIC swoop_geometry PRIVATE swoop_vision_proto)
+
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp
               segmentation/mask_rcnn_segmenter.cpp)
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core opencv_dnn PRIVATE opencv_imgproc)
