@@ -23,12 +23,13 @@ target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE opencv_i
 
 # The links to the other processes: the bridge's Vision.Detection, byte-compatible with the original.
 find_package(Protobuf REQUIRED)
-protobuf_generate_cpp(VISION_PROTO_SRCS VISION_PROTO_HDRS transport/proto/vision_detection.proto)
-add_library(swoop_vision_proto STATIC ${VISION_PROTO_SRCS})
-target_include_directories(swoop_vision_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(swoop_vision_proto PUBLIC protobuf::libprotobuf)
-swoop_library(transport transport/detection_message.cpp)
-target_link_libraries(swoop_transport PUBLIC swoop_geometry PRIVATE swoop_vision_proto)
+protobuf_generate_cpp(WIRE_PROTO_SRCS WIRE_PROTO_HDRS transport/proto/vision_detection.proto
+                      transport/proto/frame_header.proto)
+add_library(swoop_wire_proto STATIC ${WIRE_PROTO_SRCS})
+target_include_directories(swoop_wire_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(swoop_wire_proto PUBLIC protobuf::libprotobuf)
+swoop_library(transport transport/detection_message.cpp transport/frame_message.cpp)
+target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto)
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp
               segmentation/mask_rcnn_segmenter.cpp)

@@ -1,0 +1,54 @@
+#pragma once
+// The native frame message: a Protobuf header (protocol version, sequence
+// number, capture and send times, intrinsics and depth scale, codecs and
+// payload sizes), then the colour payload, then the depth payload. The receiver
+// checks the header against the payloads before it decodes anything.
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "codec/depth_codec.h"
+#include "geometry/camera_intrinsics.h"
+
+namespace swoop {
+
+constexpr std::uint32_t kFrameProtocolVersion = 1;
+
+struct FrameTimes {
+  std::int64_t capture_ns = 0;  // system clock, nanoseconds since the epoch
+  std::int64_t send_ns = 0;
+};
+
+struct FrameMessage {
+  std::string header;  // serialised swoop.wire.FrameHeader
+  std::vector<std::uint8_t> color;
+  std::vector<std::uint8_t> depth;
+};
+
+struct FrameOptions {
+  DepthCodec depth_codec = DepthCodec::rvl_zstd;
+  int jpeg_quality = 95;
+};
+
+// color_bgr: CV_8UC3 and depth: CV_16UC1, both at the intrinsics' size.
+FrameMessage encode_frame(const cv::Mat& color_bgr, const cv::Mat& depth, const CameraIntrinsics& intrinsics,
+                          std::uint64_t sequence, const FrameTimes& times, const FrameOptions& options = {});
+
+struct DecodedFrame {
+  std::uint64_t sequence = 0;
+  FrameTimes times;
+  CameraIntrinsics intrinsics;
+  DepthCodec depth_codec = DepthCodec::rvl_zstd;
+  cv::Mat color_bgr;
+  cv::Mat depth;
+};
+
+// Throws swoop::Error: corrupt_payload (not a header, another protocol version, unknown codec, payload sizes
+// or image sizes that disagree with the header, invalid intrinsics), oversized_payload, truncated_payload.
+DecodedFrame decode_frame(std::span<const std::uint8_t> header, std::span<const std::uint8_t> color,
+                          std::span<const std::uint8_t> depth, const DecodeLimits& limits = {});
+
+}  // namespace swoop
