@@ -7,14 +7,18 @@ bash scripts/setup.sh
 seconds="${FUZZ_SECONDS:-30}"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSWOOP_FUZZ=ON -DSWOOP_BUILD_TESTS=OFF -DSWOOP_BUILD_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j "$(nproc)" --target fuzz_depth_decoders fuzz_color_decoder
-for target in fuzz_depth_decoders fuzz_color_decoder; do
+cmake --build build-fuzz -j "$(nproc)" --target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages
+for target in fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages; do
   corpus="build-fuzz/corpus/$target"
+  log="build-fuzz/$target.log"
   mkdir -p "$corpus"
   echo "fuzz: $target for ${seconds}s"
-  "build-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -print_final_stats=1 "$corpus" 2>&1 |
-    grep -E "^(stat::number_of_executed_units|==|SUMMARY|.*ERROR)" || true
-  # libFuzzer exits non-zero on a finding; pipefail would hide it behind grep, so check again.
-  "build-fuzz/tests/fuzz/$target" -runs=0 "$corpus" >/dev/null 2>&1
+  if ! "build-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix=build-fuzz/ "$corpus" >"$log" 2>&1; then
+    grep -E "ERROR|SUMMARY|==[0-9]+==" "$log" | head -40
+    echo "fuzz: $target found a crash; the input is in build-fuzz/ (crash-* or leak-*)"
+    exit 1
+  fi
+  grep -E "^stat::number_of_executed_units" "$log"
 done
 echo "fuzz: no crash found"
