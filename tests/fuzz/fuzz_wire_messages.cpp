@@ -1,4 +1,4 @@
-// libFuzzer target: the bridge's Detection decoders and the native frame header
+// libFuzzer target: the bridge's Detection decoders, the imagezmq header and the native frame header
 // on arbitrary bytes (see fuzz_depth_decoders.cpp). The first byte splits the
 // input between the header and two payloads, so all three get exercised.
 
@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "transport/detection_message.h"
 #include "transport/frame_message.h"
+#include "transport/imagezmq_message.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> all(data, size);
@@ -17,6 +18,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     swoop::decode_reply(all);
+  } catch (const swoop::Error&) {
+  }
+  try {
+    const auto header = swoop::parse_imagezmq_header(std::string(reinterpret_cast<const char*>(data), size));
+    if (header.is_raw_image()) swoop::imagezmq_image_bytes(header);
   } catch (const swoop::Error&) {
   }
   if (size < 2) return 0;
