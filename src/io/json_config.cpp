@@ -155,6 +155,8 @@ json read_json_file(const std::string& path) {
     return json::parse(in);
   } catch (const json::parse_error& e) {
     throw Error(ErrorCode::malformed_json, path + ": malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const json::exception& e) {  // out_of_range: a number beyond double, such as 1e999
+    throw Error(ErrorCode::malformed_json, path + ": malformed JSON (" + e.what() + ")");
   }
 }
 

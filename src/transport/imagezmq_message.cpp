@@ -39,7 +39,7 @@ ImagezmqHeader parse_imagezmq_header(const std::string& frame) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(frame);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {  // parse_error, and out_of_range for numbers like 1e999
     throw Error(ErrorCode::corrupt_payload, "imagezmq header is not JSON");
   }
   if (!j.is_object() || !j.contains("msg")) throw Error(ErrorCode::corrupt_payload, "imagezmq header lacks \"msg\"");

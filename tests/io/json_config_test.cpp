@@ -60,6 +60,8 @@ TEST(IntrinsicsJson, BadFilesGiveNamedErrors) {
   const auto broken = write(dir, "broken.json", R"({"width": 640, "height": )");
   EXPECT_EQ(test::error_code_of([&] { load_intrinsics(broken); }, &message), ErrorCode::malformed_json);
   EXPECT_NE(message.find("broken.json"), std::string::npos);
+  const auto huge = write(dir, "huge.json", R"({"width": 1e999})");
+  EXPECT_EQ(test::error_code_of([&] { load_intrinsics(huge); }), ErrorCode::malformed_json);
   const auto missing = write(dir, "missing.json", R"({"width": 640, "height": 480, "fx": 500})");
   EXPECT_EQ(test::error_code_of([&] { load_intrinsics(missing); }, &message), ErrorCode::invalid_config);
   EXPECT_NE(message.find("'fy'"), std::string::npos);

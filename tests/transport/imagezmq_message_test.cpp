@@ -33,6 +33,9 @@ TEST(ImagezmqMessage, BadHeadersAreNamedErrors) {
     EXPECT_EQ(test::error_code_of([&] { parse_imagezmq_header(bad); }), ErrorCode::corrupt_payload) << bad;
   }
   EXPECT_EQ(test::error_code_of([] { parse_imagezmq_header(std::string(5000, ' ')); }), ErrorCode::oversized_payload);
+  // Found by the fuzzer: a number beyond double throws out_of_range inside the JSON parser, not parse_error.
+  EXPECT_EQ(test::error_code_of([] { parse_imagezmq_header(std::string(400, '2')); }), ErrorCode::corrupt_payload);
+  EXPECT_EQ(test::error_code_of([] { parse_imagezmq_header(R"({"msg": 1e999})"); }), ErrorCode::corrupt_payload);
   EXPECT_EQ(test::error_code_of(
                 [] { imagezmq_image_bytes(parse_imagezmq_header(R"({"msg":"x","dtype":"complex","shape":[2]})")); }),
             ErrorCode::corrupt_payload);
