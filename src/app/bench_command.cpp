@@ -104,7 +104,9 @@ void bench_contacts(const std::string& data_dir, int repeat, Comparison& contact
     const GraspPlan plan = planner.plan(read_point_cloud(file.path, true), DronePose{});
     if (plan.candidates.size() < 2) continue;
     const ClosingAxis axis = line_of_sight_closing_axis(plan.fused_axes, true);
-    const auto ours = runs(repeat, [&] { return contacts_along_axis(plan.fused_cloud, plan.candidates, axis)->first; });
+    // As the planner does it: across the line of sight, over the seen candidates.
+    const auto seen = seen_candidates(plan.candidates, plan.object_cloud.size());
+    const auto ours = runs(repeat, [&] { return contacts_along_axis(plan.fused_cloud, seen, axis)->first; });
     const auto original =
         runs(repeat, [&] { return contacts_original_farthest_pair(plan.fused_cloud, plan.candidates)->first; });
     append(contacts.ours, ours);

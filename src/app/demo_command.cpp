@@ -39,7 +39,7 @@ void print_segmented_plan(const SyntheticFrame& frame, const GraspPlanner& plann
     return;
   }
   const cv::Mat& mask = instances[*target].mask;
-  const double iou = static_cast<double>(cv::countNonZero(mask & frame.mask)) / cv::countNonZero(mask | frame.mask);
+  const double iou = mask_iou(mask, frame.mask);
   const GraspPlan plan = planner.plan(frame.depth, mask, frame.color_bgr, frame.pose);
   std::cout << "  geometric segmenter       " << instances.size() << " instance(s), IoU with the truth "
             << std::setprecision(3) << iou << ", plan " << to_string(plan.status) << "\n";

@@ -27,4 +27,13 @@ Eigen::Vector3d centroid(const PointCloud& cloud) {
   return cloud.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(cloud.size()));
 }
 
+Bounds bounds(const PointCloud& cloud) {
+  Bounds b{cloud.points_m.front(), cloud.points_m.front()};
+  for (const auto& p : cloud.points_m) {
+    b.min_m = b.min_m.cwiseMin(p);
+    b.max_m = b.max_m.cwiseMax(p);
+  }
+  return b;
+}
+
 }  // namespace swoop

@@ -27,4 +27,11 @@ PointCloud select(const PointCloud& cloud, const std::vector<std::size_t>& indic
 
 Eigen::Vector3d centroid(const PointCloud& cloud);
 
+struct Bounds {
+  Eigen::Vector3d min_m;
+  Eigen::Vector3d max_m;
+};
+// Axis-aligned bounds of a non-empty cloud.
+Bounds bounds(const PointCloud& cloud);
+
 }  // namespace swoop

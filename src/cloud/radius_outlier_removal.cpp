@@ -14,26 +14,9 @@ namespace {
 // point lies in its own cell or one of the 26 around it.
 class CellGrid {
  public:
-  CellGrid(const PointCloud& cloud, double cell_m)
-      : cell_m_(cell_m), origin_(padded_origin(cloud, cell_m)), table_(dims(cloud, cell_m, origin_), cloud.size()) {
-    bucket(cloud);
-  }
+  CellGrid(const PointCloud& cloud, double cell_m) : CellGrid(cloud, cell_m, bounds(cloud)) {}
 
   const Eigen::Vector3i& cell_of(std::size_t i) const { return cells_[i]; }
-
-  // One cell of margin keeps the neighbour cells of border points non-negative.
-  static Eigen::Vector3d padded_origin(const PointCloud& cloud, double cell_m) {
-    Eigen::Vector3d lo = cloud.points_m.front();
-    for (const auto& p : cloud.points_m) lo = lo.cwiseMin(p);
-    return lo - Eigen::Vector3d::Constant(cell_m);
-  }
-
-  static Eigen::Vector3i dims(const PointCloud& cloud, double cell_m, const Eigen::Vector3d& origin) {
-    Eigen::Vector3d hi = cloud.points_m.front();
-    for (const auto& p : cloud.points_m) hi = hi.cwiseMax(p);
-    detail::require_grid_fits(hi - origin, cell_m, "radius");
-    return detail::grid_dims(hi - origin, cell_m);
-  }
 
   // Calls visit(point) for the points of a cell until it returns false; returns false if stopped.
   template <class Visit>
@@ -47,6 +30,18 @@ class CellGrid {
   }
 
  private:
+  // One cell of margin keeps the neighbour cells of border points non-negative.
+  CellGrid(const PointCloud& cloud, double cell_m, const Bounds& b)
+      : cell_m_(cell_m), origin_(b.min_m - Eigen::Vector3d::Constant(cell_m)), table_(dims(b, cell_m), cloud.size()) {
+    bucket(cloud);
+  }
+
+  static Eigen::Vector3i dims(const Bounds& b, double cell_m) {
+    const Eigen::Vector3d extent = b.max_m - b.min_m + Eigen::Vector3d::Constant(cell_m);
+    detail::require_grid_fits(extent, cell_m, "radius");
+    return detail::grid_dims(extent, cell_m);
+  }
+
   void bucket(const PointCloud& cloud) {
     std::vector<std::uint32_t> slot_of(cloud.size());
     std::vector<std::uint32_t> counts;

@@ -26,11 +26,7 @@ VoxelDownsample::VoxelDownsample(double voxel_size_m) : voxel_size_m_(voxel_size
 
 PointCloud VoxelDownsample::apply(const PointCloud& cloud) const {
   if (cloud.empty()) return {};
-  Eigen::Vector3d min_bound = cloud.points_m.front(), max_bound = min_bound;
-  for (const auto& p : cloud.points_m) {
-    min_bound = min_bound.cwiseMin(p);
-    max_bound = max_bound.cwiseMax(p);
-  }
+  const auto [min_bound, max_bound] = bounds(cloud);
   const Eigen::Vector3d half = Eigen::Vector3d::Constant(voxel_size_m_ * 0.5);
   const Eigen::Vector3d origin = min_bound - half;
   detail::require_grid_fits(max_bound + half - origin, voxel_size_m_, "voxel size");

@@ -46,6 +46,14 @@ ClosingAxis line_of_sight_closing_axis(const PrincipalAxes& fused, bool across) 
   return {fused.centroid_m, across ? Eigen::Vector3d(normal.cross(along).normalized()) : along};
 }
 
+std::vector<std::size_t> seen_candidates(const std::vector<std::size_t>& candidates, std::size_t seen_count) {
+  std::vector<std::size_t> seen;
+  for (std::size_t i : candidates) {
+    if (i < seen_count) seen.push_back(i);
+  }
+  return seen;
+}
+
 std::optional<ContactPair> contacts_along_axis(const PointCloud& cloud, const std::vector<std::size_t>& candidates,
                                                const ClosingAxis& axis) {
   if (candidates.size() < 2) return std::nullopt;

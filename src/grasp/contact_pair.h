@@ -46,6 +46,10 @@ struct ClosingAxis {
 // across the narrowest extent. `fused` is in the camera frame.
 ClosingAxis line_of_sight_closing_axis(const PrincipalAxes& fused, bool across);
 
+// The candidates the camera really saw: those before `seen_count` in a cloud that is
+// the seen points followed by their half-turn copy.
+std::vector<std::size_t> seen_candidates(const std::vector<std::size_t>& candidates, std::size_t seen_count);
+
 // The first and last candidates along the closing direction; nullopt when
 // fewer than two candidates are given.
 std::optional<ContactPair> contacts_along_axis(const PointCloud& cloud, const std::vector<std::size_t>& candidates,

@@ -2,17 +2,17 @@
 
 namespace swoop {
 
-namespace {
+nlohmann::json json_vector(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+namespace {
 
 nlohmann::json contacts_json(const GraspPlan& plan) {
   if (!plan.contacts) return nullptr;
   const ContactPair& c = *plan.contacts;
-  nlohmann::json j = {{"camera_m", {vec(c.first_m), vec(c.second_m)}},
-                      {"closing_direction_camera", vec(c.closing_direction)}};
+  nlohmann::json j = {{"camera_m", {json_vector(c.first_m), json_vector(c.second_m)}},
+                      {"closing_direction_camera", json_vector(c.closing_direction)}};
   if (plan.contacts_world) {
-    j["world_m"] = {vec(plan.contacts_world->first.metres), vec(plan.contacts_world->second.metres)};
+    j["world_m"] = {json_vector(plan.contacts_world->first.metres), json_vector(plan.contacts_world->second.metres)};
   }
   return j;
 }
@@ -20,24 +20,24 @@ nlohmann::json contacts_json(const GraspPlan& plan) {
 }  // namespace
 
 nlohmann::json to_json(const PrincipalAxes& axes) {
-  return {{"centroid_m", vec(axes.centroid_m)},
-          {"axes", {vec(axes.axes.col(0)), vec(axes.axes.col(1)), vec(axes.axes.col(2))}},
-          {"extents_m", vec(axes.extents_m)},
-          {"box_center_m", vec(axes.box_center_m)}};
+  return {{"centroid_m", json_vector(axes.centroid_m)},
+          {"axes", {json_vector(axes.axes.col(0)), json_vector(axes.axes.col(1)), json_vector(axes.axes.col(2))}},
+          {"extents_m", json_vector(axes.extents_m)},
+          {"box_center_m", json_vector(axes.box_center_m)}};
 }
 
 nlohmann::json to_json(const GraspPlan& plan) {
   nlohmann::json candidates = nlohmann::json::array();
-  for (std::size_t i : plan.candidates) candidates.push_back(vec(plan.fused_cloud.points_m[i]));
+  for (std::size_t i : plan.candidates) candidates.push_back(json_vector(plan.fused_cloud.points_m[i]));
   const StageTimings& t = plan.timings;
   const PointCounts& n = plan.counts;
   return {
       {"status", to_string(plan.status)},
       {"reason", plan.reason},
       {"target",
-       {{"camera_m", vec(plan.target_camera.metres)},
-        {"body_m", vec(plan.target_body.metres)},
-        {"world_m", vec(plan.target_world.metres)}}},
+       {{"camera_m", json_vector(plan.target_camera.metres)},
+        {"body_m", json_vector(plan.target_body.metres)},
+        {"world_m", json_vector(plan.target_world.metres)}}},
       {"visible_axes", to_json(plan.visible_axes)},
       {"fused_axes", to_json(plan.fused_axes)},
       {"candidates_camera_m", candidates},

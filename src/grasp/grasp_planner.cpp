@@ -113,10 +113,7 @@ void GraspPlanner::plan_contacts(GraspPlan& plan, const T_world_camera& world_fr
     const bool across = g.contact_method == ContactMethod::across_line_of_sight;
     const ClosingAxis axis = line_of_sight_closing_axis(plan.fused_axes, across);
     // Across the line of sight both fingers land on the seen side, so only seen points are trusted there.
-    std::vector<std::size_t> seen;
-    for (std::size_t i : plan.candidates) {
-      if (i < plan.object_cloud.size()) seen.push_back(i);
-    }
+    const std::vector<std::size_t> seen = seen_candidates(plan.candidates, plan.object_cloud.size());
     plan.contacts = contacts_along_axis(plan.fused_cloud, across && seen.size() >= 2 ? seen : plan.candidates, axis);
   }
   plan.timings.contacts_ms = contacts_watch.elapsed_ms();

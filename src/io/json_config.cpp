@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "grasp/grasp_json.h"
 
 namespace swoop {
 
@@ -143,8 +144,6 @@ void read_pose_convention_section(const json& j, PoseConvention& p, const std::s
   }
 }
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-
 }  // namespace
 
 json read_json_file(const std::string& path) {
@@ -229,7 +228,7 @@ PlannerConfig load_planner_config(const std::string& path) {
 
 json to_json(const PlannerConfig& c) {
   json axis_map = json::array();
-  for (int r = 0; r < 3; ++r) axis_map.push_back(vec(c.mounting.axis_map.row(r).transpose()));
+  for (int r = 0; r < 3; ++r) axis_map.push_back(json_vector(c.mounting.axis_map.row(r).transpose()));
   const EulerXYZ& rot = c.mounting.rotation;
   return {{"cloud",
            {{"min_depth_m", c.cloud.depth_range.min_m},
@@ -248,7 +247,7 @@ json to_json(const PlannerConfig& c) {
            {{"axis_map", axis_map},
             {"rotation_deg",
              {radians_to_degrees(rot.roll_rad), radians_to_degrees(rot.pitch_rad), radians_to_degrees(rot.yaw_rad)}},
-            {"translation_m", vec(c.mounting.translation_m)},
+            {"translation_m", json_vector(c.mounting.translation_m)},
             {"rotation_convention", to_string(c.mounting.convention)}}},
           {"pose_convention",
            {{"negate_pitch", c.pose_convention.negate_pitch},

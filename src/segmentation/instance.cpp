@@ -36,6 +36,10 @@ bool better(const Instance& a, const Instance& b, TargetPolicy policy) {
 
 }  // namespace
 
+double mask_iou(const cv::Mat& a, const cv::Mat& b) {
+  return static_cast<double>(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
+}
+
 std::optional<std::size_t> select_target(const std::vector<Instance>& instances, const std::string& class_name,
                                          TargetPolicy policy) {
   std::optional<std::size_t> best;

@@ -27,6 +27,9 @@ enum class TargetPolicy {
 std::string to_string(TargetPolicy policy);
 TargetPolicy target_policy_from_string(const std::string& name);  // throws std::invalid_argument
 
+// Intersection over union of two binary masks (0 when both are empty).
+double mask_iou(const cv::Mat& a, const cv::Mat& b);
+
 // Index of the chosen instance among those of `class_name` (any class when empty); nullopt when none.
 std::optional<std::size_t> select_target(const std::vector<Instance>& instances, const std::string& class_name,
                                          TargetPolicy policy);

@@ -11,13 +11,9 @@
 namespace swoop {
 namespace {
 
-double iou(const cv::Mat& a, const cv::Mat& b) {
-  return static_cast<double>(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
-}
-
 double best_iou(const std::vector<Instance>& instances, const cv::Mat& truth) {
   double best = 0.0;
-  for (const Instance& i : instances) best = std::max(best, iou(i.mask, truth));
+  for (const Instance& i : instances) best = std::max(best, mask_iou(i.mask, truth));
   return best;
 }
 
@@ -26,7 +22,7 @@ TEST(GeometricSegmenter, FindsTheSyntheticBottleOnTheFloor) {
   const GeometricSegmenter segmenter(f.intrinsics);
   const auto instances = segmenter.segment(f.depth);
   ASSERT_EQ(instances.size(), 1u);
-  EXPECT_GT(iou(instances[0].mask, f.mask), 0.9);
+  EXPECT_GT(mask_iou(instances[0].mask, f.mask), 0.9);
   EXPECT_EQ(instances[0].class_name, "object");  // 22 cm tall
   EXPECT_NEAR(instances[0].median_depth_m, 1.36, 0.1);
   EXPECT_EQ(instances[0].box_px, cv::boundingRect(instances[0].mask));
@@ -65,7 +61,7 @@ TEST(GeometricSegmenter, NanAndOutOfRangeDepthIsIgnored) {
   metres(cv::Rect(0, 40, 640, 10)).setTo(99.0f);
   const auto instances = GeometricSegmenter(f.intrinsics).segment(metres);
   ASSERT_EQ(instances.size(), 1u);
-  EXPECT_GT(iou(instances[0].mask, f.mask), 0.9);
+  EXPECT_GT(mask_iou(instances[0].mask, f.mask), 0.9);
   EXPECT_TRUE(GeometricSegmenter(f.intrinsics).segment(cv::Mat::zeros(480, 640, CV_16UC1)).empty());
 }
 
@@ -91,7 +87,7 @@ TEST(GeometricSegmenter, RealFramesWithExactMasks) {
     if (files.set == "rgbd_6dof_graspnet") {  // one object in front, clutter far behind
       const auto target = select_target(instances, "", TargetPolicy::highest_score);
       ASSERT_TRUE(target);
-      EXPECT_GE(iou(instances[*target].mask, frame.mask), 0.8);
+      EXPECT_GE(mask_iou(instances[*target].mask, frame.mask), 0.8);
     }
     ++checked;
   }

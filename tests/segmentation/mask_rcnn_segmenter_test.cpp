@@ -12,10 +12,6 @@
 namespace swoop {
 namespace {
 
-double iou(const cv::Mat& a, const cv::Mat& b) {
-  return static_cast<double>(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
-}
-
 MaskRcnnConfig tiny_model(const std::string& name, int box_px = 32) {
   const auto dir = test::temp_dir(name);
   MaskRcnnConfig config;
@@ -47,7 +43,7 @@ TEST(MaskRcnn, TinyModelDetectsTheRedSquareAsABottle) {
   // mean(R - G) = 255 / 16 over the image, times 0.048.
   EXPECT_NEAR(bottle.score, 0.048 * 255.0 / 16.0, 1e-3);
   // The mask is the red part of the 32x32 prior box, resized from 15x15 and thresholded.
-  EXPECT_GT(iou(bottle.mask, truth), 0.7);
+  EXPECT_GT(mask_iou(bottle.mask, truth), 0.7);
   EXPECT_EQ(bottle.box_px, cv::boundingRect(bottle.mask));
   EXPECT_TRUE(bottle.box_px.x >= 16 && bottle.box_px.br().x <= 48);
 }
@@ -61,7 +57,7 @@ TEST(MaskRcnn, BoxesScaleFromTheNetworkInputToTheFrame) {
   const auto instances = MaskRcnnSegmenter(config).segment(large);
   ASSERT_EQ(instances.size(), 1u);
   EXPECT_EQ(instances[0].mask.size(), large.size());
-  EXPECT_GT(iou(instances[0].mask, truth), 0.7);
+  EXPECT_GT(mask_iou(instances[0].mask, truth), 0.7);
 }
 
 TEST(MaskRcnn, ScoreAndMaskThresholdsFilter) {
@@ -128,7 +124,7 @@ TEST(MaskRcnn, RealModelFindsTheMustardBottle) {
   const auto instances = MaskRcnnSegmenter(config).segment(frame.color_bgr);
   const auto bottle = select_target(instances, "bottle", TargetPolicy::highest_score);
   ASSERT_TRUE(bottle);
-  EXPECT_GT(iou(instances[*bottle].mask, frame.mask), 0.6);
+  EXPECT_GT(mask_iou(instances[*bottle].mask, frame.mask), 0.6);
 }
 
 }  // namespace

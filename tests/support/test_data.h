@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <random>
+#include <span>
 #include <string>
 
 #include "cloud/point_cloud.h"
@@ -41,6 +42,11 @@ inline PointCloud random_cloud(std::size_t n, std::uint32_t seed, double size_m 
                                 1.0 + (outlier ? far(rng) : inside(rng)));
   }
   return cloud;
+}
+
+// A string's bytes, as decoders take them.
+inline std::span<const std::uint8_t> bytes_of(const std::string& s) {
+  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
 }
 
 // The code of the swoop::Error that `f` throws (a test failure if it throws none);

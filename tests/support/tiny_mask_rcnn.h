@@ -59,7 +59,7 @@ inline std::string tiny_mask_rcnn_graph(int classes = 90, int class_id = 43, int
   g += const_node("gap/axes", tensor("dim { size: 2 }", "int_val: 1 int_val: 2", "DT_INT32"), "DT_INT32");
   g += "node { name: \"gap\" op: \"Mean\" input: \"image_tensor\" input: \"gap/axes\" "
        "attr { key: \"keep_dims\" value { b: true } } }\n";
-  // Scores: a zero-weight path would do for the boxes, but DetectionOutput needs real layers as inputs.
+  // Scores from the mean colour; DetectionOutput needs layers, not Const nodes, as inputs.
   g += const_node("conf/w", tensor("dim { size: 1 } dim { size: 1 } dim { size: 3 } dim { size: " + n + " }",
                                    floats(classes, class_id, score_gain, -score_gain)));
   g += conv_node("conf/conv", "gap", "conf/w", "VALID");

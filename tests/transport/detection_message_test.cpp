@@ -7,9 +7,7 @@
 namespace swoop {
 namespace {
 
-std::span<const std::uint8_t> bytes_of(const std::string& s) {
-  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
-}
+using test::bytes_of;
 
 std::string hex(const std::string& s) {
   static const char* digits = "0123456789abcdef";

@@ -9,9 +9,7 @@
 namespace swoop {
 namespace {
 
-std::span<const std::uint8_t> bytes_of(const std::string& s) {
-  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
-}
+using test::bytes_of;
 
 const SyntheticFrame& scene() {
   static const SyntheticFrame frame = render_bottle_scene();
