@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev
   libopencv-dev
   libopen3d-dev
-  nlohmann-json3-dev libcli11-dev libzstd-dev
+  nlohmann-json3-dev libcli11-dev libzstd-dev libzmq3-dev
   libprotobuf-dev protobuf-compiler
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev

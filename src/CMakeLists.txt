@@ -28,8 +28,12 @@ protobuf_generate_cpp(WIRE_PROTO_SRCS WIRE_PROTO_HDRS transport/proto/vision_det
 add_library(swoop_wire_proto STATIC ${WIRE_PROTO_SRCS})
 target_include_directories(swoop_wire_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(swoop_wire_proto PUBLIC protobuf::libprotobuf)
-swoop_library(transport transport/detection_message.cpp transport/frame_message.cpp transport/imagezmq_message.cpp)
-target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto nlohmann_json::nlohmann_json)
+find_library(ZMQ_LIBRARY zmq REQUIRED)
+swoop_library(transport transport/detection_message.cpp transport/frame_message.cpp transport/imagezmq_message.cpp
+              transport/zmq_socket.cpp transport/lazy_pirate.cpp transport/bridge_link.cpp transport/frame_link.cpp
+              transport/frame_recording.cpp)
+target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto ${ZMQ_LIBRARY}
+                      nlohmann_json::nlohmann_json)
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp
               segmentation/mask_rcnn_segmenter.cpp)

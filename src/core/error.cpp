@@ -28,6 +28,14 @@ const char* to_string(ErrorCode code) {
       return "corrupt_payload";
     case ErrorCode::oversized_payload:
       return "oversized_payload";
+    case ErrorCode::socket_error:
+      return "socket_error";
+    case ErrorCode::peer_timeout:
+      return "peer_timeout";
+    case ErrorCode::stale_data:
+      return "stale_data";
+    case ErrorCode::malformed_message:
+      return "malformed_message";
   }
   return "unknown";
 }

@@ -79,7 +79,27 @@ void require_size(const cv::Mat& image, const CameraIntrinsics& k, const char* w
   }
 }
 
+wire::FrameHeader parse_header(const std::string& bytes) {
+  wire::FrameHeader header;
+  if (bytes.size() > kMaxHeaderBytes || !header.ParseFromString(bytes)) {
+    throw Error(ErrorCode::corrupt_payload, "not a frame header");
+  }
+  return header;
+}
+
 }  // namespace
+
+std::string restamp_frame_header(const std::string& bytes, const FrameTimes& times) {
+  wire::FrameHeader header = parse_header(bytes);
+  header.set_capture_time_ns(times.capture_ns);
+  header.set_send_time_ns(times.send_ns);
+  return header.SerializeAsString();
+}
+
+FrameTimes frame_times_of(const std::string& bytes) {
+  const wire::FrameHeader header = parse_header(bytes);
+  return {header.capture_time_ns(), header.send_time_ns()};
+}
 
 FrameMessage encode_frame(const cv::Mat& color_bgr, const cv::Mat& depth, const CameraIntrinsics& intrinsics,
                           std::uint64_t sequence, const FrameTimes& times, const FrameOptions& options) {

@@ -51,4 +51,10 @@ struct DecodedFrame {
 DecodedFrame decode_frame(std::span<const std::uint8_t> header, std::span<const std::uint8_t> color,
                           std::span<const std::uint8_t> depth, const DecodeLimits& limits = {});
 
+// The header with new times, the rest (and so the payloads it describes) untouched: a replayed frame is
+// stamped as captured now so that the receiver's staleness check still means something.
+// Throws swoop::Error(corrupt_payload) for a header that does not parse.
+std::string restamp_frame_header(const std::string& header, const FrameTimes& times);
+FrameTimes frame_times_of(const std::string& header);
+
 }  // namespace swoop

@@ -1,0 +1,55 @@
+#pragma once
+// Both ends of the bridge link (REFERENCE.md, wire protocol 1). The flight-side
+// bridge binds a REQ socket (tcp://*:2222) and sends the drone pose; the vision
+// side connects a REP socket to it and answers each pose with the target,
+// "Nothing" or "closing". Unlike the original, neither end waits unbounded.
+
+#include <cstdint>
+#include <optional>
+
+#include "geometry/mounting.h"
+#include "transport/detection_message.h"
+#include "transport/lazy_pirate.h"
+
+namespace swoop {
+
+constexpr const char* kDefaultBridgeEndpoint = "tcp://127.0.0.1:2222";
+
+std::int64_t now_ns();  // system clock, nanoseconds since the epoch
+
+struct PoseRequest {
+  DronePose pose;
+  std::int64_t received_ns = 0;
+};
+
+// The vision side.
+class BridgeServer {
+ public:
+  explicit BridgeServer(const std::string& bridge_endpoint);
+
+  // The bridge's next pose, or nothing within `timeout`. A request that is not a valid pose is answered
+  // "Nothing" at once (so the bridge is never left waiting) and then thrown as swoop::Error
+  // (malformed_message for a multipart request; decode_pose's errors otherwise).
+  std::optional<PoseRequest> wait_for_pose(Milliseconds timeout);
+  // Exactly one reply per pose received.
+  void reply(const std::string& detection);
+
+ private:
+  ZmqSocket socket_;
+};
+
+// The bridge's side, for the stand-in `swoop bridge`, the tests and benchmarks.
+class BridgeClient {
+ public:
+  BridgeClient(const PeerEndpoint& endpoint, Milliseconds reply_timeout);
+  // The vision side's reply to this pose, or nothing on timeout (the socket is reopened).
+  // Throws decode_reply's errors for a reply that is not a Detection.
+  std::optional<BridgeReply> exchange(const DronePose& pose);
+  std::string endpoint() const { return client_.endpoint(); }
+  int reopen_count() const { return client_.reopen_count(); }
+
+ private:
+  LazyPirateClient client_;
+};
+
+}  // namespace swoop

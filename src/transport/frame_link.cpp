@@ -1,0 +1,232 @@
+#include "transport/frame_link.h"
+
+#include "codec/color_codec.h"
+#include "core/error.h"
+#include "transport/bridge_link.h"
+#include "transport/imagezmq_message.h"
+
+namespace swoop {
+
+namespace {
+
+std::string as_string(const std::vector<std::uint8_t>& bytes) { return {bytes.begin(), bytes.end()}; }
+
+std::span<const std::uint8_t> bytes(const std::string& s) {
+  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+
+std::string error_reply(const Error& e) { return std::string("ERROR ") + to_string(e.code()) + ": " + e.what(); }
+
+// A refusal from the receiver, or the silence of a receiver that is gone.
+SendOutcome outcome_of(const std::optional<Multipart>& reply) {
+  if (!reply) return {};
+  if (reply->size() == 1 && reply->front() == "OK") return {true, {}};
+  return {false, reply->empty() ? "empty reply" : reply->front()};
+}
+
+class NativeSender : public FrameSender {
+ public:
+  explicit NativeSender(const FrameLinkConfig& c)
+      : options_(c.encoding), client_({c.endpoint, EndpointRole::connect}, c.reply_timeout) {}
+
+  SendOutcome send(const FrameMessage& frame) override {
+    return outcome_of(client_.request({frame.header, as_string(frame.color), as_string(frame.depth)}));
+  }
+  FrameMessage encode_for_link(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics& k,
+                               std::uint64_t sequence, const FrameTimes& times) const override {
+    return encode_frame(color, depth, k, sequence, times, options_);
+  }
+  int reopen_count() const override { return client_.reopen_count(); }
+  std::string endpoint() const override { return client_.endpoint(); }
+
+ private:
+  FrameOptions options_;
+  LazyPirateClient client_;
+};
+
+// The original publisher's messages: JPEG quality 95 colour, PNG level 2 depth, no header of ours.
+FrameMessage encode_imagezmq(const cv::Mat& color, const cv::Mat& depth) {
+  return {{}, encode_color_jpeg(color, 95), encode_depth(depth, DepthCodec::png)};
+}
+
+class ImagezmqReqSender : public FrameSender {
+ public:
+  explicit ImagezmqReqSender(const FrameLinkConfig& c)
+      : name_(c.sender_name),
+        color_({c.endpoint, EndpointRole::connect}, c.reply_timeout),
+        depth_({c.endpoint, EndpointRole::connect}, c.reply_timeout) {}
+
+  SendOutcome send(const FrameMessage& frame) override {
+    const SendOutcome color = outcome_of(color_.request({imagezmq_jpg_header(name_), as_string(frame.color)}));
+    if (!color.delivered) return color;
+    return outcome_of(depth_.request({imagezmq_jpg_header(name_ + "_depth"), as_string(frame.depth)}));
+  }
+  FrameMessage encode_for_link(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics&, std::uint64_t,
+                               const FrameTimes&) const override {
+    return encode_imagezmq(color, depth);
+  }
+  int reopen_count() const override { return color_.reopen_count() + depth_.reopen_count(); }
+  std::string endpoint() const override { return color_.endpoint(); }
+
+ private:
+  std::string name_;
+  LazyPirateClient color_, depth_;
+};
+
+class ImagezmqPubSender : public FrameSender {
+ public:
+  explicit ImagezmqPubSender(const FrameLinkConfig& c) : name_(c.sender_name), socket_(SocketType::pub) {
+    socket_.bind(c.endpoint);
+  }
+  SendOutcome send(const FrameMessage& frame) override {
+    socket_.send({imagezmq_jpg_header(name_), as_string(frame.color)});
+    socket_.send({imagezmq_jpg_header(name_ + "_depth"), as_string(frame.depth)});
+    return {true, {}};  // PUB cannot know; the original neither
+  }
+  FrameMessage encode_for_link(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics&, std::uint64_t,
+                               const FrameTimes&) const override {
+    return encode_imagezmq(color, depth);
+  }
+  int reopen_count() const override { return 0; }
+  std::string endpoint() const override { return socket_.last_endpoint(); }
+
+ private:
+  std::string name_;
+  ZmqSocket socket_;
+};
+
+class NativeReceiver : public FrameReceiver {
+ public:
+  explicit NativeReceiver(const FrameLinkConfig& c) : limits_(c.limits), socket_(SocketType::rep) {
+    socket_.bind(c.endpoint);
+  }
+
+  std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
+    auto message = socket_.receive(timeout);
+    if (!message) return std::nullopt;
+    ReceivedFrame received;
+    received.received_ns = now_ns();
+    try {
+      if (message->size() != 3) {
+        throw Error(ErrorCode::malformed_message,
+                    "frame message has " + std::to_string(message->size()) + " parts, expected 3");
+      }
+      const Multipart& m = *message;
+      received.frame = decode_frame(bytes(m[0]), bytes(m[1]), bytes(m[2]), limits_);
+    } catch (const Error& e) {
+      socket_.send({error_reply(e)});
+      throw;
+    }
+    socket_.send({"OK"});
+    received.has_capture_time = true;
+    received.decoded_ns = now_ns();
+    return received;
+  }
+  std::string endpoint() const override { return socket_.last_endpoint(); }
+
+ private:
+  DecodeLimits limits_;
+  ZmqSocket socket_;
+};
+
+// Pairs colour and depth by arrival order, as the original hub, and checks the names where it can:
+// a depth message must follow a colour message of the same sender.
+class ImagezmqReceiver : public FrameReceiver {
+ public:
+  ImagezmqReceiver(const FrameLinkConfig& c, const CameraIntrinsics& k)
+      : intrinsics_(k), limits_(c.limits), replies_(c.protocol == FrameProtocol::imagezmq),
+        socket_(replies_ ? SocketType::rep : SocketType::sub) {
+    if (replies_) {
+      socket_.bind(c.endpoint);
+    } else {
+      socket_.connect(c.endpoint);
+    }
+  }
+
+  std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
+    auto message = socket_.receive(timeout);
+    if (!message) return std::nullopt;
+    const std::int64_t received = now_ns();
+    try {
+      return take(*message, received);
+    } catch (const Error& e) {
+      if (replies_) socket_.send({error_reply(e)});
+      pending_color_.clear();
+      throw;
+    }
+  }
+  std::string endpoint() const override { return socket_.last_endpoint(); }
+
+ private:
+  std::optional<ReceivedFrame> take(const Multipart& m, std::int64_t received) {
+    if (m.size() != 2) {
+      throw Error(ErrorCode::malformed_message,
+                  "imagezmq message has " + std::to_string(m.size()) + " parts, expected 2");
+    }
+    const ImagezmqHeader header = parse_imagezmq_header(m[0]);
+    if (header.is_raw_image()) throw Error(ErrorCode::unsupported_format, "imagezmq send_image (raw arrays)");
+    // By content, not by name: the version that sent a timestamp as msg sent no "_depth" suffix.
+    const bool is_depth = m[1].starts_with("\x89PNG");
+    if (!is_depth) {
+      pending_color_ = m[1];
+      pending_name_ = header.msg;
+      color_received_ns_ = received;
+      if (replies_) socket_.send({"OK"});
+      return std::nullopt;
+    }
+    const bool named_apart = header.msg.ends_with("_depth") && header.msg != pending_name_ + "_depth";
+    if (pending_color_.empty() || named_apart) {
+      throw Error(ErrorCode::malformed_message, "imagezmq depth '" + header.msg + "' without its colour message");
+    }
+    ReceivedFrame r;
+    r.frame.sequence = ++sequence_;
+    r.frame.intrinsics = intrinsics_;
+    r.frame.depth_codec = DepthCodec::png;
+    r.frame.color_bgr = decode_color(bytes(pending_color_), limits_);
+    r.frame.depth = decode_depth(bytes(m[1]), DepthCodec::png, limits_);
+    check_size(r.frame);
+    r.frame.times = {color_received_ns_, color_received_ns_};
+    r.received_ns = received;
+    pending_color_.clear();
+    if (replies_) socket_.send({"OK"});
+    r.decoded_ns = now_ns();
+    return r;
+  }
+
+  void check_size(const DecodedFrame& f) const {
+    const auto fits = [&](const cv::Mat& m) { return m.cols == intrinsics_.width_px && m.rows == intrinsics_.height_px; };
+    if (!fits(f.color_bgr) || !fits(f.depth)) {
+      throw Error(ErrorCode::size_mismatch, "imagezmq frame is not " + std::to_string(intrinsics_.width_px) + "x" +
+                                                std::to_string(intrinsics_.height_px) + " as the intrinsics");
+    }
+  }
+
+  CameraIntrinsics intrinsics_;
+  DecodeLimits limits_;
+  bool replies_;
+  ZmqSocket socket_;
+  std::string pending_color_, pending_name_;
+  std::int64_t color_received_ns_ = 0;
+  std::uint64_t sequence_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSender> make_frame_sender(const FrameLinkConfig& config) {
+  switch (config.protocol) {
+    case FrameProtocol::native:
+      return std::make_unique<NativeSender>(config);
+    case FrameProtocol::imagezmq:
+      return std::make_unique<ImagezmqReqSender>(config);
+    case FrameProtocol::imagezmq_pub:
+      return std::make_unique<ImagezmqPubSender>(config);
+  }
+  throw Error(ErrorCode::invalid_argument, "unknown frame protocol");
+}
+
+std::unique_ptr<FrameReceiver> make_frame_receiver(const FrameLinkConfig& config, const CameraIntrinsics& intrinsics) {
+  if (config.protocol == FrameProtocol::native) return std::make_unique<NativeReceiver>(config);
+  return std::make_unique<ImagezmqReceiver>(config, intrinsics);
+}
+
+}  // namespace swoop

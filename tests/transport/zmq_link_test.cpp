@@ -1,0 +1,289 @@
+// Real ZeroMQ sockets over loopback: bounded waits, lazy-pirate recovery, the
+// bridge link's bytes and the three frame protocols, good and bad messages.
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "sim/synthetic_scene.h"
+#include "support/test_data.h"
+#include "transport/bridge_link.h"
+#include "transport/frame_link.h"
+#include "transport/imagezmq_message.h"
+
+namespace swoop {
+namespace {
+
+using namespace std::chrono_literals;
+
+const SyntheticFrame& scene() {
+  static const SyntheticFrame frame = render_bottle_scene();
+  return frame;
+}
+
+// A REP socket on a free loopback port and the endpoint a peer connects to.
+struct BoundRep {
+  ZmqSocket socket{SocketType::rep};
+  std::string endpoint;
+  BoundRep() {
+    socket.bind("tcp://127.0.0.1:*");
+    endpoint = socket.last_endpoint();
+  }
+};
+
+TEST(ZmqSocket, ReceiveReturnsNothingWhenNoMessageArrives) {
+  BoundRep rep;
+  EXPECT_FALSE(rep.socket.receive(20ms).has_value());
+}
+
+TEST(ZmqSocket, MultipartRoundTripOverLoopback) {
+  BoundRep rep;
+  ZmqSocket req(SocketType::req);
+  req.connect(rep.endpoint);
+  req.send({"a", std::string("\0b", 2), ""});
+  const auto got = rep.socket.receive(2000ms);
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(*got, (Multipart{"a", std::string("\0b", 2), ""}));
+}
+
+TEST(ZmqSocket, PortInUseAndMalformedEndpointAreSocketErrors) {
+  BoundRep rep;
+  ZmqSocket other(SocketType::rep);
+  EXPECT_EQ(test::error_code_of([&] { other.bind(rep.endpoint); }), ErrorCode::socket_error);
+  EXPECT_EQ(test::error_code_of([&] { other.connect("not an endpoint"); }), ErrorCode::socket_error);
+}
+
+TEST(ZmqSocket, OversizedMessageIsDroppedNotDelivered) {
+  SocketOptions small;
+  small.max_message_bytes = 100;
+  ZmqSocket rep(SocketType::rep, small);
+  rep.bind("tcp://127.0.0.1:*");
+  ZmqSocket req(SocketType::req);
+  req.connect(rep.last_endpoint());
+  req.send({std::string(1000, 'x')});
+  EXPECT_FALSE(rep.receive(200ms).has_value());
+}
+
+TEST(ZmqSocket, LocalEndpointOfAWildcardBind) {
+  EXPECT_EQ(local_endpoint("tcp://*:2222"), "tcp://127.0.0.1:2222");
+  EXPECT_EQ(local_endpoint("tcp://10.0.0.2:5555"), "tcp://10.0.0.2:5555");
+}
+
+TEST(LazyPirate, SilentPeerTimesOutThenTheReopenedSocketReachesAPeerThatAnswers) {
+  BoundRep rep;
+  LazyPirateClient client({rep.endpoint, EndpointRole::connect}, 100ms);
+  EXPECT_FALSE(client.request({"first"}).has_value());  // the peer takes it but never answers
+  EXPECT_EQ(client.reopen_count(), 1);
+  ASSERT_TRUE(rep.socket.receive(1000ms).has_value());
+  rep.socket.send({"late reply to a closed socket"});
+
+  std::thread answer([&] {
+    const auto request = rep.socket.receive(2000ms);
+    if (request) rep.socket.send({"re: " + request->front()});
+  });
+  const auto reply = client.request({"second"});
+  answer.join();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->front(), "re: second");  // never the stale reply to "first"
+}
+
+TEST(LazyPirate, BoundRequesterKeepsItsPortAndDropsTheLateReply) {
+  LazyPirateClient client({"tcp://127.0.0.1:*", EndpointRole::bind}, 100ms);
+  const std::string endpoint = client.endpoint();
+  EXPECT_FALSE(client.request({"nobody"}).has_value());
+  EXPECT_EQ(client.endpoint(), endpoint);
+
+  ZmqSocket rep(SocketType::rep);
+  rep.connect(endpoint);
+  std::thread slow_then_prompt([&] {
+    const auto first = rep.receive(2000ms);
+    if (!first) return;
+    std::this_thread::sleep_for(200ms);  // past the client's deadline
+    rep.send({"re: " + first->front()});
+    const auto second = rep.receive(2000ms);
+    if (second) rep.send({"re: " + second->front()});
+  });
+  EXPECT_FALSE(client.request({"first"}).has_value());
+  const auto reply = client.request({"second"});
+  slow_then_prompt.join();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->front(), "re: second");
+}
+
+// The bridge stand-in binds, the vision side connects: the original topology.
+struct BridgePair {
+  BridgeClient bridge{{"tcp://127.0.0.1:*", EndpointRole::bind}, 2000ms};
+  BridgeServer vision{bridge.endpoint()};
+};
+
+TEST(BridgeLink, PoseInTargetOutAndTheExactNothingBytes) {
+  BridgePair link;
+  const DronePose pose{{1.0, -0.5, 0.8}, {0.01, -0.02, 1.5}};
+  std::optional<BridgeReply> reply;
+  std::thread bridge([&] { reply = link.bridge.exchange(pose); });
+  const auto request = link.vision.wait_for_pose(2000ms);
+  ASSERT_TRUE(request.has_value());
+  EXPECT_NEAR(request->pose.position_m.x(), 1.0, 1e-6);
+  EXPECT_NEAR(request->pose.attitude.yaw_rad, 1.5, 1e-6);
+  EXPECT_GT(request->received_ns, 0);
+  link.vision.reply(encode_target(Position<WorldFrame>{{2.0, 0.1, 0.3}}, 12.5, "bottle", 0.9f));
+  bridge.join();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->label, "bottle");
+  EXPECT_NEAR(reply->target.metres.x(), 2.0, 1e-6);
+  EXPECT_NEAR(reply->yaw_deg, 12.5, 1e-5);
+
+  const std::string nothing = encode_nothing();
+  EXPECT_EQ(nothing.size(), 29u);
+}
+
+TEST(BridgeLink, MalformedPoseIsAnsweredNothingAndReportedAsError) {
+  LazyPirateClient bridge({"tcp://127.0.0.1:*", EndpointRole::bind}, 2000ms);
+  BridgeServer vision(bridge.endpoint());
+  for (const Multipart& bad : {Multipart{"\xff\xff not a protobuf"}, Multipart{"two", "parts"}}) {
+    std::optional<Multipart> reply;
+    std::thread sender([&] { reply = bridge.request(bad); });
+    const ErrorCode code = test::error_code_of([&] { vision.wait_for_pose(2000ms); });
+    sender.join();
+    EXPECT_TRUE(code == ErrorCode::corrupt_payload || code == ErrorCode::malformed_message) << to_string(code);
+    ASSERT_TRUE(reply.has_value());
+    EXPECT_EQ(reply->front(), encode_nothing());  // the bridge is answered, never left waiting
+  }
+}
+
+TEST(BridgeLink, NoBridgeMeansNoPoseNotAHang) {
+  BridgeServer vision("tcp://127.0.0.1:1");  // nothing listens there
+  EXPECT_FALSE(vision.wait_for_pose(50ms).has_value());
+}
+
+TEST(BridgeLink, SilentVisionSideTimesOutTheBridge) {
+  BridgeClient bridge({"tcp://127.0.0.1:*", EndpointRole::bind}, 50ms);
+  EXPECT_FALSE(bridge.exchange(DronePose{}).has_value());
+  EXPECT_EQ(bridge.reopen_count(), 1);
+}
+
+// A sender and a receiver of one protocol on a free loopback port.
+struct FrameLink {
+  std::unique_ptr<FrameSender> sender;
+  std::unique_ptr<FrameReceiver> receiver;
+
+  explicit FrameLink(FrameProtocol protocol) {
+    FrameLinkConfig config;
+    config.protocol = protocol;
+    config.sender_name = "jetson";
+    config.endpoint = "tcp://127.0.0.1:*";
+    config.reply_timeout = 2000ms;
+    if (protocol == FrameProtocol::imagezmq_pub) {
+      sender = make_frame_sender(config);
+      config.endpoint = sender->endpoint();
+      receiver = make_frame_receiver(config, scene().intrinsics);
+      std::this_thread::sleep_for(200ms);  // PUB/SUB: a subscriber misses what was sent before it joined
+    } else {
+      receiver = make_frame_receiver(config, scene().intrinsics);
+      config.endpoint = receiver->endpoint();
+      sender = make_frame_sender(config);
+    }
+  }
+
+  FrameMessage encode(std::uint64_t sequence) const {
+    return sender->encode_for_link(scene().color_bgr, scene().depth, scene().intrinsics, sequence,
+                                   {now_ns(), now_ns()});
+  }
+};
+
+// Runs the receiver until it has a frame pair (imagezmq needs two messages).
+std::optional<ReceivedFrame> receive_pair(FrameReceiver& receiver) {
+  for (int i = 0; i < 4; ++i) {
+    if (auto frame = receiver.receive(2000ms)) return frame;
+  }
+  return std::nullopt;
+}
+
+class FrameProtocols : public ::testing::TestWithParam<FrameProtocol> {};
+
+TEST_P(FrameProtocols, FramePairArrivesWithLosslessDepth) {
+  FrameLink link(GetParam());
+  SendOutcome outcome;
+  std::thread sender([&] { outcome = link.sender->send(link.encode(7)); });
+  const auto received = receive_pair(*link.receiver);
+  sender.join();
+  EXPECT_TRUE(outcome.delivered) << outcome.rejection;
+  ASSERT_TRUE(received.has_value());
+  EXPECT_EQ(cv::countNonZero(received->frame.depth != scene().depth), 0);
+  EXPECT_GT(cv::PSNR(received->frame.color_bgr, scene().color_bgr), 35.0);
+  EXPECT_EQ(received->has_capture_time, GetParam() == FrameProtocol::native);
+  if (GetParam() == FrameProtocol::native) {
+    EXPECT_EQ(received->frame.sequence, 7u);
+  }
+  EXPECT_GE(received->decoded_ns, received->received_ns);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllProtocols, FrameProtocols,
+                         ::testing::Values(FrameProtocol::native, FrameProtocol::imagezmq,
+                                           FrameProtocol::imagezmq_pub),
+                         [](const ::testing::TestParamInfo<FrameProtocol>& p) { return kFrameProtocolNames.name(p.param); });
+
+TEST(FrameLink, CorruptNativeFrameIsRefusedWithItsReasonAndTheReceiverGoesOn) {
+  FrameLink link(FrameProtocol::native);
+  FrameMessage bad = link.encode(1);
+  bad.depth.resize(bad.depth.size() / 2);
+  SendOutcome outcome;
+  std::thread sender([&] { outcome = link.sender->send(bad); });
+  EXPECT_EQ(test::error_code_of([&] { link.receiver->receive(2000ms); }), ErrorCode::corrupt_payload);
+  sender.join();
+  EXPECT_FALSE(outcome.delivered);
+  EXPECT_NE(outcome.rejection.find("ERROR corrupt_payload"), std::string::npos) << outcome.rejection;
+
+  std::thread good([&] { outcome = link.sender->send(link.encode(2)); });
+  const auto received = link.receiver->receive(2000ms);
+  good.join();
+  ASSERT_TRUE(received.has_value());
+  EXPECT_EQ(received->frame.sequence, 2u);
+}
+
+TEST(FrameLink, ImagezmqDepthWithoutColourIsRefused) {
+  FrameLinkConfig config;
+  config.protocol = FrameProtocol::imagezmq;
+  config.endpoint = "tcp://127.0.0.1:*";
+  auto receiver = make_frame_receiver(config, scene().intrinsics);
+  LazyPirateClient original({receiver->endpoint(), EndpointRole::connect}, 2000ms);
+  const FrameMessage m = FrameLink(FrameProtocol::imagezmq).encode(1);
+  std::optional<Multipart> reply;
+  std::thread sender([&] {
+    reply = original.request({imagezmq_jpg_header("jetson_depth"), std::string(m.depth.begin(), m.depth.end())});
+  });
+  EXPECT_EQ(test::error_code_of([&] { receiver->receive(2000ms); }), ErrorCode::malformed_message);
+  sender.join();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_TRUE(reply->front().starts_with("ERROR malformed_message")) << reply->front();
+}
+
+TEST(FrameLink, ImagezmqAcceptsATimestampMsgAndCompactJson) {
+  FrameLinkConfig config;
+  config.protocol = FrameProtocol::imagezmq;
+  config.endpoint = "tcp://127.0.0.1:*";
+  auto receiver = make_frame_receiver(config, scene().intrinsics);
+  LazyPirateClient original({receiver->endpoint(), EndpointRole::connect}, 2000ms);
+  const FrameMessage m = FrameLink(FrameProtocol::imagezmq).encode(1);
+  std::thread sender([&] {
+    original.request({"{\"msg\":1702456789.25}", std::string(m.color.begin(), m.color.end())});
+    original.request({"{\"msg\":1702456789.25}", std::string(m.depth.begin(), m.depth.end())});
+  });
+  const auto received = receive_pair(*receiver);
+  sender.join();
+  ASSERT_TRUE(received.has_value());
+  EXPECT_EQ(cv::countNonZero(received->frame.depth != scene().depth), 0);
+}
+
+TEST(FrameLink, SenderWithoutReceiverDropsTheFrameAndReopens) {
+  FrameLinkConfig config;
+  config.endpoint = "tcp://127.0.0.1:1";
+  config.reply_timeout = 50ms;
+  auto sender = make_frame_sender(config);
+  const FrameMessage m = sender->encode_for_link(scene().color_bgr, scene().depth, scene().intrinsics, 1, {});
+  EXPECT_FALSE(sender->send(m).delivered);
+  EXPECT_EQ(sender->reopen_count(), 1);
+}
+
+}  // namespace
+}  // namespace swoop
