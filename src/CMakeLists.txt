@@ -36,8 +36,20 @@ target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE 
                       nlohmann_json::nlohmann_json)
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp
-              segmentation/mask_rcnn_segmenter.cpp)
+              segmentation/mask_rcnn_segmenter.cpp segmentation/segmenter.cpp)
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core opencv_dnn PRIVATE opencv_imgproc)
+
+# The onboard publisher: frame sources, encoding, sending.
+swoop_library(camera camera/frame_source.cpp camera/camera_publisher.cpp)
+target_link_libraries(swoop_camera PUBLIC swoop_transport swoop_io swoop_sim)
+
+# A stand-in for the flight-side bridge: scripted poses out, replies logged.
+swoop_library(bridge bridge/pose_script.cpp bridge/bridge_standin.cpp)
+target_link_libraries(swoop_bridge PUBLIC swoop_transport)
+
+# The offboard server: frames and poses in, targets out.
+swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/target_smoother.cpp vision/latency.cpp vision/vision_server.cpp)
+target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_io)
 
 swoop_library(sim sim/synthetic_scene.cpp)
 target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core)
@@ -47,8 +59,10 @@ swoop_library(reference reference/open3d_reference.cpp)
 target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE OpenMP::OpenMP_CXX opencv_imgproc)
 
 add_executable(swoop app/main.cpp app/plan_command.cpp app/demo_command.cpp app/bench_command.cpp
-               app/bench_codecs.cpp app/overlay.cpp)
+               app/bench_codecs.cpp app/overlay.cpp app/segmenter_options.cpp app/stop_signal.cpp app/camera_command.cpp
+               app/vision_command.cpp app/bridge_command.cpp app/record_command.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim swoop_reference CLI11::CLI11
+target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim swoop_reference
+                      swoop_camera swoop_vision swoop_bridge CLI11::CLI11
                       opencv_imgproc opencv_imgcodecs)

@@ -33,3 +33,9 @@ swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp LIBS swoop_sim swoop_c
 swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
 add_dependencies(app_tests swoop)
+
+# The three processes (camera, vision, bridge) started for real and talking over loopback.
+swoop_test(system_tests SOURCES system/three_process_test.cpp
+           LIBS swoop_camera swoop_vision swoop_transport swoop_wire_proto)
+target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
+add_dependencies(system_tests swoop)

@@ -6,16 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "core/statistics.h"
 #include "core/stopwatch.h"
 
 namespace swoop::app {
 
-inline double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using swoop::median;
 
 // Keeps results alive so the optimiser cannot drop the timed work.
 inline volatile std::size_t g_bench_sink = 0;

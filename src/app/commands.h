@@ -8,6 +8,10 @@ namespace swoop::app {
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_demo_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
+void add_camera_command(CLI::App& app, int& exit_code);
+void add_vision_command(CLI::App& app, int& exit_code);
+void add_bridge_command(CLI::App& app, int& exit_code);
+void add_record_command(CLI::App& app, int& exit_code);
 
 // Runs `body`, turning any error into one line on stderr ("swoop NAME: error: ...") and exit status 2.
 int run_reporting_errors(const char* name, const std::function<void()>& body);

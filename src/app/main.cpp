@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   swoop::app::add_plan_command(app, exit_code);
   swoop::app::add_demo_command(app, exit_code);
   swoop::app::add_bench_command(app, exit_code);
+  swoop::app::add_camera_command(app, exit_code);
+  swoop::app::add_vision_command(app, exit_code);
+  swoop::app::add_bridge_command(app, exit_code);
+  swoop::app::add_record_command(app, exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

@@ -6,13 +6,13 @@
 
 #include "app/commands.h"
 #include "app/overlay.h"
+#include "app/segmenter_options.h"
 #include "core/error.h"
 #include "grasp/grasp_json.h"
 #include "io/cloud_io.h"
 #include "io/image_io.h"
 #include "io/json_config.h"
-#include "segmentation/geometric_segmenter.h"
-#include "segmentation/mask_rcnn_segmenter.h"
+#include "segmentation/segmenter.h"
 
 namespace swoop::app {
 
@@ -20,8 +20,7 @@ namespace {
 
 struct PlanOptions {
   std::string color, depth, mask, intrinsics, cloud, pose, config, output, save_cloud, save_overlay;
-  std::string segmenter, target_policy = "highest_score", target_class, maskrcnn_graph, maskrcnn_weights;
-  std::string compute = "cpu";
+  SegmenterOptions seg;
   std::vector<double> pose_values;
   bool flipped = false;
 };
@@ -56,33 +55,25 @@ nlohmann::json to_json(const std::vector<Instance>& instances, std::size_t targe
 
 std::vector<Instance> run_segmenter(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
                                     const cv::Mat& color) {
-  if (o.segmenter == "geometric") return GeometricSegmenter(intrinsics).segment(depth);
-  if (o.segmenter != "maskrcnn") {
-    throw Error(ErrorCode::invalid_argument,
-                "unknown segmenter '" + o.segmenter + "' (expected geometric or maskrcnn)");
+  const SegmenterConfig config = o.seg.config();
+  if (config.kind == SegmenterKind::maskrcnn && color.empty()) {
+    throw Error(ErrorCode::invalid_argument, "--segment maskrcnn needs --color");
   }
-  if (color.empty()) throw Error(ErrorCode::invalid_argument, "--segment maskrcnn needs --color");
-  if (o.maskrcnn_graph.empty()) throw Error(ErrorCode::invalid_argument, "--segment maskrcnn needs --maskrcnn-graph");
-  MaskRcnnConfig config;
-  config.graph_path = o.maskrcnn_graph;
-  config.weights_path = o.maskrcnn_weights;
-  config.compute = o.compute;
-  std::vector<Instance> instances = MaskRcnnSegmenter(config).segment(color);
-  assign_median_depth(instances, depth, intrinsics.depth_scale_m_per_unit);
-  return instances;
+  return make_segmenter(config)->segment(color, depth, intrinsics);
 }
 
 // The target's mask from the chosen segmenter, and a report of every instance it found.
 cv::Mat segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
                        const cv::Mat& color, std::vector<Instance>& instances, nlohmann::json& report) {
   instances = run_segmenter(o, intrinsics, depth, color);
-  const auto target = select_target(instances, o.target_class, target_policy_from_string(o.target_policy));
+  const std::string policy = o.seg.target_policy.empty() ? "highest_score" : o.seg.target_policy;
+  const auto target = select_target(instances, o.seg.target_class, target_policy_from_string(policy));
   if (!target) {
-    throw Error(ErrorCode::empty_mask, o.depth + ": the " + o.segmenter + " segmenter found no " +
-                                           (o.target_class.empty() ? "object" : o.target_class));
+    throw Error(ErrorCode::empty_mask, o.depth + ": the " + o.seg.segmenter + " segmenter found no " +
+                                           (o.seg.target_class.empty() ? "object" : o.seg.target_class));
   }
   report = to_json(instances, *target);
-  report["backend"] = o.segmenter;
+  report["backend"] = o.seg.segmenter;
   return instances[*target].mask;
 }
 
@@ -102,7 +93,7 @@ void run_plan(const PlanOptions& o) {
     }
     plan = planner.plan(read_point_cloud(o.cloud, o.flipped), pose);
   } else {
-    if (o.depth.empty() || (o.mask.empty() == o.segmenter.empty()) || o.intrinsics.empty()) {
+    if (o.depth.empty() || (o.mask.empty() == o.seg.segmenter.empty()) || o.intrinsics.empty()) {
       throw Error(ErrorCode::invalid_argument,
                   "give --cloud FILE, or --depth, --intrinsics and one of --mask or --segment (and --color)");
     }
@@ -136,15 +127,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mask", options->mask, "object mask (non-zero on the object)");
   cmd->add_option("--intrinsics", options->intrinsics,
                   "camera intrinsics JSON (Open3D layout or named fields); default: the D455 of the original");
-  cmd->add_option("--segment", options->segmenter, "find the object instead of reading --mask: geometric or maskrcnn");
-  cmd->add_option("--target-class", options->target_class,
-                  "plan on an instance of this class (COCO name for maskrcnn; any when empty)");
-  cmd->add_option("--maskrcnn-graph", options->maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (.pbtxt)");
-  cmd->add_option("--maskrcnn-weights", options->maskrcnn_weights, "its frozen graph (frozen_inference_graph.pb)");
-  cmd->add_option("--compute", options->compute, "where Mask R-CNN runs: cpu, opencl or cuda")->capture_default_str();
-  cmd->add_option("--target-policy", options->target_policy,
-                  "which instance --segment plans on: highest_score, nearest, largest or first")
-      ->capture_default_str();
+  add_segmenter_options(cmd, options->seg, "find the object instead of reading --mask: geometric or maskrcnn");
   cmd->add_option("--cloud", options->cloud, "object cloud (PCD/PLY) in the camera frame instead of an RGB-D frame");
   cmd->add_flag("--flipped", options->flipped, "the cloud was saved by the original code with every axis negated");
   auto* pose_file = cmd->add_option("--pose", options->pose, "drone pose JSON {x,y,z,roll,pitch,yaw} (m, rad)");

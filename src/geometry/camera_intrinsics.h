@@ -31,6 +31,7 @@ struct CameraIntrinsics {
   bool contains(double u_px, double v_px) const {
     return u_px >= 0.0 && v_px >= 0.0 && u_px < width_px && v_px < height_px;
   }
+  bool operator==(const CameraIntrinsics&) const = default;
 };
 
 // Checks positive sizes and focal lengths and finite values; throws std::invalid_argument naming the field.

@@ -2,11 +2,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 #include "core/error.h"
 #include "grasp/grasp_json.h"
+#include "io/json_fields.h"
 
 namespace swoop {
 
@@ -14,66 +14,7 @@ using nlohmann::json;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& source, const std::string& problem) {
-  throw Error(ErrorCode::invalid_config, source + ": " + problem);
-}
-
-double number(const json& j, const std::string& key, const std::string& source) {
-  if (!j.contains(key)) fail(source, "missing '" + key + "'");
-  if (!j[key].is_number()) fail(source, "'" + key + "' must be a number");
-  return j[key].get<double>();
-}
-
-int integer(const json& j, const std::string& key, const std::string& source) {
-  if (!j.contains(key)) fail(source, "missing '" + key + "'");
-  if (!j[key].is_number_integer()) fail(source, "'" + key + "' must be an integer");
-  return j[key].get<int>();
-}
-
-std::string text(const json& j, const std::string& key, const std::string& source) {
-  if (!j[key].is_string()) fail(source, "'" + key + "' must be a string");
-  return j[key].get<std::string>();
-}
-
-std::vector<double> numbers(const json& j, const std::string& key, std::size_t count, const std::string& source) {
-  const json& a = j[key];
-  if (!a.is_array() || a.size() != count) fail(source, "'" + key + "' must be an array of " + std::to_string(count));
-  std::vector<double> out;
-  for (const json& v : a) {
-    if (!v.is_number()) fail(source, "'" + key + "' must hold numbers only");
-    out.push_back(v.get<double>());
-  }
-  return out;
-}
-
-Eigen::Vector3d vector3(const json& j, const std::string& key, const std::string& source) {
-  const auto v = numbers(j, key, 3, source);
-  return {v[0], v[1], v[2]};
-}
-
-const char* first_of(const json& j, std::initializer_list<const char*> keys) {
-  for (const char* k : keys) {
-    if (j.contains(k)) return k;
-  }
-  return nullptr;
-}
-
-void reject_unknown(const json& section, const std::set<std::string>& known, const std::string& where) {
-  if (!section.is_object()) fail(where, "must be a JSON object");
-  for (const auto& [key, value] : section.items()) {
-    if (!known.count(key)) fail(where, "unknown key '" + key + "'");
-  }
-}
-
-// Applies `parse(name)` to an enum field, reporting what the parser rejects.
-template <class Parse>
-auto enum_field(const json& j, const std::string& key, const std::string& source, Parse&& parse) {
-  try {
-    return parse(text(j, key, source));
-  } catch (const std::invalid_argument& e) {
-    fail(source, e.what());
-  }
-}
+using namespace json_fields;
 
 void read_cloud_section(const json& j, CloudStageConfig& c, const std::string& where) {
   reject_unknown(j, {"min_depth_m", "max_depth_m", "voxel_size_m", "radius_m", "radius_min_neighbours", "filter_order"},
@@ -211,7 +152,7 @@ json to_json(const CameraIntrinsics& k) {
 }
 
 PlannerConfig planner_config_from_json(const json& j, const std::string& source) {
-  reject_unknown(j, {"cloud", "grasp", "mounting", "pose_convention"}, source);
+  reject_unknown(j, {"cloud", "grasp", "mounting", "pose_convention", "vision"}, source);  // vision: the server's
   PlannerConfig config;
   if (j.contains("cloud")) read_cloud_section(j["cloud"], config.cloud, source + ": cloud");
   if (j.contains("grasp")) read_grasp_section(j["grasp"], config.grasp, source + ": grasp");

@@ -97,7 +97,8 @@ class ImagezmqPubSender : public FrameSender {
 
 class NativeReceiver : public FrameReceiver {
  public:
-  explicit NativeReceiver(const FrameLinkConfig& c) : limits_(c.limits), socket_(SocketType::rep) {
+  explicit NativeReceiver(const FrameLinkConfig& c)
+      : limits_(c.limits), keep_payloads_(c.keep_payloads), socket_(SocketType::rep) {
     socket_.bind(c.endpoint);
   }
 
@@ -118,6 +119,10 @@ class NativeReceiver : public FrameReceiver {
       throw;
     }
     socket_.send({"OK"});
+    if (keep_payloads_) {
+      Multipart& m = *message;
+      received.payloads = {std::move(m[0]), {m[1].begin(), m[1].end()}, {m[2].begin(), m[2].end()}};
+    }
     received.has_capture_time = true;
     received.decoded_ns = now_ns();
     return received;
@@ -126,6 +131,7 @@ class NativeReceiver : public FrameReceiver {
 
  private:
   DecodeLimits limits_;
+  bool keep_payloads_;
   ZmqSocket socket_;
 };
 

@@ -35,7 +35,15 @@ struct FrameLinkConfig {
   FrameOptions encoding;         // native only; imagezmq is JPEG + PNG level 2 as the original
   std::string sender_name;       // imagezmq's msg: the host name for colour, name + "_depth" for depth
   DecodeLimits limits;           // receiver
+  bool keep_payloads = false;    // native receiver: also return the message as received (for recording)
 };
+
+// The receiving side's default: the REP binds every interface on the original's port.
+inline FrameLinkConfig receiving_link_config() {
+  FrameLinkConfig config;
+  config.endpoint = "tcp://*:5555";
+  return config;
+}
 
 struct SendOutcome {
   bool delivered = false;
@@ -61,6 +69,7 @@ struct ReceivedFrame {
   bool has_capture_time = false;  // imagezmq carries none: capture and send times are the receipt time
   std::int64_t received_ns = 0;
   std::int64_t decoded_ns = 0;
+  FrameMessage payloads;  // the message bytes as received, when the link keeps them
 };
 
 class FrameReceiver {

@@ -1,0 +1,92 @@
+// `swoop camera`: the onboard publisher, streaming frames from a source to the vision server.
+
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/stop_signal.h"
+#include "camera/camera_publisher.h"
+#include "core/error.h"
+
+namespace swoop::app {
+
+namespace {
+
+struct CameraOptions {
+  std::string source = "synthetic", protocol = "native", endpoint, depth_codec = "rvl_zstd", name = "swoop-camera";
+  double fps = 15.0, duration_s = 0.0;
+  std::uint64_t frames = 0;
+  int jpeg_quality = 95, timeout_ms = 1000;
+  bool once = false, recorded_rate = false, verbose = false;
+};
+
+CameraConfig camera_config(const CameraOptions& o) {
+  CameraConfig c;
+  try {
+    c.link.protocol = kFrameProtocolNames.parse(o.protocol);
+    c.link.encoding.depth_codec = depth_codec_from_string(o.depth_codec);
+  } catch (const std::invalid_argument& e) {
+    throw Error(ErrorCode::invalid_argument, e.what());
+  }
+  const bool binds = c.link.protocol == FrameProtocol::imagezmq_pub;
+  c.link.endpoint = !o.endpoint.empty() ? o.endpoint : binds ? "tcp://*:5555" : kDefaultFrameEndpoint;
+  c.link.encoding.jpeg_quality = o.jpeg_quality;
+  c.link.reply_timeout = Milliseconds(o.timeout_ms);
+  c.link.sender_name = o.name;
+  c.fps = o.fps;
+  c.max_frames = o.frames;
+  c.loop = !o.once;
+  c.recorded_rate = o.recorded_rate;
+  c.print_frames = o.verbose;
+  return c;
+}
+
+void run_camera(const CameraOptions& o) {
+  std::atomic<bool>& stop = stop_flag();
+  stop_after(o.duration_s);
+  const CameraConfig config = camera_config(o);
+  CameraPublisher camera(config, std::cerr);
+  std::cerr << "camera: " << o.source << " -> " << kFrameProtocolNames.name(config.link.protocol) << " "
+            << config.link.endpoint << " at " << o.fps << " fps" << std::endl;
+  if (o.source.starts_with("recording:")) {
+    FrameRecordingReader recording(o.source.substr(10));
+    camera.replay(recording, stop);
+  } else {
+    camera.run(load_frame_source(o.source), stop);
+  }
+  const CameraCounters& c = camera.counters();
+  std::cerr << "camera: " << c.sent << " sent, " << c.delivered << " delivered, " << c.refused << " refused, "
+            << c.unanswered << " unanswered, " << c.skipped_ticks << " ticks skipped" << std::endl;
+}
+
+}  // namespace
+
+void add_camera_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<CameraOptions>();
+  CLI::App* cmd = app.add_subcommand("camera", "Stream RGB-D frames to the vision server (the onboard publisher)");
+  cmd->add_option("--source", o->source,
+                  "synthetic, folder:DIR (NAME_color.png + NAME_depth.png [+ intrinsics.json]), data[:DIR] "
+                  "(../shared/data), or recording:FILE (from swoop record)")
+      ->capture_default_str();
+  cmd->add_option("--protocol", o->protocol, "native, imagezmq (the original's REQ/REP) or imagezmq_pub")
+      ->capture_default_str();
+  cmd->add_option("--endpoint", o->endpoint,
+                  "where to connect (native, imagezmq; default tcp://127.0.0.1:5555) or bind (imagezmq_pub; "
+                  "default tcp://*:5555)");
+  cmd->add_option("--fps", o->fps, "frame rate; 0: as fast as the receiver answers")->capture_default_str();
+  cmd->add_option("--frames", o->frames, "stop after sending this many frames (0: never)");
+  cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: never)");
+  cmd->add_flag("--once", o->once, "send the source once instead of looping over it");
+  cmd->add_flag("--recorded-rate", o->recorded_rate, "replay a recording at its recorded rate instead of --fps");
+  cmd->add_option("--depth-codec", o->depth_codec, "native depth codec: rvl_zstd, rvl or png")->capture_default_str();
+  cmd->add_option("--jpeg-quality", o->jpeg_quality, "native colour JPEG quality")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--timeout-ms", o->timeout_ms, "how long a frame waits for the receiver's answer")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 60000));
+  cmd->add_option("--name", o->name, "imagezmq sender name (the original used the host name)")->capture_default_str();
+  cmd->add_flag("--verbose", o->verbose, "one line per delivered frame");
+  cmd->callback([o, &exit_code] { exit_code = run_reporting_errors("camera", [&] { run_camera(*o); }); });
+}
+
+}  // namespace swoop::app

@@ -1,0 +1,31 @@
+#include "app/segmenter_options.h"
+
+#include "core/error.h"
+
+namespace swoop::app {
+
+SegmenterConfig SegmenterOptions::config() const {
+  SegmenterConfig config;
+  try {
+    config.kind = kSegmenterNames.parse(segmenter);
+  } catch (const std::invalid_argument& e) {
+    throw Error(ErrorCode::invalid_argument, e.what());
+  }
+  config.maskrcnn.graph_path = maskrcnn_graph;
+  config.maskrcnn.weights_path = maskrcnn_weights;
+  config.maskrcnn.compute = compute;
+  return config;
+}
+
+void add_segmenter_options(CLI::App* cmd, SegmenterOptions& o, const std::string& segment_help) {
+  cmd->add_option("--segment", o.segmenter, segment_help);
+  cmd->add_option("--target-class", o.target_class,
+                  "plan on an instance of this class (COCO name for maskrcnn; any when empty)");
+  cmd->add_option("--target-policy", o.target_policy,
+                  "which instance is the target: highest_score (default), nearest, largest or first");
+  cmd->add_option("--maskrcnn-graph", o.maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (.pbtxt)");
+  cmd->add_option("--maskrcnn-weights", o.maskrcnn_weights, "its frozen graph (frozen_inference_graph.pb)");
+  cmd->add_option("--compute", o.compute, "where Mask R-CNN runs: cpu, opencl or cuda")->capture_default_str();
+}
+
+}  // namespace swoop::app

@@ -1,0 +1,22 @@
+#pragma once
+// The segmentation options `swoop plan` and `swoop vision` share.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "segmentation/segmenter.h"
+
+namespace swoop::app {
+
+struct SegmenterOptions {
+  std::string segmenter;  // geometric or maskrcnn; empty: none given
+  std::string target_class, target_policy, maskrcnn_graph, maskrcnn_weights;
+  std::string compute = "cpu";
+
+  // Throws swoop::Error(invalid_argument) for an unknown segmenter name.
+  SegmenterConfig config() const;
+};
+
+void add_segmenter_options(CLI::App* cmd, SegmenterOptions& options, const std::string& segment_help);
+
+}  // namespace swoop::app

@@ -1,0 +1,50 @@
+#pragma once
+// A stand-in for the flight-side bridge: binds the REQ socket as the original
+// bridge does, sends the scripted drone pose at a fixed rate, reads every reply
+// (target, "Nothing", "closing") and logs it with its round-trip time. Keeps the
+// last known target on "Nothing" and stops on "closing", as the original.
+
+#include <atomic>
+#include <cstdint>
+#include <fstream>
+#include <optional>
+
+#include "bridge/pose_script.h"
+#include "transport/bridge_link.h"
+
+namespace swoop {
+
+struct BridgeConfig {
+  PeerEndpoint endpoint{"tcp://*:2222", EndpointRole::bind};
+  double rate_hz = 30.0;
+  Milliseconds reply_timeout{1000};
+  std::uint64_t max_requests = 0;  // 0: until "closing" or stopped
+  std::string reply_csv;           // one row per exchange
+  bool print_replies = true;
+};
+
+struct BridgeCounters {
+  std::uint64_t requests = 0, targets = 0, nothings = 0, unanswered = 0, malformed = 0;
+  bool closed = false;                  // the vision side said "closing"
+  std::optional<BridgeReply> last_target;  // the last known position
+};
+
+class BridgeStandIn {
+ public:
+  BridgeStandIn(const BridgeConfig& config, PoseScript script, std::ostream& log);  // throws socket_error
+  void run(const std::atomic<bool>& stop);
+  const BridgeCounters& counters() const { return counters_; }
+  std::string endpoint() const { return client_.endpoint(); }
+
+ private:
+  void exchange(double time_s);
+
+  BridgeConfig config_;
+  PoseScript script_;
+  std::ostream& log_;
+  BridgeClient client_;
+  BridgeCounters counters_;
+  std::ofstream csv_;
+};
+
+}  // namespace swoop

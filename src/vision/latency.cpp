@@ -1,0 +1,72 @@
+#include "vision/latency.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/statistics.h"
+
+namespace swoop {
+
+namespace {
+
+double ms_between(std::int64_t from_ns, std::int64_t to_ns) { return static_cast<double>(to_ns - from_ns) * 1e-6; }
+
+}  // namespace
+
+const char* to_string(LatencyStage stage) {
+  static constexpr std::array<const char*, kLatencyStages> names{"send",    "transit", "decode", "wait",
+                                                                 "segment", "plan",    "reply",  "total"};
+  return names[static_cast<std::size_t>(stage)];
+}
+
+std::array<double, kLatencyStages> FrameTimeline::stage_ms() const {
+  return {ms_between(captured_ns, sent_ns),     ms_between(sent_ns, received_ns),
+          ms_between(received_ns, decoded_ns),  ms_between(decoded_ns, picked_ns),
+          ms_between(picked_ns, segmented_ns),  ms_between(segmented_ns, planned_ns),
+          ms_between(planned_ns, replied_ns),   ms_between(captured_ns, replied_ns)};
+}
+
+LatencyLog::LatencyLog(const std::string& csv_path) {
+  if (csv_path.empty()) return;
+  csv_.open(csv_path);
+  if (!csv_) throw Error(ErrorCode::unreadable_file, csv_path + ": cannot write");
+  csv_ << "sequence,captured_ns,sent_ns,received_ns,decoded_ns,picked_ns,segmented_ns,planned_ns,replied_ns";
+  for (std::size_t s = 0; s < kLatencyStages; ++s) csv_ << "," << to_string(static_cast<LatencyStage>(s)) << "_ms";
+  csv_ << "\n";
+}
+
+void LatencyLog::add(const FrameTimeline& f) {
+  frames_.push_back(f.stage_ms());
+  if (!csv_.is_open()) return;
+  csv_ << f.sequence << "," << f.captured_ns << "," << f.sent_ns << "," << f.received_ns << "," << f.decoded_ns
+       << "," << f.picked_ns << "," << f.segmented_ns << "," << f.planned_ns << "," << f.replied_ns;
+  for (double ms : frames_.back()) csv_ << "," << ms;
+  csv_ << "\n";
+  csv_.flush();
+}
+
+std::array<StageSummary, kLatencyStages> LatencyLog::summary() const {
+  std::array<StageSummary, kLatencyStages> out{};
+  for (std::size_t s = 0; s < kLatencyStages; ++s) {
+    std::vector<double> values;
+    for (const auto& frame : frames_) values.push_back(frame[s]);
+    out[s] = {quantile(values, 0.5), quantile(values, 0.95), quantile(values, 1.0)};
+  }
+  return out;
+}
+
+std::string LatencyLog::summary_text() const {
+  std::ostringstream text;
+  text << "latency over " << frames_.size() << " planned frame(s), ms (p50 / p95 / max):\n" << std::fixed
+       << std::setprecision(2);
+  const auto stages = summary();
+  for (std::size_t s = 0; s < kLatencyStages; ++s) {
+    text << "  " << std::left << std::setw(8) << to_string(static_cast<LatencyStage>(s)) << std::right
+         << std::setw(9) << stages[s].p50_ms << std::setw(9) << stages[s].p95_ms << std::setw(9) << stages[s].max_ms
+         << "\n";
+  }
+  return text.str();
+}
+
+}  // namespace swoop

@@ -1,0 +1,48 @@
+#pragma once
+// Per-frame latency accounting along the whole path: captured -> encoded and
+// sent (camera clock) -> received -> decoded -> picked up for a pose ->
+// segmented -> planned -> replied (vision clock). Across two machines the
+// camera-side stages need synchronised clocks (chrony/PTP); on one machine they
+// are exact.
+
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace swoop {
+
+enum class LatencyStage { send, transit, decode, wait, segment, plan, reply, total };
+inline constexpr std::size_t kLatencyStages = 8;
+const char* to_string(LatencyStage stage);
+
+// Timestamps of one frame on the system clock, in nanoseconds since the epoch.
+struct FrameTimeline {
+  std::uint64_t sequence = 0;
+  std::int64_t captured_ns = 0, sent_ns = 0, received_ns = 0, decoded_ns = 0, picked_ns = 0, segmented_ns = 0,
+               planned_ns = 0, replied_ns = 0;
+  std::array<double, kLatencyStages> stage_ms() const;
+};
+
+struct StageSummary {
+  double p50_ms = 0.0, p95_ms = 0.0, max_ms = 0.0;
+};
+
+class LatencyLog {
+ public:
+  // With a path, every frame is also written as one CSV row (sequence, the timestamps, the stage durations).
+  explicit LatencyLog(const std::string& csv_path = "");  // throws swoop::Error(unreadable_file)
+
+  void add(const FrameTimeline& frame);
+  std::size_t size() const { return frames_.size(); }
+  std::array<StageSummary, kLatencyStages> summary() const;
+  // "frames 25: send p50 4.1 p95 5.0 max 6.2 ms | ..." on one line per stage.
+  std::string summary_text() const;
+
+ private:
+  std::vector<std::array<double, kLatencyStages>> frames_;
+  std::ofstream csv_;
+};
+
+}  // namespace swoop

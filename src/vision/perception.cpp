@@ -1,0 +1,39 @@
+#include "vision/perception.h"
+
+#include "core/error.h"
+#include "core/stopwatch.h"
+
+namespace swoop {
+
+Perception::Perception(const PerceptionConfig& config)
+    : config_(config), segmenter_(make_segmenter(config.segmenter)) {}
+
+const GraspPlanner& Perception::planner_for(const CameraIntrinsics& intrinsics) {
+  if (!planner_ || !(planner_->intrinsics() == intrinsics)) planner_.emplace(config_.planner, intrinsics);
+  return *planner_;
+}
+
+FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics& intrinsics,
+                                const DronePose& pose) {
+  FramePerception result;
+  const Stopwatch segment_time;
+  result.instances = segmenter_->segment(color, depth, intrinsics);
+  result.target = select_target(result.instances, config_.target.class_name, config_.target.policy);
+  result.segment_ms = segment_time.elapsed_ms();
+  if (!result.target) {
+    result.reason = "no " + (config_.target.class_name.empty() ? "object" : config_.target.class_name) +
+                    " among " + std::to_string(result.instances.size()) + " instance(s)";
+    return result;
+  }
+  const Stopwatch plan_time;
+  try {
+    result.plan = planner_for(intrinsics).plan(depth, result.instances[*result.target].mask, color, pose);
+    if (!result.plan.usable()) result.reason = to_string(result.plan.status) + ": " + result.plan.reason;
+  } catch (const Error& e) {
+    result.reason = std::string(to_string(e.code())) + ": " + e.what();
+  }
+  result.plan_ms = plan_time.elapsed_ms();
+  return result;
+}
+
+}  // namespace swoop

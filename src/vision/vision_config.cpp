@@ -1,0 +1,64 @@
+#include "vision/vision_config.h"
+
+#include "io/json_config.h"
+#include "io/json_fields.h"
+
+namespace swoop {
+
+using namespace json_fields;
+
+namespace {
+
+void read_smoothing(const json& j, SmoothingConfig& s, const std::string& where) {
+  reject_unknown(j, {"mode", "window", "gate_m", "relock_after", "max_age_s"}, where);
+  if (j.contains("mode")) s.mode = enum_field(j, "mode", where, [](const std::string& t) { return kSmoothingNames.parse(t); });
+  const auto count = [&](const char* key) {
+    const int n = integer(j, key, where);
+    if (n < 1) fail(where, std::string(key) + " must be at least 1");
+    return static_cast<std::size_t>(n);
+  };
+  if (j.contains("window")) s.window = count("window");
+  if (j.contains("relock_after")) s.relock_after = count("relock_after");
+  if (j.contains("gate_m")) s.gate_m = number(j, "gate_m", where);
+  if (j.contains("max_age_s")) s.max_age_s = number(j, "max_age_s", where);
+  if (!(s.gate_m > 0.0) || !(s.max_age_s > 0.0)) fail(where, "gate_m and max_age_s must be positive");
+}
+
+}  // namespace
+
+VisionSettings vision_settings_from_json(const json& file, const std::string& source) {
+  VisionSettings v;
+  if (!file.is_object() || !file.contains("vision")) return v;
+  const json& j = file["vision"];
+  const std::string where = source + ": vision";
+  reject_unknown(j, {"segmenter", "target_class", "target_policy", "max_frame_age_s", "smoothing"}, where);
+  if (j.contains("segmenter")) {
+    v.segmenter = enum_field(j, "segmenter", where, [](const std::string& t) { return kSegmenterNames.parse(t); });
+  }
+  if (j.contains("target_class")) v.target.class_name = text(j, "target_class", where);
+  if (j.contains("target_policy")) v.target.policy = enum_field(j, "target_policy", where, target_policy_from_string);
+  if (j.contains("max_frame_age_s")) v.max_frame_age_s = number(j, "max_frame_age_s", where);
+  if (!(v.max_frame_age_s > 0.0)) fail(where, "max_frame_age_s must be positive");
+  if (j.contains("smoothing")) read_smoothing(j["smoothing"], v.smoothing, where + ": smoothing");
+  return v;
+}
+
+VisionSettings load_vision_settings(const std::string& path) {
+  return vision_settings_from_json(read_json_file(path), path);
+}
+
+json to_json(const VisionSettings& v) {
+  const SmoothingConfig& s = v.smoothing;
+  return {{"segmenter", kSegmenterNames.name(v.segmenter)},
+          {"target_class", v.target.class_name},
+          {"target_policy", to_string(v.target.policy)},
+          {"max_frame_age_s", v.max_frame_age_s},
+          {"smoothing",
+           {{"mode", kSmoothingNames.name(s.mode)},
+            {"window", s.window},
+            {"gate_m", s.gate_m},
+            {"relock_after", s.relock_after},
+            {"max_age_s", s.max_age_s}}}};
+}
+
+}  // namespace swoop

@@ -1,0 +1,29 @@
+#pragma once
+// The "vision" section of the configuration file: which segmenter, which
+// target, how old a frame may be, how the output is smoothed. The planner
+// sections of the same file are read by load_planner_config.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "vision/perception.h"
+#include "vision/target_smoother.h"
+
+namespace swoop {
+
+struct VisionSettings {
+  SegmenterKind segmenter = SegmenterKind::geometric;
+  TargetSelection target;
+  double max_frame_age_s = 0.5;
+  SmoothingConfig smoothing;
+};
+
+// {"segmenter", "target_class", "target_policy", "max_frame_age_s",
+//  "smoothing": {"mode", "window", "gate_m", "relock_after", "max_age_s"}}, every key optional, unknown keys
+// errors. A file without a "vision" section gives the defaults. Throws swoop::Error(invalid_config) and
+// read_json_file's errors.
+VisionSettings vision_settings_from_json(const nlohmann::json& file, const std::string& source);
+VisionSettings load_vision_settings(const std::string& path);
+nlohmann::json to_json(const VisionSettings& settings);
+
+}  // namespace swoop

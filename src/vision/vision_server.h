@@ -1,0 +1,64 @@
+#pragma once
+// The offboard vision server: frames in from the camera (any frame protocol),
+// poses in from the bridge, targets out. One thread receives and decodes
+// frames into a single slot (the latest frame wins: nothing queues); the other
+// answers the bridge. Each pose is answered at once, from a frame no older than
+// the configured age or with "Nothing": never from stale data.
+
+#include <atomic>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "transport/bridge_link.h"
+#include "transport/frame_link.h"
+#include "vision/latency.h"
+#include "vision/perception.h"
+#include "vision/target_smoother.h"
+
+namespace swoop {
+
+struct VisionServerConfig {
+  FrameLinkConfig frames = receiving_link_config();  // the REP binds (the SUB connects)
+  std::string bridge_endpoint = kDefaultBridgeEndpoint;           // the REP connects to the bridge's REQ
+  CameraIntrinsics imagezmq_intrinsics = d455_color_640x480();    // imagezmq frames carry none
+  PerceptionConfig perception;
+  SmoothingConfig smoothing;
+  double max_frame_age_s = 0.5;    // a frame older than this (since capture) is never used
+  bool age_from_receipt = false;   // for camera clocks not synchronised with this machine's
+  Milliseconds poll{50};           // how often waits look at the stop flag
+  Milliseconds closing_wait{2000}; // at stop, how long to wait for the bridge to ask, to answer "closing"
+  std::string reply_csv;           // one row per reply (frame, pose, raw and sent target, kind, reason)
+  std::string latency_csv;         // one row per planned frame
+  double summary_every_s = 5.0;    // periodic latency summary on the log; 0: only at the end
+  bool print_frames = false;       // one log line per planned frame
+};
+
+struct VisionCounters {
+  std::uint64_t frames_received = 0, frames_refused = 0, frames_overwritten = 0, frames_stale = 0;
+  std::uint64_t poses = 0, poses_refused = 0, targets = 0, repeats = 0, nothings = 0;
+  bool closing_sent = false;
+};
+
+class VisionServer {
+ public:
+  // Binds and connects at once: throws swoop::Error(socket_error) for unusable endpoints, and the
+  // segmenter's load errors.
+  VisionServer(const VisionServerConfig& config, std::ostream& log);
+  ~VisionServer();
+  VisionServer(const VisionServer&) = delete;
+  VisionServer& operator=(const VisionServer&) = delete;
+
+  // Serves until `stop` is set, then answers the bridge's next pose with "closing".
+  void run(const std::atomic<bool>& stop);
+
+  VisionCounters counters() const;
+  const LatencyLog& latency() const;
+  std::string frame_endpoint() const;  // resolved when the config binds port "*"
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace swoop

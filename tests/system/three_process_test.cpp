@@ -1,0 +1,225 @@
+// End to end: the real camera, vision and bridge processes over loopback
+// ZeroMQ sockets. Replies are checked against the library's plan for the same
+// frame and pose; peers are killed and restarted; nothing stale gets through.
+
+#include <gtest/gtest.h>
+
+#include "camera/frame_source.h"
+#include "support/csv.h"
+#include "support/process.h"
+#include "support/test_data.h"
+#include "transport/frame_recording.h"
+#include "vision/perception.h"
+
+namespace swoop {
+namespace {
+
+namespace fs = std::filesystem;
+using test::CsvRow;
+using test::Process;
+
+double cell(const CsvRow& row, const std::string& column) { return std::stod(row.at(column)); }
+std::int64_t cell_ns(const CsvRow& row, const std::string& column) { return std::stoll(row.at(column)); }
+
+// Ports and files of one system run.
+struct System {
+  fs::path dir;
+  int frame_port = test::free_port();
+  int bridge_port = test::free_port();
+
+  explicit System(const std::string& name) : dir(test::temp_dir(name)) {}
+
+  std::unique_ptr<Process> start(const std::string& log, std::vector<std::string> args) const {
+    return std::make_unique<Process>(SWOOP_EXE, std::move(args), dir / log);
+  }
+  std::unique_ptr<Process> bridge(const std::string& csv, std::vector<std::string> extra = {}) const {
+    std::vector<std::string> args{"bridge", "--bind", test::loopback(bridge_port), "--rate", "20", "--timeout-ms",
+                                  "500", "--csv", (dir / csv).string(), "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return start(csv + ".log", args);
+  }
+  std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {}) const {
+    std::vector<std::string> args{"vision", "--endpoint", test::loopback(frame_port), "--bridge",
+                                  test::loopback(bridge_port), "--reply-csv", (dir / csv).string(),
+                                  "--summary-every", "0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return start(csv + ".log", args);
+  }
+  std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
+                                  const std::string& fps = "15") const {
+    std::vector<std::string> args{"camera", "--endpoint", test::loopback(frame_port), "--fps", fps,
+                                  "--timeout-ms", "300"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return start(log, args);
+  }
+  std::vector<CsvRow> rows(const std::string& csv) const { return test::read_csv(dir / csv); }
+  std::size_t count(const std::string& csv, const std::string& column, const std::string& value) const {
+    return test::count_rows(rows(csv), column, value);
+  }
+  // Waits until the CSV holds `n` more rows with column == value than it had when called.
+  bool more(const std::string& csv, const std::string& column, const std::string& value, std::size_t n,
+            double seconds = 15.0) const {
+    const std::size_t before = count(csv, column, value);
+    return test::eventually([&] { return count(csv, column, value) >= before + n; }, seconds);
+  }
+};
+
+DronePose pose_of(const CsvRow& r) {
+  return {{cell(r, "pose_x_m"), cell(r, "pose_y_m"), cell(r, "pose_z_m")},
+          {cell(r, "pose_roll_rad"), cell(r, "pose_pitch_rad"), cell(r, "pose_yaw_rad")}};
+}
+
+// Every target reply equals the library's plan on the frame it names, with the pose it was given;
+// every reply rests on a frame younger than the maximum age.
+void expect_replies_match_library(const std::vector<CsvRow>& replies, const std::vector<SourceFrame>& frames,
+                                  double max_age_s) {
+  Perception perception(PerceptionConfig{});
+  std::size_t checked = 0;
+  for (const CsvRow& r : replies) {
+    if (r.at("kind") != "target" && r.at("kind") != "repeat") continue;
+    EXPECT_LE(static_cast<double>(cell_ns(r, "replied_ns") - cell_ns(r, "frame_captured_ns")) * 1e-9, max_age_s);
+    if (r.at("kind") != "target") continue;
+    const auto sequence = static_cast<std::size_t>(std::stoull(r.at("frame_sequence")));
+    const SourceFrame& f = frames[(sequence - 1) % frames.size()];
+    const FramePerception want = perception.run(f.color_bgr, f.depth, f.intrinsics, pose_of(r));
+    ASSERT_TRUE(want.usable()) << f.name << ": " << want.reason;
+    const Eigen::Vector3d got{cell(r, "raw_x_m"), cell(r, "raw_y_m"), cell(r, "raw_z_m")};
+    EXPECT_LT((got - want.plan.target_world.metres).norm(), 1e-6) << f.name << " frame " << sequence;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5u);
+}
+
+TEST(ThreeProcesses, SyntheticStreamRepliesAreTheLibrarysPlansAndEndWithClosing) {
+  const System sys("system_synthetic");
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--smoothing", "none", "--latency-csv", (sys.dir / "latency.csv").string()});
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 20)) << vision->log() << camera->log();
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  EXPECT_EQ(bridge->wait(10), 0) << bridge->log();  // the bridge stops on "closing"
+  camera->signal(SIGTERM);
+  EXPECT_EQ(camera->wait(10), 0) << camera->log();
+
+  const auto replies = sys.rows("replies.csv");
+  EXPECT_EQ(replies.back().at("kind"), "closing");
+  expect_replies_match_library(replies, load_frame_source("synthetic"), 0.5);
+  const auto exchanges = sys.rows("bridge.csv");
+  EXPECT_EQ(exchanges.back().at("answer"), "closing");
+  EXPECT_GE(test::count_rows(exchanges, "answer", "target"), 20u);
+  EXPECT_GE(sys.rows("latency.csv").size(), 20u);
+  EXPECT_NE(vision->log().find("latency over"), std::string::npos) << vision->log();
+}
+
+TEST(ThreeProcesses, RealFramesFromTheDataFolder) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  const System sys("system_data");
+  auto bridge = sys.bridge("bridge.csv", {"--pose-values", "0.5", "-0.2", "1.1", "0.02", "-0.05", "0.3"});
+  auto vision = sys.vision("replies.csv", {"--smoothing", "none", "--max-frame-age-ms", "2000"});
+  auto camera = sys.camera("camera.log", {"--source", "data:" + test::data_dir()}, "5");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 10, 30.0)) << vision->log() << camera->log();
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  expect_replies_match_library(sys.rows("replies.csv"), load_frame_source("data:" + test::data_dir()), 2.0);
+}
+
+TEST(ThreeProcesses, KilledPeersComeBackWithoutARestartAndNothingStaleIsSent) {
+  const System sys("system_kill");
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv");
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("bridge.csv", "answer", "target", 10)) << vision->log() << camera->log();
+
+  camera->signal(SIGKILL);  // frames stop: within the maximum age, the answer becomes "Nothing"
+  camera->wait(5);
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "nothing", 5)) << vision->log();
+  camera = sys.camera("camera2.log");
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "target", 10)) << camera->log();
+
+  vision->signal(SIGKILL);  // the bridge's requests go unanswered, the camera's frames too
+  vision->wait(5);
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "unanswered", 2));
+  vision = sys.vision("replies2.csv");
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "target", 10)) << vision->log();
+
+  bridge->signal(SIGKILL);  // the vision server waits; a new bridge on the same port is served
+  bridge->wait(5);
+  bridge = sys.bridge("bridge2.csv");
+  EXPECT_TRUE(sys.more("bridge2.csv", "answer", "target", 10)) << vision->log();
+
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  EXPECT_EQ(bridge->wait(10), 0) << bridge->log();
+  camera->signal(SIGINT);
+  EXPECT_EQ(camera->wait(10), 0);
+  EXPECT_NE(camera->log().find("unanswered"), std::string::npos) << camera->log();
+  for (const char* csv : {"replies.csv", "replies2.csv"}) {
+    for (const CsvRow& r : sys.rows(csv)) {
+      if (r.at("kind") != "target" && r.at("kind") != "repeat") continue;
+      EXPECT_LE(static_cast<double>(cell_ns(r, "replied_ns") - cell_ns(r, "frame_captured_ns")) * 1e-9, 0.5);
+    }
+  }
+  EXPECT_GE(sys.count("replies.csv", "kind", "nothing"), 5u);
+}
+
+class OriginalFrameProtocols : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OriginalFrameProtocols, VisionServesAnImagezmqPublisher) {
+  const System sys("system_" + GetParam());
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--protocol", GetParam(), "--age-from-receipt"});
+  auto camera = sys.camera("camera.log", {"--protocol", GetParam()});
+  EXPECT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log() << camera->log();
+}
+
+INSTANTIATE_TEST_SUITE_P(Imagezmq, OriginalFrameProtocols, ::testing::Values("imagezmq", "imagezmq_pub"));
+
+TEST(ThreeProcesses, RecordedStreamReplaysBitExactAndIsServed) {
+  const System sys("system_record");
+  const std::string first = (sys.dir / "first.swoop").string();
+  auto recorder = sys.start("record.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", first,
+                                           "--frames", "6"});
+  auto camera = sys.camera("camera.log");
+  ASSERT_EQ(recorder->wait(20), 0) << recorder->log();
+  camera->signal(SIGTERM);
+  camera->wait(10);
+
+  const std::string second = (sys.dir / "second.swoop").string();
+  recorder = sys.start("record2.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", second,
+                                       "--frames", "6"});
+  camera = sys.camera("replay.log", {"--source", "recording:" + first, "--once"}, "0");
+  ASSERT_EQ(recorder->wait(20), 0) << recorder->log() << camera->log();
+  EXPECT_EQ(camera->wait(10), 0) << camera->log();
+  FrameRecordingReader a(first), b(second);
+  for (int i = 0; i < 6; ++i) {
+    const auto fa = a.next(), fb = b.next();
+    ASSERT_TRUE(fa && fb);
+    EXPECT_EQ(fa->color, fb->color);
+    EXPECT_EQ(fa->depth, fb->depth);
+    EXPECT_GE(frame_times_of(fb->header).capture_ns, frame_times_of(fa->header).capture_ns);  // restamped
+  }
+
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv");
+  camera = sys.camera("replay2.log", {"--source", "recording:" + first});
+  EXPECT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log() << camera->log();
+}
+
+TEST(ThreeProcesses, BadArgumentsAndBusyPortsAreOneLineErrors) {
+  const System sys("system_errors");
+  auto first = sys.bridge("bridge.csv");
+  ASSERT_TRUE(test::eventually([&] { return first->log().find("bound") != std::string::npos; }, 10));
+  auto second = sys.bridge("bridge2.csv");
+  EXPECT_EQ(second->wait(10), 2);
+  EXPECT_NE(second->log().find("socket_error"), std::string::npos) << second->log();
+  auto camera = sys.camera("camera.log", {"--source", "folder:/nonexistent"});
+  EXPECT_EQ(camera->wait(10), 2);
+  EXPECT_NE(camera->log().find("file_not_found"), std::string::npos) << camera->log();
+  auto vision = sys.vision("replies.csv", {"--protocol", "carrier-pigeon"});
+  EXPECT_EQ(vision->wait(10), 2);
+  EXPECT_NE(vision->log().find("unknown frame protocol"), std::string::npos) << vision->log();
+}
+
+}  // namespace
+}  // namespace swoop
