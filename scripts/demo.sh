@@ -1,8 +1,34 @@
 #!/usr/bin/env bash
-# The main job on a fresh Debian 12 machine: install, build, and plan a grasp on
-# the built-in synthetic D455 frame. Extra arguments go to `swoop demo`.
+# The main job on a fresh Debian 12 machine: install, build, plan a grasp on the
+# built-in synthetic D455 frame, then run the whole system on it over loopback:
+# swoop camera -> swoop vision -> swoop bridge, with per-reply targets and the
+# vision server's latency summary. SWOOP_DEMO_SECONDS sets how long (default 5).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-./build/src/swoop demo "$@"
+swoop=./build/src/swoop
+out=swoop_demo_output
+seconds=${SWOOP_DEMO_SECONDS:-5}
+
+echo "== one frame: swoop demo"
+"$swoop" demo --out-dir "$out" --no-json
+
+echo
+echo "== the system: camera -> vision -> bridge over loopback for ${seconds} s"
+# The bridge holds the scene's drone pose (hovering 0.85 m above the origin, level) and stops when the
+# vision server says "closing"; the vision server stops after the run and says it.
+"$swoop" bridge --bind tcp://127.0.0.1:2222 --pose-values 0 0 0.85 0 0 0 --rate 5 --csv "$out/bridge.csv" &
+bridge=$!
+"$swoop" vision --endpoint tcp://127.0.0.1:5555 --bridge tcp://127.0.0.1:2222 --duration "$seconds" \
+  --summary-every 0 --reply-csv "$out/replies.csv" --latency-csv "$out/latency.csv" &
+vision=$!
+"$swoop" camera --source synthetic --endpoint tcp://127.0.0.1:5555 --fps 15 &
+camera=$!
+trap 'kill $camera $vision $bridge 2>/dev/null || true' EXIT
+wait $vision
+wait $bridge
+kill -INT $camera
+wait $camera
+trap - EXIT
+echo "== wrote $out/{bridge,replies,latency}.csv"

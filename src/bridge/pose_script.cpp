@@ -1,5 +1,6 @@
 #include "bridge/pose_script.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -55,7 +56,7 @@ PoseScript PoseScript::from_csv(const std::string& path) {
   for (int number = 1; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     const auto row = parse_row(line);
-    if (!row && number == 1) continue;  // a header
+    if (number == 1 && std::isalpha(static_cast<unsigned char>(line.front()))) continue;  // a header
     if (!row || (!samples.empty() && row->time_s <= samples.back().time_s)) {
       throw Error(ErrorCode::malformed_message,
                   path + ":" + std::to_string(number) + ": expected time_s,x,y,z,roll,pitch,yaw with time increasing");

@@ -1,9 +1,9 @@
 #pragma once
 // Per-frame latency accounting along the whole path: captured -> encoded and
-// sent (camera clock) -> received -> decoded -> picked up for a pose ->
-// segmented -> planned -> replied (vision clock). Across two machines the
-// camera-side stages need synchronised clocks (chrony/PTP); on one machine they
-// are exact.
+// sent (camera clock) -> received -> decoded -> picked up by the planner ->
+// segmented -> planned -> placed in the world and replied at the bridge's next
+// pose (vision clock). Across two machines the camera-side stages need
+// synchronised clocks (chrony/PTP); on one machine they are exact.
 
 #include <array>
 #include <cstdint>

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "vision/pose_history.h"
 
 namespace swoop {
 
@@ -21,22 +22,34 @@ const char* to_string(ReplyKind kind) {
   return names[static_cast<std::size_t>(kind)];
 }
 
-struct Reply {
-  ReplyKind kind = ReplyKind::nothing;
-  std::string reason;
-  std::uint64_t frame_sequence = 0;
-  std::int64_t frame_captured_ns = 0;  // of the frame the target rests on
-  std::optional<Position<WorldFrame>> raw, sent;
-  double yaw_deg = 0.0;
-  std::string label;
-  float confidence = 0.0f;
-};
-
 std::string milliseconds(double seconds) {
   std::ostringstream text;
   text << std::fixed << std::setprecision(0) << seconds * 1000.0;
   return text.str();
 }
+
+// One frame, planned in the body frame; placed in the world when the bridge asks.
+struct PlannedFrame {
+  FrameTimeline timeline;
+  std::int64_t reference_ns = 0;  // capture (or receipt) time: the frame's age and its pose are taken here
+  std::optional<Position<BodyFrame>> target_body;
+  std::string reason;  // why there is no target
+  double yaw_deg = 0.0;
+  std::string label;
+  float confidence = 0.0f;
+};
+
+struct Reply {
+  ReplyKind kind = ReplyKind::nothing;
+  std::string reason;
+  std::uint64_t frame_sequence = 0;
+  std::int64_t frame_reference_ns = 0;
+  DronePose pose;  // the pose the target was placed with (the request's otherwise)
+  std::optional<Position<WorldFrame>> raw, sent;
+  double yaw_deg = 0.0;
+  std::string label;
+  float confidence = 0.0f;
+};
 
 std::string encode(const Reply& r) {
   if (r.kind == ReplyKind::closing) return encode_closing();
@@ -51,15 +64,17 @@ class ReplyLog {
     if (path.empty()) return;
     out_.open(path);
     if (!out_) throw Error(ErrorCode::unreadable_file, path + ": cannot write");
-    out_ << "replied_ns,kind,frame_sequence,frame_captured_ns,pose_x_m,pose_y_m,pose_z_m,pose_roll_rad,pose_pitch_rad,pose_yaw_rad,"
-            "raw_x_m,raw_y_m,raw_z_m,sent_x_m,sent_y_m,sent_z_m,yaw_deg,label,confidence,reason\n";
+    out_ << "replied_ns,kind,frame_sequence,frame_captured_ns,pose_x_m,pose_y_m,pose_z_m,pose_roll_rad,"
+            "pose_pitch_rad,pose_yaw_rad,raw_x_m,raw_y_m,raw_z_m,sent_x_m,sent_y_m,sent_z_m,yaw_deg,label,"
+            "confidence,reason\n";
   }
-  void add(const Reply& r, const DronePose& pose, std::int64_t replied_ns) {
+  void add(const Reply& r, std::int64_t replied_ns) {
     if (!out_.is_open()) return;
-    out_ << replied_ns << "," << to_string(r.kind) << "," << r.frame_sequence << "," << r.frame_captured_ns
-         << std::setprecision(9);
-    for (int i = 0; i < 3; ++i) out_ << "," << pose.position_m[i];
-    out_ << "," << pose.attitude.roll_rad << "," << pose.attitude.pitch_rad << "," << pose.attitude.yaw_rad;
+    const DronePose& p = r.pose;
+    out_ << replied_ns << "," << to_string(r.kind) << "," << r.frame_sequence << "," << r.frame_reference_ns
+         << std::setprecision(17);
+    for (int i = 0; i < 3; ++i) out_ << "," << p.position_m[i];
+    out_ << "," << p.attitude.roll_rad << "," << p.attitude.pitch_rad << "," << p.attitude.yaw_rad;
     put(r.raw);
     put(r.sent);
     out_ << "," << r.yaw_deg << "," << r.label << "," << r.confidence << ",\"" << r.reason << "\"\n";
@@ -76,32 +91,36 @@ class ReplyLog {
   std::ofstream out_;
 };
 
-// The latest received frame; a newer one replaces it unread.
-class FrameSlot {
+// Holds the newest item only; a newer one replaces it unread.
+template <class T>
+class LatestSlot {
  public:
-  void put(ReceivedFrame frame, VisionCounters& counters) {
-    const std::lock_guard lock(mutex_);
-    if (latest_) ++counters.frames_overwritten;
-    ++counters.frames_received;
-    latest_ = std::move(frame);
+  bool put(T item) {  // true when an unread item was replaced
+    std::lock_guard lock(mutex_);
+    const bool replaced = item_.has_value();
+    item_ = std::move(item);
+    ready_.notify_one();
+    return replaced;
   }
-  std::optional<ReceivedFrame> take() {
-    const std::lock_guard lock(mutex_);
-    std::optional<ReceivedFrame> out = std::move(latest_);
-    latest_.reset();
+  std::optional<T> take(Milliseconds wait = Milliseconds(0)) {
+    std::unique_lock lock(mutex_);
+    ready_.wait_for(lock, wait, [&] { return item_.has_value(); });
+    std::optional<T> out = std::move(item_);
+    item_.reset();
     return out;
   }
-  std::mutex& mutex() { return mutex_; }
 
  private:
   std::mutex mutex_;
-  std::optional<ReceivedFrame> latest_;
+  std::condition_variable ready_;
+  std::optional<T> item_;
 };
 
-// What the last usable frame said, for repeats while it is still young.
+// What the last placed target said, for repeats while its frame is still young.
 struct LastTarget {
-  std::int64_t captured_ns = 0;
+  std::int64_t reference_ns = 0;
   std::uint64_t sequence = 0;
+  DronePose pose;
   double yaw_deg = 0.0;
   std::string label;
   float confidence = 0.0f;
@@ -116,9 +135,11 @@ struct VisionServer::State {
   BridgeServer bridge;
   Perception perception;
   TargetSmoother smoother;
+  PoseHistory poses;
   LatencyLog latency;
   ReplyLog replies;
-  FrameSlot slot;
+  LatestSlot<ReceivedFrame> frames;
+  LatestSlot<PlannedFrame> plans;
   mutable std::mutex counters_mutex;
   VisionCounters counters;
   std::optional<LastTarget> last;
@@ -126,20 +147,28 @@ struct VisionServer::State {
 
   State(const VisionServerConfig& c, std::ostream& l)
       : config(c), log(l), receiver(make_frame_receiver(c.frames, c.imagezmq_intrinsics)),
-        bridge(c.bridge_endpoint), perception(c.perception), smoother(c.smoothing), latency(c.latency_csv),
-        replies(c.reply_csv) {}
+        bridge(c.bridge_endpoint), perception(c.perception), smoother(c.smoothing), poses(c.max_pose_gap_s),
+        latency(c.latency_csv), replies(c.reply_csv) {}
 
-  void count(const std::function<void(VisionCounters&)>& change) {
+  template <class Change>
+  void count(Change&& change) {
     const std::lock_guard lock(counters_mutex);
     change(counters);
   }
 
+  double age_s(std::int64_t reference_ns) const { return static_cast<double>(now_ns() - reference_ns) * 1e-9; }
+  bool too_old(std::int64_t reference_ns) const { return age_s(reference_ns) > config.max_frame_age_s; }
+
+  // Thread 1: frames off the wire, decoded, into the frame slot.
   void receive_frames(const std::atomic<bool>& stop) {
     while (!stop) {
       try {
         if (auto frame = receiver->receive(config.poll)) {
-          const std::lock_guard lock(counters_mutex);
-          slot.put(std::move(*frame), counters);
+          const bool replaced = frames.put(std::move(*frame));
+          count([&](VisionCounters& c) {
+            ++c.frames_received;
+            c.frames_overwritten += replaced;
+          });
         }
       } catch (const Error& e) {
         count([](VisionCounters& c) { ++c.frames_refused; });
@@ -148,93 +177,120 @@ struct VisionServer::State {
     }
   }
 
-  double age_s(const ReceivedFrame& f, std::int64_t now) const {
-    const std::int64_t from = config.age_from_receipt ? f.received_ns : f.frame.times.capture_ns;
-    return static_cast<double>(now - from) * 1e-9;
+  // Thread 2: the newest frame segmented and planned, into the plan slot.
+  void plan_frames(const std::atomic<bool>& stop) {
+    while (!stop) {
+      std::optional<ReceivedFrame> frame = frames.take(config.poll);
+      if (!frame) continue;
+      const std::int64_t reference = config.age_from_receipt ? frame->received_ns : frame->frame.times.capture_ns;
+      if (too_old(reference)) {
+        count([](VisionCounters& c) { ++c.frames_stale; });
+        continue;
+      }
+      const bool replaced = plans.put(plan(*frame, reference));
+      count([&](VisionCounters& c) {
+        ++c.frames_planned;
+        c.plans_overwritten += replaced;
+      });
+    }
   }
 
-  Reply plan_on(const ReceivedFrame& f, const PoseRequest& pose, FrameTimeline& timeline) {
+  PlannedFrame plan(const ReceivedFrame& f, std::int64_t reference) {
+    PlannedFrame p;
+    p.reference_ns = reference;
+    p.timeline = {f.frame.sequence, f.frame.times.capture_ns, f.frame.times.send_ns, f.received_ns, f.decoded_ns};
+    p.timeline.picked_ns = now_ns();
+    // Planned at the identity pose: the body-frame target does not depend on it.
+    const FramePerception result = perception.run(f.frame.color_bgr, f.frame.depth, f.frame.intrinsics, DronePose{});
+    p.timeline.segmented_ns = p.timeline.picked_ns + static_cast<std::int64_t>(result.segment_ms * 1e6);
+    p.timeline.planned_ns = now_ns();
+    if (!result.usable()) {
+      p.reason = result.reason;
+      return p;
+    }
+    p.target_body = result.plan.target_body;
+    p.yaw_deg = result.plan.grasp_yaw_deg;
+    p.label = result.target_instance()->class_name;
+    p.confidence = result.target_instance()->score;
+    return p;
+  }
+
+  // A new plan placed in the world with the pose at its capture time.
+  Reply place(PlannedFrame& p, const DronePose& request_pose) {
     Reply r;
-    r.frame_sequence = f.frame.sequence;
-    r.frame_captured_ns = f.frame.times.capture_ns;
-    timeline.picked_ns = now_ns();
-    FramePerception p = perception.run(f.frame.color_bgr, f.frame.depth, f.frame.intrinsics, pose.pose);
-    timeline.segmented_ns = timeline.picked_ns + static_cast<std::int64_t>(p.segment_ms * 1e6);
-    timeline.planned_ns = now_ns();
-    if (!p.usable()) {
+    r.pose = request_pose;
+    r.frame_sequence = p.timeline.sequence;
+    r.frame_reference_ns = p.reference_ns;
+    if (!p.target_body) {
       r.reason = p.reason;
       return r;
     }
-    const Instance& target = *p.target_instance();
-    r.raw = p.plan.target_world;
-    smoother.add({p.plan.target_world, f.frame.times.capture_ns});
+    if (too_old(p.reference_ns)) {
+      r.reason = "stale frame: " + milliseconds(age_s(p.reference_ns)) + " ms old";
+      return r;
+    }
+    const auto pose = poses.at(p.reference_ns);
+    if (!pose) {
+      r.reason = "no drone pose within " + milliseconds(config.max_pose_gap_s) + " ms of the frame's capture";
+      return r;
+    }
+    const T_world_body world_from_drone = world_from_body(*pose, config.perception.planner.pose_convention);
+    r.pose = *pose;
+    r.raw = world_from_drone * *p.target_body;
+    smoother.add({*r.raw, p.reference_ns});
     r.sent = smoother.current(now_ns());
     r.kind = ReplyKind::target;
-    last = LastTarget{f.frame.times.capture_ns, f.frame.sequence, p.plan.grasp_yaw_deg, target.class_name,
-                      target.score};
-    r.yaw_deg = last->yaw_deg;
-    r.label = last->label;
-    r.confidence = last->confidence;
+    last = LastTarget{p.reference_ns, p.timeline.sequence, *pose, p.yaw_deg, p.label, p.confidence};
+    r.yaw_deg = p.yaw_deg;
+    r.label = p.label;
+    r.confidence = p.confidence;
     return r;
   }
 
-  // No new frame: the smoothed target again while the frame behind it is young enough, else Nothing.
-  Reply repeat_or_nothing(std::int64_t now) {
+  // No new plan: the smoothed target again while the frame behind it is young enough, else Nothing.
+  Reply repeat_or_nothing(const DronePose& request_pose) {
     Reply r;
-    const double max_age_ns = config.max_frame_age_s * 1e9;
-    if (!last || static_cast<double>(now - last->captured_ns) > max_age_ns) {
+    r.pose = request_pose;
+    if (!last || too_old(last->reference_ns)) {
       r.reason = "no frame younger than " + milliseconds(config.max_frame_age_s) + " ms";
       return r;
     }
-    r.sent = smoother.current(now);
+    r.sent = smoother.current(now_ns());
     if (!r.sent) {
       r.reason = "no recent estimate";
       return r;
     }
     r.kind = ReplyKind::repeat;
     r.frame_sequence = last->sequence;
-    r.frame_captured_ns = last->captured_ns;
+    r.frame_reference_ns = last->reference_ns;
+    r.pose = last->pose;
     r.yaw_deg = last->yaw_deg;
     r.label = last->label;
     r.confidence = last->confidence;
     return r;
   }
 
-  Reply answer(const PoseRequest& pose, std::optional<FrameTimeline>& timeline) {
-    std::optional<ReceivedFrame> frame = slot.take();
-    const std::int64_t now = now_ns();
-    if (!frame) return repeat_or_nothing(now);
-    if (age_s(*frame, now) > config.max_frame_age_s) {
-      count([](VisionCounters& c) { ++c.frames_stale; });
-      Reply r;
-      r.frame_sequence = frame->frame.sequence;
-      r.reason = "stale frame: " + milliseconds(age_s(*frame, now)) + " ms old";
-      return r;
-    }
-    timeline = FrameTimeline{frame->frame.sequence, frame->frame.times.capture_ns, frame->frame.times.send_ns,
-                             frame->received_ns, frame->decoded_ns};
-    return plan_on(*frame, pose, *timeline);
-  }
-
-  void send(const Reply& r, const DronePose& pose) {
+  void send(const Reply& r) {
     bridge.reply(encode(r));
-    replies.add(r, pose, now_ns());
+    replies.add(r, now_ns());
     count([&](VisionCounters& c) {
-      if (r.kind == ReplyKind::target) ++c.targets;
-      if (r.kind == ReplyKind::repeat) ++c.repeats;
-      if (r.kind == ReplyKind::nothing) ++c.nothings;
-      if (r.kind == ReplyKind::closing) c.closing_sent = true;
+      c.targets += r.kind == ReplyKind::target;
+      c.repeats += r.kind == ReplyKind::repeat;
+      c.nothings += r.kind == ReplyKind::nothing;
+      c.closing_sent = c.closing_sent || r.kind == ReplyKind::closing;
     });
   }
 
-  void serve_pose(const PoseRequest& pose) {
+  // Thread 3 (the caller's): every pose answered at once.
+  void serve_pose(const PoseRequest& request) {
     count([](VisionCounters& c) { ++c.poses; });
-    std::optional<FrameTimeline> timeline;
-    const Reply r = answer(pose, timeline);
-    send(r, pose.pose);
-    if (timeline) {
-      timeline->replied_ns = now_ns();
-      latency.add(*timeline);
+    poses.add(request.pose, request.received_ns);
+    std::optional<PlannedFrame> plan = plans.take();
+    const Reply r = plan ? place(*plan, request.pose) : repeat_or_nothing(request.pose);
+    send(r);
+    if (plan) {
+      plan->timeline.replied_ns = now_ns();
+      latency.add(plan->timeline);
     }
     if (config.print_frames || (r.kind == ReplyKind::nothing && !r.reason.empty())) print(r);
   }
@@ -274,10 +330,11 @@ struct VisionServer::State {
     const auto deadline = std::chrono::steady_clock::now() + config.closing_wait;
     while (std::chrono::steady_clock::now() < deadline) {
       try {
-        if (auto pose = bridge.wait_for_pose(config.poll)) {
+        if (auto request = bridge.wait_for_pose(config.poll)) {
           Reply r;
           r.kind = ReplyKind::closing;
-          send(r, pose->pose);
+          r.pose = request->pose;
+          send(r);
           log << "vision: sent closing to the bridge" << std::endl;
           return;
         }
@@ -296,12 +353,14 @@ VisionServer::VisionServer(const VisionServerConfig& config, std::ostream& log)
 VisionServer::~VisionServer() = default;
 
 void VisionServer::run(const std::atomic<bool>& stop) {
-  std::atomic<bool> stop_receiving = false;
-  std::thread receiver([&] { state_->receive_frames(stop_receiving); });
+  std::atomic<bool> stop_workers = false;
+  std::thread receiver([&] { state_->receive_frames(stop_workers); });
+  std::thread planner([&] { state_->plan_frames(stop_workers); });
   state_->serve_bridge(stop);
   state_->send_closing();
-  stop_receiving = true;
+  stop_workers = true;
   receiver.join();
+  planner.join();
   state_->log << "vision: " << state_->latency.summary_text() << std::flush;
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // The offboard vision server: frames in from the camera (any frame protocol),
-// poses in from the bridge, targets out. One thread receives and decodes
-// frames into a single slot (the latest frame wins: nothing queues); the other
-// answers the bridge. Each pose is answered at once, from a frame no older than
-// the configured age or with "Nothing": never from stale data.
+// poses in from the bridge, targets out, in three threads joined by one-item
+// slots (the latest wins: nothing queues). The receiver decodes frames; the
+// planner segments and plans each one in the drone body frame as soon as it
+// arrives; the bridge thread answers each pose at once (no planning on the
+// bridge's clock), placing the newest plan in the world with the drone pose
+// at that frame's capture time, interpolated from the bridge's recent poses.
+// A frame older than the configured age, or with no pose near its capture
+// time, gives "Nothing": never stale data.
 
 #include <atomic>
 #include <cstdint>
@@ -25,6 +29,7 @@ struct VisionServerConfig {
   PerceptionConfig perception;
   SmoothingConfig smoothing;
   double max_frame_age_s = 0.5;    // a frame older than this (since capture) is never used
+  double max_pose_gap_s = 0.1;     // no bridge pose this close to a frame's capture time: no target
   bool age_from_receipt = false;   // for camera clocks not synchronised with this machine's
   Milliseconds poll{50};           // how often waits look at the stop flag
   Milliseconds closing_wait{2000}; // at stop, how long to wait for the bridge to ask, to answer "closing"
@@ -36,6 +41,7 @@ struct VisionServerConfig {
 
 struct VisionCounters {
   std::uint64_t frames_received = 0, frames_refused = 0, frames_overwritten = 0, frames_stale = 0;
+  std::uint64_t frames_planned = 0, plans_overwritten = 0;
   std::uint64_t poses = 0, poses_refused = 0, targets = 0, repeats = 0, nothings = 0;
   bool closing_sent = false;
 };
