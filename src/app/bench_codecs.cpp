@@ -60,7 +60,7 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
   std::cout << "swoop bench --codecs: " << frames.size() << " real frame(s) from " << data_dir << ", " << repeat
             << " runs each, medians\n"
             << std::left << std::setw(20) << "codec" << std::right << std::setw(8) << "ratio" << std::setw(13)
-            << "encode ms" << std::setw(13) << "decode ms" << std::setw(22) << "encode vs png level 2\n";
+            << "encode ms" << std::setw(13) << "decode ms" << std::setw(24) << "encode vs png level 2\n";
   const double png_encode = median(depth_rows[0].encode_ms);
   nlohmann::json table = nlohmann::json::array();
   for (const CodecRow& r : rows) {

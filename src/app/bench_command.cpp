@@ -31,6 +31,7 @@ struct BenchOptions {
   int repeat = 30;
   bool all_masked = false;
   bool codecs = false;
+  bool transport = false;
 };
 
 struct Comparison {
@@ -149,6 +150,7 @@ void run_bench(const BenchOptions& o) {
   reference::use_single_thread();
   const std::string data_dir = o.data_dir.empty() ? default_data_dir() : o.data_dir;
   if (o.codecs) return run_codec_bench(data_dir, o.repeat, o.json_path);
+  if (o.transport) return run_transport_bench(data_dir, o.repeat, o.json_path);
   std::vector<RealFrameFiles> frames = real_masked_frames(data_dir);
   if (!o.all_masked) std::erase_if(frames, [](const auto& f) { return f.set != "rgbd_6dof_graspnet"; });
   if (frames.empty()) throw Error(ErrorCode::file_not_found, data_dir + ": no masked RGB-D frames found");
@@ -218,6 +220,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--repeat", options->repeat, "runs per frame")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_flag("--all-masked", options->all_masked, "every masked frame, not only the 6-DoF GraspNet ones");
   cmd->add_flag("--codecs", options->codecs, "the codec table (ratio, encode and decode time) instead");
+  cmd->add_flag("--transport", options->transport,
+                "per-pair encode + transit + decode over loopback, native protocol vs the imagezmq way, instead");
   cmd->callback([options, &exit_code] { exit_code = run_reporting_errors("bench", [&] { run_bench(*options); }); });
 }
 

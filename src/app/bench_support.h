@@ -37,5 +37,6 @@ inline void append(std::vector<double>& to, const std::vector<double>& from) {
 }
 
 void run_codec_bench(const std::string& data_dir, int repeat, const std::string& json_path);
+void run_transport_bench(const std::string& data_dir, int repeat, const std::string& json_path);
 
 }  // namespace swoop::app
