@@ -21,12 +21,8 @@ struct CameraOptions {
 
 CameraConfig camera_config(const CameraOptions& o) {
   CameraConfig c;
-  try {
-    c.link.protocol = kFrameProtocolNames.parse(o.protocol);
-    c.link.encoding.depth_codec = depth_codec_from_string(o.depth_codec);
-  } catch (const std::invalid_argument& e) {
-    throw Error(ErrorCode::invalid_argument, e.what());
-  }
+  c.link.protocol = parse_or_fail([&] { return kFrameProtocolNames.parse(o.protocol); });
+  c.link.encoding.depth_codec = parse_or_fail([&] { return depth_codec_from_string(o.depth_codec); });
   const bool binds = c.link.protocol == FrameProtocol::imagezmq_pub;
   c.link.endpoint = !o.endpoint.empty() ? o.endpoint : binds ? "tcp://*:5555" : kDefaultFrameEndpoint;
   c.link.encoding.jpeg_quality = o.jpeg_quality;

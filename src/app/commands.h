@@ -2,6 +2,9 @@
 // The subcommands of `swoop`; each returns its exit status through `exit_code`.
 
 #include <CLI/CLI.hpp>
+#include <stdexcept>
+
+#include "core/error.h"
 
 namespace swoop::app {
 
@@ -12,6 +15,16 @@ void add_camera_command(CLI::App& app, int& exit_code);
 void add_vision_command(CLI::App& app, int& exit_code);
 void add_bridge_command(CLI::App& app, int& exit_code);
 void add_record_command(CLI::App& app, int& exit_code);
+
+// Runs `parse` (a name-to-enum parser), turning its std::invalid_argument into swoop::Error(invalid_argument).
+template <class Parse>
+auto parse_or_fail(Parse&& parse) {
+  try {
+    return parse();
+  } catch (const std::invalid_argument& e) {
+    throw Error(ErrorCode::invalid_argument, e.what());
+  }
+}
 
 // Runs `body`, turning any error into one line on stderr ("swoop NAME: error: ...") and exit status 2.
 int run_reporting_errors(const char* name, const std::function<void()>& body);

@@ -1,16 +1,12 @@
 #include "app/segmenter_options.h"
 
-#include "core/error.h"
+#include "app/commands.h"
 
 namespace swoop::app {
 
 SegmenterConfig SegmenterOptions::config() const {
   SegmenterConfig config;
-  try {
-    config.kind = kSegmenterNames.parse(segmenter);
-  } catch (const std::invalid_argument& e) {
-    throw Error(ErrorCode::invalid_argument, e.what());
-  }
+  config.kind = parse_or_fail([&] { return kSegmenterNames.parse(segmenter); });
   config.maskrcnn.graph_path = maskrcnn_graph;
   config.maskrcnn.weights_path = maskrcnn_weights;
   config.maskrcnn.compute = compute;

@@ -22,15 +22,6 @@ struct VisionOptions {
   bool age_from_receipt = false, verbose = false;
 };
 
-template <class Parse>
-auto parse_or_fail(Parse&& parse) {
-  try {
-    return parse();
-  } catch (const std::invalid_argument& e) {
-    throw Error(ErrorCode::invalid_argument, e.what());
-  }
-}
-
 // The configuration file first, then what the command line overrides.
 void apply_settings(const VisionOptions& o, VisionServerConfig& c) {
   const VisionSettings file = o.config.empty() ? VisionSettings{} : load_vision_settings(o.config);

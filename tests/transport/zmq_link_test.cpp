@@ -241,35 +241,41 @@ TEST(FrameLink, CorruptNativeFrameIsRefusedWithItsReasonAndTheReceiverGoesOn) {
   EXPECT_EQ(received->frame.sequence, 2u);
 }
 
+// An imagezmq hub, and a hand-driven REQ standing in for an original publisher.
+struct ImagezmqHub {
+  std::unique_ptr<FrameReceiver> receiver;
+  std::unique_ptr<LazyPirateClient> original;
+  FrameMessage frame = FrameLink(FrameProtocol::imagezmq).encode(1);  // JPEG colour, PNG depth
+  ImagezmqHub() {
+    FrameLinkConfig config;
+    config.protocol = FrameProtocol::imagezmq;
+    config.endpoint = "tcp://127.0.0.1:*";
+    receiver = make_frame_receiver(config, scene().intrinsics);
+    original = std::make_unique<LazyPirateClient>(PeerEndpoint{receiver->endpoint(), EndpointRole::connect}, 2000ms);
+  }
+  std::string color() const { return {frame.color.begin(), frame.color.end()}; }
+  std::string depth() const { return {frame.depth.begin(), frame.depth.end()}; }
+};
+
 TEST(FrameLink, ImagezmqDepthWithoutColourIsRefused) {
-  FrameLinkConfig config;
-  config.protocol = FrameProtocol::imagezmq;
-  config.endpoint = "tcp://127.0.0.1:*";
-  auto receiver = make_frame_receiver(config, scene().intrinsics);
-  LazyPirateClient original({receiver->endpoint(), EndpointRole::connect}, 2000ms);
-  const FrameMessage m = FrameLink(FrameProtocol::imagezmq).encode(1);
+  ImagezmqHub hub;
   std::optional<Multipart> reply;
   std::thread sender([&] {
-    reply = original.request({imagezmq_jpg_header("jetson_depth"), std::string(m.depth.begin(), m.depth.end())});
+    reply = hub.original->request({imagezmq_jpg_header("jetson_depth"), hub.depth()});
   });
-  EXPECT_EQ(test::error_code_of([&] { receiver->receive(2000ms); }), ErrorCode::malformed_message);
+  EXPECT_EQ(test::error_code_of([&] { hub.receiver->receive(2000ms); }), ErrorCode::malformed_message);
   sender.join();
   ASSERT_TRUE(reply.has_value());
   EXPECT_TRUE(reply->front().starts_with("ERROR malformed_message")) << reply->front();
 }
 
 TEST(FrameLink, ImagezmqAcceptsATimestampMsgAndCompactJson) {
-  FrameLinkConfig config;
-  config.protocol = FrameProtocol::imagezmq;
-  config.endpoint = "tcp://127.0.0.1:*";
-  auto receiver = make_frame_receiver(config, scene().intrinsics);
-  LazyPirateClient original({receiver->endpoint(), EndpointRole::connect}, 2000ms);
-  const FrameMessage m = FrameLink(FrameProtocol::imagezmq).encode(1);
+  ImagezmqHub hub;
   std::thread sender([&] {
-    original.request({"{\"msg\":1702456789.25}", std::string(m.color.begin(), m.color.end())});
-    original.request({"{\"msg\":1702456789.25}", std::string(m.depth.begin(), m.depth.end())});
+    hub.original->request({"{\"msg\":1702456789.25}", hub.color()});
+    hub.original->request({"{\"msg\":1702456789.25}", hub.depth()});
   });
-  const auto received = receive_pair(*receiver);
+  const auto received = receive_pair(*hub.receiver);
   sender.join();
   ASSERT_TRUE(received.has_value());
   EXPECT_EQ(cv::countNonZero(received->frame.depth != scene().depth), 0);
