@@ -4,7 +4,7 @@ swoop_library(core core/error.cpp)
 swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp geometry/ray_table.cpp)
 target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
-swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/real_data.cpp)
+swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/mesh_io.cpp io/real_data.cpp)
 target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud swoop_grasp nlohmann_json::nlohmann_json
                       opencv_core opencv_imgcodecs PRIVATE Open3D::Open3D opencv_imgproc)
 target_compile_definitions(swoop_io PRIVATE SWOOP_DEFAULT_DATA_DIR="${SWOOP_DATA_DIR}")
@@ -13,7 +13,7 @@ swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud
               cloud/principal_axes.cpp cloud/cloud_pipeline.cpp)
 target_link_libraries(swoop_cloud PUBLIC swoop_geometry opencv_core PRIVATE opencv_imgproc)
 
-swoop_library(grasp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
+swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
 target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
 
 # Lossy colour and lossless depth codecs for the camera -> vision stream.
@@ -51,8 +51,9 @@ target_link_libraries(swoop_bridge PUBLIC swoop_transport)
 swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/vision_server.cpp)
 target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_io)
 
-swoop_library(sim sim/synthetic_scene.cpp)
-target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core)
+swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model.cpp sim/mask_model.cpp
+              sim/synthetic_scene.cpp)
+target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core PRIVATE swoop_io opencv_imgproc)
 
 # Open3D implementations of the same steps: the yardstick for equivalence tests and benchmarks.
 swoop_library(reference reference/open3d_reference.cpp)

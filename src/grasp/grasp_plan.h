@@ -6,6 +6,7 @@
 
 #include "cloud/principal_axes.h"
 #include "geometry/frames.h"
+#include "grasp/centre_estimate.h"
 #include "grasp/contact_pair.h"
 
 namespace swoop {
@@ -48,10 +49,18 @@ struct GraspPlan {
   PlanStatus status = PlanStatus::too_few_points;
   std::string reason;  // why the plan is unusable; empty when ok
 
-  // The object centre estimate (centroid of the visible surface, as the original sends it).
+  // The object centre estimate sent on: the one GraspConfig::target_estimator names (the visible centroid,
+  // as the original sends it, when the round-section fit is asked for but could not be made).
   Position<CameraFrame> target_camera;
   Position<BodyFrame> target_body;
   Position<WorldFrame> target_world;
+  TargetEstimator target_estimator = TargetEstimator::visible_centroid;  // the one that target_* holds
+
+  // Both estimates, whichever is sent: the centroid of the visible surface (the paper's) and the centre of a
+  // round cross-section about the vertical fitted to that surface (centre_estimate.h).
+  Position<WorldFrame> visible_centroid_world;
+  std::optional<RoundSectionFit> round_section_camera;
+  std::optional<Position<WorldFrame>> round_section_world;
 
   PrincipalAxes visible_axes;  // of the filtered visible cloud (camera frame)
   PrincipalAxes fused_axes;    // of the cloud fused with its half-turn copy (camera frame)

@@ -70,9 +70,7 @@ GraspPlan GraspPlanner::plan_filtered(CloudStageResult stage, const DronePose& p
   plan.visible_axes = stage.axes;
 
   const T_world_camera world_from_camera = world_from_body(pose, config_.pose_convention) * T_body_camera_;
-  plan.target_camera = {plan.visible_axes.centroid_m};
-  plan.target_body = T_body_camera_ * plan.target_camera;
-  plan.target_world = world_from_camera * plan.target_camera;
+  estimate_centre(plan, world_from_camera);
 
   const GraspConfig& g = config_.grasp;
   if (plan.object_cloud.size() < g.min_points) {
@@ -89,6 +87,22 @@ GraspPlan GraspPlanner::plan_filtered(CloudStageResult stage, const DronePose& p
   }
   plan_contacts(plan, world_from_camera);
   return plan;
+}
+
+void GraspPlanner::estimate_centre(GraspPlan& plan, const T_world_camera& world_from_camera) const {
+  const Position<CameraFrame> centroid{plan.visible_axes.centroid_m};
+  plan.visible_centroid_world = world_from_camera * centroid;
+  // Standing objects: their axis is the world's vertical, seen from the camera.
+  const Eigen::Vector3d up_camera = world_from_camera.inverse().rotate(Eigen::Vector3d::UnitZ());
+  plan.round_section_camera = fit_round_section(plan.object_cloud, up_camera);
+  if (plan.round_section_camera) {
+    plan.round_section_world = world_from_camera * Position<CameraFrame>{plan.round_section_camera->centre_m};
+  }
+  const bool round = config_.grasp.target_estimator == TargetEstimator::round_section && plan.round_section_camera;
+  plan.target_estimator = round ? TargetEstimator::round_section : TargetEstimator::visible_centroid;
+  plan.target_camera = round ? Position<CameraFrame>{plan.round_section_camera->centre_m} : centroid;
+  plan.target_body = T_body_camera_ * plan.target_camera;
+  plan.target_world = world_from_camera * plan.target_camera;
 }
 
 void GraspPlanner::plan_contacts(GraspPlan& plan, const T_world_camera& world_from_camera) const {

@@ -17,6 +17,7 @@ struct GraspConfig {
   std::size_t min_points = 10;          // fewer filtered points: no plan
   double min_minor_extent_m = 0.002;    // thinner than this across the largest axis: degenerate
   ContactMethod contact_method = ContactMethod::across_line_of_sight;
+  TargetEstimator target_estimator = TargetEstimator::visible_centroid;  // which centre goes to the bridge
 };
 
 struct PlannerConfig {
@@ -42,6 +43,7 @@ class GraspPlanner {
 
  private:
   GraspPlan plan_filtered(CloudStageResult stage, const DronePose& pose) const;
+  void estimate_centre(GraspPlan& plan, const T_world_camera& world_from_camera) const;
   void plan_contacts(GraspPlan& plan, const T_world_camera& world_from_camera) const;
 
   PlannerConfig config_;

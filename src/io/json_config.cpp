@@ -34,7 +34,9 @@ void read_cloud_section(const json& j, CloudStageConfig& c, const std::string& w
 }
 
 void read_grasp_section(const json& j, GraspConfig& g, const std::string& where) {
-  reject_unknown(j, {"slab_thickness_m", "gripper_max_opening_m", "min_points", "min_minor_extent_m", "contact_method"},
+  reject_unknown(j,
+                 {"slab_thickness_m", "gripper_max_opening_m", "min_points", "min_minor_extent_m", "contact_method",
+                  "target_estimator"},
                  where);
   if (j.contains("slab_thickness_m")) g.slab_thickness_m = number(j, "slab_thickness_m", where);
   if (j.contains("gripper_max_opening_m")) g.gripper_max_opening_m = number(j, "gripper_max_opening_m", where);
@@ -46,6 +48,10 @@ void read_grasp_section(const json& j, GraspConfig& g, const std::string& where)
   if (j.contains("min_minor_extent_m")) g.min_minor_extent_m = number(j, "min_minor_extent_m", where);
   if (j.contains("contact_method")) {
     g.contact_method = enum_field(j, "contact_method", where, contact_method_from_string);
+  }
+  if (j.contains("target_estimator")) {
+    g.target_estimator =
+        enum_field(j, "target_estimator", where, [](const std::string& t) { return kTargetEstimatorNames.parse(t); });
   }
   if (!(g.slab_thickness_m > 0.0)) fail(where, "slab_thickness_m must be positive");
   if (!(g.gripper_max_opening_m > 0.0)) fail(where, "gripper_max_opening_m must be positive");
@@ -183,7 +189,8 @@ json to_json(const PlannerConfig& c) {
             {"gripper_max_opening_m", c.grasp.gripper_max_opening_m},
             {"min_points", c.grasp.min_points},
             {"min_minor_extent_m", c.grasp.min_minor_extent_m},
-            {"contact_method", to_string(c.grasp.contact_method)}}},
+            {"contact_method", to_string(c.grasp.contact_method)},
+            {"target_estimator", kTargetEstimatorNames.name(c.grasp.target_estimator)}}},
           {"mounting",
            {{"axis_map", axis_map},
             {"rotation_deg",
