@@ -55,15 +55,19 @@ swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model
               sim/synthetic_scene.cpp)
 target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core PRIVATE swoop_io opencv_imgproc)
 
+# The paper's experiments, reproduced in simulation with ground truth.
+swoop_library(eval eval/localization_experiment.cpp eval/localization_report.cpp)
+target_link_libraries(swoop_eval PUBLIC swoop_sim swoop_grasp swoop_segmentation PRIVATE opencv_imgproc opencv_imgcodecs)
+
 # Open3D implementations of the same steps: the yardstick for equivalence tests and benchmarks.
 swoop_library(reference reference/open3d_reference.cpp)
 target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE OpenMP::OpenMP_CXX opencv_imgproc)
 
 add_executable(swoop app/main.cpp app/plan_command.cpp app/demo_command.cpp app/bench_command.cpp
                app/bench_codecs.cpp app/bench_transport.cpp app/overlay.cpp app/segmenter_options.cpp app/stop_signal.cpp app/camera_command.cpp
-               app/vision_command.cpp app/bridge_command.cpp app/record_command.cpp)
+               app/vision_command.cpp app/bridge_command.cpp app/record_command.cpp app/eval_command.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim swoop_reference
-                      swoop_camera swoop_vision swoop_bridge CLI11::CLI11
+                      swoop_camera swoop_vision swoop_bridge swoop_eval CLI11::CLI11
                       opencv_imgproc opencv_imgcodecs)

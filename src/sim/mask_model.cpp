@@ -51,11 +51,7 @@ cv::Mat blob(const cv::Mat& where, const cv::Rect& box, double share, std::mt199
   return out;
 }
 
-}  // namespace
-
-cv::Mat degrade_mask(const cv::Mat& mask_in, const MaskDegradation& m, std::uint32_t seed) {
-  cv::Mat mask = mask_in != 0;
-  if (cv::countNonZero(mask) == 0) return mask;
+cv::Mat degrade_within(const cv::Mat& mask, const MaskDegradation& m, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> chance(0.0, 1.0);
   const cv::Rect box = cv::boundingRect(mask);
@@ -68,6 +64,22 @@ cv::Mat degrade_mask(const cv::Mat& mask_in, const MaskDegradation& m, std::uint
   }
   if (chance(rng) < m.chunk_probability) out &= ~blob(mask, box, m.chunk_size, rng);
   return out;
+}
+
+}  // namespace
+
+cv::Mat degrade_mask(const cv::Mat& mask_in, const MaskDegradation& m, std::uint32_t seed) {
+  cv::Mat full = mask_in != 0;
+  if (cv::countNonZero(full) == 0) return full;
+  // Work on the mask's neighbourhood only: every effect stays within a leak's reach of the object.
+  const cv::Rect object = cv::boundingRect(full);
+  const int reach = static_cast<int>(m.max_shift_px + 3 * m.ragged_amplitude_px +
+                                     2.0 * (m.leak_size + 0.5) * std::min(object.width, object.height)) + 4;
+  const cv::Rect roi = cv::Rect(object.x - reach, object.y - reach, object.width + 2 * reach,
+                                object.height + 2 * reach) & cv::Rect(0, 0, full.cols, full.rows);
+  cv::Mat result = cv::Mat::zeros(full.size(), CV_8UC1);
+  degrade_within(full(roi).clone(), m, seed).copyTo(result(roi));
+  return result;
 }
 
 }  // namespace swoop

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "geometry/ray_table.h"
 
 namespace swoop {
 
@@ -49,11 +48,15 @@ cv::Mat RenderedFrame::instance_mask(std::size_t object_index) const {
 }
 
 RenderedFrame render(const Scene& scene, const CameraIntrinsics& k, const T_world_camera& world_from_camera) {
+  return render(scene, RayTable(k), world_from_camera);
+}
+
+RenderedFrame render(const Scene& scene, const RayTable& rays, const T_world_camera& world_from_camera) {
+  const CameraIntrinsics& k = rays.intrinsics();
   RenderedFrame f;
   f.color_bgr = cv::Mat(k.height_px, k.width_px, CV_8UC3, cv::Scalar(0, 0, 0));
   f.depth_m = cv::Mat::zeros(k.height_px, k.width_px, CV_32FC1);
   f.instance_ids = cv::Mat::zeros(k.height_px, k.width_px, CV_16UC1);
-  const RayTable rays(k);
   const Eigen::Vector3d eye = world_from_camera.translation_m();
   std::vector<cv::Rect> rects;
   for (const SceneObject& o : scene.objects) rects.push_back(image_rect(o, k, world_from_camera));

@@ -8,6 +8,7 @@
 
 #include "geometry/camera_intrinsics.h"
 #include "geometry/frames.h"
+#include "geometry/ray_table.h"
 #include "sim/scene.h"
 
 namespace swoop {
@@ -20,5 +21,7 @@ struct RenderedFrame {
 };
 
 RenderedFrame render(const Scene& scene, const CameraIntrinsics& intrinsics, const T_world_camera& world_from_camera);
+// Many frames of one camera: its rays undistorted once.
+RenderedFrame render(const Scene& scene, const RayTable& rays, const T_world_camera& world_from_camera);
 
 }  // namespace swoop

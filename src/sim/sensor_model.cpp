@@ -30,25 +30,32 @@ double depth_sigma_m(const DepthSensorModel& m, double z, double focal_px) {
 SensedFrame sense(const cv::Mat& color_bgr, const cv::Mat& depth_m, const CameraIntrinsics& k,
                   const DepthSensorModel& m, std::uint32_t seed) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  std::uniform_real_distribution<double> chance(0.0, 1.0);
+  std::uniform_real_distribution<float> chance(0.0f, 1.0f);
+  cv::Mat unit_noise(depth_m.size(), CV_32FC1);  // one standard normal per pixel, drawn in bulk
+  cv::RNG(seed ^ 0x5bd1e995u).fill(unit_noise, cv::RNG::NORMAL, 0.0, 1.0);
   SensedFrame out;
   out.depth = cv::Mat::zeros(depth_m.size(), CV_16UC1);
   const double max_units = std::numeric_limits<std::uint16_t>::max();
+  const double sigma_per_z2 = depth_sigma_m(m, 1.0, k.fx_px);
+  const auto missing = static_cast<float>(m.edge_missing * m.noise_scale);
+  const auto flying = static_cast<float>((m.edge_missing + m.edge_flying) * m.noise_scale);
   for (int v = 0; v < depth_m.rows; ++v) {
+    const float* row = depth_m.ptr<float>(v);
+    const float* noise = unit_noise.ptr<float>(v);
+    auto* sensed = out.depth.ptr<std::uint16_t>(v);
     for (int u = 0; u < depth_m.cols; ++u) {
-      double z = depth_m.at<float>(v, u);
+      double z = row[u];
       if (z <= 0.0) continue;
-      const float partner = edge_partner(depth_m, u, v, static_cast<float>(z), m.edge_step_m);
+      const float partner = edge_partner(depth_m, u, v, row[u], m.edge_step_m);
       if (partner > 0.0f) {
-        const double roll = chance(rng);
-        if (roll < m.edge_missing * m.noise_scale) continue;
-        if (roll < (m.edge_missing + m.edge_flying) * m.noise_scale) z += chance(rng) * (partner - z);
+        const float roll = chance(rng);
+        if (roll < missing) continue;
+        if (roll < flying) z += chance(rng) * (partner - z);
       }
-      z += depth_sigma_m(m, z, k.fx_px) * unit(rng);
+      z += sigma_per_z2 * z * z * noise[u];
       if (z < m.min_range_m || z > m.max_range_m) continue;
-      const double units = std::round(z / k.depth_scale_m_per_unit);
-      if (units > 0.0 && units <= max_units) out.depth.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(units);
+      const double units = std::floor(z / k.depth_scale_m_per_unit + 0.5);
+      if (units > 0.0 && units <= max_units) sensed[u] = static_cast<std::uint16_t>(units);
     }
   }
   cv::Mat noise(color_bgr.size(), CV_32FC3);

@@ -1,0 +1,115 @@
+// `swoop eval localization`: the paper's localization experiment on simulated D455 scenes.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/stopwatch.h"
+#include "eval/localization_report.h"
+#include "io/json_config.h"
+
+namespace swoop::app {
+
+namespace {
+
+struct EvalOptions {
+  std::string object = "bottle", masks = "degraded", mesh, mesh_class = "bottle", config, out_dir = "swoop_eval_output";
+  std::string maskrcnn_graph, maskrcnn_weights;
+  std::vector<double> distances, laterals;
+  double mesh_scale = 1.0, height_m = 0.85, stand_m = 0.0, noise_scale = 1.0;
+  int per_position = 19;
+  std::uint32_t seed = 1;
+  bool distractors = false, fixed_heading = false, quiet = false;
+};
+
+LocalizationConfig experiment_config(const EvalOptions& o) {
+  LocalizationConfig c;
+  c.object = parse_or_fail([&] { return kObjectNames.parse(o.object); });
+  c.masks = parse_or_fail([&] { return kMaskSourceNames.parse(o.masks); });
+  c.mesh_path = o.mesh;
+  c.mesh_class = o.mesh_class;
+  c.mesh_scale = o.mesh_scale;
+  if (c.object == ObjectKind::mesh && o.mesh.empty()) throw Error(ErrorCode::invalid_argument, "--object mesh needs --mesh FILE");
+  if (!o.distances.empty()) c.grid.distances_m = o.distances;
+  if (!o.laterals.empty()) c.grid.laterals_m = o.laterals;
+  c.grid.measurements_per_position = o.per_position;
+  c.hover_height_m = o.height_m;
+  c.stand_height_m = o.stand_m;
+  c.distractors = o.distractors;
+  c.aim_at_object = !o.fixed_heading;
+  c.sensor.noise_scale = o.noise_scale;
+  c.segmenter.maskrcnn.graph_path = o.maskrcnn_graph;
+  c.segmenter.maskrcnn.weights_path = o.maskrcnn_weights;
+  if (!o.config.empty()) c.planner = load_planner_config(o.config);
+  c.seed = o.seed;
+  return c;
+}
+
+// A bar on a terminal; a line every tenth elsewhere (logs stay readable).
+Progress progress_bar(bool quiet) {
+  if (quiet) return {};
+  const bool terminal = ::isatty(STDERR_FILENO);
+  return [terminal, last_tenth = -1](std::size_t done, std::size_t total) mutable {
+    const int tenth = static_cast<int>(10 * done / total);
+    if (terminal) {
+      const int filled = static_cast<int>(40 * done / total);
+      std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '=')
+                << std::string(static_cast<std::size_t>(40 - filled), ' ') << "] " << done << "/" << total
+                << (done == total ? "\n" : "") << std::flush;
+    } else if (tenth != last_tenth) {
+      std::cerr << "eval: " << done << "/" << total << " measurements\n";
+    }
+    last_tenth = tenth;
+  };
+}
+
+void run_eval(const EvalOptions& o) {
+  const LocalizationConfig config = experiment_config(o);
+  std::filesystem::create_directories(o.out_dir);
+  const Stopwatch watch;
+  const LocalizationRun run = run_localization(config, progress_bar(o.quiet));
+  const double seconds = watch.elapsed_ms() / 1000.0;
+  const LocalizationReport report = summarise(run);
+  std::cout << report_text(run, report);
+  write_localization_csv(run, o.out_dir + "/localization.csv");
+  draw_localization_figures(run, o.out_dir);
+  std::cout << "  " << run.measurements.size() << " measurements in " << seconds << " s; wrote " << o.out_dir
+            << "/{localization.csv,error_distribution.png,error_grid.png}\n";
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* eval = app.add_subcommand("eval", "Reproduce the paper's experiments in simulation");
+  eval->require_subcommand(1);
+  CLI::App* cmd = eval->add_subcommand("localization", "Localization error over the paper's grid of drone positions");
+  cmd->add_option("--object", o->object, "bottle, teddy, cup, box, or mesh (with --mesh)")->capture_default_str();
+  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric or maskrcnn")->capture_default_str();
+  cmd->add_option("--mesh", o->mesh, "a closed PLY/OBJ mesh in metres for --object mesh");
+  cmd->add_option("--mesh-class", o->mesh_class, "its COCO class (for maskrcnn)")->capture_default_str();
+  cmd->add_option("--mesh-scale", o->mesh_scale, "scale the mesh by this")->capture_default_str();
+  cmd->add_option("--per-position", o->per_position, "measurements per grid position")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--distances", o->distances, "distances ahead of the object, m (default: the paper's 0.6 ... 1.8)");
+  cmd->add_option("--laterals", o->laterals, "lateral offsets, m (default: the paper's -1.5 ... 1.5)");
+  cmd->add_option("--height", o->height_m, "hover height above the floor, m")->capture_default_str();
+  cmd->add_option("--stand", o->stand_m, "put the object on a stand this high, m (0: on the floor)");
+  cmd->add_flag("--distractors", o->distractors, "a box and a cup beside the object");
+  cmd->add_flag("--fixed-heading", o->fixed_heading, "keep yaw 0 (along +x) instead of facing the object");
+  cmd->add_option("--noise-scale", o->noise_scale, "scale the sensor's noise (0: perfect sensor)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--config", o->config, "planner configuration JSON");
+  cmd->add_option("--maskrcnn-graph", o->maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (--masks maskrcnn)");
+  cmd->add_option("--maskrcnn-weights", o->maskrcnn_weights, "its frozen graph");
+  cmd->add_option("--seed", o->seed, "seed of every random draw")->capture_default_str();
+  cmd->add_option("--out-dir", o->out_dir, "folder for the CSV and the figures")->capture_default_str();
+  cmd->add_flag("--quiet", o->quiet, "no progress output");
+  cmd->callback([o, &exit_code] { exit_code = run_reporting_errors("eval", [&] { run_eval(*o); }); });
+}
+
+}  // namespace swoop::app
