@@ -18,7 +18,7 @@ swoop_test(geometry_tests SOURCES geometry/camera_intrinsics_test.cpp geometry/f
 swoop_test(cloud_tests SOURCES cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
            cloud/radius_outlier_removal_test.cpp cloud/principal_axes_test.cpp cloud/real_data_equivalence_test.cpp
            LIBS swoop_cloud swoop_io swoop_reference)
-swoop_test(grasp_tests SOURCES grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp
+swoop_test(grasp_tests SOURCES grasp/centre_estimate_test.cpp grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp
            LIBS swoop_grasp swoop_io swoop_sim swoop_reference)
 swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
            LIBS swoop_io swoop_sim)
@@ -29,7 +29,8 @@ swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transpor
 swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentation/geometric_segmenter_test.cpp
            segmentation/mask_rcnn_segmenter_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc)
-swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp LIBS swoop_sim swoop_cloud)
+swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp sim/shapes_test.cpp sim/scene_render_test.cpp
+           LIBS swoop_sim swoop_cloud swoop_segmentation opencv_imgproc)
 swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
 add_dependencies(app_tests swoop)
@@ -43,3 +44,4 @@ swoop_test(vision_tests SOURCES vision/target_smoother_test.cpp vision/pose_hist
            LIBS swoop_vision)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
 swoop_test(camera_tests SOURCES camera/frame_source_test.cpp LIBS swoop_camera swoop_io swoop_sim)
+swoop_test(eval_tests SOURCES eval/localization_test.cpp LIBS swoop_eval)

@@ -227,6 +227,21 @@ TEST(SwoopDemo, RunsTheBuiltInSceneAndWritesItsFiles) {
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "demo_plan.json"))["status"], "ok");
 }
 
+TEST(SwoopEval, LocalizationOnAReducedGridWritesItsReport) {
+  const fs::path dir = test::temp_dir("cli_eval");
+  const CliRun run = swoop("eval localization --object teddy --per-position 2 --distances 1.0 --laterals -0.5 0.5 "
+                           "--out-dir " + dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("the paper (real flights)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("4 measurements at 2 positions"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("4/4"), std::string::npos) << run.err;  // progress
+  for (const char* name : {"localization.csv", "error_distribution.png", "error_grid.png"}) {
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+  expect_one_line_error(swoop("eval localization --object unicorn"), "unknown object");
+  expect_one_line_error(swoop("eval localization --object mesh"), "--mesh");
+}
+
 TEST(SwoopBench, PrintsRatiosAndWritesJson) {
   SWOOP_SKIP_WITHOUT_DATA();
   const fs::path dir = test::temp_dir("cli_bench");
