@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/statistics.h"
 
@@ -13,6 +14,7 @@ namespace {
 constexpr double kSliceHeight = 0.02;  // cross-sections are fitted per 2 cm of height
 constexpr double kVotingShare = 0.8;   // near the silhouette the vote's square root amplifies noise
 constexpr std::size_t kMinSlicePoints = 6;
+const double kArcsinePercentile = std::cos(0.05 * std::numbers::pi);
 
 struct SectionFrame {
   Eigen::Vector3d origin, axis, view, lateral;
@@ -24,8 +26,11 @@ void vote_in_slice(const std::vector<Eigen::Vector3d>& slice, const SectionFrame
   if (slice.size() < kMinSlicePoints) return;
   std::vector<double> across;
   for (const Eigen::Vector3d& q : slice) across.push_back(q.dot(f.lateral));
-  const double low = quantile(across, 0.02), high = quantile(across, 0.98);
-  const double radius = (high - low) / 2, middle = (high + low) / 2;
+  // The 5th and 95th percentiles ignore thin protrusions (an arm, a handle). A voxelised surface is even in
+  // arc length, so its lateral positions follow the arcsine law: those percentiles lie at cos(0.05 pi) = 0.988
+  // of the radius.
+  const double low = quantile(across, 0.05), high = quantile(across, 0.95);
+  const double radius = (high - low) / (2 * kArcsinePercentile), middle = (high + low) / 2;
   if (radius <= 0.0) return;
   radii.push_back(radius);
   for (std::size_t i = 0; i < slice.size(); ++i) {
