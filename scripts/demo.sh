@@ -18,7 +18,8 @@ echo
 echo "== the system: camera -> vision -> bridge over loopback for ${seconds} s"
 # The bridge holds the scene's drone pose (hovering 0.85 m above the origin, level) and stops when the
 # vision server says "closing"; the vision server stops after the run and says it.
-"$swoop" bridge --bind tcp://127.0.0.1:2222 --pose-values 0 0 0.85 0 0 0 --rate 5 --csv "$out/bridge.csv" &
+"$swoop" bridge --bind tcp://127.0.0.1:2222 --pose-values 0 0 0.85 0 0 0 --rate 30 --print-every 6 \
+  --csv "$out/bridge.csv" &
 bridge=$!
 "$swoop" vision --endpoint tcp://127.0.0.1:5555 --bridge tcp://127.0.0.1:2222 --duration "$seconds" \
   --summary-every 0 --reply-csv "$out/replies.csv" --latency-csv "$out/latency.csv" &

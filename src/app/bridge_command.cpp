@@ -17,6 +17,7 @@ struct BridgeOptions {
   double path_duration_s = 10.0, rate_hz = 30.0, duration_s = 0.0;
   std::uint64_t requests = 0;
   int timeout_ms = 1000;
+  std::uint64_t print_every = 1;
   bool loop = false, quiet = false;
 };
 
@@ -39,7 +40,7 @@ void run_bridge(const BridgeOptions& o) {
   config.reply_timeout = Milliseconds(o.timeout_ms);
   config.max_requests = o.requests;
   config.reply_csv = o.reply_csv;
-  config.print_replies = !o.quiet;
+  config.print_every = o.quiet ? 0 : o.print_every;
   BridgeStandIn bridge(config, std::move(script), std::cout);
   std::cout << "bridge: REQ bound on " << bridge.endpoint() << ", " << o.rate_hz << " Hz" << std::endl;
   bridge.run(stop);
@@ -70,6 +71,7 @@ void add_bridge_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--requests", o->requests, "stop after this many requests (0: at closing or a signal)");
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: never)");
   cmd->add_option("--csv", o->reply_csv, "write one row per exchange");
+  cmd->add_option("--print-every", o->print_every, "a line for every n-th exchange")->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "no line per reply");
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors("bridge", [&] { run_bridge(*o); }); });
 }

@@ -46,7 +46,7 @@ void BridgeStandIn::exchange(double time_s) {
   } else if (answer == "unanswered") {
     ++counters_.unanswered;
   }
-  if (config_.print_replies) {
+  if (config_.print_every != 0 && counters_.requests % config_.print_every == 0) {
     log_ << "bridge: #" << counters_.requests << " " << answer << std::fixed << std::setprecision(3);
     if (answer == "target") {
       log_ << " (" << reply->target.metres.x() << ", " << reply->target.metres.y() << ", " << reply->target.metres.z()

@@ -20,7 +20,7 @@ struct BridgeConfig {
   Milliseconds reply_timeout{1000};
   std::uint64_t max_requests = 0;  // 0: until "closing" or stopped
   std::string reply_csv;           // one row per exchange
-  bool print_replies = true;
+  std::uint64_t print_every = 1;  // a line for every n-th exchange; 0: none
 };
 
 struct BridgeCounters {

@@ -17,7 +17,7 @@ struct GraspConfig {
   std::size_t min_points = 10;          // fewer filtered points: no plan
   double min_minor_extent_m = 0.002;    // thinner than this across the largest axis: degenerate
   ContactMethod contact_method = ContactMethod::across_line_of_sight;
-  TargetEstimator target_estimator = TargetEstimator::visible_centroid;  // which centre goes to the bridge
+  TargetEstimator target_estimator = TargetEstimator::round_section;  // which centre goes to the bridge
 };
 
 struct PlannerConfig {

@@ -1,6 +1,7 @@
 #pragma once
 // Per-frame latency accounting along the whole path: captured -> encoded and
-// sent (camera clock) -> received -> decoded -> picked up by the planner ->
+// sent (camera clock) -> received -> decoded -> picked up by the planner, with
+// the drone pose at capture (it may wait for the bridge's next pose) ->
 // segmented -> planned -> placed in the world and replied at the bridge's next
 // pose (vision clock). Across two machines the camera-side stages need
 // synchronised clocks (chrony/PTP); on one machine they are exact.

@@ -28,11 +28,12 @@ std::string milliseconds(double seconds) {
   return text.str();
 }
 
-// One frame, planned in the body frame; placed in the world when the bridge asks.
+// One frame, planned with the drone pose at its capture time; sent when the bridge next asks.
 struct PlannedFrame {
   FrameTimeline timeline;
   std::int64_t reference_ns = 0;  // capture (or receipt) time: the frame's age and its pose are taken here
-  std::optional<Position<BodyFrame>> target_body;
+  DronePose pose;                 // interpolated at reference_ns
+  std::optional<Position<WorldFrame>> target_world;
   std::string reason;  // why there is no target
   double yaw_deg = 0.0;
   std::string label;
@@ -116,6 +117,33 @@ class LatestSlot {
   std::optional<T> item_;
 };
 
+// The bridge thread adds poses, the planner reads them.
+class SharedPoses {
+ public:
+  explicit SharedPoses(double tolerance_s)
+      : history_(tolerance_s), tolerance_(std::chrono::duration_cast<Milliseconds>(
+                                   std::chrono::duration<double>(tolerance_s))) {}
+  void add(const DronePose& pose, std::int64_t time_ns) {
+    const std::lock_guard lock(mutex_);
+    history_.add(pose, time_ns);
+    newest_ns_ = std::max(newest_ns_, time_ns);
+    arrived_.notify_all();
+  }
+  // The pose at `time_ns`, waiting up to the tolerance for a pose after it so that it can be interpolated.
+  std::optional<DronePose> at(std::int64_t time_ns) {
+    std::unique_lock lock(mutex_);
+    arrived_.wait_for(lock, tolerance_, [&] { return newest_ns_ >= time_ns; });
+    return history_.at(time_ns);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable arrived_;
+  PoseHistory history_;
+  Milliseconds tolerance_;
+  std::int64_t newest_ns_ = 0;
+};
+
 // What the last placed target said, for repeats while its frame is still young.
 struct LastTarget {
   std::int64_t reference_ns = 0;
@@ -135,7 +163,7 @@ struct VisionServer::State {
   BridgeServer bridge;
   Perception perception;
   TargetSmoother smoother;
-  PoseHistory poses;
+  SharedPoses poses;
   LatencyLog latency;
   ReplyLog replies;
   LatestSlot<ReceivedFrame> frames;
@@ -199,29 +227,36 @@ struct VisionServer::State {
     PlannedFrame p;
     p.reference_ns = reference;
     p.timeline = {f.frame.sequence, f.frame.times.capture_ns, f.frame.times.send_ns, f.received_ns, f.decoded_ns};
+    const auto pose = poses.at(reference);  // may wait for the bridge's next pose, to interpolate
     p.timeline.picked_ns = now_ns();
-    // Planned at the identity pose: the body-frame target does not depend on it.
-    const FramePerception result = perception.run(f.frame.color_bgr, f.frame.depth, f.frame.intrinsics, DronePose{});
+    if (!pose) {
+      p.reason = "no drone pose within " + milliseconds(config.max_pose_gap_s) + " ms of the frame's capture";
+      p.timeline.segmented_ns = p.timeline.planned_ns = p.timeline.picked_ns;
+      return p;
+    }
+    p.pose = *pose;
+    // The pose matters beyond the last transform: the round-section fit takes the vertical from it.
+    const FramePerception result = perception.run(f.frame.color_bgr, f.frame.depth, f.frame.intrinsics, *pose);
     p.timeline.segmented_ns = p.timeline.picked_ns + static_cast<std::int64_t>(result.segment_ms * 1e6);
     p.timeline.planned_ns = now_ns();
     if (!result.usable()) {
       p.reason = result.reason;
       return p;
     }
-    p.target_body = result.plan.target_body;
+    p.target_world = result.plan.target_world;
     p.yaw_deg = result.plan.grasp_yaw_deg;
     p.label = result.target_instance()->class_name;
     p.confidence = result.target_instance()->score;
     return p;
   }
 
-  // A new plan placed in the world with the pose at its capture time.
+  // A new plan, answered unless its frame has grown too old while waiting for the bridge.
   Reply place(PlannedFrame& p, const DronePose& request_pose) {
     Reply r;
-    r.pose = request_pose;
+    r.pose = p.target_world ? p.pose : request_pose;
     r.frame_sequence = p.timeline.sequence;
     r.frame_reference_ns = p.reference_ns;
-    if (!p.target_body) {
+    if (!p.target_world) {
       r.reason = p.reason;
       return r;
     }
@@ -229,18 +264,11 @@ struct VisionServer::State {
       r.reason = "stale frame: " + milliseconds(age_s(p.reference_ns)) + " ms old";
       return r;
     }
-    const auto pose = poses.at(p.reference_ns);
-    if (!pose) {
-      r.reason = "no drone pose within " + milliseconds(config.max_pose_gap_s) + " ms of the frame's capture";
-      return r;
-    }
-    const T_world_body world_from_drone = world_from_body(*pose, config.perception.planner.pose_convention);
-    r.pose = *pose;
-    r.raw = world_from_drone * *p.target_body;
+    r.raw = *p.target_world;
     smoother.add({*r.raw, p.reference_ns});
     r.sent = smoother.current(now_ns());
     r.kind = ReplyKind::target;
-    last = LastTarget{p.reference_ns, p.timeline.sequence, *pose, p.yaw_deg, p.label, p.confidence};
+    last = LastTarget{p.reference_ns, p.timeline.sequence, p.pose, p.yaw_deg, p.label, p.confidence};
     r.yaw_deg = p.yaw_deg;
     r.label = p.label;
     r.confidence = p.confidence;

@@ -2,10 +2,10 @@
 // The offboard vision server: frames in from the camera (any frame protocol),
 // poses in from the bridge, targets out, in three threads joined by one-item
 // slots (the latest wins: nothing queues). The receiver decodes frames; the
-// planner segments and plans each one in the drone body frame as soon as it
-// arrives; the bridge thread answers each pose at once (no planning on the
-// bridge's clock), placing the newest plan in the world with the drone pose
-// at that frame's capture time, interpolated from the bridge's recent poses.
+// planner segments and plans each one as soon as it arrives, with the drone
+// pose at that frame's capture time, interpolated from the bridge's recent
+// poses; the bridge thread answers each pose at once with the newest plan (no
+// planning on the bridge's clock).
 // A frame older than the configured age, or with no pose near its capture
 // time, gives "Nothing": never stale data.
 

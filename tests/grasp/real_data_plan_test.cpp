@@ -19,8 +19,15 @@ void expect_sane_plan(const GraspPlan& plan, const PlannerConfig& config) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  const Eigen::Vector3d c = plan.target_camera.metres;
+  const Eigen::Vector3d c = plan.visible_axes.centroid_m;
   EXPECT_TRUE((c.array() >= lo.array()).all() && (c.array() <= hi.array()).all());
+  // The round-section centre lies behind the seen surface, by no more than the fitted radius.
+  if (plan.round_section_camera) {
+    const Eigen::Vector3d t = plan.target_camera.metres;
+    const double r = plan.round_section_camera->radius_m;
+    EXPECT_TRUE((t.array() >= lo.array() - r).all() && (t.array() <= hi.array() + r).all()) << t.transpose();
+    EXPECT_GE(t.z(), c.z() - 1e-9);  // further from the camera than the centroid, never nearer
+  }
   EXPECT_TRUE(plan.target_world.metres.allFinite());
   if (plan.status == PlanStatus::too_few_points || plan.status == PlanStatus::degenerate_axes) return;
   if (plan.status == PlanStatus::no_contacts) {  // whole scenes can have a hollow centre
