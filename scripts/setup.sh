@@ -9,7 +9,7 @@ packages=(
   libopencv-dev
   libopen3d-dev
   nlohmann-json3-dev libcli11-dev libzstd-dev libzmq3-dev
-  libprotobuf-dev protobuf-compiler
+  libprotobuf-dev protobuf-compiler libonnx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )

@@ -36,7 +36,8 @@ target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE 
                       nlohmann_json::nlohmann_json)
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp
-              segmentation/mask_rcnn_segmenter.cpp segmentation/segmenter.cpp)
+              segmentation/dnn_support.cpp segmentation/mask_rcnn_segmenter.cpp segmentation/yolo_seg_segmenter.cpp
+              segmentation/segmenter.cpp)
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core opencv_dnn PRIVATE opencv_imgproc)
 
 # The onboard publisher: frame sources, encoding, sending.

@@ -16,9 +16,10 @@ namespace {
 
 struct EvalOptions {
   std::string object = "bottle", masks = "degraded", mesh, mesh_class = "bottle", config, out_dir = "swoop_eval_output";
-  std::string maskrcnn_graph, maskrcnn_weights;
+  std::string maskrcnn_graph, maskrcnn_weights, yoloseg_model;
   std::vector<double> distances, laterals;
   double mesh_scale = 1.0, height_m = 0.85, stand_m = 0.0, noise_scale = 1.0;
+  std::vector<double> hover_jitter{0.01, 0.01}, mocap_noise{0.001, 0.002};
   int per_position = 19;
   std::uint32_t seed = 1;
   bool distractors = false, fixed_heading = false, quiet = false;
@@ -40,8 +41,13 @@ LocalizationConfig experiment_config(const EvalOptions& o) {
   c.distractors = o.distractors;
   c.aim_at_object = !o.fixed_heading;
   c.sensor.noise_scale = o.noise_scale;
+  c.hover_jitter_m = o.hover_jitter[0];
+  c.hover_jitter_rad = o.hover_jitter[1];
+  c.mocap_noise_m = o.mocap_noise[0];
+  c.mocap_noise_rad = o.mocap_noise[1];
   c.segmenter.maskrcnn.graph_path = o.maskrcnn_graph;
   c.segmenter.maskrcnn.weights_path = o.maskrcnn_weights;
+  c.segmenter.yoloseg.model_path = o.yoloseg_model;
   if (!o.config.empty()) c.planner = load_planner_config(o.config);
   c.seed = o.seed;
   return c;
@@ -87,7 +93,7 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   eval->require_subcommand(1);
   CLI::App* cmd = eval->add_subcommand("localization", "Localization error over the paper's grid of drone positions");
   cmd->add_option("--object", o->object, "bottle, teddy, cup, box, or mesh (with --mesh)")->capture_default_str();
-  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric or maskrcnn")->capture_default_str();
+  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric, maskrcnn or yoloseg")->capture_default_str();
   cmd->add_option("--mesh", o->mesh, "a closed PLY/OBJ mesh in metres for --object mesh");
   cmd->add_option("--mesh-class", o->mesh_class, "its COCO class (for maskrcnn)")->capture_default_str();
   cmd->add_option("--mesh-scale", o->mesh_scale, "scale the mesh by this")->capture_default_str();
@@ -103,9 +109,16 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--noise-scale", o->noise_scale, "scale the sensor's noise (0: perfect sensor)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--hover-jitter", o->hover_jitter, "sigma of the true pose around the grid point: m rad")
+      ->expected(2)
+      ->capture_default_str();
+  cmd->add_option("--mocap-noise", o->mocap_noise, "sigma of the reported pose around the true one: m rad")
+      ->expected(2)
+      ->capture_default_str();
   cmd->add_option("--config", o->config, "planner configuration JSON");
   cmd->add_option("--maskrcnn-graph", o->maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (--masks maskrcnn)");
   cmd->add_option("--maskrcnn-weights", o->maskrcnn_weights, "its frozen graph");
+  cmd->add_option("--yoloseg-model", o->yoloseg_model, "YOLOv5-seg ONNX export, 640 px input (--masks yoloseg)");
   cmd->add_option("--seed", o->seed, "seed of every random draw")->capture_default_str();
   cmd->add_option("--out-dir", o->out_dir, "folder for the CSV and the figures")->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "no progress output");

@@ -56,8 +56,8 @@ nlohmann::json to_json(const std::vector<Instance>& instances, std::size_t targe
 std::vector<Instance> run_segmenter(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
                                     const cv::Mat& color) {
   const SegmenterConfig config = o.seg.config();
-  if (config.kind == SegmenterKind::maskrcnn && color.empty()) {
-    throw Error(ErrorCode::invalid_argument, "--segment maskrcnn needs --color");
+  if (config.kind != SegmenterKind::geometric && color.empty()) {
+    throw Error(ErrorCode::invalid_argument, "--segment " + o.seg.segmenter + " needs --color");
   }
   return make_segmenter(config)->segment(color, depth, intrinsics);
 }
@@ -127,7 +127,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mask", options->mask, "object mask (non-zero on the object)");
   cmd->add_option("--intrinsics", options->intrinsics,
                   "camera intrinsics JSON (Open3D layout or named fields); default: the D455 of the original");
-  add_segmenter_options(cmd, options->seg, "find the object instead of reading --mask: geometric or maskrcnn");
+  add_segmenter_options(cmd, options->seg, "find the object instead of reading --mask: geometric, maskrcnn or yoloseg");
   cmd->add_option("--cloud", options->cloud, "object cloud (PCD/PLY) in the camera frame instead of an RGB-D frame");
   cmd->add_flag("--flipped", options->flipped, "the cloud was saved by the original code with every axis negated");
   auto* pose_file = cmd->add_option("--pose", options->pose, "drone pose JSON {x,y,z,roll,pitch,yaw} (m, rad)");

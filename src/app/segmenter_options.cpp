@@ -10,6 +10,9 @@ SegmenterConfig SegmenterOptions::config() const {
   config.maskrcnn.graph_path = maskrcnn_graph;
   config.maskrcnn.weights_path = maskrcnn_weights;
   config.maskrcnn.compute = compute;
+  config.yoloseg.model_path = yoloseg_model;
+  config.yoloseg.input_size_px = yoloseg_input_px;
+  config.yoloseg.compute = compute;
   return config;
 }
 
@@ -21,7 +24,9 @@ void add_segmenter_options(CLI::App* cmd, SegmenterOptions& o, const std::string
                   "which instance is the target: highest_score (default), nearest, largest or first");
   cmd->add_option("--maskrcnn-graph", o.maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (.pbtxt)");
   cmd->add_option("--maskrcnn-weights", o.maskrcnn_weights, "its frozen graph (frozen_inference_graph.pb)");
-  cmd->add_option("--compute", o.compute, "where Mask R-CNN runs: cpu, opencl or cuda")->capture_default_str();
+  cmd->add_option("--yoloseg-model", o.yoloseg_model, "YOLOv5-seg ONNX export with a static input (.onnx)");
+  cmd->add_option("--yoloseg-input", o.yoloseg_input_px, "its square input size (px)")->capture_default_str();
+  cmd->add_option("--compute", o.compute, "where the network runs: cpu, opencl or cuda")->capture_default_str();
 }
 
 }  // namespace swoop::app

@@ -10,7 +10,8 @@ namespace swoop::app {
 
 struct SegmenterOptions {
   std::string segmenter;  // geometric or maskrcnn; empty: none given
-  std::string target_class, target_policy, maskrcnn_graph, maskrcnn_weights;
+  std::string target_class, target_policy, maskrcnn_graph, maskrcnn_weights, yoloseg_model;
+  int yoloseg_input_px = 640;
   std::string compute = "cpu";
 
   // Throws swoop::Error(invalid_argument) for an unknown segmenter name.

@@ -84,7 +84,7 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--bridge", o->bridge, "the bridge's REQ endpoint, connected to")->capture_default_str();
   cmd->add_option("--config", o->config, "configuration JSON: planner sections and \"vision\" (config/default.json)");
   cmd->add_option("--intrinsics", o->intrinsics, "camera intrinsics for imagezmq frames (default: the D455)");
-  add_segmenter_options(cmd, o->seg, "segmenter: geometric or maskrcnn (default: the config's)");
+  add_segmenter_options(cmd, o->seg, "segmenter: geometric, maskrcnn or yoloseg (default: the config's)");
   cmd->add_option("--smoothing", o->smoothing, "robust, mean_of_last (the original's) or none");
   cmd->add_option("--max-frame-age-ms", o->max_frame_age_ms, "older frames are never used (default: the config's)");
   cmd->add_flag("--age-from-receipt", o->age_from_receipt,

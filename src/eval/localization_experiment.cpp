@@ -110,9 +110,11 @@ class Experiment {
         intrinsics_(d455_color_640x480()),
         rays_(intrinsics_),
         planner_(c.planner, intrinsics_) {
-    if (c.masks == MaskSource::geometric || c.masks == MaskSource::maskrcnn) {
+    if (c.masks != MaskSource::ideal && c.masks != MaskSource::degraded) {
       SegmenterConfig s = c.segmenter;
-      s.kind = c.masks == MaskSource::geometric ? SegmenterKind::geometric : SegmenterKind::maskrcnn;
+      s.kind = c.masks == MaskSource::geometric ? SegmenterKind::geometric
+               : c.masks == MaskSource::maskrcnn ? SegmenterKind::maskrcnn
+                                                 : SegmenterKind::yoloseg;
       segmenter_ = make_segmenter(s);
     }
   }
@@ -151,9 +153,10 @@ class Experiment {
       case MaskSource::degraded:
         return degrade_mask(truth, config_.mask_model, seed);
       case MaskSource::geometric:
-      case MaskSource::maskrcnn: {
+      case MaskSource::maskrcnn:
+      case MaskSource::yoloseg: {
         const auto instances = segmenter_->segment(sensed.color_bgr, sensed.depth, intrinsics_);
-        const std::string wanted = config_.masks == MaskSource::maskrcnn ? coco_class(config_) : "";
+        const std::string wanted = config_.masks == MaskSource::geometric ? "" : coco_class(config_);
         const auto chosen = select_target(instances, wanted, TargetPolicy::highest_score);
         return chosen ? instances[*chosen].mask : cv::Mat::zeros(truth.size(), CV_8UC1);
       }

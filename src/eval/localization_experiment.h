@@ -28,11 +28,12 @@ inline constexpr EnumNames<ObjectKind, 5> kObjectNames{{{{ObjectKind::bottle, "b
                                                          {ObjectKind::mesh, "mesh"}}},
                                                        "object"};
 
-enum class MaskSource { ideal, degraded, geometric, maskrcnn };
-inline constexpr EnumNames<MaskSource, 4> kMaskSourceNames{{{{MaskSource::ideal, "ideal"},
+enum class MaskSource { ideal, degraded, geometric, maskrcnn, yoloseg };
+inline constexpr EnumNames<MaskSource, 5> kMaskSourceNames{{{{MaskSource::ideal, "ideal"},
                                                              {MaskSource::degraded, "degraded"},
                                                              {MaskSource::geometric, "geometric"},
-                                                             {MaskSource::maskrcnn, "maskrcnn"}}},
+                                                             {MaskSource::maskrcnn, "maskrcnn"},
+                                                             {MaskSource::yoloseg, "yoloseg"}}},
                                                            "mask source"};
 
 struct LocalizationGrid {
@@ -57,7 +58,7 @@ struct LocalizationConfig {
   double mocap_noise_m = 0.001, mocap_noise_rad = 0.002;       // the reported pose around the true one
   DepthSensorModel sensor;
   MaskDegradation mask_model;
-  SegmenterConfig segmenter;  // for geometric and maskrcnn
+  SegmenterConfig segmenter;  // for geometric, maskrcnn and yoloseg (its kind is set from `masks`)
   PlannerConfig planner;
   double grasp_contact_tolerance_m = 0.01;  // a contact this close to the true surface lands on the object
   std::uint32_t seed = 1;

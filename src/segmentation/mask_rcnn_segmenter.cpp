@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "segmentation/dnn_support.h"
 
 namespace swoop {
 
@@ -107,18 +108,9 @@ const std::vector<std::string>& coco90_labels() {
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(ErrorCode::file_not_found, path + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) throw Error(ErrorCode::unreadable_file, path + ": cannot be read");
-  return text.str();
-}
-
 cv::dnn::Net load_net(const MaskRcnnConfig& c) {
-  const std::string graph = read_text(c.graph_path);
-  const std::string weights = c.weights_path.empty() ? std::string() : read_text(c.weights_path);
+  const std::string graph = read_model_file(c.graph_path);
+  const std::string weights = c.weights_path.empty() ? std::string() : read_model_file(c.weights_path);
   try {
     // Buffers rather than paths: the text graph may carry its weights and come without a .pb.
     return cv::dnn::readNetFromTensorflow(weights.empty() ? nullptr : weights.data(), weights.size(), graph.data(),
@@ -126,22 +118,6 @@ cv::dnn::Net load_net(const MaskRcnnConfig& c) {
   } catch (const cv::Exception& e) {
     throw Error(ErrorCode::unsupported_format, c.graph_path + ": OpenCV DNN cannot load this model: " + e.msg);
   }
-}
-
-void choose_compute(cv::dnn::Net& net, const std::string& compute) {
-  using namespace cv::dnn;
-  auto require = [&](Backend backend, Target target) {
-    const auto targets = getAvailableTargets(backend);
-    if (std::find(targets.begin(), targets.end(), target) == targets.end()) {
-      throw Error(ErrorCode::invalid_config, "compute '" + compute + "' is not available in this OpenCV build");
-    }
-    net.setPreferableBackend(backend);
-    net.setPreferableTarget(target);
-  };
-  if (compute == "cpu") return require(DNN_BACKEND_OPENCV, DNN_TARGET_CPU);
-  if (compute == "opencl") return require(DNN_BACKEND_OPENCV, DNN_TARGET_OPENCL);
-  if (compute == "cuda") return require(DNN_BACKEND_CUDA, DNN_TARGET_CUDA);
-  throw Error(ErrorCode::invalid_config, "unknown compute '" + compute + "' (expected cpu, opencl or cuda)");
 }
 
 }  // namespace

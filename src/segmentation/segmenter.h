@@ -1,24 +1,28 @@
 #pragma once
 // One interface over the segmentation backends, so that a server picks one by
-// name from its configuration: the weight-free geometric segmenter (depth) or
-// Mask R-CNN (colour; instance depths filled in from the depth image).
+// name from its configuration: the weight-free geometric segmenter (depth),
+// Mask R-CNN or YOLOv5-seg (colour; instance depths filled in from the depth
+// image).
 
 #include <memory>
 
 #include "core/enum_names.h"
 #include "segmentation/geometric_segmenter.h"
 #include "segmentation/mask_rcnn_segmenter.h"
+#include "segmentation/yolo_seg_segmenter.h"
 
 namespace swoop {
 
-enum class SegmenterKind { geometric, maskrcnn };
-inline constexpr EnumNames<SegmenterKind, 2> kSegmenterNames{
-    {{{SegmenterKind::geometric, "geometric"}, {SegmenterKind::maskrcnn, "maskrcnn"}}}, "segmenter"};
+enum class SegmenterKind { geometric, maskrcnn, yoloseg };
+inline constexpr EnumNames<SegmenterKind, 3> kSegmenterNames{
+    {{{SegmenterKind::geometric, "geometric"}, {SegmenterKind::maskrcnn, "maskrcnn"}, {SegmenterKind::yoloseg, "yoloseg"}}},
+    "segmenter"};
 
 struct SegmenterConfig {
   SegmenterKind kind = SegmenterKind::geometric;
   GeometricSegmenterConfig geometric;
   MaskRcnnConfig maskrcnn;  // graph_path (and weights_path) required for maskrcnn
+  YoloSegConfig yoloseg;    // model_path required for yoloseg
 };
 
 class Segmenter {
