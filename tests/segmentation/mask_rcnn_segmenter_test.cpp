@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "io/real_data.h"
+#include "support/real_model.h"
 #include "support/test_data.h"
 #include "support/tiny_mask_rcnn.h"
 
@@ -111,8 +112,7 @@ TEST(MaskRcnn, MedianDepthOfEachInstance) {
 
 // The real model, when a user has put it where the README says.
 TEST(MaskRcnn, RealModelFindsTheMustardBottle) {
-  const char* env = std::getenv("SWOOP_MODEL_DIR");
-  const std::string dir = env ? env : std::string(SWOOP_SOURCE_DIR) + "/models";
+  const std::string dir = test::model_dir();
   MaskRcnnConfig config;
   config.weights_path = dir + "/mask_rcnn_inception_v2_coco_2018_01_28/frozen_inference_graph.pb";
   config.graph_path = dir + "/mask_rcnn_inception_v2_coco_2018_01_28.pbtxt";
@@ -120,11 +120,8 @@ TEST(MaskRcnn, RealModelFindsTheMustardBottle) {
     GTEST_SKIP() << "Mask R-CNN model not found at " << config.weights_path << " and " << config.graph_path;
   }
   SWOOP_SKIP_WITHOUT_DATA();
-  const RealFrame frame = load_real_frame(real_masked_frames(test::data_dir()).at(3));  // mustard
-  const auto instances = MaskRcnnSegmenter(config).segment(frame.color_bgr);
-  const auto bottle = select_target(instances, "bottle", TargetPolicy::highest_score);
-  ASSERT_TRUE(bottle);
-  EXPECT_GT(mask_iou(instances[*bottle].mask, frame.mask), 0.6);
+  const MaskRcnnSegmenter segmenter(config);
+  test::expect_finds_the_mustard_bottle([&](const cv::Mat& colour) { return segmenter.segment(colour); });
 }
 
 }  // namespace

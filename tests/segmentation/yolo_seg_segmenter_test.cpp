@@ -4,9 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "io/real_data.h"
 #include "segmentation/segmenter.h"
-#include "support/test_data.h"
+#include "support/real_model.h"
 #include "support/tiny_yolo_seg.h"
 
 namespace swoop {
@@ -90,17 +89,12 @@ TEST(YoloSeg, MissingCorruptOrMisconfiguredModelsAreNamedErrors) {
 
 // The real export, when a user has put it where the README says.
 TEST(YoloSeg, RealModelFindsTheMustardBottle) {
-  const char* env = std::getenv("SWOOP_MODEL_DIR");
-  const std::string model = (env ? env : std::string(SWOOP_SOURCE_DIR) + "/models") + "/yolov5s-seg.onnx";
-  if (!std::filesystem::exists(model)) GTEST_SKIP() << "YOLOv5-seg model not found at " << model;
-  SWOOP_SKIP_WITHOUT_DATA();
-  const RealFrame frame = load_real_frame(real_masked_frames(test::data_dir()).at(3));  // mustard
   YoloSegConfig config;
-  config.model_path = model;
-  const auto instances = YoloSegSegmenter(config).segment(frame.color_bgr);
-  const auto bottle = select_target(instances, "bottle", TargetPolicy::highest_score);
-  ASSERT_TRUE(bottle);
-  EXPECT_GT(mask_iou(instances[*bottle].mask, frame.mask), 0.6);
+  config.model_path = test::model_dir() + "/yolov5s-seg.onnx";
+  if (!std::filesystem::exists(config.model_path)) GTEST_SKIP() << "YOLOv5-seg model not found at " << config.model_path;
+  SWOOP_SKIP_WITHOUT_DATA();
+  const YoloSegSegmenter segmenter(config);
+  test::expect_finds_the_mustard_bottle([&](const cv::Mat& colour) { return segmenter.segment(colour); });
 }
 
 }  // namespace
