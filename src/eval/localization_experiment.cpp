@@ -112,6 +112,11 @@ class Experiment {
         planner_(c.planner, intrinsics_) {
     if (c.masks != MaskSource::ideal && c.masks != MaskSource::degraded) {
       SegmenterConfig s = c.segmenter;
+      if (s.geometric.expected_length_m <= 0.0) {  // "bottle-sized": what a user tells the geometric segmenter
+        const Eigen::Vector3d size = scene_.objects.front().bounds.sizes();
+        s.geometric.expected_length_m = size.maxCoeff();
+        s.geometric.expected_width_m = std::min(size.x(), size.y());
+      }
       s.kind = c.masks == MaskSource::geometric ? SegmenterKind::geometric
                : c.masks == MaskSource::maskrcnn ? SegmenterKind::maskrcnn
                                                  : SegmenterKind::yoloseg;

@@ -58,7 +58,9 @@ struct LocalizationConfig {
   double mocap_noise_m = 0.001, mocap_noise_rad = 0.002;       // the reported pose around the true one
   DepthSensorModel sensor;
   MaskDegradation mask_model;
-  SegmenterConfig segmenter;  // for geometric, maskrcnn and yoloseg (its kind is set from `masks`)
+  // For geometric, maskrcnn and yoloseg (its kind is set from `masks`). Without a size prior of its own, the
+  // geometric segmenter is told the target's size, as a user would say "bottle-sized".
+  SegmenterConfig segmenter;
   PlannerConfig planner;
   double grasp_contact_tolerance_m = 0.01;  // a contact this close to the true surface lands on the object
   std::uint32_t seed = 1;
