@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -180,7 +181,35 @@ std::vector<Plane> GeometricSegmenter::find_planes(const cv::Mat& depth_m) const
     for (std::size_t i : inlier_ids) samples[i].claimed = true;
     planes.push_back(fit_plane(inliers));
   }
+  std::vector<Eigen::Vector3d> unclaimed;
+  for (const Sample& s : samples) {
+    if (!s.claimed) unclaimed.push_back(s.point_m);
+  }
+  if (!planes.empty()) add_raised_surfaces(unclaimed, total, planes);
   return planes;
+}
+
+// Heights above the first plane, in bins of the plane threshold: a bin holding a large, wide share of the
+// remaining depth is a surface parallel to it (a stand or table top).
+void GeometricSegmenter::add_raised_surfaces(const std::vector<Eigen::Vector3d>& unclaimed, std::size_t total,
+                                             std::vector<Plane>& planes) const {
+  const Plane floor = planes.front();
+  const double bin = config_.plane_threshold_m;
+  std::map<long, std::vector<Eigen::Vector3d>> bins;
+  for (const Eigen::Vector3d& p : unclaimed) {
+    const double h = floor.signed_distance_m(p);
+    if (h > 2 * bin) bins[std::lround(h / bin)].push_back(p);
+  }
+  for (const auto& [index, points] : bins) {
+    if (static_cast<double>(points.size()) < config_.min_raised_fraction * static_cast<double>(total)) continue;
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& p : points) box.extend(p);
+    if (box.sizes().maxCoeff() < config_.min_raised_span_m) continue;
+    Plane surface = floor;
+    surface.offset_m = floor.offset_m - static_cast<double>(index) * bin;
+    surface.raised = true;
+    planes.push_back(surface);
+  }
 }
 
 std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
@@ -190,7 +219,7 @@ std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
   auto free_standing = [&](int index, float depth_m) {
     const Eigen::Vector3d p = rays_.point_m(index, depth_m);
     for (const Plane& plane : planes) {
-      if (plane.signed_distance_m(p) <= config_.plane_threshold_m) return false;
+      if (plane.supports(p, config_.plane_threshold_m)) return false;
     }
     return true;
   };

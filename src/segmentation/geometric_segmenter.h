@@ -14,7 +14,14 @@ namespace swoop {
 struct Plane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, pointing towards the camera
   double offset_m = 0.0;                              // normal . p + offset_m = signed distance
+  // A raised surface (a table or stand top, parallel to the floor): only points on it are support, not the
+  // half-space behind it, where the floor's other objects are.
+  bool raised = false;
   double signed_distance_m(const Eigen::Vector3d& p) const { return normal.dot(p) + offset_m; }
+  bool supports(const Eigen::Vector3d& p, double threshold_m) const {
+    const double d = signed_distance_m(p);
+    return raised ? std::abs(d) <= threshold_m : d <= threshold_m;
+  }
 };
 
 struct GeometricSegmenterConfig {
@@ -22,6 +29,8 @@ struct GeometricSegmenterConfig {
   int max_planes = 2;
   double plane_threshold_m = 0.012;  // closer to a plane than this (or behind it): support, not object
   double min_plane_fraction = 0.2;   // a plane must hold this share of the sampled depth
+  double min_raised_fraction = 0.02; // a raised surface parallel to the first plane: this share ...
+  double min_raised_span_m = 0.25;   // ... and this wide (wider than what is grasped, so no object's own top)
   int ransac_iterations = 200;
   int ransac_subset = 800;         // points each hypothesis is scored on
   int sample_stride_px = 4;        // depth sampling for plane fitting
@@ -45,11 +54,13 @@ class GeometricSegmenter {
   // Throws swoop::Error(size_mismatch / invalid_argument) for other images.
   std::vector<Instance> segment(const cv::Mat& depth) const;
 
-  // The support planes of a frame, most populous first.
+  // The support planes of a frame, most populous first, then raised surfaces parallel to the first.
   std::vector<Plane> find_planes(const cv::Mat& depth_m) const;
 
  private:
   cv::Mat depth_in_metres(const cv::Mat& depth) const;
+  void add_raised_surfaces(const std::vector<Eigen::Vector3d>& unclaimed, std::size_t total,
+                           std::vector<Plane>& planes) const;
 
   RayTable rays_;
   GeometricSegmenterConfig config_;

@@ -96,3 +96,30 @@ TEST(GeometricSegmenter, RealFramesWithExactMasks) {
 
 }  // namespace
 }  // namespace swoop
+
+#include "sim/renderer.h"
+#include "sim/scene.h"
+#include "sim/sensor_model.h"
+
+namespace swoop {
+namespace {
+
+// A bottle on a 40 cm stand, seen by the original's camera on a drone hovering 1 m away.
+TEST(GeometricSegmenter, SeparatesAnObjectFromTheStandItStandsOn) {
+  Scene scene;
+  scene.objects.push_back(make_bottle({0, 0}, 0.4));
+  scene.objects.push_back(make_stand({0, 0}, 0.4, 0.35));
+  const CameraIntrinsics k = d455_color_640x480();
+  DronePose pose;
+  pose.position_m = {-1.0, 0.0, 0.85};
+  const T_world_camera camera = world_from_body(pose, PoseConvention{}) * body_from_camera(CameraMounting{});
+  const RenderedFrame frame = render(scene, k, camera);
+  const SensedFrame sensed = sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, 1);
+  const auto instances = GeometricSegmenter(k).segment(sensed.depth);
+  double best = 0.0;
+  for (const Instance& i : instances) best = std::max(best, mask_iou(i.mask, frame.instance_mask(0)));
+  EXPECT_GT(best, 0.75);
+}
+
+}  // namespace
+}  // namespace swoop
