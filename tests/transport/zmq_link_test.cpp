@@ -88,7 +88,7 @@ TEST(LazyPirate, SilentPeerTimesOutThenTheReopenedSocketReachesAPeerThatAnswers)
 }
 
 TEST(LazyPirate, BoundRequesterKeepsItsPortAndDropsTheLateReply) {
-  LazyPirateClient client({"tcp://127.0.0.1:*", EndpointRole::bind}, 200ms);
+  LazyPirateClient client({"tcp://127.0.0.1:*", EndpointRole::bind}, 400ms);
   const std::string endpoint = client.endpoint();
   EXPECT_FALSE(client.request({"nobody"}).has_value());
   EXPECT_EQ(client.endpoint(), endpoint);
@@ -98,7 +98,7 @@ TEST(LazyPirate, BoundRequesterKeepsItsPortAndDropsTheLateReply) {
   std::thread slow_then_prompt([&] {
     const auto first = rep.receive(2000ms);
     if (!first) return;
-    std::this_thread::sleep_for(250ms);  // past the client's deadline, well within the next request's
+    std::this_thread::sleep_for(600ms);  // past the client's deadline, well within the next request's
     rep.send({"re: " + first->front()});
     const auto second = rep.receive(2000ms);
     if (second) rep.send({"re: " + second->front()});
