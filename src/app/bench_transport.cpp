@@ -71,10 +71,9 @@ void run_transport_bench(const std::string& data_dir, int repeat, const std::str
   const std::vector<double> imagezmq = time_pairs(FrameProtocol::imagezmq, frames, repeat);
   const double ratio = median(imagezmq) / std::max(median(native), 1e-9);
   std::cout << "swoop bench --transport: " << frames.size() << " frame pair(s) like " << frames.front().name << ", "
-            << repeat
-            << " runs each, loopback TCP, encode + transit + decode per pair, medians\n"
-            << std::fixed << std::setprecision(2) << "  native (one message, jpeg q95 + rvl_zstd)   "
-            << std::setw(8) << median(native) << " ms\n"
+            << repeat << " runs each, loopback TCP, encode + transit + decode per pair, medians\n"
+            << std::fixed << std::setprecision(2) << "  native (one message, jpeg q95 + rvl_zstd)   " << std::setw(8)
+            << median(native) << " ms\n"
             << "  imagezmq (two REQ round trips, jpeg + png 2)" << std::setw(8) << median(imagezmq) << " ms\n"
             << "  native is " << std::setprecision(1) << ratio << "x faster\n";
   if (json_path.empty()) return;

@@ -32,7 +32,8 @@ LocalizationConfig experiment_config(const EvalOptions& o) {
   c.mesh_path = o.mesh;
   c.mesh_class = o.mesh_class;
   c.mesh_scale = o.mesh_scale;
-  if (c.object == ObjectKind::mesh && o.mesh.empty()) throw Error(ErrorCode::invalid_argument, "--object mesh needs --mesh FILE");
+  if (c.object == ObjectKind::mesh && o.mesh.empty())
+    throw Error(ErrorCode::invalid_argument, "--object mesh needs --mesh FILE");
   if (!o.distances.empty()) c.grid.distances_m = o.distances;
   if (!o.laterals.empty()) c.grid.laterals_m = o.laterals;
   c.grid.measurements_per_position = o.per_position;
@@ -93,7 +94,8 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   eval->require_subcommand(1);
   CLI::App* cmd = eval->add_subcommand("localization", "Localization error over the paper's grid of drone positions");
   cmd->add_option("--object", o->object, "bottle, teddy, cup, box, or mesh (with --mesh)")->capture_default_str();
-  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric, maskrcnn or yoloseg")->capture_default_str();
+  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric, maskrcnn or yoloseg")
+      ->capture_default_str();
   cmd->add_option("--mesh", o->mesh, "a closed PLY/OBJ mesh in metres for --object mesh");
   cmd->add_option("--mesh-class", o->mesh_class, "its COCO class (for maskrcnn)")->capture_default_str();
   cmd->add_option("--mesh-scale", o->mesh_scale, "scale the mesh by this")->capture_default_str();

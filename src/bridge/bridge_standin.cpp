@@ -59,8 +59,8 @@ void BridgeStandIn::exchange(double time_s) {
        << pose.position_m.y() << "," << pose.position_m.z() << "," << pose.attitude.roll_rad << ","
        << pose.attitude.pitch_rad << "," << pose.attitude.yaw_rad << "," << round_trip_ms << "," << answer;
   if (reply) {
-    csv_ << "," << reply->target.metres.x() << "," << reply->target.metres.y() << "," << reply->target.metres.z()
-         << "," << reply->yaw_deg << "," << reply->label << "," << reply->confidence << "\n";
+    csv_ << "," << reply->target.metres.x() << "," << reply->target.metres.y() << "," << reply->target.metres.z() << ","
+         << reply->yaw_deg << "," << reply->label << "," << reply->confidence << "\n";
   } else {
     csv_ << ",,,,,,\n";
   }

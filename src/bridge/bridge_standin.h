@@ -20,12 +20,12 @@ struct BridgeConfig {
   Milliseconds reply_timeout{1000};
   std::uint64_t max_requests = 0;  // 0: until "closing" or stopped
   std::string reply_csv;           // one row per exchange
-  std::uint64_t print_every = 1;  // a line for every n-th exchange; 0: none
+  std::uint64_t print_every = 1;   // a line for every n-th exchange; 0: none
 };
 
 struct BridgeCounters {
   std::uint64_t requests = 0, targets = 0, nothings = 0, unanswered = 0, malformed = 0;
-  bool closed = false;                  // the vision side said "closing"
+  bool closed = false;                     // the vision side said "closing"
   std::optional<BridgeReply> last_target;  // the last known position
 };
 

@@ -19,10 +19,10 @@ namespace swoop {
 
 struct CameraConfig {
   FrameLinkConfig link;
-  double fps = 15.0;              // 0: as fast as the link allows
-  std::uint64_t max_frames = 0;   // stop after this many sent; 0: until stopped
-  bool loop = true;               // start the source over at its end
-  bool recorded_rate = false;     // replay: pace as recorded (else by fps)
+  double fps = 15.0;             // 0: as fast as the link allows
+  std::uint64_t max_frames = 0;  // stop after this many sent; 0: until stopped
+  bool loop = true;              // start the source over at its end
+  bool recorded_rate = false;    // replay: pace as recorded (else by fps)
   bool print_frames = false;
 };
 

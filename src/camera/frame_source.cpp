@@ -30,8 +30,8 @@ std::vector<SourceFrame> synthetic_frames() {
 std::vector<SourceFrame> folder_frames(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw Error(ErrorCode::file_not_found, dir.string() + ": no such folder");
   const fs::path intrinsics_file = dir / "intrinsics.json";
-  const CameraIntrinsics k = fs::exists(intrinsics_file) ? load_intrinsics(intrinsics_file.string())
-                                                         : d455_color_640x480();
+  const CameraIntrinsics k =
+      fs::exists(intrinsics_file) ? load_intrinsics(intrinsics_file.string()) : d455_color_640x480();
   std::vector<fs::path> colors;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().filename().string().ends_with("_color.png")) colors.push_back(entry.path());

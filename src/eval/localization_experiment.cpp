@@ -117,7 +117,7 @@ class Experiment {
         s.geometric.expected_length_m = size.maxCoeff();
         s.geometric.expected_width_m = std::min(size.x(), size.y());
       }
-      s.kind = c.masks == MaskSource::geometric ? SegmenterKind::geometric
+      s.kind = c.masks == MaskSource::geometric  ? SegmenterKind::geometric
                : c.masks == MaskSource::maskrcnn ? SegmenterKind::maskrcnn
                                                  : SegmenterKind::yoloseg;
       segmenter_ = make_segmenter(s);
@@ -133,7 +133,8 @@ class Experiment {
     m.distance_m = distance;
     m.lateral_m = lateral;
     std::mt19937 rng(seed_of(config_.seed, position, repetition, 0));
-    m.true_pose = jittered(grid_pose(config_, distance, lateral), config_.hover_jitter_m, config_.hover_jitter_rad, rng);
+    m.true_pose =
+        jittered(grid_pose(config_, distance, lateral), config_.hover_jitter_m, config_.hover_jitter_rad, rng);
     m.reported_pose = jittered(m.true_pose, config_.mocap_noise_m, config_.mocap_noise_rad, rng);
     m.truth_m = target().centre_world.metres;
     const T_world_camera camera = world_from_camera(m.true_pose, config_.planner);
@@ -141,8 +142,8 @@ class Experiment {
     m.view_direction = Eigen::Vector3d(to_object.x(), to_object.y(), 0.0).normalized();
 
     const RenderedFrame frame = render(scene_, rays_, camera);
-    const SensedFrame sensed =
-        sense(frame.color_bgr, frame.depth_m, intrinsics_, config_.sensor, seed_of(config_.seed, position, repetition, 1));
+    const SensedFrame sensed = sense(frame.color_bgr, frame.depth_m, intrinsics_, config_.sensor,
+                                     seed_of(config_.seed, position, repetition, 1));
     const cv::Mat truth_mask = frame.instance_mask(0);
     const cv::Mat mask = mask_for(truth_mask, sensed, seed_of(config_.seed, position, repetition, 2));
     m.mask_iou = mask_iou(mask, truth_mask);
@@ -220,7 +221,8 @@ LocalizationRun run_localization(const LocalizationConfig& config, const Progres
   Experiment experiment(config);
   LocalizationRun run{config, experiment.target(), {}};
   const LocalizationGrid& g = config.grid;
-  const std::size_t total = g.distances_m.size() * g.laterals_m.size() * static_cast<std::size_t>(g.measurements_per_position);
+  const std::size_t total =
+      g.distances_m.size() * g.laterals_m.size() * static_cast<std::size_t>(g.measurements_per_position);
   std::size_t position = 0;
   for (double distance : g.distances_m) {
     for (double lateral : g.laterals_m) {

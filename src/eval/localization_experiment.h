@@ -45,7 +45,7 @@ struct LocalizationGrid {
 
 struct LocalizationConfig {
   ObjectKind object = ObjectKind::bottle;
-  std::string mesh_path;             // ObjectKind::mesh
+  std::string mesh_path;              // ObjectKind::mesh
   std::string mesh_class = "bottle";  // its COCO class, for maskrcnn
   double mesh_scale = 1.0;
   MaskSource masks = MaskSource::degraded;
@@ -54,8 +54,8 @@ struct LocalizationConfig {
   double stand_height_m = 0.0;  // > 0: the object stands on a stand of this height
   bool distractors = false;     // a box and a cup beside the object
   bool aim_at_object = true;    // yaw towards the object; false: yaw 0 (along +x) at every position
-  double hover_jitter_m = 0.01, hover_jitter_rad = 0.01;       // the true pose around the grid point
-  double mocap_noise_m = 0.001, mocap_noise_rad = 0.002;       // the reported pose around the true one
+  double hover_jitter_m = 0.01, hover_jitter_rad = 0.01;  // the true pose around the grid point
+  double mocap_noise_m = 0.001, mocap_noise_rad = 0.002;  // the reported pose around the true one
   DepthSensorModel sensor;
   MaskDegradation mask_model;
   // For geometric, maskrcnn and yoloseg (its kind is set from `masks`). Without a size prior of its own, the
@@ -71,7 +71,7 @@ struct LocalizationMeasurement {
   int repetition = 0;
   double distance_m = 0.0, lateral_m = 0.0;
   DronePose true_pose, reported_pose;
-  Eigen::Vector3d truth_m = Eigen::Vector3d::Zero();  // object centre, world frame
+  Eigen::Vector3d truth_m = Eigen::Vector3d::Zero();          // object centre, world frame
   Eigen::Vector3d view_direction = Eigen::Vector3d::UnitX();  // horizontal, camera -> object
   bool localized = false;  // the filtered cloud was large enough for a centre estimate
   bool planned = false;    // and a usable grasp plan came out of it

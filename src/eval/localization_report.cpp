@@ -88,7 +88,8 @@ std::string failure_summary(const LocalizationRun& run) {
     if (!m.planned) ++statuses[m.status];
   }
   std::string out;
-  for (const auto& [status, count] : statuses) out += (out.empty() ? " (" : ", ") + status + " " + std::to_string(count);
+  for (const auto& [status, count] : statuses)
+    out += (out.empty() ? " (" : ", ") + status + " " + std::to_string(count);
   return out.empty() ? out : out + ")";
 }
 
@@ -96,8 +97,9 @@ void print_estimator(std::ostringstream& out, const EstimatorReport& r) {
   out << "  " << std::left << std::setw(28) << r.name << std::right << " RMSE" << cm(r.world[0].rmse_m)
       << cm(r.world[1].rmse_m) << cm(r.world[2].rmse_m) << cm(r.rmse_3d_m) << cm(r.along_view.rmse_m)
       << cm(r.across_view.rmse_m) << percent(r.within_half_width, 12) << percent(r.grasp_success) << "\n";
-  out << "  " << std::setw(28) << "" << " bias" << cm(r.world[0].bias_m) << cm(r.world[1].bias_m)
-      << cm(r.world[2].bias_m) << std::setw(7) << "" << cm(r.along_view.bias_m) << cm(r.across_view.bias_m) << "\n";
+  out << "  " << std::setw(28) << ""
+      << " bias" << cm(r.world[0].bias_m) << cm(r.world[1].bias_m) << cm(r.world[2].bias_m) << std::setw(7) << ""
+      << cm(r.along_view.bias_m) << cm(r.across_view.bias_m) << "\n";
 }
 
 }  // namespace
@@ -132,8 +134,8 @@ std::string report_text(const LocalizationRun& run, const LocalizationReport& r)
       << kMaskSourceNames.name(run.config.masks) << " masks (mean IoU " << std::setprecision(3) << r.mean_mask_iou
       << "), truth centre (" << cm(truth.x(), 0) << "," << cm(truth.y(), 0) << "," << cm(truth.z(), 0)
       << ") cm, half width " << cm(r.half_width_m, 0) << " cm\n  " << r.measurements << " measurements at "
-      << g.distances_m.size() * g.laterals_m.size() << " positions: " << r.localized << " localized, "
-      << r.planned << " with a usable grasp plan" << failure_summary(run) << "\n";
+      << g.distances_m.size() * g.laterals_m.size() << " positions: " << r.localized << " localized, " << r.planned
+      << " with a usable grasp plan" << failure_summary(run) << "\n";
   out << "  errors in cm                      x      y      z    3-D  along across  |y|<=w/2   grasp\n";
   if (const auto paper = paper_numbers(run.config.object)) {
     out << "  " << std::left << std::setw(28) << "the paper (real flights)" << std::right << "     "
@@ -152,7 +154,8 @@ void write_localization_csv(const LocalizationRun& run, const std::string& path)
   if (!out) throw Error(ErrorCode::unreadable_file, path + ": cannot write");
   out << "position,repetition,distance_m,lateral_m,true_x_m,true_y_m,true_z_m,true_yaw_rad,reported_x_m,"
          "reported_y_m,reported_z_m,reported_roll_rad,reported_pitch_rad,reported_yaw_rad,truth_x_m,truth_y_m,"
-         "truth_z_m,localized,planned,mask_iou,centroid_x_m,centroid_y_m,centroid_z_m,section_x_m,section_y_m,section_z_m,"
+         "truth_z_m,localized,planned,mask_iou,centroid_x_m,centroid_y_m,centroid_z_m,section_x_m,section_y_m,section_"
+         "z_m,"
          "centroid_err_x_m,centroid_err_y_m,centroid_err_z_m,section_err_x_m,section_err_y_m,section_err_z_m,"
          "contacts_on_object,status,reason\n"
       << std::setprecision(6);
@@ -273,9 +276,12 @@ void write_png(const std::string& path, const cv::Mat& image) {
 void draw_localization_figures(const LocalizationRun& run, const std::string& dir) {
   cv::Mat histograms(360, 1200, CV_8UC3, cv::Scalar(255, 255, 255));
   const char* names[] = {"x", "y", "z"};
-  for (int axis = 0; axis < 3; ++axis) histogram_panel(histograms, {40 + axis * 390, 50, 350, 250}, run, axis, names[axis]);
-  text(histograms, kObjectNames.name(run.config.object) + ", " + kMaskSourceNames.name(run.config.masks) +
-                       " masks: error per world axis", {40, 25}, 0.55);
+  for (int axis = 0; axis < 3; ++axis)
+    histogram_panel(histograms, {40 + axis * 390, 50, 350, 250}, run, axis, names[axis]);
+  text(histograms,
+       kObjectNames.name(run.config.object) + ", " + kMaskSourceNames.name(run.config.masks) +
+           " masks: error per world axis",
+       {40, 25}, 0.55);
   text(histograms, "visible centroid (paper's)", {700, 25}, 0.5, kPaperColour);
   text(histograms, "round section (ours)", {960, 25}, 0.5, kOursColour);
   write_png(dir + "/error_distribution.png", histograms);
@@ -285,8 +291,8 @@ void draw_localization_figures(const LocalizationRun& run, const std::string& di
   cv::Mat grid(height + 130, 2 * width + 170, CV_8UC3, cv::Scalar(255, 255, 255));
   grid_panel(grid, {60, 70}, run, false);
   grid_panel(grid, {width + 140, 70}, run, true);
-  text(grid, "mean 3-D error (cm) per drone position: rows distance ahead (m), columns lateral offset (m)",
-       {20, 20}, 0.5);
+  text(grid, "mean 3-D error (cm) per drone position: rows distance ahead (m), columns lateral offset (m)", {20, 20},
+       0.5);
   write_png(dir + "/error_grid.png", grid);
 }
 

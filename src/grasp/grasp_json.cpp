@@ -41,8 +41,8 @@ nlohmann::json to_json(const GraspPlan& plan) {
         {"estimator", kTargetEstimatorNames.name(plan.target_estimator)}}},
       {"centre_estimates",
        {{"visible_centroid_world_m", json_vector(plan.visible_centroid_world.metres)},
-        {"round_section_world_m", plan.round_section_world ? json_vector(plan.round_section_world->metres)
-                                                           : nlohmann::json(nullptr)},
+        {"round_section_world_m",
+         plan.round_section_world ? json_vector(plan.round_section_world->metres) : nlohmann::json(nullptr)},
         {"round_section_radius_m",
          plan.round_section_camera ? nlohmann::json(plan.round_section_camera->radius_m) : nlohmann::json(nullptr)}}},
       {"visible_axes", to_json(plan.visible_axes)},

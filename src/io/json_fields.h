@@ -37,7 +37,8 @@ inline std::string text(const json& j, const std::string& key, const std::string
   return j[key].get<std::string>();
 }
 
-inline std::vector<double> numbers(const json& j, const std::string& key, std::size_t count, const std::string& source) {
+inline std::vector<double> numbers(const json& j, const std::string& key, std::size_t count,
+                                   const std::string& source) {
   const json& a = j[key];
   if (!a.is_array() || a.size() != count) fail(source, "'" + key + "' must be an array of " + std::to_string(count));
   std::vector<double> out;

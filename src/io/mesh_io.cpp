@@ -1,9 +1,10 @@
 #include "io/mesh_io.h"
 
-#include <filesystem>
 #include <open3d/geometry/TriangleMesh.h>
 #include <open3d/io/TriangleMeshIO.h>
 #include <open3d/utility/Logging.h>
+
+#include <filesystem>
 
 #include "core/error.h"
 

@@ -27,10 +27,10 @@ struct Plane {
 struct GeometricSegmenterConfig {
   DepthRange depth_range{0.1, 3.0};
   int max_planes = 2;
-  double plane_threshold_m = 0.012;  // closer to a plane than this (or behind it): support, not object
-  double min_plane_fraction = 0.2;   // a plane must hold this share of the sampled depth
-  double min_raised_fraction = 0.02; // a raised surface parallel to the first plane: this share ...
-  double min_raised_span_m = 0.25;   // ... and this wide (wider than what is grasped, so no object's own top)
+  double plane_threshold_m = 0.012;   // closer to a plane than this (or behind it): support, not object
+  double min_plane_fraction = 0.2;    // a plane must hold this share of the sampled depth
+  double min_raised_fraction = 0.02;  // a raised surface parallel to the first plane: this share ...
+  double min_raised_span_m = 0.25;    // ... and this wide (wider than what is grasped, so no object's own top)
   int ransac_iterations = 200;
   int ransac_subset = 800;         // points each hypothesis is scored on
   int sample_stride_px = 4;        // depth sampling for plane fitting

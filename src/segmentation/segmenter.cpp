@@ -31,7 +31,8 @@ class ColourBackend : public Segmenter {
  public:
   ColourBackend(const Config& config, const char* name) : segmenter_(config), name_(name) {}
   std::vector<Instance> segment(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics& k) override {
-    if (color.empty()) throw Error(ErrorCode::invalid_argument, std::string("the ") + name_ + " segmenter needs a colour image");
+    if (color.empty())
+      throw Error(ErrorCode::invalid_argument, std::string("the ") + name_ + " segmenter needs a colour image");
     std::vector<Instance> instances = segmenter_.segment(color);
     assign_median_depth(instances, depth, k.depth_scale_m_per_unit);
     return instances;

@@ -14,9 +14,10 @@
 namespace swoop {
 
 enum class SegmenterKind { geometric, maskrcnn, yoloseg };
-inline constexpr EnumNames<SegmenterKind, 3> kSegmenterNames{
-    {{{SegmenterKind::geometric, "geometric"}, {SegmenterKind::maskrcnn, "maskrcnn"}, {SegmenterKind::yoloseg, "yoloseg"}}},
-    "segmenter"};
+inline constexpr EnumNames<SegmenterKind, 3> kSegmenterNames{{{{SegmenterKind::geometric, "geometric"},
+                                                               {SegmenterKind::maskrcnn, "maskrcnn"},
+                                                               {SegmenterKind::yoloseg, "yoloseg"}}},
+                                                             "segmenter"};
 
 struct SegmenterConfig {
   SegmenterKind kind = SegmenterKind::geometric;

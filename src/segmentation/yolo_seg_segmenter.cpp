@@ -43,7 +43,8 @@ std::vector<Candidate> candidates(const cv::Mat& rows, int classes, float thresh
     const float* best = std::max_element(p + 5, p + 5 + classes);
     const float score = p[4] * *best;
     if (score < threshold) continue;
-    out.push_back({cv::Rect2d(p[0] - p[2] / 2, p[1] - p[3] / 2, p[2], p[3]), static_cast<int>(best - (p + 5)), score, r});
+    out.push_back(
+        {cv::Rect2d(p[0] - p[2] / 2, p[1] - p[3] / 2, p[2], p[3]), static_cast<int>(best - (p + 5)), score, r});
   }
   return out;
 }
@@ -135,10 +136,10 @@ std::vector<Instance> YoloSegSegmenter::segment(const cv::Mat& color_bgr) const 
                            cvRound(color_bgr.rows * l.scale));
     cv::resize(mask_input(content & cv::Rect(0, 0, size, size)), mask_frame, color_bgr.size(), 0, 0, cv::INTER_LINEAR);
     const cv::Rect2d b = c.box_input;
-    const cv::Rect box = cv::Rect(cv::Point(cvRound((b.x - l.offset.x) / l.scale), cvRound((b.y - l.offset.y) / l.scale)),
-                                  cv::Point(cvRound((b.br().x - l.offset.x) / l.scale),
-                                            cvRound((b.br().y - l.offset.y) / l.scale))) &
-                         frame;
+    const cv::Rect box =
+        cv::Rect(cv::Point(cvRound((b.x - l.offset.x) / l.scale), cvRound((b.y - l.offset.y) / l.scale)),
+                 cv::Point(cvRound((b.br().x - l.offset.x) / l.scale), cvRound((b.br().y - l.offset.y) / l.scale))) &
+        frame;
     if (box.area() == 0) continue;
     Instance inst;
     inst.class_id = c.class_id;

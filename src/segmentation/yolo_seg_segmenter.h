@@ -18,8 +18,8 @@ namespace swoop {
 const std::vector<std::string>& coco80_labels();
 
 struct YoloSegConfig {
-  std::string model_path;  // .onnx
-  int input_size_px = 640;  // the export's square input
+  std::string model_path;        // .onnx
+  int input_size_px = 640;       // the export's square input
   float score_threshold = 0.5f;  // objectness x class score
   float nms_iou = 0.45f;
   float mask_threshold = 0.5f;

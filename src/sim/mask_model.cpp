@@ -9,7 +9,8 @@ namespace {
 
 cv::Mat shifted(const cv::Mat& mask, int shift_px) {
   if (shift_px == 0) return mask.clone();
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * std::abs(shift_px) + 1, 2 * std::abs(shift_px) + 1});
+  const cv::Mat kernel =
+      cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * std::abs(shift_px) + 1, 2 * std::abs(shift_px) + 1});
   cv::Mat out;
   if (shift_px > 0) {
     cv::dilate(mask, out, kernel);
@@ -74,9 +75,11 @@ cv::Mat degrade_mask(const cv::Mat& mask_in, const MaskDegradation& m, std::uint
   // Work on the mask's neighbourhood only: every effect stays within a leak's reach of the object.
   const cv::Rect object = cv::boundingRect(full);
   const int reach = static_cast<int>(m.max_shift_px + 3 * m.ragged_amplitude_px +
-                                     2.0 * (m.leak_size + 0.5) * std::min(object.width, object.height)) + 4;
-  const cv::Rect roi = cv::Rect(object.x - reach, object.y - reach, object.width + 2 * reach,
-                                object.height + 2 * reach) & cv::Rect(0, 0, full.cols, full.rows);
+                                     2.0 * (m.leak_size + 0.5) * std::min(object.width, object.height)) +
+                    4;
+  const cv::Rect roi =
+      cv::Rect(object.x - reach, object.y - reach, object.width + 2 * reach, object.height + 2 * reach) &
+      cv::Rect(0, 0, full.cols, full.rows);
   cv::Mat result = cv::Mat::zeros(full.size(), CV_8UC1);
   degrade_within(full(roi).clone(), m, seed).copyTo(result(roi));
   return result;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace swoop {
 
 namespace {
@@ -36,7 +35,8 @@ cv::Rect image_rect(const SceneObject& object, const CameraIntrinsics& k, const 
     high = high.cwiseMax(px);
   }
   constexpr int kMargin = 3;  // distortion bends the box's edges between its corners
-  const cv::Point from(static_cast<int>(std::floor(low.x())) - kMargin, static_cast<int>(std::floor(low.y())) - kMargin);
+  const cv::Point from(static_cast<int>(std::floor(low.x())) - kMargin,
+                       static_cast<int>(std::floor(low.y())) - kMargin);
   const cv::Point to(static_cast<int>(std::ceil(high.x())) + kMargin, static_cast<int>(std::ceil(high.y())) + kMargin);
   return cv::Rect(from, to) & image;
 }

@@ -46,8 +46,8 @@ SceneObject make_object(std::string class_name, cv::Vec3b color_bgr, std::vector
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int inside = 0;
   for (int i = 0; i < samples; ++i) {
-    const Eigen::Vector3d p = object.bounds.min() + Eigen::Vector3d(unit(rng), unit(rng), unit(rng))
-                                                        .cwiseProduct(object.bounds.sizes());
+    const Eigen::Vector3d p =
+        object.bounds.min() + Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).cwiseProduct(object.bounds.sizes());
     if (object.contains(p)) {
       sum += p;
       ++inside;
@@ -75,7 +75,7 @@ SceneObject make_teddy(const Eigen::Vector2d& xy, double z, double yaw_rad) {
       {{-0.060, 0.0, 0.195}, {0.025, 0.028, 0.022}},  // muzzle
       {{0.0, 0.050, 0.258}, {0.015, 0.022, 0.020}},   // ears
       {{0.0, -0.050, 0.258}, {0.015, 0.022, 0.020}},
-      {{-0.040, 0.085, 0.120}, {0.030, 0.028, 0.060}},  // left arm, hanging
+      {{-0.040, 0.085, 0.120}, {0.030, 0.028, 0.060}},   // left arm, hanging
       {{-0.055, -0.080, 0.150}, {0.055, 0.028, 0.028}},  // right arm, raised forward
       {{-0.080, 0.045, 0.030}, {0.070, 0.035, 0.030}},   // legs, sitting
       {{-0.080, -0.045, 0.030}, {0.070, 0.035, 0.030}},
@@ -86,10 +86,10 @@ SceneObject make_teddy(const Eigen::Vector2d& xy, double z, double yaw_rad) {
 }
 
 SceneObject make_cup(const Eigen::Vector2d& xy, double z) {
-  return make_object("cup", {200, 200, 210},
-                     {std::make_shared<Frustum>(xy, z, z + 0.095, 0.033, 0.040),
-                      std::make_shared<Box>(Eigen::Vector3d(xy.x(), xy.y() + 0.048, z + 0.05),
-                                            Eigen::Vector3d(0.012, 0.02, 0.05))});
+  return make_object(
+      "cup", {200, 200, 210},
+      {std::make_shared<Frustum>(xy, z, z + 0.095, 0.033, 0.040),
+       std::make_shared<Box>(Eigen::Vector3d(xy.x(), xy.y() + 0.048, z + 0.05), Eigen::Vector3d(0.012, 0.02, 0.05))});
 }
 
 SceneObject make_box(const Eigen::Vector2d& xy, double z, const Eigen::Vector3d& size_m, double yaw_rad) {
@@ -98,10 +98,10 @@ SceneObject make_box(const Eigen::Vector2d& xy, double z, const Eigen::Vector3d&
 }
 
 SceneObject make_stand(const Eigen::Vector2d& xy, double height_m, double side_m) {
-  return make_object("dining table", {70, 100, 120},
-                     {std::make_shared<Box>(Eigen::Vector3d(xy.x(), xy.y(), height_m / 2),
-                                            Eigen::Vector3d(side_m, side_m, height_m))},
-                     2000);
+  return make_object(
+      "dining table", {70, 100, 120},
+      {std::make_shared<Box>(Eigen::Vector3d(xy.x(), xy.y(), height_m / 2), Eigen::Vector3d(side_m, side_m, height_m))},
+      2000);
 }
 
 SceneObject make_mesh_object(const std::string& path, const std::string& class_name, const Eigen::Vector2d& xy,

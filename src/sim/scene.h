@@ -15,11 +15,11 @@
 namespace swoop {
 
 struct SceneObject {
-  std::string class_name;                    // COCO name: "bottle", "teddy bear", "cup", ...
+  std::string class_name;  // COCO name: "bottle", "teddy bear", "cup", ...
   cv::Vec3b color_bgr{128, 128, 128};
   std::vector<std::shared_ptr<const Shape>> parts;  // a union of solids
-  Position<WorldFrame> centre_world;         // centre of the volume: the localisation truth
-  Eigen::AlignedBox3d bounds;                // of the union, world frame
+  Position<WorldFrame> centre_world;                // centre of the volume: the localisation truth
+  Eigen::AlignedBox3d bounds;                       // of the union, world frame
 
   std::optional<SurfaceHit> intersect(const Ray& ray) const;
   bool contains(const Eigen::Vector3d& p_world) const;

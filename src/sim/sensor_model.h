@@ -21,11 +21,11 @@ struct DepthSensorModel {
   double subpixel_sigma_px = 0.08;
   double min_range_m = 0.4;  // D455's minimum depth distance at 640x480 (about 0.4 m)
   double max_range_m = 6.0;
-  double edge_step_m = 0.05;      // neighbours further apart than this make a depth edge
-  double edge_missing = 0.5;      // share of edge pixels with no reading
-  double edge_flying = 0.2;       // share of edge pixels with a depth between the two sides
-  double color_sigma = 2.0;       // 8-bit levels
-  double noise_scale = 1.0;       // multiplies sigma_d, edge shares and colour noise: 0 is a perfect sensor
+  double edge_step_m = 0.05;  // neighbours further apart than this make a depth edge
+  double edge_missing = 0.5;  // share of edge pixels with no reading
+  double edge_flying = 0.2;   // share of edge pixels with a depth between the two sides
+  double color_sigma = 2.0;   // 8-bit levels
+  double noise_scale = 1.0;   // multiplies sigma_d, edge shares and colour noise: 0 is a perfect sensor
 };
 
 struct SensedFrame {

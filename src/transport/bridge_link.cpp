@@ -27,8 +27,7 @@ std::int64_t now_ns() {
       .count();
 }
 
-BridgeServer::BridgeServer(const std::string& bridge_endpoint)
-    : socket_(SocketType::rep, detection_socket_options()) {
+BridgeServer::BridgeServer(const std::string& bridge_endpoint) : socket_(SocketType::rep, detection_socket_options()) {
   socket_.connect(bridge_endpoint);
 }
 

@@ -140,7 +140,9 @@ class NativeReceiver : public FrameReceiver {
 class ImagezmqReceiver : public FrameReceiver {
  public:
   ImagezmqReceiver(const FrameLinkConfig& c, const CameraIntrinsics& k)
-      : intrinsics_(k), limits_(c.limits), replies_(c.protocol == FrameProtocol::imagezmq),
+      : intrinsics_(k),
+        limits_(c.limits),
+        replies_(c.protocol == FrameProtocol::imagezmq),
         socket_(replies_ ? SocketType::rep : SocketType::sub) {
     if (replies_) {
       socket_.bind(c.endpoint);
@@ -200,7 +202,9 @@ class ImagezmqReceiver : public FrameReceiver {
   }
 
   void check_size(const DecodedFrame& f) const {
-    const auto fits = [&](const cv::Mat& m) { return m.cols == intrinsics_.width_px && m.rows == intrinsics_.height_px; };
+    const auto fits = [&](const cv::Mat& m) {
+      return m.cols == intrinsics_.width_px && m.rows == intrinsics_.height_px;
+    };
     if (!fits(f.color_bgr) || !fits(f.depth)) {
       throw Error(ErrorCode::size_mismatch, "imagezmq frame is not " + std::to_string(intrinsics_.width_px) + "x" +
                                                 std::to_string(intrinsics_.height_px) + " as the intrinsics");

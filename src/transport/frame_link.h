@@ -19,11 +19,10 @@
 namespace swoop {
 
 enum class FrameProtocol { native, imagezmq, imagezmq_pub };
-inline constexpr EnumNames<FrameProtocol, 3> kFrameProtocolNames{
-    {{{FrameProtocol::native, "native"},
-      {FrameProtocol::imagezmq, "imagezmq"},
-      {FrameProtocol::imagezmq_pub, "imagezmq_pub"}}},
-    "frame protocol"};
+inline constexpr EnumNames<FrameProtocol, 3> kFrameProtocolNames{{{{FrameProtocol::native, "native"},
+                                                                   {FrameProtocol::imagezmq, "imagezmq"},
+                                                                   {FrameProtocol::imagezmq_pub, "imagezmq_pub"}}},
+                                                                 "frame protocol"};
 
 constexpr const char* kDefaultFrameEndpoint = "tcp://127.0.0.1:5555";
 
@@ -32,10 +31,10 @@ struct FrameLinkConfig {
   // Where the REQ sender connects (REP receiver binds), or where the PUB binds (SUB connects).
   std::string endpoint = kDefaultFrameEndpoint;
   Milliseconds reply_timeout{1000};
-  FrameOptions encoding;         // native only; imagezmq is JPEG + PNG level 2 as the original
-  std::string sender_name;       // imagezmq's msg: the host name for colour, name + "_depth" for depth
-  DecodeLimits limits;           // receiver
-  bool keep_payloads = false;    // native receiver: also return the message as received (for recording)
+  FrameOptions encoding;       // native only; imagezmq is JPEG + PNG level 2 as the original
+  std::string sender_name;     // imagezmq's msg: the host name for colour, name + "_depth" for depth
+  DecodeLimits limits;         // receiver
+  bool keep_payloads = false;  // native receiver: also return the message as received (for recording)
 };
 
 // The receiving side's default: the REP binds every interface on the original's port.

@@ -21,10 +21,9 @@ const char* to_string(LatencyStage stage) {
 }
 
 std::array<double, kLatencyStages> FrameTimeline::stage_ms() const {
-  return {ms_between(captured_ns, sent_ns),     ms_between(sent_ns, received_ns),
-          ms_between(received_ns, decoded_ns),  ms_between(decoded_ns, picked_ns),
-          ms_between(picked_ns, segmented_ns),  ms_between(segmented_ns, planned_ns),
-          ms_between(planned_ns, replied_ns),   ms_between(captured_ns, replied_ns)};
+  return {ms_between(captured_ns, sent_ns),   ms_between(sent_ns, received_ns),    ms_between(received_ns, decoded_ns),
+          ms_between(decoded_ns, picked_ns),  ms_between(picked_ns, segmented_ns), ms_between(segmented_ns, planned_ns),
+          ms_between(planned_ns, replied_ns), ms_between(captured_ns, replied_ns)};
 }
 
 LatencyLog::LatencyLog(const std::string& csv_path) {
@@ -39,8 +38,8 @@ LatencyLog::LatencyLog(const std::string& csv_path) {
 void LatencyLog::add(const FrameTimeline& f) {
   frames_.push_back(f.stage_ms());
   if (!csv_.is_open()) return;
-  csv_ << f.sequence << "," << f.captured_ns << "," << f.sent_ns << "," << f.received_ns << "," << f.decoded_ns
-       << "," << f.picked_ns << "," << f.segmented_ns << "," << f.planned_ns << "," << f.replied_ns;
+  csv_ << f.sequence << "," << f.captured_ns << "," << f.sent_ns << "," << f.received_ns << "," << f.decoded_ns << ","
+       << f.picked_ns << "," << f.segmented_ns << "," << f.planned_ns << "," << f.replied_ns;
   for (double ms : frames_.back()) csv_ << "," << ms;
   csv_ << "\n";
   csv_.flush();
@@ -58,13 +57,12 @@ std::array<StageSummary, kLatencyStages> LatencyLog::summary() const {
 
 std::string LatencyLog::summary_text() const {
   std::ostringstream text;
-  text << "latency over " << frames_.size() << " planned frame(s), ms (p50 / p95 / max):\n" << std::fixed
-       << std::setprecision(2);
+  text << "latency over " << frames_.size() << " planned frame(s), ms (p50 / p95 / max):\n"
+       << std::fixed << std::setprecision(2);
   const auto stages = summary();
   for (std::size_t s = 0; s < kLatencyStages; ++s) {
-    text << "  " << std::left << std::setw(8) << to_string(static_cast<LatencyStage>(s)) << std::right
-         << std::setw(9) << stages[s].p50_ms << std::setw(9) << stages[s].p95_ms << std::setw(9) << stages[s].max_ms
-         << "\n";
+    text << "  " << std::left << std::setw(8) << to_string(static_cast<LatencyStage>(s)) << std::right << std::setw(9)
+         << stages[s].p50_ms << std::setw(9) << stages[s].p95_ms << std::setw(9) << stages[s].max_ms << "\n";
   }
   return text.str();
 }

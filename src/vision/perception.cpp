@@ -21,8 +21,8 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
   result.target = select_target(result.instances, config_.target.class_name, config_.target.policy);
   result.segment_ms = segment_time.elapsed_ms();
   if (!result.target) {
-    result.reason = "no " + (config_.target.class_name.empty() ? "object" : config_.target.class_name) +
-                    " among " + std::to_string(result.instances.size()) + " instance(s)";
+    result.reason = "no " + (config_.target.class_name.empty() ? "object" : config_.target.class_name) + " among " +
+                    std::to_string(result.instances.size()) + " instance(s)";
     return result;
   }
   const Stopwatch plan_time;

@@ -59,7 +59,8 @@ bool TargetSmoother::add_robust(const TimedTarget& estimate) {
   }
   outliers_.push_back(estimate);
   if (outliers_.size() > config_.relock_after) outliers_.pop_front();
-  if (outliers_.size() == config_.relock_after && all_within(outliers_, componentwise_median(outliers_), config_.gate_m)) {
+  if (outliers_.size() == config_.relock_after &&
+      all_within(outliers_, componentwise_median(outliers_), config_.gate_m)) {
     window_ = std::move(outliers_);
     outliers_.clear();
     return true;

@@ -24,10 +24,10 @@ inline constexpr EnumNames<SmoothingMode, 3> kSmoothingNames{
 
 struct SmoothingConfig {
   SmoothingMode mode = SmoothingMode::robust;
-  std::size_t window = 10;         // the original's 10
-  double gate_m = 0.10;            // robust: farther from the window's median is an outlier
-  std::size_t relock_after = 3;    // robust: this many agreeing outliers in a row restart the window
-  double max_age_s = 2.0;          // estimates older than this are forgotten
+  std::size_t window = 10;       // the original's 10
+  double gate_m = 0.10;          // robust: farther from the window's median is an outlier
+  std::size_t relock_after = 3;  // robust: this many agreeing outliers in a row restart the window
+  double max_age_s = 2.0;        // estimates older than this are forgotten
 };
 
 struct TimedTarget {

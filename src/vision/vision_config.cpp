@@ -11,7 +11,8 @@ namespace {
 
 void read_smoothing(const json& j, SmoothingConfig& s, const std::string& where) {
   reject_unknown(j, {"mode", "window", "gate_m", "relock_after", "max_age_s"}, where);
-  if (j.contains("mode")) s.mode = enum_field(j, "mode", where, [](const std::string& t) { return kSmoothingNames.parse(t); });
+  if (j.contains("mode"))
+    s.mode = enum_field(j, "mode", where, [](const std::string& t) { return kSmoothingNames.parse(t); });
   const auto count = [&](const char* key) {
     const int n = integer(j, key, where);
     if (n < 1) fail(where, std::string(key) + " must be at least 1");

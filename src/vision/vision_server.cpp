@@ -121,8 +121,8 @@ class LatestSlot {
 class SharedPoses {
  public:
   explicit SharedPoses(double tolerance_s)
-      : history_(tolerance_s), tolerance_(std::chrono::duration_cast<Milliseconds>(
-                                   std::chrono::duration<double>(tolerance_s))) {}
+      : history_(tolerance_s),
+        tolerance_(std::chrono::duration_cast<Milliseconds>(std::chrono::duration<double>(tolerance_s))) {}
   void add(const DronePose& pose, std::int64_t time_ns) {
     const std::lock_guard lock(mutex_);
     history_.add(pose, time_ns);
@@ -174,9 +174,15 @@ struct VisionServer::State {
   std::int64_t last_summary_ns = 0;
 
   State(const VisionServerConfig& c, std::ostream& l)
-      : config(c), log(l), receiver(make_frame_receiver(c.frames, c.imagezmq_intrinsics)),
-        bridge(c.bridge_endpoint), perception(c.perception), smoother(c.smoothing), poses(c.max_pose_gap_s),
-        latency(c.latency_csv), replies(c.reply_csv) {}
+      : config(c),
+        log(l),
+        receiver(make_frame_receiver(c.frames, c.imagezmq_intrinsics)),
+        bridge(c.bridge_endpoint),
+        perception(c.perception),
+        smoother(c.smoothing),
+        poses(c.max_pose_gap_s),
+        latency(c.latency_csv),
+        replies(c.reply_csv) {}
 
   template <class Change>
   void count(Change&& change) {

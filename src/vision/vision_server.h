@@ -23,20 +23,20 @@
 namespace swoop {
 
 struct VisionServerConfig {
-  FrameLinkConfig frames = receiving_link_config();  // the REP binds (the SUB connects)
-  std::string bridge_endpoint = kDefaultBridgeEndpoint;           // the REP connects to the bridge's REQ
-  CameraIntrinsics imagezmq_intrinsics = d455_color_640x480();    // imagezmq frames carry none
+  FrameLinkConfig frames = receiving_link_config();             // the REP binds (the SUB connects)
+  std::string bridge_endpoint = kDefaultBridgeEndpoint;         // the REP connects to the bridge's REQ
+  CameraIntrinsics imagezmq_intrinsics = d455_color_640x480();  // imagezmq frames carry none
   PerceptionConfig perception;
   SmoothingConfig smoothing;
-  double max_frame_age_s = 0.5;    // a frame older than this (since capture) is never used
-  double max_pose_gap_s = 0.1;     // no bridge pose this close to a frame's capture time: no target
-  bool age_from_receipt = false;   // for camera clocks not synchronised with this machine's
-  Milliseconds poll{50};           // how often waits look at the stop flag
-  Milliseconds closing_wait{2000}; // at stop, how long to wait for the bridge to ask, to answer "closing"
-  std::string reply_csv;           // one row per reply (frame, pose, raw and sent target, kind, reason)
-  std::string latency_csv;         // one row per planned frame
-  double summary_every_s = 5.0;    // periodic latency summary on the log; 0: only at the end
-  bool print_frames = false;       // one log line per planned frame
+  double max_frame_age_s = 0.5;     // a frame older than this (since capture) is never used
+  double max_pose_gap_s = 0.1;      // no bridge pose this close to a frame's capture time: no target
+  bool age_from_receipt = false;    // for camera clocks not synchronised with this machine's
+  Milliseconds poll{50};            // how often waits look at the stop flag
+  Milliseconds closing_wait{2000};  // at stop, how long to wait for the bridge to ask, to answer "closing"
+  std::string reply_csv;            // one row per reply (frame, pose, raw and sent target, kind, reason)
+  std::string latency_csv;          // one row per planned frame
+  double summary_every_s = 5.0;     // periodic latency summary on the log; 0: only at the end
+  bool print_frames = false;        // one log line per planned frame
 };
 
 struct VisionCounters {

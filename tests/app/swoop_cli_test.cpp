@@ -229,8 +229,10 @@ TEST(SwoopDemo, RunsTheBuiltInSceneAndWritesItsFiles) {
 
 TEST(SwoopEval, LocalizationOnAReducedGridWritesItsReport) {
   const fs::path dir = test::temp_dir("cli_eval");
-  const CliRun run = swoop("eval localization --object teddy --per-position 2 --distances 1.0 --laterals -0.5 0.5 "
-                           "--out-dir " + dir.string());
+  const CliRun run = swoop(
+      "eval localization --object teddy --per-position 2 --distances 1.0 --laterals -0.5 0.5 "
+      "--out-dir " +
+      dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("the paper (real flights)"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("4 measurements at 2 positions"), std::string::npos) << run.out;

@@ -1,7 +1,6 @@
-#include "eval/localization_experiment.h"
-
 #include <gtest/gtest.h>
 
+#include "eval/localization_experiment.h"
 #include "eval/localization_report.h"
 #include "support/test_data.h"
 

@@ -16,8 +16,9 @@ PointCloud visible_half_cylinder(const Eigen::Vector3d& axis_point, double radiu
   for (int h = 0; h < 40; ++h) {
     for (int a = -40; a <= 40; ++a) {
       const double angle = a * M_PI / 2 / 40.0;  // -90 .. 90 degrees, facing the camera
-      cloud.points_m.push_back(axis_point + Eigen::Vector3d(radius_m * std::sin(angle), -0.005 * h,
-                                                            -radius_m * std::cos(angle) + (noise_m > 0 ? noise(rng) : 0)));
+      cloud.points_m.push_back(axis_point +
+                               Eigen::Vector3d(radius_m * std::sin(angle), -0.005 * h,
+                                               -radius_m * std::cos(angle) + (noise_m > 0 ? noise(rng) : 0)));
     }
   }
   return cloud;

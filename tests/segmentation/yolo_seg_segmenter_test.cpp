@@ -65,8 +65,9 @@ TEST(YoloSeg, ScoreThresholdFiltersAndTheFactoryBuildsIt) {
   SegmenterConfig c;
   c.kind = SegmenterKind::yoloseg;
   c.yoloseg = config_for(tiny_model("yolo_factory"));
-  const auto instances = make_segmenter(c)->segment(frame_with_red_block(), cv::Mat(96, 128, CV_16UC1, cv::Scalar(1500)),
-                                                    CameraIntrinsics{128, 96, 100, 100, 64, 48});
+  const auto instances =
+      make_segmenter(c)->segment(frame_with_red_block(), cv::Mat(96, 128, CV_16UC1, cv::Scalar(1500)),
+                                 CameraIntrinsics{128, 96, 100, 100, 64, 48});
   ASSERT_EQ(instances.size(), 1u);
   EXPECT_NEAR(instances[0].median_depth_m, 1.5, 1e-9);
 }
@@ -80,7 +81,8 @@ TEST(YoloSeg, MissingCorruptOrMisconfiguredModelsAreNamedErrors) {
   bad.labels.resize(10);  // the outputs carry 80 classes
   EXPECT_EQ(test::error_code_of([&] { YoloSegSegmenter(bad).segment(frame_with_red_block()); }),
             ErrorCode::corrupt_payload);
-  EXPECT_EQ(test::error_code_of([&] { YoloSegSegmenter(config_for(tiny_model("yolo_gray"))).segment(cv::Mat(8, 8, CV_8UC1)); }),
+  EXPECT_EQ(test::error_code_of(
+                [&] { YoloSegSegmenter(config_for(tiny_model("yolo_gray"))).segment(cv::Mat(8, 8, CV_8UC1)); }),
             ErrorCode::invalid_argument);
   SegmenterConfig none;
   none.kind = SegmenterKind::yoloseg;
@@ -91,7 +93,8 @@ TEST(YoloSeg, MissingCorruptOrMisconfiguredModelsAreNamedErrors) {
 TEST(YoloSeg, RealModelFindsTheMustardBottle) {
   YoloSegConfig config;
   config.model_path = test::model_dir() + "/yolov5s-seg.onnx";
-  if (!std::filesystem::exists(config.model_path)) GTEST_SKIP() << "YOLOv5-seg model not found at " << config.model_path;
+  if (!std::filesystem::exists(config.model_path))
+    GTEST_SKIP() << "YOLOv5-seg model not found at " << config.model_path;
   SWOOP_SKIP_WITHOUT_DATA();
   const YoloSegSegmenter segmenter(config);
   test::expect_finds_the_mustard_bottle([&](const cv::Mat& colour) { return segmenter.segment(colour); });

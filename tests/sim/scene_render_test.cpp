@@ -4,11 +4,11 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
+#include "segmentation/instance.h"
 #include "sim/mask_model.h"
 #include "sim/renderer.h"
 #include "sim/scene.h"
 #include "sim/sensor_model.h"
-#include "segmentation/instance.h"
 #include "support/test_data.h"
 
 namespace swoop {
@@ -61,7 +61,7 @@ TEST(SensorModel, NoiseFollowsTheStereoFormulaAndIsSeeded) {
   const CameraIntrinsics k = d455_color_640x480();
   DepthSensorModel model;
   EXPECT_NEAR(depth_sigma_m(model, 1.0, k.fx_px), 0.08 / (384.879 * 0.095), 1e-12);  // 2.19 mm at 1 m
-  const cv::Mat flat(480, 640, CV_32FC1, cv::Scalar(2.0));  // a wall at 2 m: sigma 8.75 mm
+  const cv::Mat flat(480, 640, CV_32FC1, cv::Scalar(2.0));                           // a wall at 2 m: sigma 8.75 mm
   const cv::Mat colour(480, 640, CV_8UC3, cv::Scalar(100, 100, 100));
   const SensedFrame a = sense(colour, flat, k, model, 3);
   cv::Scalar mean, std;
@@ -77,7 +77,7 @@ TEST(SensorModel, RangeLimitsQuantisationAndEdges) {
   DepthSensorModel perfect;
   perfect.noise_scale = 0.0;
   cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(1.2346f));
-  depth(cv::Rect(0, 0, 640, 10)).setTo(0.3f);   // closer than the minimum range
+  depth(cv::Rect(0, 0, 640, 10)).setTo(0.3f);    // closer than the minimum range
   depth(cv::Rect(0, 470, 640, 10)).setTo(7.0f);  // beyond the maximum
   const cv::Mat colour(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
   const SensedFrame s = sense(colour, depth, k, perfect, 1);
@@ -121,9 +121,10 @@ TEST(SceneObjects, MeshFileStandsOnTheSurfaceWithItsVolumeCentroid) {
   std::ofstream ply(path);
   ply << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
          "element face 12\nproperty list uchar int vertex_indices\nend_header\n";
-  for (int i = 0; i < 8; ++i) ply << (i & 1) * 0.1 << " " << ((i >> 1) & 1) * 0.1 << " " << ((i >> 2) & 1) * 0.1 << "\n";
-  for (const char* f : {"0 2 1", "1 2 3", "4 5 6", "5 7 6", "0 1 4", "1 5 4", "2 6 3", "3 6 7", "0 4 2", "2 4 6",
-                        "1 3 5", "3 7 5"}) {
+  for (int i = 0; i < 8; ++i)
+    ply << (i & 1) * 0.1 << " " << ((i >> 1) & 1) * 0.1 << " " << ((i >> 2) & 1) * 0.1 << "\n";
+  for (const char* f :
+       {"0 2 1", "1 2 3", "4 5 6", "5 7 6", "0 1 4", "1 5 4", "2 6 3", "3 6 7", "0 4 2", "2 4 6", "1 3 5", "3 7 5"}) {
     ply << "3 " << f << "\n";
   }
   ply.close();
@@ -132,7 +133,9 @@ TEST(SceneObjects, MeshFileStandsOnTheSurfaceWithItsVolumeCentroid) {
   EXPECT_NEAR(cube.bounds.min().z(), 0.3, 1e-6);
   EXPECT_TRUE(cube.intersect({{1.0, 0.0, 0.4}, {0.0, 1.0, 0.0}}).has_value());
   std::ofstream(dir / "not_a_mesh.ply") << "hello";
-  EXPECT_EQ(test::error_code_of([&] { make_mesh_object((dir / "not_a_mesh.ply").string(), "box", {0, 0}, 0); }),
+  EXPECT_EQ(test::error_code_of([&] {
+              make_mesh_object((dir / "not_a_mesh.ply").string(), "box", {0, 0}, 0);
+            }),
             ErrorCode::unsupported_format);
 }
 

@@ -54,8 +54,7 @@ inline bool eventually(const std::function<bool()>& condition, double seconds) {
 
 class Process {
  public:
-  Process(const std::string& exe, const std::vector<std::string>& args, const std::filesystem::path& log)
-      : log_(log) {
+  Process(const std::string& exe, const std::vector<std::string>& args, const std::filesystem::path& log) : log_(log) {
     pid_ = ::fork();
     if (pid_ == 0) {
       const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -34,20 +34,20 @@ struct System {
   }
   std::unique_ptr<Process> bridge(const std::string& csv, std::vector<std::string> extra = {}) const {
     std::vector<std::string> args{"bridge", "--bind", test::loopback(bridge_port), "--rate", "20", "--timeout-ms",
-                                  "500", "--csv", (dir / csv).string(), "--quiet"};
+                                  "500",    "--csv",  (dir / csv).string(),        "--quiet"};
     args.insert(args.end(), extra.begin(), extra.end());
     return start(csv + ".log", args);
   }
   std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {}) const {
-    std::vector<std::string> args{"vision", "--endpoint", test::loopback(frame_port), "--bridge",
-                                  test::loopback(bridge_port), "--reply-csv", (dir / csv).string(),
-                                  "--summary-every", "0"};
+    std::vector<std::string> args{
+        "vision",      "--endpoint",         test::loopback(frame_port), "--bridge", test::loopback(bridge_port),
+        "--reply-csv", (dir / csv).string(), "--summary-every",          "0"};
     args.insert(args.end(), extra.begin(), extra.end());
     return start(csv + ".log", args);
   }
   std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
                                   const std::string& fps = "15") const {
-    std::vector<std::string> args{"camera", "--endpoint", test::loopback(frame_port), "--fps", fps,
+    std::vector<std::string> args{"camera",       "--endpoint", test::loopback(frame_port), "--fps", fps,
                                   "--timeout-ms", "300"};
     args.insert(args.end(), extra.begin(), extra.end());
     return start(log, args);
@@ -178,16 +178,16 @@ INSTANTIATE_TEST_SUITE_P(Imagezmq, OriginalFrameProtocols, ::testing::Values("im
 TEST(ThreeProcesses, RecordedStreamReplaysBitExactAndIsServed) {
   const System sys("system_record");
   const std::string first = (sys.dir / "first.swoop").string();
-  auto recorder = sys.start("record.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", first,
-                                           "--frames", "6"});
+  auto recorder =
+      sys.start("record.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", first, "--frames", "6"});
   auto camera = sys.camera("camera.log");
   ASSERT_EQ(recorder->wait(20), 0) << recorder->log();
   camera->signal(SIGTERM);
   camera->wait(10);
 
   const std::string second = (sys.dir / "second.swoop").string();
-  recorder = sys.start("record2.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", second,
-                                       "--frames", "6"});
+  recorder =
+      sys.start("record2.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", second, "--frames", "6"});
   camera = sys.camera("replay.log", {"--source", "recording:" + first, "--once"}, "0");
   ASSERT_EQ(recorder->wait(20), 0) << recorder->log() << camera->log();
   EXPECT_EQ(camera->wait(10), 0) << camera->log();

@@ -52,8 +52,7 @@ TEST(FrameRecording, TruncatedAndForeignFilesAreNamedErrors) {
   const std::string foreign = (dir / "foreign.swoop").string();
   std::ofstream(foreign) << "PNG not a recording";
   EXPECT_EQ(test::error_code_of([&] { FrameRecordingReader{foreign}; }), ErrorCode::unsupported_format);
-  EXPECT_EQ(test::error_code_of([&] { FrameRecordingReader{(dir / "absent").string()}; }),
-            ErrorCode::file_not_found);
+  EXPECT_EQ(test::error_code_of([&] { FrameRecordingReader{(dir / "absent").string()}; }), ErrorCode::file_not_found);
 }
 
 TEST(FrameRecording, RestampChangesTheTimesAndNothingElse) {

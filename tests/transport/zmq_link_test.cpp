@@ -219,9 +219,10 @@ TEST_P(FrameProtocols, FramePairArrivesWithLosslessDepth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllProtocols, FrameProtocols,
-                         ::testing::Values(FrameProtocol::native, FrameProtocol::imagezmq,
-                                           FrameProtocol::imagezmq_pub),
-                         [](const ::testing::TestParamInfo<FrameProtocol>& p) { return kFrameProtocolNames.name(p.param); });
+                         ::testing::Values(FrameProtocol::native, FrameProtocol::imagezmq, FrameProtocol::imagezmq_pub),
+                         [](const ::testing::TestParamInfo<FrameProtocol>& p) {
+                           return kFrameProtocolNames.name(p.param);
+                         });
 
 TEST(FrameLink, CorruptNativeFrameIsRefusedWithItsReasonAndTheReceiverGoesOn) {
   FrameLink link(FrameProtocol::native);
@@ -260,9 +261,7 @@ struct ImagezmqHub {
 TEST(FrameLink, ImagezmqDepthWithoutColourIsRefused) {
   ImagezmqHub hub;
   std::optional<Multipart> reply;
-  std::thread sender([&] {
-    reply = hub.original->request({imagezmq_jpg_header("jetson_depth"), hub.depth()});
-  });
+  std::thread sender([&] { reply = hub.original->request({imagezmq_jpg_header("jetson_depth"), hub.depth()}); });
   EXPECT_EQ(test::error_code_of([&] { hub.receiver->receive(2000ms); }), ErrorCode::malformed_message);
   sender.join();
   ASSERT_TRUE(reply.has_value());

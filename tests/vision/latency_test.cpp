@@ -13,8 +13,9 @@ constexpr std::int64_t kMs = 1'000'000;
 
 FrameTimeline timeline(std::uint64_t sequence, std::int64_t base) {
   // captured, sent +2, received +3, decoded +4, picked +10, segmented +18, planned +20, replied +21 (ms)
-  return {sequence, base, base + 2 * kMs, base + 5 * kMs, base + 9 * kMs, base + 19 * kMs, base + 37 * kMs,
-          base + 57 * kMs, base + 78 * kMs};
+  return {
+      sequence,        base,           base + 2 * kMs, base + 5 * kMs, base + 9 * kMs, base + 19 * kMs, base + 37 * kMs,
+      base + 57 * kMs, base + 78 * kMs};
 }
 
 TEST(Latency, StagesAreTheDifferencesOfTheTimestamps) {
