@@ -58,7 +58,8 @@ target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core PR
 
 # The paper's experiments, reproduced in simulation with ground truth.
 swoop_library(eval eval/localization_experiment.cpp eval/localization_report.cpp)
-target_link_libraries(swoop_eval PUBLIC swoop_sim swoop_grasp swoop_segmentation PRIVATE opencv_imgproc opencv_imgcodecs)
+target_link_libraries(swoop_eval PUBLIC swoop_sim swoop_grasp swoop_segmentation nlohmann_json::nlohmann_json
+                      PRIVATE opencv_imgproc opencv_imgcodecs)
 
 # Open3D implementations of the same steps: the yardstick for equivalence tests and benchmarks.
 swoop_library(reference reference/open3d_reference.cpp)

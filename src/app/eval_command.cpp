@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "app/commands.h"
@@ -16,7 +17,7 @@ namespace {
 
 struct EvalOptions {
   std::string object = "bottle", masks = "degraded", mesh, mesh_class = "bottle", config, out_dir = "swoop_eval_output";
-  std::string maskrcnn_graph, maskrcnn_weights, yoloseg_model;
+  std::string maskrcnn_graph, maskrcnn_weights, yoloseg_model, json_path;
   std::vector<double> distances, laterals;
   double mesh_scale = 1.0, height_m = 0.85, stand_m = 0.0, noise_scale = 1.0;
   std::vector<double> hover_jitter{0.01, 0.01}, mocap_noise{0.001, 0.002};
@@ -82,6 +83,12 @@ void run_eval(const EvalOptions& o) {
   std::cout << report_text(run, report);
   write_localization_csv(run, o.out_dir + "/localization.csv");
   draw_localization_figures(run, o.out_dir);
+  if (!o.json_path.empty()) {
+    std::ofstream json(o.json_path);
+    if (!(json << to_json(run, report).dump(2) << "\n")) {
+      throw Error(ErrorCode::unreadable_file, o.json_path + ": cannot write");
+    }
+  }
   std::cout << "  " << run.measurements.size() << " measurements in " << seconds << " s; wrote " << o.out_dir
             << "/{localization.csv,error_distribution.png,error_grid.png}\n";
 }
@@ -123,6 +130,7 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--yoloseg-model", o->yoloseg_model, "YOLOv5-seg ONNX export, 640 px input (--masks yoloseg)");
   cmd->add_option("--seed", o->seed, "seed of every random draw")->capture_default_str();
   cmd->add_option("--out-dir", o->out_dir, "folder for the CSV and the figures")->capture_default_str();
+  cmd->add_option("--json", o->json_path, "also write the report's numbers as JSON to this file");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors("eval", [&] { run_eval(*o); }); });
 }

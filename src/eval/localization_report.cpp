@@ -149,6 +149,43 @@ std::string report_text(const LocalizationRun& run, const LocalizationReport& r)
   return out.str();
 }
 
+namespace {
+
+nlohmann::json to_json(const AxisError& a) { return {{"rmse_m", a.rmse_m}, {"bias_m", a.bias_m}, {"mae_m", a.mae_m}}; }
+
+nlohmann::json to_json(const EstimatorReport& r) {
+  return {{"name", r.name},
+          {"estimates", r.estimates},
+          {"x", to_json(r.world[0])},
+          {"y", to_json(r.world[1])},
+          {"z", to_json(r.world[2])},
+          {"along_view", to_json(r.along_view)},
+          {"across_view", to_json(r.across_view)},
+          {"rmse_3d_m", r.rmse_3d_m},
+          {"within_half_width", r.within_half_width},
+          {"grasp_success", r.grasp_success}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const LocalizationRun& run, const LocalizationReport& r) {
+  nlohmann::json out = {{"object", kObjectNames.name(run.config.object)},
+                        {"masks", kMaskSourceNames.name(run.config.masks)},
+                        {"seed", run.config.seed},
+                        {"measurements", r.measurements},
+                        {"localized", r.localized},
+                        {"planned", r.planned},
+                        {"mean_mask_iou", r.mean_mask_iou},
+                        {"half_width_m", r.half_width_m},
+                        {"visible_centroid", to_json(r.paper)},
+                        {"round_section", to_json(r.ours)}};
+  if (const auto paper = paper_numbers(run.config.object)) {
+    out["paper"] = {
+        {"error_m", paper->error_m}, {"within_width", paper->within_width}, {"grasp_success", paper->grasp_success}};
+  }
+  return out;
+}
+
 void write_localization_csv(const LocalizationRun& run, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw Error(ErrorCode::unreadable_file, path + ": cannot write");

@@ -4,6 +4,7 @@
 // half width, a grasp check, a per-measurement CSV, and two figures.
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "eval/localization_experiment.h"
@@ -42,6 +43,9 @@ std::optional<PaperNumbers> paper_numbers(ObjectKind object);
 // width of the truth horizontally (across and along the swoop) and within 5 cm vertically.
 LocalizationReport summarise(const LocalizationRun& run);
 std::string report_text(const LocalizationRun& run, const LocalizationReport& report);
+
+// The report's numbers (metres and shares), for scripts.
+nlohmann::json to_json(const LocalizationRun& run, const LocalizationReport& report);
 
 // One row per measurement: grid point, poses, truth, both estimates and their errors, status.
 void write_localization_csv(const LocalizationRun& run, const std::string& path);

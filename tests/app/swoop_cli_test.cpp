@@ -232,7 +232,7 @@ TEST(SwoopEval, LocalizationOnAReducedGridWritesItsReport) {
   const CliRun run = swoop(
       "eval localization --object teddy --per-position 2 --distances 1.0 --laterals -0.5 0.5 "
       "--out-dir " +
-      dir.string());
+      dir.string() + " --json " + (dir / "report.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("the paper (real flights)"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("4 measurements at 2 positions"), std::string::npos) << run.out;
@@ -240,6 +240,10 @@ TEST(SwoopEval, LocalizationOnAReducedGridWritesItsReport) {
   for (const char* name : {"localization.csv", "error_distribution.png", "error_grid.png"}) {
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   }
+  const auto report = nlohmann::json::parse(slurp(dir / "report.json"));
+  EXPECT_EQ(report["measurements"], 4);
+  EXPECT_GT(report["round_section"]["along_view"]["rmse_m"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(report["paper"]["error_m"][0].get<double>(), 0.062);
   expect_one_line_error(swoop("eval localization --object unicorn"), "unknown object");
   expect_one_line_error(swoop("eval localization --object mesh"), "--mesh");
 }
