@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "eval/localization_experiment.h"
 #include "eval/localization_report.h"
 #include "support/test_data.h"
+#include "support/tiny_mask_rcnn.h"
 
 namespace swoop {
 namespace {
@@ -88,6 +91,23 @@ TEST(Localization, CsvFiguresAndReportAreWritten) {
   const std::string text = report_text(run, summarise(run));
   EXPECT_NE(text.find("round section (ours)"), std::string::npos);
   EXPECT_EQ(text.find("the paper (real flights)"), std::string::npos);  // no paper numbers for a cup
+}
+
+TEST(Localization, MaskRcnnBackendRunsOnTheRenderedColour) {
+  LocalizationConfig c = reduced(ObjectKind::bottle, MaskSource::maskrcnn);
+  c.grid.distances_m = {1.0};
+  c.grid.laterals_m = {0.0};
+  c.grid.measurements_per_position = 2;
+  c.segmenter.maskrcnn.graph_path = (test::temp_dir("eval_maskrcnn") / "tiny.pbtxt").string();
+  std::ofstream(c.segmenter.maskrcnn.graph_path) << test::tiny_mask_rcnn_graph();
+  const LocalizationRun run = run_localization(c);
+  ASSERT_EQ(run.measurements.size(), 2u);
+  for (const LocalizationMeasurement& m : run.measurements) {
+    // Whatever the tiny model (it "detects" red) finds is recorded: a mask that was planned on, or none.
+    EXPECT_TRUE(m.status == "no_mask" || m.localized) << m.status << ": " << m.reason;
+  }
+  c.segmenter.maskrcnn.graph_path.clear();
+  EXPECT_EQ(test::error_code_of([&] { run_localization(c); }), ErrorCode::invalid_argument);
 }
 
 TEST(Localization, UnreadableMeshIsANamedError) {
