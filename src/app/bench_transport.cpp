@@ -11,7 +11,7 @@
 #include "app/bench_support.h"
 #include "camera/frame_source.h"
 #include "core/error.h"
-#include "transport/bridge_link.h"
+#include "core/clock.h"
 #include "transport/frame_link.h"
 
 namespace swoop::app {

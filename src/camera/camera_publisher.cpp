@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "core/error.h"
-#include "transport/bridge_link.h"
+#include "core/clock.h"
 
 namespace swoop {
 

@@ -53,7 +53,7 @@ std::uint32_t seed_of(std::uint32_t seed, std::size_t position, int repetition, 
 }
 
 T_world_camera world_from_camera(const DronePose& pose, const PlannerConfig& planner) {
-  return world_from_body(pose, planner.pose_convention) * body_from_camera(planner.mounting);
+  return swoop::world_from_camera(pose, planner.mounting, planner.pose_convention);
 }
 
 // The drone at the grid point, heading so that its camera looks at the object (whatever the yaw sign

@@ -24,4 +24,9 @@ T_world_body world_from_body(const DronePose& pose, const PoseConvention& conven
   return {rotation_matrix(attitude, convention.convention), pose.position_m};
 }
 
+T_world_camera world_from_camera(const DronePose& pose, const CameraMounting& mounting,
+                                 const PoseConvention& convention) {
+  return world_from_body(pose, convention) * body_from_camera(mounting);
+}
+
 }  // namespace swoop

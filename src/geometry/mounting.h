@@ -41,5 +41,8 @@ struct DronePose {
 // Throws std::invalid_argument when the axis map is not a signed permutation-like orthogonal matrix.
 T_body_camera body_from_camera(const CameraMounting& mounting);
 T_world_body world_from_body(const DronePose& pose, const PoseConvention& convention);
+// The camera of a drone at `pose`: T_world_body * T_body_camera.
+T_world_camera world_from_camera(const DronePose& pose, const CameraMounting& mounting,
+                                 const PoseConvention& convention);
 
 }  // namespace swoop

@@ -9,8 +9,7 @@ SyntheticFrame render_bottle_scene(const SyntheticSceneConfig& config) {
   SyntheticFrame frame;
   frame.intrinsics = k;
   frame.pose.position_m = {0.0, 0.0, config.drone_height_m};
-  const T_world_camera world_from_cam =
-      world_from_body(frame.pose, config.pose_convention) * body_from_camera(config.mounting);
+  const T_world_camera world_from_cam = world_from_camera(frame.pose, config.mounting, config.pose_convention);
   const Eigen::Vector3d& eye = world_from_cam.translation_m();
   // The drone looks along world +x (yaw 0), so the bottle stands ahead of the camera on that line.
   const Eigen::Vector2d axis(eye.x() + config.horizontal_distance_m, eye.y());

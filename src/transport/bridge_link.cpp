@@ -8,10 +8,6 @@ namespace swoop {
 
 namespace {
 
-std::span<const std::uint8_t> bytes(const std::string& s) {
-  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
-}
-
 constexpr std::size_t kMaxDetectionBytes = 1024;
 
 SocketOptions detection_socket_options() {
@@ -21,11 +17,6 @@ SocketOptions detection_socket_options() {
 }
 
 }  // namespace
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 BridgeServer::BridgeServer(const std::string& bridge_endpoint) : socket_(SocketType::rep, detection_socket_options()) {
   socket_.connect(bridge_endpoint);
@@ -40,7 +31,7 @@ std::optional<PoseRequest> BridgeServer::wait_for_pose(Milliseconds timeout) {
       throw Error(ErrorCode::malformed_message,
                   "bridge request has " + std::to_string(request->size()) + " parts, expected 1");
     }
-    return PoseRequest{decode_pose(bytes(request->front())), received};
+    return PoseRequest{decode_pose(as_bytes(request->front())), received};
   } catch (const Error&) {
     reply(encode_nothing());
     throw;
@@ -56,7 +47,7 @@ std::optional<BridgeReply> BridgeClient::exchange(const DronePose& pose) {
   const auto reply = client_.request({encode_pose(pose)});
   if (!reply) return std::nullopt;
   if (reply->size() != 1) throw Error(ErrorCode::malformed_message, "vision reply is not a single frame");
-  return decode_reply(bytes(reply->front()));
+  return decode_reply(as_bytes(reply->front()));
 }
 
 }  // namespace swoop

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "core/clock.h"
 #include "geometry/mounting.h"
 #include "transport/detection_message.h"
 #include "transport/lazy_pirate.h"
@@ -14,8 +15,6 @@
 namespace swoop {
 
 constexpr const char* kDefaultBridgeEndpoint = "tcp://127.0.0.1:2222";
-
-std::int64_t now_ns();  // system clock, nanoseconds since the epoch
 
 struct PoseRequest {
   DronePose pose;

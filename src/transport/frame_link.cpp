@@ -1,8 +1,8 @@
 #include "transport/frame_link.h"
 
 #include "codec/color_codec.h"
+#include "core/clock.h"
 #include "core/error.h"
-#include "transport/bridge_link.h"
 #include "transport/imagezmq_message.h"
 
 namespace swoop {
@@ -10,10 +10,6 @@ namespace swoop {
 namespace {
 
 std::string as_string(const std::vector<std::uint8_t>& bytes) { return {bytes.begin(), bytes.end()}; }
-
-std::span<const std::uint8_t> bytes(const std::string& s) {
-  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
-}
 
 std::string error_reply(const Error& e) { return std::string("ERROR ") + to_string(e.code()) + ": " + e.what(); }
 
@@ -113,7 +109,7 @@ class NativeReceiver : public FrameReceiver {
                     "frame message has " + std::to_string(message->size()) + " parts, expected 3");
       }
       const Multipart& m = *message;
-      received.frame = decode_frame(bytes(m[0]), bytes(m[1]), bytes(m[2]), limits_);
+      received.frame = decode_frame(as_bytes(m[0]), as_bytes(m[1]), as_bytes(m[2]), limits_);
     } catch (const Error& e) {
       socket_.send({error_reply(e)});
       throw;
@@ -190,8 +186,8 @@ class ImagezmqReceiver : public FrameReceiver {
     r.frame.sequence = ++sequence_;
     r.frame.intrinsics = intrinsics_;
     r.frame.depth_codec = DepthCodec::png;
-    r.frame.color_bgr = decode_color(bytes(pending_color_), limits_);
-    r.frame.depth = decode_depth(bytes(m[1]), DepthCodec::png, limits_);
+    r.frame.color_bgr = decode_color(as_bytes(pending_color_), limits_);
+    r.frame.depth = decode_depth(as_bytes(m[1]), DepthCodec::png, limits_);
     check_size(r.frame);
     r.frame.times = {color_received_ns_, color_received_ns_};
     r.received_ns = received;

@@ -5,7 +5,9 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,11 @@ class ZmqSocket {
   void* socket_ = nullptr;
   SocketType type_;
 };
+
+// A received part as the decoders take it.
+inline std::span<const std::uint8_t> as_bytes(const std::string& part) {
+  return {reinterpret_cast<const std::uint8_t*>(part.data()), part.size()};
+}
 
 // "tcp://*:5555" -> "tcp://127.0.0.1:5555": where a local peer connects to a bound endpoint.
 std::string local_endpoint(const std::string& bound);

@@ -83,7 +83,7 @@ TEST(Mounting, WorldFromBodyYawMatchesTheOriginal) {
 TEST(Transform, CameraToWorldChainMatchesHandComputedPoint) {
   DronePose pose;
   pose.position_m = {1, 2, 3};
-  const T_world_camera T = world_from_body(pose, PoseConvention{}) * body_from_camera(CameraMounting{});
+  const T_world_camera T = world_from_camera(pose, CameraMounting{}, PoseConvention{});
   expect_near((T * Position<CameraFrame>{{0, 0, 1}}).metres, {1 + kCos30 + 0.1267, 1.99, 3 - 0.59});
 }
 
@@ -91,7 +91,7 @@ TEST(Transform, InverseUndoesTheTransform) {
   DronePose pose;
   pose.position_m = {0.4, -1.2, 0.9};
   pose.attitude = {0.1, -0.2, 2.5};
-  const T_world_camera T = world_from_body(pose, PoseConvention{}) * body_from_camera(CameraMounting{});
+  const T_world_camera T = world_from_camera(pose, CameraMounting{}, PoseConvention{});
   const Position<CameraFrame> p{{0.3, -0.1, 1.4}};
   expect_near((T.inverse() * (T * p)).metres, p.metres, 1e-12);
   EXPECT_TRUE(T.is_orthogonal());

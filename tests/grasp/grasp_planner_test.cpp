@@ -46,9 +46,8 @@ TEST(GraspPlanner, SyntheticBottleIsLocalisedAndGraspedAcrossItsWidth) {
     EXPECT_LT(c.z(), 0.22);
   }
   // The largest axis is the bottle's: vertical in the world.
-  const T_world_camera world_from_camera =
-      world_from_body(f.pose, PoseConvention{}) * body_from_camera(CameraMounting{});
-  EXPECT_GT(std::abs(world_from_camera.rotate(plan.visible_axes.largest_axis()).z()), std::cos(0.1));
+  const T_world_camera T_world_cam = world_from_camera(f.pose, CameraMounting{}, PoseConvention{});
+  EXPECT_GT(std::abs(T_world_cam.rotate(plan.visible_axes.largest_axis()).z()), std::cos(0.1));
   EXPECT_TRUE(std::isfinite(plan.grasp_yaw_deg));
   EXPECT_TRUE(std::isfinite(plan.grasp_yaw_world_rad));
   EXPECT_EQ(plan.counts.fused, 2 * plan.counts.after_radius);

@@ -34,11 +34,10 @@ TEST(GeometricSegmenter, FloorPlaneIsTheWorldsUp) {
   f.depth.convertTo(metres, CV_32F, f.intrinsics.depth_scale_m_per_unit);
   const auto planes = GeometricSegmenter(f.intrinsics).find_planes(metres);
   ASSERT_GE(planes.size(), 1u);
-  const T_world_camera world_from_camera =
-      world_from_body(f.pose, PoseConvention{}) * body_from_camera(CameraMounting{});
-  EXPECT_GT(world_from_camera.rotate(planes[0].normal).z(), 0.999);  // towards the camera: up
+  const T_world_camera T_world_cam = world_from_camera(f.pose, CameraMounting{}, PoseConvention{});
+  EXPECT_GT(T_world_cam.rotate(planes[0].normal).z(), 0.999);  // towards the camera: up
   // A plane's offset is the camera's distance to it: here its height above the floor.
-  EXPECT_NEAR(planes[0].offset_m, world_from_camera.translation_m().z(), 0.01);
+  EXPECT_NEAR(planes[0].offset_m, T_world_cam.translation_m().z(), 0.01);
 }
 
 TEST(GeometricSegmenter, SizePriorRaisesTheScoreOfMatchingObjects) {
@@ -112,7 +111,7 @@ TEST(GeometricSegmenter, SeparatesAnObjectFromTheStandItStandsOn) {
   const CameraIntrinsics k = d455_color_640x480();
   DronePose pose;
   pose.position_m = {-1.0, 0.0, 0.85};
-  const T_world_camera camera = world_from_body(pose, PoseConvention{}) * body_from_camera(CameraMounting{});
+  const T_world_camera camera = world_from_camera(pose, CameraMounting{}, PoseConvention{});
   const RenderedFrame frame = render(scene, k, camera);
   const SensedFrame sensed = sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, 1);
   const auto instances = GeometricSegmenter(k).segment(sensed.depth);

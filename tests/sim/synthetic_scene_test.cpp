@@ -15,11 +15,10 @@ TEST(SyntheticScene, BottleIsSeenWhereTheGeometrySaysItIs) {
   EXPECT_LT(bottle_pixels, 5000);
   // Every seen bottle point lies on the cylinder's surface (within the 1 mm depth quantum).
   const PointCloud cloud = MaskedCloudBuilder(f.intrinsics).build(f.depth, f.mask);
-  const T_world_camera world_from_camera =
-      world_from_body(f.pose, PoseConvention{}) * body_from_camera(CameraMounting{});
+  const T_world_camera T_world_cam = world_from_camera(f.pose, CameraMounting{}, PoseConvention{});
   const Eigen::Vector3d axis = f.bottle_center_world.metres;
   for (const auto& p : cloud.points_m) {
-    const Eigen::Vector3d w = (world_from_camera * Position<CameraFrame>{p}).metres;
+    const Eigen::Vector3d w = (T_world_cam * Position<CameraFrame>{p}).metres;
     const double radial = (w.head<2>() - axis.head<2>()).norm();
     const bool on_side = std::abs(radial - 0.035) < 0.003;
     const bool on_top = std::abs(w.z() - 0.22) < 0.003 && radial <= 0.036;
@@ -29,12 +28,11 @@ TEST(SyntheticScene, BottleIsSeenWhereTheGeometrySaysItIs) {
 
 TEST(SyntheticScene, FloorDepthMatchesTheCameraHeight) {
   const SyntheticFrame f = render_bottle_scene();
-  const T_world_camera world_from_camera =
-      world_from_body(f.pose, PoseConvention{}) * body_from_camera(CameraMounting{});
+  const T_world_camera T_world_cam = world_from_camera(f.pose, CameraMounting{}, PoseConvention{});
   const int u = 320, v = 460;  // low in the image: floor
   ASSERT_EQ(f.mask.at<uchar>(v, u), 0);
   const double z = f.depth.at<std::uint16_t>(v, u) * f.intrinsics.depth_scale_m_per_unit;
-  const Eigen::Vector3d w = (world_from_camera * Position<CameraFrame>{deproject(f.intrinsics, {u, v}, z)}).metres;
+  const Eigen::Vector3d w = (T_world_cam * Position<CameraFrame>{deproject(f.intrinsics, {u, v}, z)}).metres;
   EXPECT_NEAR(w.z(), 0.0, 0.002);
 }
 
