@@ -39,14 +39,21 @@ void measure(CodecRow& row, std::size_t raw_bytes, int repeat, Encode&& encode, 
 void run_codec_bench(const std::string& data_dir, int repeat, const std::string& json_path) {
   const auto frames = real_rgbd_frames(data_dir);
   if (frames.empty()) throw Error(ErrorCode::file_not_found, data_dir + ": no RGB-D frames found");
-  std::vector<CodecRow> depth_rows = {CodecRow("png level 2"), CodecRow("rvl"), CodecRow("rvl_zstd")};
-  const DepthCodec codecs[] = {DepthCodec::png, DepthCodec::rvl, DepthCodec::rvl_zstd};
+  // The three codecs, then rvl_zstd at zstd's fast levels: what trading ratio for speed would buy.
+  std::vector<CodecRow> depth_rows = {CodecRow("png level 2"), CodecRow("rvl"), CodecRow("rvl_zstd"),
+                                      CodecRow("rvl_zstd level -1"), CodecRow("rvl_zstd level -5")};
+  const DepthCodec codecs[] = {DepthCodec::png, DepthCodec::rvl, DepthCodec::rvl_zstd, DepthCodec::rvl_zstd,
+                               DepthCodec::rvl_zstd};
+  const int zstd_levels[] = {1, 1, 1, -1, -5};
   CodecRow jpeg("jpeg q95 (colour)");
   for (const RealFrameFiles& files : frames) {
     const RealFrame frame = load_real_frame(files);
-    for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t c = 0; c < depth_rows.size(); ++c) {
+      DepthCodecOptions options;
+      options.zstd_level = zstd_levels[c];
       measure(
-          depth_rows[c], frame.depth.total() * 2, repeat, [&] { return encode_depth(frame.depth, codecs[c]); },
+          depth_rows[c], frame.depth.total() * 2, repeat,
+          [&] { return encode_depth(frame.depth, codecs[c], options); },
           [&](const auto& p) { return decode_depth(p, codecs[c]); });
     }
     if (!frame.color_bgr.empty()) {
