@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -21,6 +22,7 @@ struct EvalOptions {
   std::vector<double> distances, laterals;
   double mesh_scale = 1.0, height_m = 0.85, stand_m = 0.0, noise_scale = 1.0;
   std::vector<double> hover_jitter{0.01, 0.01}, mocap_noise{0.001, 0.002};
+  std::vector<double> bottle{0.035, 0.15, 0.04, 0.013, 0.03};
   int per_position = 19;
   std::uint32_t seed = 1;
   bool distractors = false, fixed_heading = false, quiet = false;
@@ -30,6 +32,10 @@ LocalizationConfig experiment_config(const EvalOptions& o) {
   LocalizationConfig c;
   c.object = parse_or_fail([&] { return kObjectNames.parse(o.object); });
   c.masks = parse_or_fail([&] { return kMaskSourceNames.parse(o.masks); });
+  c.bottle = {o.bottle[0], o.bottle[1], o.bottle[2], o.bottle[3], o.bottle[4]};
+  if (*std::min_element(o.bottle.begin(), o.bottle.end()) <= 0.0 || o.bottle[3] > o.bottle[0]) {
+    throw Error(ErrorCode::invalid_argument, "--bottle needs positive sizes and a neck no wider than the body");
+  }
   c.mesh_path = o.mesh;
   c.mesh_class = o.mesh_class;
   c.mesh_scale = o.mesh_scale;
@@ -102,6 +108,10 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = eval->add_subcommand("localization", "Localization error over the paper's grid of drone positions");
   cmd->add_option("--object", o->object, "bottle, teddy, cup, box, or mesh (with --mesh)")->capture_default_str();
   cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric, maskrcnn or yoloseg")
+      ->capture_default_str();
+  cmd->add_option("--bottle", o->bottle,
+                  "bottle body radius, body height, shoulder height, neck radius, neck height (m)")
+      ->expected(5)
       ->capture_default_str();
   cmd->add_option("--mesh", o->mesh, "a closed PLY/OBJ mesh in metres for --object mesh");
   cmd->add_option("--mesh-class", o->mesh_class, "its COCO class (for maskrcnn)")->capture_default_str();

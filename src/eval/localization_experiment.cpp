@@ -14,7 +14,7 @@ SceneObject target_object(const LocalizationConfig& c, double base_z) {
   const Eigen::Vector2d origin = Eigen::Vector2d::Zero();
   switch (c.object) {
     case ObjectKind::bottle:
-      return make_bottle(origin, base_z);
+      return make_bottle(origin, base_z, c.bottle);
     case ObjectKind::teddy:
       return make_teddy(origin, base_z);
     case ObjectKind::cup:

@@ -45,6 +45,7 @@ struct LocalizationGrid {
 
 struct LocalizationConfig {
   ObjectKind object = ObjectKind::bottle;
+  BottleShape bottle;                 // ObjectKind::bottle
   std::string mesh_path;              // ObjectKind::mesh
   std::string mesh_class = "bottle";  // its COCO class, for maskrcnn
   double mesh_scale = 1.0;

@@ -246,6 +246,7 @@ TEST(SwoopEval, LocalizationOnAReducedGridWritesItsReport) {
   EXPECT_DOUBLE_EQ(report["paper"]["error_m"][0].get<double>(), 0.062);
   expect_one_line_error(swoop("eval localization --object unicorn"), "unknown object");
   expect_one_line_error(swoop("eval localization --object mesh"), "--mesh");
+  expect_one_line_error(swoop("eval localization --bottle 0.03 0.15 0.04 0.05 0.03"), "neck");
 }
 
 TEST(SwoopBench, PrintsRatiosAndWritesJson) {
