@@ -21,46 +21,64 @@ BridgeStandIn::BridgeStandIn(const BridgeConfig& config, PoseScript script, std:
           "answer,x_m,y_m,z_m,yaw_deg,label,confidence\n";
 }
 
+// One exchange as the bridge saw it.
+struct Exchange {
+  double time_s = 0.0;
+  DronePose pose;
+  std::optional<BridgeReply> reply;
+  std::string answer = "unanswered";  // target, nothing, closing, unanswered or malformed
+  double round_trip_ms = 0.0;
+};
+
 void BridgeStandIn::exchange(double time_s) {
-  const DronePose pose = script_.at(time_s);
+  Exchange x;
+  x.time_s = time_s;
+  x.pose = script_.at(time_s);
   ++counters_.requests;
   const Stopwatch watch;
-  std::optional<BridgeReply> reply;
-  std::string answer = "unanswered";
   try {
-    reply = client_.exchange(pose);
+    x.reply = client_.exchange(x.pose);
   } catch (const Error& e) {
-    ++counters_.malformed;
-    answer = "malformed";
+    x.answer = "malformed";
     log_ << "bridge: malformed reply (" << to_string(e.code()) << "): " << e.what() << std::endl;
   }
-  const double round_trip_ms = watch.elapsed_ms();
-  if (reply) {
-    answer = reply->is_closing() ? "closing" : reply->is_nothing() ? "nothing" : "target";
-    if (reply->is_closing()) counters_.closed = true;
-    if (reply->is_nothing()) ++counters_.nothings;
-    if (!reply->is_closing() && !reply->is_nothing()) {
-      ++counters_.targets;
-      counters_.last_target = reply;
-    }
-  } else if (answer == "unanswered") {
-    ++counters_.unanswered;
+  x.round_trip_ms = watch.elapsed_ms();
+  if (x.reply) x.answer = x.reply->is_closing() ? "closing" : x.reply->is_nothing() ? "nothing" : "target";
+  count(x);
+  if (config_.print_every != 0 && counters_.requests % config_.print_every == 0) print(x);
+  if (csv_.is_open()) write_row(x);
+}
+
+void BridgeStandIn::count(const Exchange& x) {
+  counters_.malformed += x.answer == "malformed";
+  counters_.unanswered += x.answer == "unanswered";
+  counters_.nothings += x.answer == "nothing";
+  counters_.closed = counters_.closed || x.answer == "closing";
+  if (x.answer == "target") {
+    ++counters_.targets;
+    counters_.last_target = x.reply;
   }
-  if (config_.print_every != 0 && counters_.requests % config_.print_every == 0) {
-    log_ << "bridge: #" << counters_.requests << " " << answer << std::fixed << std::setprecision(3);
-    if (answer == "target") {
-      log_ << " (" << reply->target.metres.x() << ", " << reply->target.metres.y() << ", " << reply->target.metres.z()
-           << ") m yaw " << std::setprecision(1) << reply->yaw_deg << " deg " << reply->label;
-    }
-    log_ << std::setprecision(2) << "  rtt " << round_trip_ms << " ms" << std::endl;
+}
+
+void BridgeStandIn::print(const Exchange& x) const {
+  log_ << "bridge: #" << counters_.requests << " " << x.answer << std::fixed << std::setprecision(3);
+  if (x.answer == "target") {
+    const Eigen::Vector3d& t = x.reply->target.metres;
+    log_ << " (" << t.x() << ", " << t.y() << ", " << t.z() << ") m yaw " << std::setprecision(1) << x.reply->yaw_deg
+         << " deg " << x.reply->label;
   }
-  if (!csv_.is_open()) return;
-  csv_ << counters_.requests << "," << std::setprecision(9) << time_s << "," << pose.position_m.x() << ","
-       << pose.position_m.y() << "," << pose.position_m.z() << "," << pose.attitude.roll_rad << ","
-       << pose.attitude.pitch_rad << "," << pose.attitude.yaw_rad << "," << round_trip_ms << "," << answer;
-  if (reply) {
-    csv_ << "," << reply->target.metres.x() << "," << reply->target.metres.y() << "," << reply->target.metres.z() << ","
-         << reply->yaw_deg << "," << reply->label << "," << reply->confidence << "\n";
+  log_ << std::setprecision(2) << "  rtt " << x.round_trip_ms << " ms" << std::endl;
+}
+
+void BridgeStandIn::write_row(const Exchange& x) {
+  const DronePose& p = x.pose;
+  csv_ << counters_.requests << "," << std::setprecision(9) << x.time_s << "," << p.position_m.x() << ","
+       << p.position_m.y() << "," << p.position_m.z() << "," << p.attitude.roll_rad << "," << p.attitude.pitch_rad
+       << "," << p.attitude.yaw_rad << "," << x.round_trip_ms << "," << x.answer;
+  if (x.reply) {
+    const Eigen::Vector3d& t = x.reply->target.metres;
+    csv_ << "," << t.x() << "," << t.y() << "," << t.z() << "," << x.reply->yaw_deg << "," << x.reply->label << ","
+         << x.reply->confidence << "\n";
   } else {
     csv_ << ",,,,,,\n";
   }

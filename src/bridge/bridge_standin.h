@@ -29,6 +29,8 @@ struct BridgeCounters {
   std::optional<BridgeReply> last_target;  // the last known position
 };
 
+struct Exchange;
+
 class BridgeStandIn {
  public:
   BridgeStandIn(const BridgeConfig& config, PoseScript script, std::ostream& log);  // throws socket_error
@@ -38,6 +40,9 @@ class BridgeStandIn {
 
  private:
   void exchange(double time_s);
+  void count(const Exchange& x);
+  void print(const Exchange& x) const;
+  void write_row(const Exchange& x);
 
   BridgeConfig config_;
   PoseScript script_;

@@ -144,15 +144,18 @@ class SharedPoses {
   std::int64_t newest_ns_ = 0;
 };
 
-// What the last placed target said, for repeats while its frame is still young.
-struct LastTarget {
-  std::int64_t reference_ns = 0;
-  std::uint64_t sequence = 0;
-  DronePose pose;
-  double yaw_deg = 0.0;
-  std::string label;
-  float confidence = 0.0f;
-};
+// A reply about one planned frame: which frame, its pose and, when it has a target, what the target is.
+Reply reply_about(const PlannedFrame& p, ReplyKind kind) {
+  Reply r;
+  r.kind = kind;
+  r.frame_sequence = p.timeline.sequence;
+  r.frame_reference_ns = p.reference_ns;
+  r.pose = p.pose;
+  r.yaw_deg = p.yaw_deg;
+  r.label = p.label;
+  r.confidence = p.confidence;
+  return r;
+}
 
 }  // namespace
 
@@ -170,7 +173,7 @@ struct VisionServer::State {
   LatestSlot<PlannedFrame> plans;
   mutable std::mutex counters_mutex;
   VisionCounters counters;
-  std::optional<LastTarget> last;
+  std::optional<PlannedFrame> last;  // the last one sent as a target, for repeats while its frame is young
   std::int64_t last_summary_ns = 0;
 
   State(const VisionServerConfig& c, std::ostream& l)
@@ -257,12 +260,10 @@ struct VisionServer::State {
   }
 
   // A new plan, answered unless its frame has grown too old while waiting for the bridge.
-  Reply place(PlannedFrame& p, const DronePose& request_pose) {
-    Reply r;
-    r.pose = p.target_world ? p.pose : request_pose;
-    r.frame_sequence = p.timeline.sequence;
-    r.frame_reference_ns = p.reference_ns;
+  Reply place(const PlannedFrame& p, const DronePose& request_pose) {
+    Reply r = reply_about(p, ReplyKind::nothing);
     if (!p.target_world) {
+      r.pose = request_pose;
       r.reason = p.reason;
       return r;
     }
@@ -270,37 +271,28 @@ struct VisionServer::State {
       r.reason = "stale frame: " + milliseconds(age_s(p.reference_ns)) + " ms old";
       return r;
     }
+    r.kind = ReplyKind::target;
     r.raw = *p.target_world;
     smoother.add({*r.raw, p.reference_ns});
     r.sent = smoother.current(now_ns());
-    r.kind = ReplyKind::target;
-    last = LastTarget{p.reference_ns, p.timeline.sequence, p.pose, p.yaw_deg, p.label, p.confidence};
-    r.yaw_deg = p.yaw_deg;
-    r.label = p.label;
-    r.confidence = p.confidence;
+    last = p;
     return r;
   }
 
   // No new plan: the smoothed target again while the frame behind it is young enough, else Nothing.
   Reply repeat_or_nothing(const DronePose& request_pose) {
-    Reply r;
-    r.pose = request_pose;
+    Reply nothing;
+    nothing.pose = request_pose;
     if (!last || too_old(last->reference_ns)) {
-      r.reason = "no frame younger than " + milliseconds(config.max_frame_age_s) + " ms";
-      return r;
+      nothing.reason = "no frame younger than " + milliseconds(config.max_frame_age_s) + " ms";
+      return nothing;
     }
+    Reply r = reply_about(*last, ReplyKind::repeat);
     r.sent = smoother.current(now_ns());
     if (!r.sent) {
-      r.reason = "no recent estimate";
-      return r;
+      nothing.reason = "no recent estimate";
+      return nothing;
     }
-    r.kind = ReplyKind::repeat;
-    r.frame_sequence = last->sequence;
-    r.frame_reference_ns = last->reference_ns;
-    r.pose = last->pose;
-    r.yaw_deg = last->yaw_deg;
-    r.label = last->label;
-    r.confidence = last->confidence;
     return r;
   }
 
