@@ -2,6 +2,7 @@
 // colour) on the real frames, in one run; picks the default depth codec.
 
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 
@@ -20,18 +21,40 @@ struct CodecRow {
   std::string name;
   std::size_t raw_bytes = 0, encoded_bytes = 0;
   std::vector<double> encode_ms, decode_ms;
+  std::vector<double> frame_encode_ms;  // the median of each frame
   double ratio() const {
     return encoded_bytes ? static_cast<double>(raw_bytes) / static_cast<double>(encoded_bytes) : 0.0;
   }
 };
 
-template <class Encode, class Decode>
-void measure(CodecRow& row, std::size_t raw_bytes, int repeat, Encode&& encode, Decode&& decode) {
-  const std::vector<std::uint8_t> payload = encode();
-  row.raw_bytes += raw_bytes;
-  row.encoded_bytes += payload.size();
-  append(row.encode_ms, runs(repeat, [&] { return encode().size(); }));
-  append(row.decode_ms, runs(repeat, [&] { return decode(payload).total(); }));
+// One codec on one frame: what to time, and the row it adds to.
+struct Trial {
+  CodecRow* row;
+  std::size_t raw_bytes;
+  std::function<std::vector<std::uint8_t>()> encode;
+  std::function<std::size_t(const std::vector<std::uint8_t>&)> decode;
+};
+
+// The codecs take turns, run by run, so that the machine's slow moments fall on all of them alike.
+void measure_in_turns(std::vector<Trial>& trials, int repeat) {
+  std::vector<std::vector<std::uint8_t>> payloads;
+  for (Trial& t : trials) {
+    payloads.push_back(t.encode());  // doubles as the warm-up
+    t.row->raw_bytes += t.raw_bytes;
+    t.row->encoded_bytes += payloads.back().size();
+    g_bench_sink = g_bench_sink + t.decode(payloads.back());
+  }
+  std::vector<std::vector<double>> encode_ms(trials.size());
+  for (int r = 0; r < repeat; ++r) {
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      encode_ms[i].push_back(time_ms([&] { return trials[i].encode().size(); }));
+      trials[i].row->decode_ms.push_back(time_ms([&] { return trials[i].decode(payloads[i]); }));
+    }
+  }
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    append(trials[i].row->encode_ms, encode_ms[i]);
+    trials[i].row->frame_encode_ms.push_back(median(encode_ms[i]));
+  }
 }
 
 }  // namespace
@@ -39,28 +62,29 @@ void measure(CodecRow& row, std::size_t raw_bytes, int repeat, Encode&& encode, 
 void run_codec_bench(const std::string& data_dir, int repeat, const std::string& json_path) {
   const auto frames = real_rgbd_frames(data_dir);
   if (frames.empty()) throw Error(ErrorCode::file_not_found, data_dir + ": no RGB-D frames found");
-  // The three codecs, then rvl_zstd at zstd's fast levels: what trading ratio for speed would buy.
+  // The three codecs (rvl_zstd at its default, zstd's fastest level), then rvl_zstd at
+  // levels that search for matches: what that search buys on RVL bytes.
   std::vector<CodecRow> depth_rows = {CodecRow("png level 2"), CodecRow("rvl"), CodecRow("rvl_zstd"),
-                                      CodecRow("rvl_zstd level -1"), CodecRow("rvl_zstd level -5")};
+                                      CodecRow("rvl_zstd level 1"), CodecRow("rvl_zstd level -5")};
   const DepthCodec codecs[] = {DepthCodec::png, DepthCodec::rvl, DepthCodec::rvl_zstd, DepthCodec::rvl_zstd,
                                DepthCodec::rvl_zstd};
-  const int zstd_levels[] = {1, 1, 1, -1, -5};
+  const int zstd_levels[] = {kZstdFastestLevel, kZstdFastestLevel, kZstdFastestLevel, 1, -5};  // rvl_zstd rows only
   CodecRow jpeg("jpeg q95 (colour)");
   for (const RealFrameFiles& files : frames) {
     const RealFrame frame = load_real_frame(files);
+    std::vector<Trial> trials;
     for (std::size_t c = 0; c < depth_rows.size(); ++c) {
       DepthCodecOptions options;
       options.zstd_level = zstd_levels[c];
-      measure(
-          depth_rows[c], frame.depth.total() * 2, repeat,
-          [&] { return encode_depth(frame.depth, codecs[c], options); },
-          [&](const auto& p) { return decode_depth(p, codecs[c]); });
+      trials.push_back({&depth_rows[c], frame.depth.total() * 2,
+                        [&frame, codec = codecs[c], options] { return encode_depth(frame.depth, codec, options); },
+                        [codec = codecs[c]](const auto& p) { return decode_depth(p, codec).total(); }});
     }
     if (!frame.color_bgr.empty()) {
-      measure(
-          jpeg, frame.color_bgr.total() * 3, repeat, [&] { return encode_color_jpeg(frame.color_bgr); },
-          [&](const auto& p) { return decode_color(p); });
+      trials.push_back({&jpeg, frame.color_bgr.total() * 3, [&frame] { return encode_color_jpeg(frame.color_bgr); },
+                        [](const auto& p) { return decode_color(p).total(); }});
     }
+    measure_in_turns(trials, repeat);
   }
   std::vector<CodecRow> rows = depth_rows;
   rows.push_back(jpeg);
@@ -84,14 +108,21 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
   // The default must compress at least as well as PNG level 2 and encode at least 10x faster.
   const CodecRow& candidate = depth_rows[2];
   const bool qualifies = candidate.ratio() >= depth_rows[0].ratio() && png_encode >= 10 * median(candidate.encode_ms);
+  std::vector<double> frame_speedups;
+  for (std::size_t f = 0; f < candidate.frame_encode_ms.size(); ++f) {
+    frame_speedups.push_back(depth_rows[0].frame_encode_ms[f] / std::max(candidate.frame_encode_ms[f], 1e-9));
+  }
+  const auto [slowest, fastest] = std::minmax_element(frame_speedups.begin(), frame_speedups.end());
   std::cout << "default depth codec rvl_zstd " << (qualifies ? "meets" : "MISSES")
-            << " the rule (ratio >= png level 2, encode >= 10x faster)\n";
+            << " the rule (ratio >= png level 2, encode >= 10x faster); frame by frame it encodes "
+            << std::setprecision(1) << *slowest << "x to " << *fastest << "x faster than png level 2\n";
   if (!json_path.empty()) {
     std::ofstream out(json_path);
     out << nlohmann::json{{"data_dir", data_dir},
                           {"repeat", repeat},
                           {"codecs", table},
-                          {"default_qualifies", qualifies}}
+                          {"default_qualifies", qualifies},
+                          {"default_frame_speedups_vs_png2", frame_speedups}}
                .dump(2)
         << "\n";
     if (!out) throw Error(ErrorCode::unreadable_file, json_path + ": cannot write");

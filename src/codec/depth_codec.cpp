@@ -1,9 +1,12 @@
 #include "codec/depth_codec.h"
 
+// For ZSTD_c_literalCompressionMode, stable in the zstd 1.5 that Debian 12 ships.
+#define ZSTD_STATIC_LINKING_ONLY
 #include <zstd.h>
 #include <zstd_errors.h>
 
-#include <bit>
+#include <algorithm>
+#include <array>
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
@@ -27,8 +30,8 @@ namespace {
 constexpr char kMagic[4] = {'R', 'V', 'L', '1'};
 constexpr std::size_t kHeaderBytes = 16;
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+void put_u32(std::uint8_t* out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
 std::uint32_t get_u32(const std::uint8_t* p) {
@@ -77,45 +80,85 @@ std::uint32_t checksum_of(const cv::Mat& depth) {
   return static_cast<std::uint32_t>(h ^ (h >> 32));
 }
 
-// Wilson's variable-length code: 3 payload bits per nibble, the fourth bit says "more".
-// Words collect in a u32 buffer and are appended as little-endian bytes at the end.
+// Wilson's variable-length code: 3 payload bits per nibble, the fourth bit says "more";
+// the low bits go first. Values below 512 (most depth deltas) take their whole code
+// from this table: the nibbles in stream order and their count in bits.
+struct SmallCode {
+  std::uint16_t nibbles = 0;
+  std::uint16_t bits = 0;
+};
+
+constexpr std::array<SmallCode, 512> make_small_codes() {
+  std::array<SmallCode, 512> codes{};
+  for (std::uint32_t v = 0; v < codes.size(); ++v) {
+    std::uint32_t rest = v, nibbles = 0, count = 0;
+    do {
+      std::uint32_t nibble = rest & 0x7u;
+      rest >>= 3;
+      if (rest) nibble |= 0x8u;
+      nibbles = nibbles << 4 | nibble;
+      ++count;
+    } while (rest);
+    codes[v] = {static_cast<std::uint16_t>(nibbles), static_cast<std::uint16_t>(4 * count)};
+  }
+  return codes;
+}
+
+constexpr std::array<SmallCode, 512> kSmallCodes = make_small_codes();
+
+// Nibbles fill 32-bit words from the top, stored little-endian, through a 64-bit
+// accumulator. Two small codes (at most 24 bits) go in with one check for a full
+// word: the check's branch is what the encoder's time goes to.
 class NibbleWriter {
  public:
-  explicit NibbleWriter(std::size_t expected_words) { words_.reserve(expected_words); }
+  // out must have room for every nibble put (see rvl_bound_bytes).
+  explicit NibbleWriter(std::uint8_t* out) : next_(out) {}
+  void put_pair(std::uint32_t first, std::uint32_t second) {
+    if ((first | second) >= kSmallCodes.size()) {
+      put(first);
+      put(second);
+      return;
+    }
+    const SmallCode a = kSmallCodes[first], b = kSmallCodes[second];
+    append(std::uint32_t{a.nibbles} << b.bits | b.nibbles, a.bits + b.bits);
+  }
   void put(std::uint32_t value) {
+    if (value < kSmallCodes.size()) {
+      const SmallCode code = kSmallCodes[value];
+      append(code.nibbles, code.bits);
+      return;
+    }
     do {
       std::uint32_t nibble = value & 0x7u;
       value >>= 3;
       if (value) nibble |= 0x8u;
-      word_ = word_ << 4 | nibble;
-      if (++nibbles_ == 8) flush();
+      append(nibble, 4);
     } while (value);
   }
-  void finish_into(std::vector<std::uint8_t>& out) {
-    if (nibbles_ > 0) {
-      word_ <<= 4 * (8 - nibbles_);
-      flush();
-    }
-    const std::size_t start = out.size();
-    out.resize(start + 4 * words_.size());
-    if constexpr (std::endian::native == std::endian::little) {
-      std::memcpy(out.data() + start, words_.data(), 4 * words_.size());
-    } else {
-      for (std::size_t i = 0; i < words_.size(); ++i) {
-        for (int b = 0; b < 4; ++b) out[start + 4 * i + b] = static_cast<std::uint8_t>(words_[i] >> (8 * b));
-      }
-    }
+  // Pads the last word with zero nibbles; returns one past the last byte written.
+  std::uint8_t* finish() {
+    if (bits_ > 0) store(static_cast<std::uint32_t>(accumulator_ << (32 - bits_)));
+    bits_ = 0;
+    return next_;
   }
 
  private:
-  void flush() {
-    words_.push_back(word_);
-    word_ = 0;
-    nibbles_ = 0;
+  // bits_ < 32 before, at most 24 more: the accumulator never overflows.
+  void append(std::uint32_t nibbles, unsigned bits) {
+    accumulator_ = accumulator_ << bits | nibbles;
+    bits_ += bits;
+    if (bits_ >= 32) {
+      bits_ -= 32;
+      store(static_cast<std::uint32_t>(accumulator_ >> bits_));
+    }
   }
-  std::vector<std::uint32_t> words_;
-  std::uint32_t word_ = 0;
-  int nibbles_ = 0;
+  void store(std::uint32_t word) {
+    put_u32(next_, word);
+    next_ += 4;
+  }
+  std::uint8_t* next_;
+  std::uint64_t accumulator_ = 0;
+  unsigned bits_ = 0;
 };
 
 class NibbleReader {
@@ -153,33 +196,65 @@ class NibbleReader {
 std::uint32_t zigzag(int delta) { return static_cast<std::uint32_t>((delta << 1) ^ (delta >> 31)); }
 int unzigzag(std::uint32_t v) { return static_cast<int>(v >> 1) ^ -static_cast<int>(v & 1u); }
 
-}  // namespace
+// Each outer step of the encoder covers at least one pixel and spends at most one
+// nibble per pixel on its two counts (plus one on a leading empty count and one on a
+// trailing one) and at most 6 on each value (a zigzagged 16-bit delta has 17 bits).
+std::size_t rvl_bound_bytes(std::size_t pixels) { return kHeaderBytes + (7 * pixels + 2) / 2 + 8; }
 
-std::vector<std::uint8_t> encode_rvl(const cv::Mat& depth) {
-  require_depth(depth);
-  const cv::Mat pixels = depth.isContinuous() ? depth : depth.clone();
-  const auto* p = pixels.ptr<std::uint16_t>();
-  const std::size_t n = pixels.total();
-  std::vector<std::uint8_t> out(kMagic, kMagic + 4);
-  put_u32(out, static_cast<std::uint32_t>(pixels.cols));
-  put_u32(out, static_cast<std::uint32_t>(pixels.rows));
-  put_u32(out, checksum_of(pixels));
-  NibbleWriter writer(n / 4);
+// Four pixels at a time through the (often long) runs of missing depth.
+std::size_t skip_zeros(const std::uint16_t* p, std::size_t i, std::size_t n) {
+  for (std::uint64_t four; i + 4 <= n; i += 4) {
+    std::memcpy(&four, p + i, sizeof four);
+    if (four != 0) break;
+  }
+  while (i < n && p[i] == 0) ++i;
+  return i;
+}
+
+// Wilson's RVL: alternating counts of zeros and of values, each value as the zigzagged
+// delta from the previous value; everything goes in pairs (see NibbleWriter).
+void write_runs(const std::uint16_t* p, std::size_t n, NibbleWriter& writer) {
   int previous = 0;
   for (std::size_t i = 0; i < n;) {
-    std::size_t zeros = 0, nonzeros = 0;
-    while (i < n && p[i] == 0) ++i, ++zeros;
-    const std::size_t run_start = i;
-    while (i < n && p[i] != 0) ++i, ++nonzeros;
-    writer.put(static_cast<std::uint32_t>(zeros));
-    writer.put(static_cast<std::uint32_t>(nonzeros));
-    for (std::size_t k = run_start; k < run_start + nonzeros; ++k) {
+    const std::size_t zeros_start = i;
+    i = skip_zeros(p, i, n);
+    const std::size_t values_start = i;
+    while (i < n && p[i] != 0) ++i;
+    writer.put_pair(static_cast<std::uint32_t>(values_start - zeros_start),
+                    static_cast<std::uint32_t>(i - values_start));
+    std::size_t k = values_start;
+    for (; k + 1 < i; k += 2) {
+      writer.put_pair(zigzag(p[k] - previous), zigzag(p[k + 1] - p[k]));
+      previous = p[k + 1];
+    }
+    if (k < i) {
       writer.put(zigzag(p[k] - previous));
       previous = p[k];
     }
   }
-  writer.finish_into(out);
-  return out;
+}
+
+// The encoder writes into one buffer per thread, sized once for the largest image
+// it has seen: a fresh megabyte per frame would cost more in page faults than the encoding.
+std::span<const std::uint8_t> encode_rvl_into_scratch(const cv::Mat& depth) {
+  require_depth(depth);
+  const cv::Mat pixels = depth.isContinuous() ? depth : depth.clone();
+  thread_local std::vector<std::uint8_t> scratch;
+  scratch.resize(std::max(scratch.size(), rvl_bound_bytes(pixels.total())));
+  std::memcpy(scratch.data(), kMagic, 4);
+  put_u32(scratch.data() + 4, static_cast<std::uint32_t>(pixels.cols));
+  put_u32(scratch.data() + 8, static_cast<std::uint32_t>(pixels.rows));
+  put_u32(scratch.data() + 12, checksum_of(pixels));
+  NibbleWriter writer(scratch.data() + kHeaderBytes);
+  write_runs(pixels.ptr<std::uint16_t>(), pixels.total(), writer);
+  return {scratch.data(), static_cast<std::size_t>(writer.finish() - scratch.data())};
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_rvl(const cv::Mat& depth) {
+  const std::span<const std::uint8_t> rvl = encode_rvl_into_scratch(depth);
+  return {rvl.begin(), rvl.end()};
 }
 
 cv::Mat decode_rvl(std::span<const std::uint8_t> payload, const DecodeLimits& limits) {
@@ -233,10 +308,15 @@ ZstdContexts& zstd_contexts() {
   return contexts;
 }
 
-std::vector<std::uint8_t> zstd_compress(const std::vector<std::uint8_t>& in, int level) {
+// Literals are Huffman-coded at every level: at zstd's negative levels they would
+// otherwise be stored raw, and on RVL bytes that is where all the gain is.
+std::vector<std::uint8_t> zstd_compress(std::span<const std::uint8_t> in, int level) {
+  ZSTD_CCtx* context = zstd_contexts().compress;
+  ZSTD_CCtx_reset(context, ZSTD_reset_session_and_parameters);
+  ZSTD_CCtx_setParameter(context, ZSTD_c_compressionLevel, level);
+  ZSTD_CCtx_setParameter(context, ZSTD_c_literalCompressionMode, ZSTD_ps_enable);
   std::vector<std::uint8_t> out(ZSTD_compressBound(in.size()));
-  const std::size_t size =
-      ZSTD_compressCCtx(zstd_contexts().compress, out.data(), out.size(), in.data(), in.size(), level);
+  const std::size_t size = ZSTD_compress2(context, out.data(), out.size(), in.data(), in.size());
   if (ZSTD_isError(size)) throw Error(ErrorCode::invalid_argument, std::string("zstd: ") + ZSTD_getErrorName(size));
   out.resize(size);
   return out;
@@ -293,7 +373,7 @@ std::vector<std::uint8_t> encode_depth(const cv::Mat& depth, DepthCodec codec, c
     case DepthCodec::rvl:
       return encode_rvl(depth);
     case DepthCodec::rvl_zstd:
-      return zstd_compress(encode_rvl(depth), options.zstd_level);
+      return zstd_compress(encode_rvl_into_scratch(depth), options.zstd_level);
   }
   return {};
 }

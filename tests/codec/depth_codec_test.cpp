@@ -51,6 +51,16 @@ TEST(DepthCodecs, RoundTripEdgePatterns) {
   sparse.setTo(0, noise < 40000);
   expect_round_trip(sparse);
   expect_round_trip((cv::Mat_<std::uint16_t>(1, 2) << 1, 65535));
+  // The longest RVL codes: every delta at the 16-bit extremes, with and without zero runs between.
+  cv::Mat extremes(48, 64, CV_16UC1), checkerboard(48, 64, CV_16UC1);
+  for (int v = 0; v < 48; ++v) {
+    for (int u = 0; u < 64; ++u) {
+      extremes.at<std::uint16_t>(v, u) = (u + v) % 2 ? 65535 : 1;
+      checkerboard.at<std::uint16_t>(v, u) = (u + v) % 2 ? 0 : (u % 4 ? 65535 : 1);
+    }
+  }
+  expect_round_trip(extremes);
+  expect_round_trip(checkerboard);
   expect_round_trip(render_bottle_scene().depth);
 }
 
@@ -64,11 +74,37 @@ TEST(DepthCodecs, BitExactOnEveryRealDepthFrame) {
   }
 }
 
+// Depth as the demo's synthetic camera streams it: with the sensor's millimetre noise.
+cv::Mat noisy_bottle_depth() {
+  SyntheticSceneConfig scene;
+  scene.depth_noise_m = 0.001;
+  return render_bottle_scene(scene).depth;
+}
+
 TEST(DepthCodecs, RvlZstdCompressesBetterThanPngLevel2) {
-  const cv::Mat depth = render_bottle_scene().depth;
-  const auto png = encode_depth(depth, DepthCodec::png);
-  const auto rvl_zstd = encode_depth(depth, DepthCodec::rvl_zstd);
-  EXPECT_LT(rvl_zstd.size(), png.size());
+  const cv::Mat depth = noisy_bottle_depth();
+  EXPECT_LT(encode_depth(depth, DepthCodec::rvl_zstd).size(), encode_depth(depth, DepthCodec::png).size());
+}
+
+TEST(DepthCodecs, RvlZstdBeatsPngLevel2OnEveryRealFrame) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  for (const RealFrameFiles& files : real_rgbd_frames(test::data_dir())) {
+    const cv::Mat depth = load_real_frame(files).depth;
+    EXPECT_LT(encode_depth(depth, DepthCodec::rvl_zstd).size(), encode_depth(depth, DepthCodec::png).size())
+        << files.name;
+  }
+}
+
+// The default skips zstd's match search; on sensor depth the search would find
+// next to nothing (only noise-free renderings repeat themselves).
+TEST(DepthCodecs, MatchSearchBuysLittleOnSensorDepth) {
+  const cv::Mat depth = noisy_bottle_depth();
+  DepthCodecOptions level_1;
+  level_1.zstd_level = 1;
+  const auto fastest = encode_depth(depth, DepthCodec::rvl_zstd);
+  const auto searched = encode_depth(depth, DepthCodec::rvl_zstd, level_1);
+  EXPECT_LT(static_cast<double>(fastest.size()), 1.02 * static_cast<double>(searched.size()));
+  EXPECT_TRUE(identical(decode_depth(searched, DepthCodec::rvl_zstd), depth));
 }
 
 TEST(DepthCodecs, EveryTruncationIsANamedError) {
