@@ -15,7 +15,7 @@ double ms_between(std::int64_t from_ns, std::int64_t to_ns) { return static_cast
 }  // namespace
 
 const char* to_string(LatencyStage stage) {
-  static constexpr std::array<const char*, kLatencyStages> names{"send",    "transit", "decode", "wait",
+  static constexpr std::array<const char*, kLatencyStages> names{"encode",  "transit", "decode", "wait",
                                                                  "segment", "plan",    "reply",  "total"};
   return names[static_cast<std::size_t>(stage)];
 }

@@ -1,9 +1,9 @@
 #pragma once
 // Per-frame latency accounting along the whole path: captured -> encoded and
-// sent (camera clock) -> received -> decoded -> picked up by the planner, with
-// the drone pose at capture (it may wait for the bridge's next pose) ->
-// segmented -> planned -> placed in the world and replied at the bridge's next
-// pose (vision clock). Across two machines the camera-side stages need
+// sent (camera clock; one moment: the message is stamped when its encoding ends
+// and goes to the socket at once, so the "encode" stage ends there) -> received -> decoded -> picked up by the planner,
+// with the drone pose at capture (it may wait for the bridge's next pose) -> segmented -> planned -> placed in the
+// world and replied at the bridge's next pose (vision clock). Across two machines the camera-side stages need
 // synchronised clocks (chrony/PTP); on one machine they are exact.
 
 #include <array>
@@ -14,7 +14,7 @@
 
 namespace swoop {
 
-enum class LatencyStage { send, transit, decode, wait, segment, plan, reply, total };
+enum class LatencyStage { encode, transit, decode, wait, segment, plan, reply, total };
 inline constexpr std::size_t kLatencyStages = 8;
 const char* to_string(LatencyStage stage);
 
@@ -38,7 +38,7 @@ class LatencyLog {
   void add(const FrameTimeline& frame);
   std::size_t size() const { return frames_.size(); }
   std::array<StageSummary, kLatencyStages> summary() const;
-  // "frames 25: send p50 4.1 p95 5.0 max 6.2 ms | ..." on one line per stage.
+  // "frames 25: encode p50 4.1 p95 5.0 max 6.2 ms | ..." on one line per stage.
   std::string summary_text() const;
 
  private:
