@@ -312,13 +312,17 @@ ZstdContexts& zstd_contexts() {
 // otherwise be stored raw, and on RVL bytes that is where all the gain is.
 std::vector<std::uint8_t> zstd_compress(std::span<const std::uint8_t> in, int level) {
   ZSTD_CCtx* context = zstd_contexts().compress;
-  ZSTD_CCtx_reset(context, ZSTD_reset_session_and_parameters);
-  ZSTD_CCtx_setParameter(context, ZSTD_c_compressionLevel, level);
-  ZSTD_CCtx_setParameter(context, ZSTD_c_literalCompressionMode, ZSTD_ps_enable);
+  const auto check = [](std::size_t result) {
+    if (ZSTD_isError(result)) {
+      throw Error(ErrorCode::invalid_argument, std::string("zstd: ") + ZSTD_getErrorName(result));
+    }
+    return result;
+  };
+  check(ZSTD_CCtx_reset(context, ZSTD_reset_session_and_parameters));
+  check(ZSTD_CCtx_setParameter(context, ZSTD_c_compressionLevel, level));
+  check(ZSTD_CCtx_setParameter(context, ZSTD_c_literalCompressionMode, ZSTD_ps_enable));
   std::vector<std::uint8_t> out(ZSTD_compressBound(in.size()));
-  const std::size_t size = ZSTD_compress2(context, out.data(), out.size(), in.data(), in.size());
-  if (ZSTD_isError(size)) throw Error(ErrorCode::invalid_argument, std::string("zstd: ") + ZSTD_getErrorName(size));
-  out.resize(size);
+  out.resize(check(ZSTD_compress2(context, out.data(), out.size(), in.data(), in.size())));
   return out;
 }
 
