@@ -13,11 +13,6 @@ namespace swoop {
 
 namespace {
 
-struct Sample {
-  Eigen::Vector3d point_m;
-  bool claimed = false;  // by an earlier plane
-};
-
 std::optional<Plane> plane_through(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d n = (b - a).cross(c - a);
   if (n.norm() < 1e-9) return std::nullopt;
@@ -88,10 +83,42 @@ struct Cluster {
 };
 
 // Parts of one object that a depth step splits apart (a mug's inside and its
-// wall) overlap in the image and in space; distinct objects rarely do both.
+// wall) overlap in the image and in space, and side by side: over most of the
+// shorter one's height (z, up from the floor). An object and the stand it stands
+// on, once the stand's top is removed, touch at one height only.
 bool same_object(const Cluster& a, const Cluster& b, double margin_m) {
   if ((a.box() & b.box()).area() == 0) return false;
-  return ((a.lo.array() - margin_m) <= b.hi.array()).all() && ((b.lo.array() - margin_m) <= a.hi.array()).all();
+  const Eigen::Array3d overlap = a.hi.cwiseMin(b.hi).array() - a.lo.cwiseMax(b.lo).array();
+  const double shorter_m = std::min(a.hi.z() - a.lo.z(), b.hi.z() - b.lo.z());
+  return (overlap >= -margin_m).all() && overlap.z() >= 0.25 * shorter_m;
+}
+
+// A patch of up-facing samples as a surface parallel to the floor at their median height, reaching as far
+// as they do (plus a margin for the samples between them); none if it is narrower than min_span_m.
+template <class Samples>
+std::optional<Plane> raised_surface(const Plane& floor, const Samples& samples, const std::vector<double>& height_of,
+                                    const std::vector<std::size_t>& members, double min_span_m) {
+  std::vector<double> heights;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (std::size_t i : members) {
+    heights.push_back(height_of[i]);
+    centre += samples[i].point_m;
+  }
+  centre /= static_cast<double>(members.size());
+  double radius = 0.0;
+  for (std::size_t i : members) {
+    const Eigen::Vector3d d = samples[i].point_m - centre;
+    radius = std::max(radius, (d - floor.normal.dot(d) * floor.normal).norm());
+  }
+  if (2 * radius < min_span_m) return std::nullopt;
+  auto mid = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
+  std::nth_element(heights.begin(), mid, heights.end());
+  Plane surface = floor;
+  surface.offset_m = floor.offset_m - *mid;
+  surface.raised = true;
+  surface.centre_m = centre;
+  surface.radius_m = radius + 0.02;
+  return surface;
 }
 
 std::string size_class(double extent_m) {
@@ -101,6 +128,12 @@ std::string size_class(double extent_m) {
 }
 
 }  // namespace
+
+struct GeometricSegmenter::Sample {
+  Eigen::Vector3d point_m;
+  int u = 0, v = 0;
+  bool claimed = false;  // by an earlier plane
+};
 
 GeometricSegmenter::GeometricSegmenter(const CameraIntrinsics& intrinsics, GeometricSegmenterConfig config)
     : rays_(intrinsics), config_(config) {}
@@ -137,7 +170,7 @@ std::vector<Plane> GeometricSegmenter::find_planes(const cv::Mat& depth_m) const
   for (int v = 0; v < depth_m.rows; v += config_.sample_stride_px) {
     for (int u = 0; u < width; u += config_.sample_stride_px) {
       const float z = depth_m.at<float>(v, u);
-      if (z > 0.0f) samples.push_back({rays_.point_m(v * width + u, z)});
+      if (z > 0.0f) samples.push_back({rays_.point_m(v * width + u, z), u, v});
     }
   }
   std::vector<Plane> planes;
@@ -181,34 +214,65 @@ std::vector<Plane> GeometricSegmenter::find_planes(const cv::Mat& depth_m) const
     for (std::size_t i : inlier_ids) samples[i].claimed = true;
     planes.push_back(fit_plane(inliers));
   }
-  std::vector<Eigen::Vector3d> unclaimed;
-  for (const Sample& s : samples) {
-    if (!s.claimed) unclaimed.push_back(s.point_m);
-  }
-  if (!planes.empty()) add_raised_surfaces(unclaimed, total, planes);
+  if (!planes.empty()) add_raised_surfaces(depth_m, samples, planes);
   return planes;
 }
 
-// Heights above the first plane, in bins of the plane threshold: a bin holding a large, wide share of the
-// remaining depth is a surface parallel to it (a stand or table top).
-void GeometricSegmenter::add_raised_surfaces(const std::vector<Eigen::Vector3d>& unclaimed, std::size_t total,
+// From the neighbours one sampling step away on each side; none where one of them has no reading.
+std::optional<Eigen::Vector3d> GeometricSegmenter::normal_at(const cv::Mat& depth_m, int u, int v) const {
+  const int step = config_.sample_stride_px;
+  if (u < step || v < step || u + step >= depth_m.cols || v + step >= depth_m.rows) return std::nullopt;
+  const auto point = [&](int du, int dv) -> std::optional<Eigen::Vector3d> {
+    const float z = depth_m.at<float>(v + dv, u + du);
+    if (z <= 0.0f) return std::nullopt;
+    return rays_.point_m((v + dv) * depth_m.cols + u + du, z);
+  };
+  const auto left = point(-step, 0), right = point(step, 0), up = point(0, -step), down = point(0, step);
+  if (!left || !right || !up || !down) return std::nullopt;
+  const Eigen::Vector3d n = (*right - *left).cross(*down - *up);
+  if (n.norm() < 1e-12) return std::nullopt;
+  return n.normalized();
+}
+
+// Raised surfaces: samples off the floor whose normal is the floor's, joined with their neighbours on the
+// sampling lattice at about the same height; a patch with enough samples and wide enough is a stand or table
+// top. Vertical faces and curved sides have other normals, however wide they are.
+void GeometricSegmenter::add_raised_surfaces(const cv::Mat& depth_m, const std::vector<Sample>& samples,
                                              std::vector<Plane>& planes) const {
   const Plane floor = planes.front();
-  const double bin = config_.plane_threshold_m;
-  std::map<long, std::vector<Eigen::Vector3d>> bins;
-  for (const Eigen::Vector3d& p : unclaimed) {
-    const double h = floor.signed_distance_m(p);
-    if (h > 2 * bin) bins[std::lround(h / bin)].push_back(p);
+  const int step = config_.sample_stride_px;
+  const double min_alignment = std::cos(config_.max_raised_tilt_rad);
+  const double min_height_m = 2 * config_.plane_threshold_m, max_height_step_m = 3 * config_.plane_threshold_m;
+  cv::Mat lattice((depth_m.rows + step - 1) / step, (depth_m.cols + step - 1) / step, CV_32SC1, cv::Scalar(-1));
+  std::vector<double> height_of(samples.size(), 0.0);
+  LabelSets sets;
+  std::vector<std::size_t> sample_of_label;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    height_of[i] = floor.signed_distance_m(s.point_m);
+    if (s.claimed || height_of[i] < min_height_m) continue;
+    const auto n = normal_at(depth_m, s.u, s.v);
+    if (!n || std::abs(n->dot(floor.normal)) < min_alignment) continue;
+    const int label = sets.add();
+    sample_of_label.push_back(i);
+    const int row = s.v / step, col = s.u / step;
+    lattice.at<std::int32_t>(row, col) = label;
+    for (const auto& [r, c] : {std::pair{row, col - 1}, std::pair{row - 1, col}}) {
+      const std::int32_t other = r >= 0 && c >= 0 ? lattice.at<std::int32_t>(r, c) : -1;
+      if (other >= 0 && std::abs(height_of[sample_of_label[other]] - height_of[i]) < max_height_step_m) {
+        sets.join(label, other);
+      }
+    }
   }
-  for (const auto& [index, points] : bins) {
-    if (static_cast<double>(points.size()) < config_.min_raised_fraction * static_cast<double>(total)) continue;
-    Eigen::AlignedBox3d box;
-    for (const Eigen::Vector3d& p : points) box.extend(p);
-    if (box.sizes().maxCoeff() < config_.min_raised_span_m) continue;
-    Plane surface = floor;
-    surface.offset_m = floor.offset_m - static_cast<double>(index) * bin;
-    surface.raised = true;
-    planes.push_back(surface);
+  std::map<std::int32_t, std::vector<std::size_t>> patches;
+  for (std::size_t label = 0; label < sample_of_label.size(); ++label) {
+    patches[sets.find(static_cast<std::int32_t>(label))].push_back(sample_of_label[label]);
+  }
+  for (const auto& [root, members] : patches) {
+    if (static_cast<int>(members.size()) < config_.min_raised_samples) continue;
+    if (auto surface = raised_surface(floor, samples, height_of, members, config_.min_raised_span_m)) {
+      planes.push_back(*surface);
+    }
   }
 }
 
@@ -252,7 +316,11 @@ std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
     }
   }
 
-  // Pass 2: final labels and per-cluster statistics.
+  // Pass 2: final labels and per-cluster statistics. Extents are taken in the floor's frame (up = its normal),
+  // where an object and the stand under it are stacked, not overlapping as their boxes in the tilted camera frame do.
+  const Eigen::Matrix3d floor_from_camera =
+      planes.empty() ? Eigen::Matrix3d::Identity()
+                     : Eigen::Quaterniond::FromTwoVectors(planes.front().normal, Eigen::Vector3d::UnitZ()).matrix();
   std::vector<std::int32_t> cluster_of_root(sets.size(), -1);
   std::vector<Cluster> clusters;
   for (int v = 0; v < height; ++v) {
@@ -270,7 +338,7 @@ std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
       ++cl.pixels;
       cl.min_u = std::min(cl.min_u, u), cl.max_u = std::max(cl.max_u, u);
       cl.min_v = std::min(cl.min_v, v), cl.max_v = std::max(cl.max_v, v);
-      const Eigen::Vector3d p = rays_.point_m(v * width + u, row[u]);
+      const Eigen::Vector3d p = floor_from_camera * rays_.point_m(v * width + u, row[u]);
       cl.lo = cl.lo.cwiseMin(p), cl.hi = cl.hi.cwiseMax(p);
       if ((u + v) % 4 == 0) cl.depth_samples.push_back(row[u]);
     }

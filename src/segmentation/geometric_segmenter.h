@@ -4,6 +4,7 @@
 // continuity in image space, and keep the clusters of object size.
 
 #include <cstdint>
+#include <optional>
 
 #include "cloud/rgbd_to_cloud.h"
 #include "geometry/ray_table.h"
@@ -14,23 +15,31 @@ namespace swoop {
 struct Plane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, pointing towards the camera
   double offset_m = 0.0;                              // normal . p + offset_m = signed distance
-  // A raised surface (a table or stand top, parallel to the floor): only points on it are support, not the
-  // half-space behind it, where the floor's other objects are.
+  // A raised surface (a table or stand top, parallel to the floor) supports only the points on it, within
+  // radius_m of its centre along the surface: not the half-space behind it, where the floor's objects are,
+  // nor whatever else in the room happens to be at its height.
   bool raised = false;
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
   double signed_distance_m(const Eigen::Vector3d& p) const { return normal.dot(p) + offset_m; }
   bool supports(const Eigen::Vector3d& p, double threshold_m) const {
     const double d = signed_distance_m(p);
-    return raised ? std::abs(d) <= threshold_m : d <= threshold_m;
+    if (!raised) return d <= threshold_m;
+    const Eigen::Vector3d along = p - centre_m - normal.dot(p - centre_m) * normal;
+    return std::abs(d) <= threshold_m && along.norm() <= radius_m;
   }
 };
 
 struct GeometricSegmenterConfig {
   DepthRange depth_range{0.1, 3.0};
   int max_planes = 2;
-  double plane_threshold_m = 0.012;   // closer to a plane than this (or behind it): support, not object
-  double min_plane_fraction = 0.2;    // a plane must hold this share of the sampled depth
-  double min_raised_fraction = 0.02;  // a raised surface parallel to the first plane: this share ...
-  double min_raised_span_m = 0.25;    // ... and this wide (wider than what is grasped, so no object's own top)
+  double plane_threshold_m = 0.012;  // closer to a plane than this (or behind it): support, not object
+  double min_plane_fraction = 0.2;   // a plane must hold this share of the sampled depth
+  // A raised surface: a connected patch of this many depth samples facing up (normal within the tilt of the
+  // floor's), this wide (wider than what is grasped, so no object's own top).
+  int min_raised_samples = 25;
+  double max_raised_tilt_rad = 0.44;  // 25 degrees: normals from noisy depth at 2 m scatter by about 10
+  double min_raised_span_m = 0.25;
   int ransac_iterations = 200;
   int ransac_subset = 800;         // points each hypothesis is scored on
   int sample_stride_px = 4;        // depth sampling for plane fitting
@@ -59,8 +68,10 @@ class GeometricSegmenter {
 
  private:
   cv::Mat depth_in_metres(const cv::Mat& depth) const;
-  void add_raised_surfaces(const std::vector<Eigen::Vector3d>& unclaimed, std::size_t total,
+  struct Sample;
+  void add_raised_surfaces(const cv::Mat& depth_m, const std::vector<Sample>& samples,
                            std::vector<Plane>& planes) const;
+  std::optional<Eigen::Vector3d> normal_at(const cv::Mat& depth_m, int u, int v) const;
 
   RayTable rays_;
   GeometricSegmenterConfig config_;

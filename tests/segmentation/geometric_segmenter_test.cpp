@@ -103,21 +103,75 @@ TEST(GeometricSegmenter, RealFramesWithExactMasks) {
 namespace swoop {
 namespace {
 
-// A bottle on a 40 cm stand, seen by the original's camera on a drone hovering 1 m away.
-TEST(GeometricSegmenter, SeparatesAnObjectFromTheStandItStandsOn) {
+struct StandView {
+  double distance_m, lateral_m;
+};
+
+// The drone at a view, facing the stand's centre (the world origin), and what its camera sees.
+SensedFrame seen_from(const Scene& scene, const StandView& view, RenderedFrame& frame, T_world_camera& camera) {
+  const CameraIntrinsics k = d455_color_640x480();
+  DronePose pose;
+  pose.position_m = {-view.distance_m, view.lateral_m, 0.85};
+  pose.attitude.yaw_rad = std::atan2(view.lateral_m, view.distance_m);  // under the default pose convention
+  camera = world_from_camera(pose, CameraMounting{}, PoseConvention{});
+  frame = render(scene, k, camera);
+  return sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, 1);
+}
+
+// A bottle on a 40 cm stand, seen by the original's camera on a drone hovering ahead: face-on, at an angle
+// (two faces of the stand in view) and far (its top a thin strip).
+class BottleOnAStand : public ::testing::TestWithParam<StandView> {};
+
+TEST_P(BottleOnAStand, IsSeparatedFromTheStand) {
   Scene scene;
   scene.objects.push_back(make_bottle({0, 0}, 0.4));
   scene.objects.push_back(make_stand({0, 0}, 0.4, 0.35));
+  RenderedFrame frame;
+  T_world_camera camera;
+  const SensedFrame sensed = seen_from(scene, GetParam(), frame, camera);
+  const auto instances = GeometricSegmenter(d455_color_640x480()).segment(sensed.depth);
+  EXPECT_GT(best_iou(instances, frame.instance_mask(0)), 0.75);
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, BottleOnAStand,
+                         ::testing::Values(StandView{1.0, 0.0}, StandView{0.6, 0.75}, StandView{1.2, 1.5},
+                                           StandView{1.8, 0.75}));
+
+TEST(GeometricSegmenter, FindsTheStandTopAsARaisedSurfaceFromAfar) {
+  Scene scene;
+  scene.objects.push_back(make_stand({0, 0}, 0.3, 0.35));
+  RenderedFrame frame;
+  T_world_camera camera;
+  const SensedFrame sensed = seen_from(scene, {1.8, 1.5}, frame, camera);
   const CameraIntrinsics k = d455_color_640x480();
-  DronePose pose;
-  pose.position_m = {-1.0, 0.0, 0.85};
-  const T_world_camera camera = world_from_camera(pose, CameraMounting{}, PoseConvention{});
-  const RenderedFrame frame = render(scene, k, camera);
-  const SensedFrame sensed = sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, 1);
-  const auto instances = GeometricSegmenter(k).segment(sensed.depth);
-  double best = 0.0;
-  for (const Instance& i : instances) best = std::max(best, mask_iou(i.mask, frame.instance_mask(0)));
-  EXPECT_GT(best, 0.75);
+  cv::Mat depth_m;
+  sensed.depth.convertTo(depth_m, CV_32F, k.depth_scale_m_per_unit);
+  const std::vector<Plane> planes = GeometricSegmenter(k).find_planes(depth_m);
+  ASSERT_EQ(planes.size(), 2u);
+  ASSERT_TRUE(planes[1].raised);
+  // 0.30 m above the floor, centred on the stand, reaching towards its corners (0.25 m from the centre).
+  EXPECT_NEAR(planes[0].offset_m - planes[1].offset_m, 0.30, 0.01);
+  EXPECT_LT((camera * Position<CameraFrame>{planes[1].centre_m}).metres.head<2>().norm(), 0.08);
+  EXPECT_GT(planes[1].radius_m, 0.15);
+  EXPECT_LT(planes[1].radius_m, 0.30);
+}
+
+// Hand-computed: a raised surface 1 m below the camera (normal -y, towards it), centred at (0, 1, 2),
+// reaching 0.2 m.
+TEST(Plane, ARaisedSurfaceSupportsOnlyWhatIsOnItAndWithinReach) {
+  Plane surface;
+  surface.normal = Eigen::Vector3d(0, -1, 0);
+  surface.offset_m = 1.0;
+  surface.raised = true;
+  surface.centre_m = Eigen::Vector3d(0, 1, 2);
+  surface.radius_m = 0.2;
+  EXPECT_TRUE(surface.supports({0.1, 1.005, 2.1}, 0.01));  // on it, 0.14 m from the centre
+  EXPECT_FALSE(surface.supports({0.3, 1.0, 2.0}, 0.01));   // at its height, 0.3 m out
+  EXPECT_FALSE(surface.supports({0.0, 1.5, 2.0}, 0.01));   // behind it: the floor's side, not support
+  EXPECT_FALSE(surface.supports({0.0, 0.9, 2.0}, 0.01));   // 10 cm above it: an object on it
+  Plane floor = surface;
+  floor.raised = false;
+  EXPECT_TRUE(floor.supports({0.0, 1.5, 2.0}, 0.01));  // a floor supports the whole half-space behind it
 }
 
 }  // namespace
