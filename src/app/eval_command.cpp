@@ -122,7 +122,9 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--distances", o->distances, "distances ahead of the object, m (default: the paper's 0.6 ... 1.8)");
   cmd->add_option("--laterals", o->laterals, "lateral offsets, m (default: the paper's -1.5 ... 1.5)");
   cmd->add_option("--height", o->height_m, "hover height above the floor, m")->capture_default_str();
-  cmd->add_option("--stand", o->stand_m, "put the object on a stand this high, m (0: on the floor)");
+  cmd->add_option(
+      "--stand", o->stand_m,
+      "put the object on a stand this high, m (0: on the floor); with --distractors a table holding all three");
   cmd->add_flag("--distractors", o->distractors, "a box and a cup beside the object");
   cmd->add_flag("--fixed-heading", o->fixed_heading, "keep yaw 0 (along +x) instead of facing the object");
   cmd->add_option("--noise-scale", o->noise_scale, "scale the sensor's noise (0: perfect sensor)")

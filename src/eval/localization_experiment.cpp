@@ -209,7 +209,8 @@ Scene localization_scene(const LocalizationConfig& c) {
   Scene scene;
   const double base = std::max(0.0, c.stand_height_m);
   scene.objects.push_back(target_object(c, base));
-  if (base > 0.0) scene.objects.push_back(make_stand(Eigen::Vector2d::Zero(), base, 0.35));
+  // With distractors the stand is a table top wide enough to hold them too.
+  if (base > 0.0) scene.objects.push_back(make_stand(Eigen::Vector2d::Zero(), base, c.distractors ? 0.9 : 0.35));
   if (c.distractors) {
     scene.objects.push_back(make_box({0.25, 0.35}, base, {0.12, 0.08, 0.18}, 0.4));
     scene.objects.push_back(make_cup({0.2, -0.3}, base));

@@ -52,8 +52,8 @@ struct LocalizationConfig {
   MaskSource masks = MaskSource::degraded;
   LocalizationGrid grid;
   double hover_height_m = 0.85;
-  double stand_height_m = 0.0;  // > 0: the object stands on a stand of this height
-  bool distractors = false;     // a box and a cup beside the object
+  double stand_height_m = 0.0;  // > 0: the object stands on a stand of this height (35 cm square)
+  bool distractors = false;     // a box and a cup beside the object (on a stand: a 90 cm table holds all three)
   bool aim_at_object = true;    // yaw towards the object; false: yaw 0 (along +x) at every position
   double hover_jitter_m = 0.01, hover_jitter_rad = 0.01;  // the true pose around the grid point
   double mocap_noise_m = 0.001, mocap_noise_rad = 0.002;  // the reported pose around the true one

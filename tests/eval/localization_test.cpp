@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "eval/localization_experiment.h"
@@ -78,6 +79,33 @@ TEST(Localization, GeometricSegmenterFindsTheBottleOnTheFloor) {
   const LocalizationReport r = summarise(run_localization(reduced(ObjectKind::bottle, MaskSource::geometric)));
   EXPECT_GE(r.localized, 15u);
   EXPECT_GT(r.mean_mask_iou, 0.7);
+}
+
+TEST(Localization, GeometricSegmenterFindsTheBottleOnAStandFromEveryAngle) {
+  LocalizationConfig c = reduced(ObjectKind::bottle, MaskSource::geometric);
+  c.stand_height_m = 0.4;
+  const LocalizationReport r = summarise(run_localization(c));
+  EXPECT_EQ(r.localized, 18u);
+  EXPECT_GT(r.mean_mask_iou, 0.75);
+}
+
+// Every distractor rests on something: the floor, or with a stand, the table it becomes.
+TEST(Localization, DistractorsStandOnTheFloorOrTheTable) {
+  for (double stand_m : {0.0, 0.4}) {
+    LocalizationConfig c;
+    c.distractors = true;
+    c.stand_height_m = stand_m;
+    const Scene scene = localization_scene(c);
+    ASSERT_EQ(scene.objects.size(), stand_m > 0 ? 4u : 3u);
+    for (std::size_t i = 1; i < scene.objects.size(); ++i) {
+      const SceneObject& o = scene.objects[i];
+      const Eigen::Vector3d below_centre(o.bounds.center().x(), o.bounds.center().y(), o.bounds.min().z() - 0.005);
+      const bool on_floor = o.bounds.min().z() < 1e-6;
+      const bool on_something = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                            [&](const SceneObject& other) { return other.contains(below_centre); });
+      EXPECT_TRUE(on_floor || on_something) << o.class_name << " floats at " << o.bounds.min().z() << " m";
+    }
+  }
 }
 
 TEST(Localization, CsvFiguresAndReportAreWritten) {
