@@ -1,5 +1,5 @@
 # One library per pipeline stage; a frame flows geometry -> io -> cloud -> grasp.
-swoop_library(core core/error.cpp)
+swoop_library(core core/error.cpp core/memory.cpp)
 
 swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp geometry/ray_table.cpp)
 target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)

@@ -16,6 +16,16 @@ void BM_GeometricSegmenterSynthetic(benchmark::State& state) {
 }
 BENCHMARK(BM_GeometricSegmenterSynthetic)->Unit(benchmark::kMillisecond);
 
+// The frames `swoop camera --source synthetic` streams: with the sensor's millimetre noise.
+void BM_GeometricSegmenterSyntheticNoisy(benchmark::State& state) {
+  swoop::SyntheticSceneConfig scene;
+  scene.depth_noise_m = 0.001;
+  const auto frame = swoop::render_bottle_scene(scene);
+  const swoop::GeometricSegmenter segmenter(frame.intrinsics);
+  for (auto _ : state) benchmark::DoNotOptimize(segmenter.segment(frame.depth).size());
+}
+BENCHMARK(BM_GeometricSegmenterSyntheticNoisy)->Unit(benchmark::kMillisecond);
+
 void BM_GeometricSegmenterRealFrame(benchmark::State& state) {
   const auto frames = swoop::real_masked_frames(swoop::default_data_dir());
   const auto index = static_cast<std::size_t>(state.range(0));

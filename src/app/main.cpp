@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/memory.h"
 
 namespace swoop::app {
 
@@ -22,6 +23,7 @@ int run_reporting_errors(const char* name, const std::function<void()>& body) {
 }  // namespace swoop::app
 
 int main(int argc, char** argv) {
+  swoop::keep_freed_memory_for_reuse();
   CLI::App app{"swoop: find an object in RGB-D frames, localise it and plan a grasp on it"};
   app.require_subcommand(1);
   int exit_code = 0;

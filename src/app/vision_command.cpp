@@ -16,6 +16,7 @@ namespace {
 
 struct VisionOptions {
   std::string protocol = "native", endpoint, bridge = kDefaultBridgeEndpoint, config, intrinsics, smoothing;
+  std::string pose_at_capture;
   std::string reply_csv, latency_csv;
   SegmenterOptions seg;
   double max_frame_age_ms = 0.0, summary_every_s = 5.0, duration_s = 0.0;
@@ -37,6 +38,10 @@ void apply_settings(const VisionOptions& o, VisionServerConfig& c) {
   c.smoothing = file.smoothing;
   if (!o.smoothing.empty()) c.smoothing.mode = parse_or_fail([&] { return kSmoothingNames.parse(o.smoothing); });
   c.max_frame_age_s = o.max_frame_age_ms > 0.0 ? o.max_frame_age_ms / 1000.0 : file.max_frame_age_s;
+  c.pose_at_capture = file.pose_at_capture;
+  if (!o.pose_at_capture.empty()) {
+    c.pose_at_capture = parse_or_fail([&] { return kPoseAtCaptureNames.parse(o.pose_at_capture); });
+  }
 }
 
 VisionServerConfig server_config(const VisionOptions& o) {
@@ -63,7 +68,8 @@ void run_vision(const VisionOptions& o) {
   std::cout << "vision: frames " << kFrameProtocolNames.name(config.frames.protocol) << " on "
             << server.frame_endpoint() << ", bridge " << config.bridge_endpoint << ", segmenter "
             << kSegmenterNames.name(config.perception.segmenter.kind) << ", smoothing "
-            << kSmoothingNames.name(config.smoothing.mode) << ", max frame age " << config.max_frame_age_s * 1000
+            << kSmoothingNames.name(config.smoothing.mode) << ", pose at capture "
+            << kPoseAtCaptureNames.name(config.pose_at_capture) << ", max frame age " << config.max_frame_age_s * 1000
             << " ms" << std::endl;
   server.run(stop);
   const VisionCounters c = server.counters();
@@ -86,6 +92,8 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--intrinsics", o->intrinsics, "camera intrinsics for imagezmq frames (default: the D455)");
   add_segmenter_options(cmd, o->seg, "segmenter: geometric, maskrcnn or yoloseg (default: the config's)");
   cmd->add_option("--smoothing", o->smoothing, "robust, mean_of_last (the original's) or none");
+  cmd->add_option("--pose-at-capture", o->pose_at_capture,
+                  "interpolate (wait for the bridge's next pose) or extrapolate (plan at once; default: the config's)");
   cmd->add_option("--max-frame-age-ms", o->max_frame_age_ms, "older frames are never used (default: the config's)");
   cmd->add_flag("--age-from-receipt", o->age_from_receipt,
                 "measure frame age from receipt (for a camera whose clock is not synchronised)");

@@ -12,6 +12,7 @@ double angle_between(double a, double b, double t) {
   return a + t * difference;
 }
 
+// t in [0, 1] interpolates; t > 1 extrapolates at the velocity from a to b.
 DronePose interpolate(const DronePose& a, const DronePose& b, double t) {
   DronePose p;
   p.position_m = a.position_m + t * (b.position_m - a.position_m);
@@ -23,8 +24,10 @@ DronePose interpolate(const DronePose& a, const DronePose& b, double t) {
 
 }  // namespace
 
-PoseHistory::PoseHistory(double tolerance_s, double keep_s)
-    : tolerance_ns_(static_cast<std::int64_t>(tolerance_s * 1e9)), keep_ns_(static_cast<std::int64_t>(keep_s * 1e9)) {}
+PoseHistory::PoseHistory(double tolerance_s, double keep_s, PoseAtCapture after_newest)
+    : tolerance_ns_(static_cast<std::int64_t>(tolerance_s * 1e9)),
+      keep_ns_(static_cast<std::int64_t>(keep_s * 1e9)),
+      after_newest_(after_newest) {}
 
 void PoseHistory::add(const DronePose& pose, std::int64_t time_ns) {
   if (!poses_.empty() && time_ns <= poses_.back().time_ns) return;
@@ -38,10 +41,7 @@ std::optional<DronePose> PoseHistory::at(std::int64_t time_ns) const {
     if (poses_.front().time_ns - time_ns > tolerance_ns_) return std::nullopt;
     return poses_.front().pose;
   }
-  if (time_ns >= poses_.back().time_ns) {
-    if (time_ns - poses_.back().time_ns > tolerance_ns_) return std::nullopt;
-    return poses_.back().pose;
-  }
+  if (time_ns >= poses_.back().time_ns) return after_newest(time_ns);
   for (std::size_t i = 1; i < poses_.size(); ++i) {
     const Sample& b = poses_[i];
     if (time_ns > b.time_ns) continue;
@@ -50,6 +50,17 @@ std::optional<DronePose> PoseHistory::at(std::int64_t time_ns) const {
     return interpolate(a.pose, b.pose, t);
   }
   return poses_.back().pose;
+}
+
+// A velocity from two poses further apart than the tolerance (the bridge was away) is not trusted: held.
+std::optional<DronePose> PoseHistory::after_newest(std::int64_t time_ns) const {
+  const Sample& b = poses_.back();
+  if (time_ns - b.time_ns > tolerance_ns_) return std::nullopt;
+  if (after_newest_ == PoseAtCapture::interpolate || poses_.size() < 2) return b.pose;
+  const Sample& a = poses_[poses_.size() - 2];
+  if (b.time_ns - a.time_ns > tolerance_ns_) return b.pose;
+  return interpolate(a.pose, b.pose,
+                     static_cast<double>(time_ns - a.time_ns) / static_cast<double>(b.time_ns - a.time_ns));
 }
 
 }  // namespace swoop

@@ -32,7 +32,8 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   if (!file.is_object() || !file.contains("vision")) return v;
   const json& j = file["vision"];
   const std::string where = source + ": vision";
-  reject_unknown(j, {"segmenter", "target_class", "target_policy", "max_frame_age_s", "smoothing"}, where);
+  reject_unknown(j, {"segmenter", "target_class", "target_policy", "max_frame_age_s", "pose_at_capture", "smoothing"},
+                 where);
   if (j.contains("segmenter")) {
     v.segmenter = enum_field(j, "segmenter", where, [](const std::string& t) { return kSegmenterNames.parse(t); });
   }
@@ -40,6 +41,10 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   if (j.contains("target_policy")) v.target.policy = enum_field(j, "target_policy", where, target_policy_from_string);
   if (j.contains("max_frame_age_s")) v.max_frame_age_s = number(j, "max_frame_age_s", where);
   if (!(v.max_frame_age_s > 0.0)) fail(where, "max_frame_age_s must be positive");
+  if (j.contains("pose_at_capture")) {
+    v.pose_at_capture =
+        enum_field(j, "pose_at_capture", where, [](const std::string& t) { return kPoseAtCaptureNames.parse(t); });
+  }
   if (j.contains("smoothing")) read_smoothing(j["smoothing"], v.smoothing, where + ": smoothing");
   return v;
 }
@@ -54,6 +59,7 @@ json to_json(const VisionSettings& v) {
           {"target_class", v.target.class_name},
           {"target_policy", to_string(v.target.policy)},
           {"max_frame_age_s", v.max_frame_age_s},
+          {"pose_at_capture", kPoseAtCaptureNames.name(v.pose_at_capture)},
           {"smoothing",
            {{"mode", kSmoothingNames.name(s.mode)},
             {"window", s.window},

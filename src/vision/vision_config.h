@@ -7,6 +7,7 @@
 #include <string>
 
 #include "vision/perception.h"
+#include "vision/pose_history.h"
 #include "vision/target_smoother.h"
 
 namespace swoop {
@@ -15,10 +16,11 @@ struct VisionSettings {
   SegmenterKind segmenter = SegmenterKind::geometric;
   TargetSelection target;
   double max_frame_age_s = 0.5;
+  PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
   SmoothingConfig smoothing;
 };
 
-// {"segmenter", "target_class", "target_policy", "max_frame_age_s",
+// {"segmenter", "target_class", "target_policy", "max_frame_age_s", "pose_at_capture",
 //  "smoothing": {"mode", "window", "gate_m", "relock_after", "max_age_s"}}, every key optional, unknown keys
 // errors. A file without a "vision" section gives the defaults. Throws swoop::Error(invalid_config) and
 // read_json_file's errors.

@@ -120,16 +120,18 @@ class LatestSlot {
 // The bridge thread adds poses, the planner reads them.
 class SharedPoses {
  public:
-  explicit SharedPoses(double tolerance_s)
-      : history_(tolerance_s),
-        tolerance_(std::chrono::duration_cast<Milliseconds>(std::chrono::duration<double>(tolerance_s))) {}
+  SharedPoses(double tolerance_s, PoseAtCapture mode)
+      : history_(tolerance_s, 5.0, mode),
+        tolerance_(mode == PoseAtCapture::extrapolate
+                       ? Milliseconds(0)
+                       : std::chrono::duration_cast<Milliseconds>(std::chrono::duration<double>(tolerance_s))) {}
   void add(const DronePose& pose, std::int64_t time_ns) {
     const std::lock_guard lock(mutex_);
     history_.add(pose, time_ns);
     newest_ns_ = std::max(newest_ns_, time_ns);
     arrived_.notify_all();
   }
-  // The pose at `time_ns`, waiting up to the tolerance for a pose after it so that it can be interpolated.
+  // The pose at `time_ns`; to interpolate, waiting up to the tolerance for a pose after it.
   std::optional<DronePose> at(std::int64_t time_ns) {
     std::unique_lock lock(mutex_);
     arrived_.wait_for(lock, tolerance_, [&] { return newest_ns_ >= time_ns; });
@@ -183,7 +185,7 @@ struct VisionServer::State {
         bridge(c.bridge_endpoint),
         perception(c.perception),
         smoother(c.smoothing),
-        poses(c.max_pose_gap_s),
+        poses(c.max_pose_gap_s, c.pose_at_capture),
         latency(c.latency_csv),
         replies(c.reply_csv) {}
 
@@ -236,7 +238,7 @@ struct VisionServer::State {
     PlannedFrame p;
     p.reference_ns = reference;
     p.timeline = {f.frame.sequence, f.frame.times.capture_ns, f.frame.times.send_ns, f.received_ns, f.decoded_ns};
-    const auto pose = poses.at(reference);  // may wait for the bridge's next pose, to interpolate
+    const auto pose = poses.at(reference);  // to interpolate, may wait for the bridge's next pose
     p.timeline.picked_ns = now_ns();
     if (!pose) {
       p.reason = "no drone pose within " + milliseconds(config.max_pose_gap_s) + " ms of the frame's capture";

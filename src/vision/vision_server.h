@@ -4,7 +4,7 @@
 // slots (the latest wins: nothing queues). The receiver decodes frames; the
 // planner segments and plans each one as soon as it arrives, with the drone
 // pose at that frame's capture time, interpolated from the bridge's recent
-// poses; the bridge thread answers each pose at once with the newest plan (no
+// poses (or extrapolated, see pose_history.h); the bridge thread answers each pose at once with the newest plan (no
 // planning on the bridge's clock).
 // A frame older than the configured age, or with no pose near its capture
 // time, gives "Nothing": never stale data.
@@ -18,6 +18,7 @@
 #include "transport/frame_link.h"
 #include "vision/latency.h"
 #include "vision/perception.h"
+#include "vision/pose_history.h"
 #include "vision/target_smoother.h"
 
 namespace swoop {
@@ -28,8 +29,11 @@ struct VisionServerConfig {
   CameraIntrinsics imagezmq_intrinsics = d455_color_640x480();  // imagezmq frames carry none
   PerceptionConfig perception;
   SmoothingConfig smoothing;
-  double max_frame_age_s = 0.5;     // a frame older than this (since capture) is never used
-  double max_pose_gap_s = 0.1;      // no bridge pose this close to a frame's capture time: no target
+  double max_frame_age_s = 0.5;  // a frame older than this (since capture) is never used
+  double max_pose_gap_s = 0.1;   // no bridge pose this close to a frame's capture time: no target
+  // interpolate: wait for the bridge's first pose after the capture (exact, one bridge period later);
+  // extrapolate: plan at once, moving the newest pose on at the velocity between the newest two.
+  PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
   bool age_from_receipt = false;    // for camera clocks not synchronised with this machine's
   Milliseconds poll{50};            // how often waits look at the stop flag
   Milliseconds closing_wait{2000};  // at stop, how long to wait for the bridge to ask, to answer "closing"

@@ -112,6 +112,30 @@ TEST(ThreeProcesses, SyntheticStreamRepliesAreTheLibrarysPlansAndEndWithClosing)
   EXPECT_NE(vision->log().find("latency over"), std::string::npos) << vision->log();
 }
 
+// A drone sliding sideways 10 cm/s, the vision server planning at once on extrapolated poses: every target is
+// still the library's plan with the pose it names, and that pose is on the drone's path.
+TEST(ThreeProcesses, ExtrapolatedPosesOnAMovingDrone) {
+  const System sys("system_extrapolate");
+  auto bridge = sys.bridge("bridge.csv", {"--path-from", "0", "-0.5", "0.85", "0", "0", "0", "--path-to", "0", "0.5",
+                                          "0.85", "0", "0", "0", "--path-duration", "10"});
+  auto vision = sys.vision("replies.csv", {"--smoothing", "none", "--pose-at-capture", "extrapolate"});
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log() << camera->log();
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  EXPECT_NE(vision->log().find("pose at capture extrapolate"), std::string::npos) << vision->log();
+  const auto replies = sys.rows("replies.csv");
+  expect_replies_match_library(replies, load_frame_source("synthetic"), 0.5);
+  for (const CsvRow& r : replies) {
+    if (r.at("kind") != "target") continue;
+    const DronePose p = pose_of(r);
+    EXPECT_NEAR(p.position_m.x(), 0.0, 1e-6);  // the wire carries floats
+    EXPECT_NEAR(p.position_m.z(), 0.85, 1e-6);
+    EXPECT_GE(p.position_m.y(), -0.5 - 0.01);  // at most 100 ms of extrapolation past the path's end points
+    EXPECT_LE(p.position_m.y(), 0.5 + 0.01);
+  }
+}
+
 TEST(ThreeProcesses, RealFramesFromTheDataFolder) {
   SWOOP_SKIP_WITHOUT_DATA();
   const System sys("system_data");

@@ -40,6 +40,43 @@ TEST(PoseHistory, OutsideTheSamplesOnlyWithinTheTolerance) {
   EXPECT_FALSE(h.at(1350 * kMs).has_value());  // the bridge has gone quiet: stale
 }
 
+// Hand-computed: 1 m and 0.1 rad of yaw per 100 ms; 50 ms after the newest pose.
+TEST(PoseHistory, ExtrapolatesAtTheVelocityBetweenTheNewestTwo) {
+  PoseHistory h(0.1, 5.0, PoseAtCapture::extrapolate);
+  h.add({{0, 0, 1}, {0, 0, 0.0}}, 1000 * kMs);
+  h.add({{1, 0, 1}, {0, 0, 0.1}}, 1100 * kMs);
+  const auto p = h.at(1150 * kMs);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(p->position_m.x(), 1.5, 1e-12);
+  EXPECT_NEAR(p->position_m.z(), 1.0, 1e-12);
+  EXPECT_NEAR(p->attitude.yaw_rad, 0.15, 1e-12);
+  EXPECT_NEAR(h.at(1050 * kMs)->position_m.x(), 0.5, 1e-12);  // between them: interpolated as ever
+  EXPECT_FALSE(h.at(1250 * kMs).has_value());                 // beyond the tolerance: no pose
+  PoseHistory holding(0.1);                                   // the default holds the newest
+  holding.add({{0, 0, 1}, {}}, 1000 * kMs);
+  holding.add({{1, 0, 1}, {}}, 1100 * kMs);
+  EXPECT_EQ(holding.at(1150 * kMs)->position_m.x(), 1.0);
+}
+
+TEST(PoseHistory, ExtrapolatesYawTheShorterWayAcrossPi) {
+  PoseHistory h(0.1, 5.0, PoseAtCapture::extrapolate);
+  h.add({{0, 0, 0}, {0, 0, std::numbers::pi - 0.1}}, 0);
+  h.add({{0, 0, 0}, {0, 0, -std::numbers::pi + 0.1}}, 100 * kMs);  // +0.2 rad through pi
+  const double yaw = h.at(150 * kMs)->attitude.yaw_rad;
+  EXPECT_NEAR(std::remainder(yaw - (-std::numbers::pi + 0.2), 2 * std::numbers::pi), 0.0, 1e-12);
+}
+
+// Two poses far apart in time (the bridge was away) give no velocity to trust: the newest is held.
+TEST(PoseHistory, NoExtrapolationFromAnOldVelocity) {
+  PoseHistory h(0.1, 5.0, PoseAtCapture::extrapolate);
+  h.add({{0, 0, 0}, {}}, 0);
+  h.add({{1, 0, 0}, {}}, 2000 * kMs);
+  EXPECT_EQ(h.at(2050 * kMs)->position_m.x(), 1.0);
+  PoseHistory single(0.1, 5.0, PoseAtCapture::extrapolate);
+  single.add({{3, 0, 0}, {}}, 0);
+  EXPECT_EQ(single.at(50 * kMs)->position_m.x(), 3.0);
+}
+
 TEST(PoseHistory, KeepsOnlyTheRecentPast) {
   PoseHistory h(0.1, 1.0);
   for (int i = 0; i <= 30; ++i) h.add({{double(i), 0, 0}, {}}, i * 100 * kMs);

@@ -13,19 +13,21 @@ TEST(VisionConfig, ShippedDefaultFileIsTheBuiltInDefault) {
 
 TEST(VisionConfig, SectionOverridesWhatItNames) {
   const auto v = vision_settings_from_json(nlohmann::json::parse(R"({"vision": {"target_class": "teddy bear",
-      "segmenter": "maskrcnn", "smoothing": {"mode": "mean_of_last", "window": 5}}})"),
+      "segmenter": "maskrcnn", "pose_at_capture": "extrapolate", "smoothing": {"mode": "mean_of_last", "window": 5}}})"),
                                            "test");
   EXPECT_EQ(v.target.class_name, "teddy bear");
   EXPECT_EQ(v.segmenter, SegmenterKind::maskrcnn);
+  EXPECT_EQ(v.pose_at_capture, PoseAtCapture::extrapolate);
   EXPECT_EQ(v.smoothing.mode, SmoothingMode::mean_of_last);
   EXPECT_EQ(v.smoothing.window, 5u);
   EXPECT_DOUBLE_EQ(v.max_frame_age_s, 0.5);
 }
 
 TEST(VisionConfig, MisspeltOrInvalidFieldsAreErrors) {
-  for (const char* bad : {R"({"vision": {"target_clas": "bottle"}})", R"({"vision": {"segmenter": "yolo"}})",
-                          R"({"vision": {"max_frame_age_s": 0}})", R"({"vision": {"smoothing": {"window": 0}}})",
-                          R"({"vision": {"smoothing": {"mode": "kalman"}}})"}) {
+  for (const char* bad :
+       {R"({"vision": {"target_clas": "bottle"}})", R"({"vision": {"segmenter": "yolo"}})",
+        R"({"vision": {"max_frame_age_s": 0}})", R"({"vision": {"smoothing": {"window": 0}}})",
+        R"({"vision": {"smoothing": {"mode": "kalman"}}})", R"({"vision": {"pose_at_capture": "predict"}})"}) {
     EXPECT_EQ(test::error_code_of([&] { vision_settings_from_json(nlohmann::json::parse(bad), "test"); }),
               ErrorCode::invalid_config)
         << bad;
