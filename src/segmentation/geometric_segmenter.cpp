@@ -70,6 +70,7 @@ struct Cluster {
   int min_u = 1 << 30, min_v = 1 << 30, max_u = -1, max_v = -1;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
   std::vector<float> depth_samples;
+  std::vector<Eigen::Vector3f> point_samples;  // in the floor's frame, the same pixels, for a size prior only
   int merged_into = -1;
 
   cv::Rect box() const { return {min_u, min_v, max_u - min_u + 1, max_v - min_v + 1}; }
@@ -79,6 +80,7 @@ struct Cluster {
     min_v = std::min(min_v, other.min_v), max_v = std::max(max_v, other.max_v);
     lo = lo.cwiseMin(other.lo), hi = hi.cwiseMax(other.hi);
     depth_samples.insert(depth_samples.end(), other.depth_samples.begin(), other.depth_samples.end());
+    point_samples.insert(point_samples.end(), other.point_samples.begin(), other.point_samples.end());
   }
 };
 
@@ -119,6 +121,25 @@ std::optional<Plane> raised_surface(const Plane& floor, const Samples& samples, 
   surface.centre_m = centre;
   surface.radius_m = radius + 0.02;
   return surface;
+}
+
+// Extents per axis of the floor's frame, smallest first, from the 5th to the 95th percentile divided by 0.9
+// (the whole extent of evenly spread points): what the size prior judges, unmoved by the few flying pixels at
+// an object's edge that min and max follow.
+Eigen::Vector3d robust_extents(std::vector<Eigen::Vector3f> points) {
+  Eigen::Vector3d extents = Eigen::Vector3d::Zero();
+  if (points.size() < 2) return extents;
+  const auto lo = static_cast<std::ptrdiff_t>(points.size() / 20),
+             hi = static_cast<std::ptrdiff_t>(points.size() * 19 / 20);
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto by_axis = [axis](const Eigen::Vector3f& a, const Eigen::Vector3f& b) { return a[axis] < b[axis]; };
+    std::nth_element(points.begin(), points.begin() + lo, points.end(), by_axis);
+    const float low = points[static_cast<std::size_t>(lo)][axis];
+    std::nth_element(points.begin(), points.begin() + hi, points.end(), by_axis);
+    extents[axis] = (points[static_cast<std::size_t>(hi)][axis] - low) / 0.9;
+  }
+  std::sort(extents.data(), extents.data() + 3);
+  return extents;
 }
 
 std::string size_class(double extent_m) {
@@ -321,6 +342,7 @@ std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
   const Eigen::Matrix3d floor_from_camera =
       planes.empty() ? Eigen::Matrix3d::Identity()
                      : Eigen::Quaterniond::FromTwoVectors(planes.front().normal, Eigen::Vector3d::UnitZ()).matrix();
+  const bool has_size_prior = config_.expected_length_m > 0.0 || config_.expected_width_m > 0.0;
   std::vector<std::int32_t> cluster_of_root(sets.size(), -1);
   std::vector<Cluster> clusters;
   for (int v = 0; v < height; ++v) {
@@ -340,7 +362,10 @@ std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
       cl.min_v = std::min(cl.min_v, v), cl.max_v = std::max(cl.max_v, v);
       const Eigen::Vector3d p = floor_from_camera * rays_.point_m(v * width + u, row[u]);
       cl.lo = cl.lo.cwiseMin(p), cl.hi = cl.hi.cwiseMax(p);
-      if ((u + v) % 4 == 0) cl.depth_samples.push_back(row[u]);
+      if ((u + v) % 4 == 0) {
+        cl.depth_samples.push_back(row[u]);
+        if (has_size_prior) cl.point_samples.push_back(p.cast<float>());
+      }
     }
   }
 
@@ -379,8 +404,12 @@ std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
     inst.box_px = cl.box();
     const double fill = static_cast<double>(cl.pixels) / inst.box_px.area();
     double prior = 1.0;
-    if (config_.expected_length_m > 0.0) prior *= std::exp(-std::abs(std::log(extent[2] / config_.expected_length_m)));
-    if (config_.expected_width_m > 0.0) prior *= std::exp(-std::abs(std::log(extent[1] / config_.expected_width_m)));
+    if (has_size_prior) {
+      const Eigen::Vector3d robust = robust_extents(cl.point_samples);
+      if (config_.expected_length_m > 0.0)
+        prior *= std::exp(-std::abs(std::log(robust[2] / config_.expected_length_m)));
+      if (config_.expected_width_m > 0.0) prior *= std::exp(-std::abs(std::log(robust[1] / config_.expected_width_m)));
+    }
     inst.score = static_cast<float>(std::min(1.0, fill * prior));
     if (!cl.depth_samples.empty()) {
       auto mid = cl.depth_samples.begin() + static_cast<std::ptrdiff_t>(cl.depth_samples.size() / 2);

@@ -174,5 +174,31 @@ TEST(Plane, ARaisedSurfaceSupportsOnlyWhatIsOnItAndWithinReach) {
   EXPECT_TRUE(floor.supports({0.0, 1.5, 2.0}, 0.01));  // a floor supports the whole half-space behind it
 }
 
+// A box and a cup beside the bottle, seen from far to either side; told the bottle's size, the segmenter scores
+// the bottle highest for every noise draw (its extents, read between percentiles, ignore the flying pixels).
+TEST(GeometricSegmenter, SizePriorPicksTheBottleAmongDistractors) {
+  Scene scene;
+  scene.objects.push_back(make_bottle({0, 0}, 0.0));
+  scene.objects.push_back(make_box({0.25, 0.35}, 0.0, {0.12, 0.08, 0.18}, 0.4));
+  scene.objects.push_back(make_cup({0.2, -0.3}, 0.0));
+  GeometricSegmenterConfig config;
+  config.expected_length_m = 0.22;
+  config.expected_width_m = 0.07;
+  for (const StandView view : {StandView{1.56, 1.5}, StandView{1.56, -1.5}}) {
+    RenderedFrame frame;
+    T_world_camera camera;
+    seen_from(scene, view, frame, camera);
+    for (std::uint32_t seed : {1u, 2u, 3u}) {
+      const CameraIntrinsics k = d455_color_640x480();
+      const SensedFrame sensed = sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, seed);
+      const auto instances = GeometricSegmenter(k, config).segment(sensed.depth);
+      const auto target = select_target(instances, "", TargetPolicy::highest_score);
+      ASSERT_TRUE(target);
+      EXPECT_GT(mask_iou(instances[*target].mask, frame.instance_mask(0)), 0.7)
+          << "lateral " << view.lateral_m << " seed " << seed;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swoop
