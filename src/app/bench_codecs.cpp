@@ -64,21 +64,29 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
   if (frames.empty()) throw Error(ErrorCode::file_not_found, data_dir + ": no RGB-D frames found");
   // The three codecs (rvl_zstd at its default, zstd's fastest level), then rvl_zstd at
   // levels that search for matches: what that search buys on RVL bytes.
-  std::vector<CodecRow> depth_rows = {CodecRow("png level 2"), CodecRow("rvl"), CodecRow("rvl_zstd"),
-                                      CodecRow("rvl_zstd level 1"), CodecRow("rvl_zstd level -5")};
-  const DepthCodec codecs[] = {DepthCodec::png, DepthCodec::rvl, DepthCodec::rvl_zstd, DepthCodec::rvl_zstd,
-                               DepthCodec::rvl_zstd};
-  const int zstd_levels[] = {kZstdFastestLevel, kZstdFastestLevel, kZstdFastestLevel, 1, -5};  // rvl_zstd rows only
+  struct DepthVariant {
+    const char* label;
+    DepthCodec codec;
+    int zstd_level;  // rvl_zstd only
+  };
+  const DepthVariant variants[] = {{"png level 2", DepthCodec::png, kZstdFastestLevel},
+                                   {"rvl", DepthCodec::rvl, kZstdFastestLevel},
+                                   {"rvl_zstd", DepthCodec::rvl_zstd, kZstdFastestLevel},
+                                   {"rvl_zstd level 1", DepthCodec::rvl_zstd, 1},
+                                   {"rvl_zstd level -5", DepthCodec::rvl_zstd, -5}};
+  std::vector<CodecRow> depth_rows;
+  for (const DepthVariant& v : variants) depth_rows.emplace_back(v.label);
   CodecRow jpeg("jpeg q95 (colour)");
   for (const RealFrameFiles& files : frames) {
     const RealFrame frame = load_real_frame(files);
     std::vector<Trial> trials;
     for (std::size_t c = 0; c < depth_rows.size(); ++c) {
       DepthCodecOptions options;
-      options.zstd_level = zstd_levels[c];
+      options.zstd_level = variants[c].zstd_level;
+      const DepthCodec codec = variants[c].codec;
       trials.push_back({&depth_rows[c], frame.depth.total() * 2,
-                        [&frame, codec = codecs[c], options] { return encode_depth(frame.depth, codec, options); },
-                        [codec = codecs[c]](const auto& p) { return decode_depth(p, codec).total(); }});
+                        [&frame, codec, options] { return encode_depth(frame.depth, codec, options); },
+                        [codec](const auto& p) { return decode_depth(p, codec).total(); }});
     }
     if (!frame.color_bgr.empty()) {
       trials.push_back({&jpeg, frame.color_bgr.total() * 3, [&frame] { return encode_color_jpeg(frame.color_bgr); },

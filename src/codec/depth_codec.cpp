@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
@@ -240,7 +241,7 @@ std::span<const std::uint8_t> encode_rvl_into_scratch(const cv::Mat& depth) {
   require_depth(depth);
   const cv::Mat pixels = depth.isContinuous() ? depth : depth.clone();
   thread_local std::vector<std::uint8_t> scratch;
-  scratch.resize(std::max(scratch.size(), rvl_bound_bytes(pixels.total())));
+  if (scratch.size() < rvl_bound_bytes(pixels.total())) scratch.resize(rvl_bound_bytes(pixels.total()));
   std::memcpy(scratch.data(), kMagic, 4);
   put_u32(scratch.data() + 4, static_cast<std::uint32_t>(pixels.cols));
   put_u32(scratch.data() + 8, static_cast<std::uint32_t>(pixels.rows));
@@ -260,14 +261,13 @@ std::vector<std::uint8_t> encode_rvl(const cv::Mat& depth) {
 cv::Mat decode_rvl(std::span<const std::uint8_t> payload, const DecodeLimits& limits) {
   if (payload.size() < kHeaderBytes) throw Error(ErrorCode::truncated_payload, "RVL payload shorter than its header");
   if (std::memcmp(payload.data(), kMagic, 4) != 0) throw Error(ErrorCode::corrupt_payload, "not an RVL payload");
-  const std::uint32_t width = get_u32(payload.data() + 4), height = get_u32(payload.data() + 8);
-  if (width > static_cast<std::uint32_t>(limits.max_width_px) ||
-      height > static_cast<std::uint32_t>(limits.max_height_px)) {
-    throw Error(ErrorCode::oversized_payload, "RVL payload declares " + std::to_string(width) + "x" +
-                                                  std::to_string(height) + " pixels, beyond the limit");
-  }
-  require_within(static_cast<int>(width), static_cast<int>(height), limits, "RVL payload");
-  cv::Mat depth(static_cast<int>(height), static_cast<int>(width), CV_16UC1);
+  // Sizes beyond int are clamped, not wrapped, so that the one size check sees them as too large.
+  const auto declared = [&](std::size_t offset) {
+    return static_cast<int>(std::min<std::uint32_t>(get_u32(payload.data() + offset), INT_MAX));
+  };
+  const int width = declared(4), height = declared(8);
+  require_within(width, height, limits, "RVL payload");
+  cv::Mat depth(height, width, CV_16UC1);
   auto* p = depth.ptr<std::uint16_t>();
   const std::size_t n = depth.total();
   NibbleReader reader(payload.data() + kHeaderBytes, payload.data() + payload.size());

@@ -95,26 +95,26 @@ bool same_object(const Cluster& a, const Cluster& b, double margin_m) {
   return (overlap >= -margin_m).all() && overlap.z() >= 0.25 * shorter_m;
 }
 
-// A patch of up-facing samples as a surface parallel to the floor at their median height, reaching as far
-// as they do (plus a margin for the samples between them); none if it is narrower than min_span_m.
-template <class Samples>
-std::optional<Plane> raised_surface(const Plane& floor, const Samples& samples, const std::vector<double>& height_of,
-                                    const std::vector<std::size_t>& members, double min_span_m) {
-  std::vector<double> heights;
+// Up-facing depth samples joined on the sampling lattice: their points and heights above the floor.
+struct Patch {
+  std::vector<Eigen::Vector3d> points_m;
+  std::vector<double> heights_m;
+};
+
+// A patch as a surface parallel to the floor at its median height, reaching as far as its points do (plus
+// a margin for the pixels between samples); none if it is narrower than min_span_m.
+std::optional<Plane> raised_surface(const Plane& floor, Patch patch, double min_span_m) {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (std::size_t i : members) {
-    heights.push_back(height_of[i]);
-    centre += samples[i].point_m;
-  }
-  centre /= static_cast<double>(members.size());
+  for (const Eigen::Vector3d& p : patch.points_m) centre += p;
+  centre /= static_cast<double>(patch.points_m.size());
   double radius = 0.0;
-  for (std::size_t i : members) {
-    const Eigen::Vector3d d = samples[i].point_m - centre;
+  for (const Eigen::Vector3d& p : patch.points_m) {
+    const Eigen::Vector3d d = p - centre;
     radius = std::max(radius, (d - floor.normal.dot(d) * floor.normal).norm());
   }
   if (2 * radius < min_span_m) return std::nullopt;
-  auto mid = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
-  std::nth_element(heights.begin(), mid, heights.end());
+  auto mid = patch.heights_m.begin() + static_cast<std::ptrdiff_t>(patch.heights_m.size() / 2);
+  std::nth_element(patch.heights_m.begin(), mid, patch.heights_m.end());
   Plane surface = floor;
   surface.offset_m = floor.offset_m - *mid;
   surface.raised = true;
@@ -126,7 +126,7 @@ std::optional<Plane> raised_surface(const Plane& floor, const Samples& samples, 
 // Extents per axis of the floor's frame, smallest first, from the 5th to the 95th percentile divided by 0.9
 // (the whole extent of evenly spread points): what the size prior judges, unmoved by the few flying pixels at
 // an object's edge that min and max follow.
-Eigen::Vector3d robust_extents(std::vector<Eigen::Vector3f> points) {
+Eigen::Vector3d robust_extents(std::vector<Eigen::Vector3f> points) {  // by value: reordered
   Eigen::Vector3d extents = Eigen::Vector3d::Zero();
   if (points.size() < 2) return extents;
   const auto lo = static_cast<std::ptrdiff_t>(points.size() / 20),
@@ -285,15 +285,15 @@ void GeometricSegmenter::add_raised_surfaces(const cv::Mat& depth_m, const std::
       }
     }
   }
-  std::map<std::int32_t, std::vector<std::size_t>> patches;
+  std::map<std::int32_t, Patch> patches;
   for (std::size_t label = 0; label < sample_of_label.size(); ++label) {
-    patches[sets.find(static_cast<std::int32_t>(label))].push_back(sample_of_label[label]);
+    Patch& patch = patches[sets.find(static_cast<std::int32_t>(label))];
+    patch.points_m.push_back(samples[sample_of_label[label]].point_m);
+    patch.heights_m.push_back(height_of[sample_of_label[label]]);
   }
-  for (const auto& [root, members] : patches) {
-    if (static_cast<int>(members.size()) < config_.min_raised_samples) continue;
-    if (auto surface = raised_surface(floor, samples, height_of, members, config_.min_raised_span_m)) {
-      planes.push_back(*surface);
-    }
+  for (auto& [root, patch] : patches) {
+    if (static_cast<int>(patch.points_m.size()) < config_.min_raised_samples) continue;
+    if (auto surface = raised_surface(floor, std::move(patch), config_.min_raised_span_m)) planes.push_back(*surface);
   }
 }
 
@@ -405,7 +405,7 @@ std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
     const double fill = static_cast<double>(cl.pixels) / inst.box_px.area();
     double prior = 1.0;
     if (has_size_prior) {
-      const Eigen::Vector3d robust = robust_extents(cl.point_samples);
+      const Eigen::Vector3d robust = robust_extents(std::move(cl.point_samples));
       if (config_.expected_length_m > 0.0)
         prior *= std::exp(-std::abs(std::log(robust[2] / config_.expected_length_m)));
       if (config_.expected_width_m > 0.0) prior *= std::exp(-std::abs(std::log(robust[1] / config_.expected_width_m)));

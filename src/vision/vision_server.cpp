@@ -121,7 +121,7 @@ class LatestSlot {
 class SharedPoses {
  public:
   SharedPoses(double tolerance_s, PoseAtCapture mode)
-      : history_(tolerance_s, 5.0, mode),
+      : history_(tolerance_s, PoseHistory::kDefaultKeep_s, mode),
         tolerance_(mode == PoseAtCapture::extrapolate
                        ? Milliseconds(0)
                        : std::chrono::duration_cast<Milliseconds>(std::chrono::duration<double>(tolerance_s))) {}
