@@ -25,6 +25,8 @@ include(cmake/warnings.cmake)
 
 # Real data lives beside the repository; tests and benchmarks read it from there.
 set(SWOOP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Directory of the real RGB-D recordings")
+# Where model weights are looked for when no path is given ($SWOOP_MODEL_DIR overrides it at run time).
+set(SWOOP_MODEL_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH "Directory of the model weights")
 
 if(SWOOP_FUZZ)
   # The fuzzed libraries carry the sanitizers too, so that a bug inside them is reported.

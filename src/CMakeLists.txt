@@ -37,8 +37,9 @@ target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE 
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp
               segmentation/dnn_support.cpp segmentation/mask_rcnn_segmenter.cpp segmentation/yolo_seg_segmenter.cpp
-              segmentation/segmenter.cpp)
+              segmentation/depth_components.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/segmenter.cpp)
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core opencv_dnn PRIVATE opencv_imgproc)
+target_compile_definitions(swoop_segmentation PRIVATE SWOOP_DEFAULT_MODEL_DIR="${SWOOP_MODEL_DIR}")
 
 # The onboard publisher: frame sources, encoding, sending.
 swoop_library(camera camera/frame_source.cpp camera/camera_publisher.cpp)

@@ -29,12 +29,13 @@ swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transpor
            LIBS swoop_transport swoop_wire_proto swoop_sim)
 swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentation/geometric_segmenter_test.cpp
            segmentation/mask_rcnn_segmenter_test.cpp segmentation/yolo_seg_segmenter_test.cpp
+           segmentation/yolox_detector_test.cpp segmentation/depth_mask_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc onnx_proto protobuf::libprotobuf)
 # The tests build their own tiny ONNX models with Debian's ONNX protobuf definitions.
 target_compile_definitions(segmentation_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp sim/shapes_test.cpp sim/scene_render_test.cpp
            LIBS swoop_sim swoop_cloud swoop_segmentation opencv_imgproc)
-swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim nlohmann_json::nlohmann_json)
+swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim swoop_segmentation nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
 add_dependencies(app_tests swoop)
 

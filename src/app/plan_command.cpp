@@ -1,5 +1,7 @@
 // `swoop plan`: one frame (or object cloud) in, one grasp plan out as JSON.
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -13,13 +15,14 @@
 #include "io/image_io.h"
 #include "io/json_config.h"
 #include "segmentation/segmenter.h"
+#include "vision/vision_config.h"
 
 namespace swoop::app {
 
 namespace {
 
 struct PlanOptions {
-  std::string color, depth, mask, intrinsics, cloud, pose, config, output, save_cloud, save_overlay;
+  std::string color, depth, mask, intrinsics, cloud, pose, config, output, save_cloud, save_overlay, save_masks;
   SegmenterOptions seg;
   std::vector<double> pose_values;
   bool flipped = false;
@@ -41,25 +44,55 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out || !(out << text << "\n")) throw Error(ErrorCode::unreadable_file, path + ": cannot write");
 }
 
-nlohmann::json to_json(const std::vector<Instance>& instances, std::size_t target) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const Instance& i : instances) {
-    list.push_back({{"class_name", i.class_name},
-                    {"score", i.score},
-                    {"box_px", {i.box_px.x, i.box_px.y, i.box_px.width, i.box_px.height}},
-                    {"pixels", cv::countNonZero(i.mask)},
-                    {"median_depth_m", i.median_depth_m}});
+// Each instance's mask as DIR/instance_<index>_<class>.png; the file names, in order.
+std::vector<std::string> save_masks(const std::string& dir, const std::vector<Instance>& instances) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    std::string name = instances[i].class_name;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    files.push_back((std::filesystem::path(dir) / ("instance_" + std::to_string(i) + "_" + name + ".png")).string());
+    write_image(files.back(), instances[i].mask);
   }
-  return {{"instances", list}, {"target_index", target}};
+  return files;
+}
+
+nlohmann::json to_json(const std::vector<Instance>& instances, std::size_t target, const std::string& why,
+                       const std::vector<std::string>& mask_files) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t n = 0; n < instances.size(); ++n) {
+    const Instance& i = instances[n];
+    nlohmann::json entry = {{"class_name", i.class_name},
+                            {"score", i.score},
+                            {"box_px", {i.box_px.x, i.box_px.y, i.box_px.width, i.box_px.height}},
+                            {"pixels", cv::countNonZero(i.mask)},
+                            {"median_depth_m", i.median_depth_m},
+                            {"plannable", i.plannable()}};
+    if (!i.plannable()) entry["mask_problem"] = i.mask_problem;
+    if (!mask_files.empty()) entry["mask_file"] = mask_files[n];
+    list.push_back(entry);
+  }
+  return {{"instances", list}, {"target_index", target}, {"target_reason", why}};
 }
 
 std::vector<Instance> run_segmenter(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
                                     const cv::Mat& color) {
-  const SegmenterConfig config = o.seg.config();
+  const SegmenterConfig config = o.seg.config(o.config.empty() ? YoloxConfig{} : load_vision_settings(o.config).yolox);
   if (config.kind != SegmenterKind::geometric && color.empty()) {
     throw Error(ErrorCode::invalid_argument, "--segment " + o.seg.segmenter + " needs --color");
   }
   return make_segmenter(config)->segment(color, depth, intrinsics);
+}
+
+// Why instances of the class were not taken, when some were found: "; bottle 0: no object in the depth ...".
+std::string unplannable_note(const std::vector<Instance>& instances, const std::string& class_name) {
+  std::string note;
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const Instance& inst = instances[i];
+    if (inst.plannable() || (!class_name.empty() && inst.class_name != class_name)) continue;
+    note += "; " + inst.class_name + " " + std::to_string(i) + ": " + inst.mask_problem;
+  }
+  return note;
 }
 
 // The target's mask from the chosen segmenter, and a report of every instance it found.
@@ -68,11 +101,16 @@ cv::Mat segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics,
   instances = run_segmenter(o, intrinsics, depth, color);
   const std::string policy = o.seg.target_policy.empty() ? "highest_score" : o.seg.target_policy;
   const auto target = select_target(instances, o.seg.target_class, target_policy_from_string(policy));
+  const std::vector<std::string> mask_files = o.save_masks.empty() ? std::vector<std::string>{}
+                                                                   : save_masks(o.save_masks, instances);
   if (!target) {
     throw Error(ErrorCode::empty_mask, o.depth + ": the " + o.seg.segmenter + " segmenter found no " +
-                                           (o.seg.target_class.empty() ? "object" : o.seg.target_class));
+                                           (o.seg.target_class.empty() ? "object" : o.seg.target_class) +
+                                           unplannable_note(instances, o.seg.target_class));
   }
-  report = to_json(instances, *target);
+  const std::string why = policy + " among the plannable instances" +
+                          (o.seg.target_class.empty() ? "" : " of class '" + o.seg.target_class + "'");
+  report = to_json(instances, *target, why, mask_files);
   report["backend"] = o.seg.segmenter;
   return instances[*target].mask;
 }
@@ -127,18 +165,22 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mask", options->mask, "object mask (non-zero on the object)");
   cmd->add_option("--intrinsics", options->intrinsics,
                   "camera intrinsics JSON (Open3D layout or named fields); default: the D455 of the original");
-  add_segmenter_options(cmd, options->seg, "find the object instead of reading --mask: geometric, maskrcnn or yoloseg");
+  add_segmenter_options(cmd, options->seg,
+                        "find the object instead of reading --mask: geometric, yolox, maskrcnn or yoloseg");
   cmd->add_option("--cloud", options->cloud, "object cloud (PCD/PLY) in the camera frame instead of an RGB-D frame");
   cmd->add_flag("--flipped", options->flipped, "the cloud was saved by the original code with every axis negated");
   auto* pose_file = cmd->add_option("--pose", options->pose, "drone pose JSON {x,y,z,roll,pitch,yaw} (m, rad)");
   cmd->add_option("--pose-values", options->pose_values, "drone pose as x y z roll pitch yaw (m, rad)")
       ->expected(6)
       ->excludes(pose_file);
-  cmd->add_option("--config", options->config, "planner configuration JSON (see config/default.json)");
+  cmd->add_option("--config", options->config,
+                  "configuration JSON: the planner's sections and vision.yolox (see config/default.json)");
   cmd->add_option("--output,-o", options->output, "write the plan JSON here instead of stdout");
   cmd->add_option("--save-cloud", options->save_cloud,
                   "write the fused cloud with candidates and contacts coloured (PLY)");
   cmd->add_option("--save-overlay", options->save_overlay, "write the plan drawn on the image (PNG)");
+  cmd->add_option("--save-masks", options->save_masks,
+                  "with --segment: write each instance's mask into this folder (PNG), named in the plan JSON");
   cmd->callback([options, &exit_code] { exit_code = run_reporting_errors("plan", [&] { run_plan(*options); }); });
 }
 

@@ -29,7 +29,7 @@ void apply_settings(const VisionOptions& o, VisionServerConfig& c) {
   if (!o.config.empty()) c.perception.planner = load_planner_config(o.config);
   SegmenterOptions seg = o.seg;
   if (seg.segmenter.empty()) seg.segmenter = kSegmenterNames.name(file.segmenter);
-  c.perception.segmenter = seg.config();
+  c.perception.segmenter = seg.config(file.yolox);
   c.perception.target = file.target;
   if (!o.seg.target_class.empty()) c.perception.target.class_name = o.seg.target_class;
   if (!o.seg.target_policy.empty()) {
@@ -90,7 +90,7 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--bridge", o->bridge, "the bridge's REQ endpoint, connected to")->capture_default_str();
   cmd->add_option("--config", o->config, "configuration JSON: planner sections and \"vision\" (config/default.json)");
   cmd->add_option("--intrinsics", o->intrinsics, "camera intrinsics for imagezmq frames (default: the D455)");
-  add_segmenter_options(cmd, o->seg, "segmenter: geometric, maskrcnn or yoloseg (default: the config's)");
+  add_segmenter_options(cmd, o->seg, "segmenter: geometric, yolox, maskrcnn or yoloseg (default: the config's)");
   cmd->add_option("--smoothing", o->smoothing, "robust, mean_of_last (the original's) or none");
   cmd->add_option("--pose-at-capture", o->pose_at_capture,
                   "interpolate (wait for the bridge's next pose) or extrapolate (plan at once; default: the config's)");

@@ -8,6 +8,8 @@
 #include <random>
 
 #include "core/error.h"
+#include "segmentation/depth_components.h"
+#include "segmentation/label_sets.h"
 
 namespace swoop {
 
@@ -42,28 +44,6 @@ Plane fit_plane(const std::vector<Eigen::Vector3d>& points) {
   }
   return plane;
 }
-
-// Union-find over provisional labels, for two-pass connected components.
-class LabelSets {
- public:
-  std::int32_t add() {
-    parent_.push_back(static_cast<std::int32_t>(parent_.size()));
-    return parent_.back();
-  }
-  std::int32_t find(std::int32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void join(std::int32_t a, std::int32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-  std::size_t size() const { return parent_.size(); }
-
- private:
-  std::vector<std::int32_t> parent_;
-};
 
 struct Cluster {
   int pixels = 0;
@@ -297,65 +277,60 @@ void GeometricSegmenter::add_raised_surfaces(const cv::Mat& depth_m, const std::
   }
 }
 
-std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const {
-  const cv::Mat z = depth_in_metres(depth);
-  const std::vector<Plane> planes = find_planes(z);
-  const int width = z.cols, height = z.rows;
-  auto free_standing = [&](int index, float depth_m) {
-    const Eigen::Vector3d p = rays_.point_m(index, depth_m);
-    for (const Plane& plane : planes) {
-      if (plane.supports(p, config_.plane_threshold_m)) return false;
-    }
-    return true;
-  };
-  auto continuous = [&](float a, float b) {
-    return std::abs(a - b) < std::max(config_.continuity_min_step_m, config_.continuity_ratio * std::min(a, b));
-  };
-
-  // Pass 1: provisional labels from the left and upper neighbours (-1: not an object pixel).
-  cv::Mat labels(height, width, CV_32SC1, cv::Scalar(-1));
-  LabelSets sets;
-  for (int v = 0; v < height; ++v) {
+FrameGeometry GeometricSegmenter::analyse(const cv::Mat& depth) const {
+  FrameGeometry frame;
+  frame.depth_m = depth_in_metres(depth);
+  frame.planes = find_planes(frame.depth_m);
+  const cv::Mat& z = frame.depth_m;
+  frame.supported_by = cv::Mat(z.size(), CV_8SC1, cv::Scalar(-1));
+  frame.supported_pixels.assign(frame.planes.size(), 0);
+  frame.off_support = cv::Mat(z.size(), CV_8UC1, cv::Scalar(0));
+  for (int v = 0; v < z.rows; ++v) {
     const float* row = z.ptr<float>(v);
-    const float* above = v > 0 ? z.ptr<float>(v - 1) : nullptr;
-    auto* label = labels.ptr<std::int32_t>(v);
-    const auto* label_above = v > 0 ? labels.ptr<std::int32_t>(v - 1) : nullptr;
-    for (int u = 0; u < width; ++u) {
-      if (row[u] <= 0.0f || !free_standing(v * width + u, row[u])) continue;
-      const bool left = u > 0 && label[u - 1] >= 0 && continuous(row[u], row[u - 1]);
-      const bool up = above && label_above[u] >= 0 && continuous(row[u], above[u]);
-      if (left && up) {
-        label[u] = label[u - 1];
-        sets.join(label[u - 1], label_above[u]);
-      } else if (left) {
-        label[u] = label[u - 1];
-      } else if (up) {
-        label[u] = label_above[u];
+    auto* by = frame.supported_by.ptr<std::int8_t>(v);
+    auto* free = frame.off_support.ptr<std::uint8_t>(v);
+    for (int u = 0; u < z.cols; ++u) {
+      if (row[u] <= 0.0f) continue;
+      const Eigen::Vector3d p = rays_.point_m(v * z.cols + u, row[u]);
+      const auto plane = std::find_if(frame.planes.begin(), frame.planes.end(),
+                                      [&](const Plane& s) { return s.supports(p, config_.plane_threshold_m); });
+      if (plane == frame.planes.end()) {
+        free[u] = 255;
       } else {
-        label[u] = sets.add();
+        by[u] = static_cast<std::int8_t>(plane - frame.planes.begin());
+        ++frame.supported_pixels[static_cast<std::size_t>(by[u])];
       }
     }
   }
+  return frame;
+}
 
-  // Pass 2: final labels and per-cluster statistics. Extents are taken in the floor's frame (up = its normal),
+DepthContinuity GeometricSegmenter::continuity() const {
+  return {config_.continuity_ratio, config_.continuity_min_step_m};
+}
+
+std::vector<Instance> GeometricSegmenter::segment(const cv::Mat& depth) const { return segment(analyse(depth)); }
+
+std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) const {
+  const cv::Mat& z = frame.depth_m;
+  const std::vector<Plane>& planes = frame.planes;
+  const int width = z.cols, height = z.rows;
+  const DepthComponents components =
+      depth_components(z, frame.off_support, cv::Rect(0, 0, width, height), continuity());
+  const cv::Mat& labels = components.labels;
+
+  // Per-cluster statistics. Extents are taken in the floor's frame (up = its normal),
   // where an object and the stand under it are stacked, not overlapping as their boxes in the tilted camera frame do.
   const Eigen::Matrix3d floor_from_camera =
       planes.empty() ? Eigen::Matrix3d::Identity()
                      : Eigen::Quaterniond::FromTwoVectors(planes.front().normal, Eigen::Vector3d::UnitZ()).matrix();
   const bool has_size_prior = config_.expected_length_m > 0.0 || config_.expected_width_m > 0.0;
-  std::vector<std::int32_t> cluster_of_root(sets.size(), -1);
-  std::vector<Cluster> clusters;
+  std::vector<Cluster> clusters(static_cast<std::size_t>(components.count));
   for (int v = 0; v < height; ++v) {
     const float* row = z.ptr<float>(v);
-    auto* label = labels.ptr<std::int32_t>(v);
+    const auto* label = labels.ptr<std::int32_t>(v);
     for (int u = 0; u < width; ++u) {
       if (label[u] < 0) continue;
-      const std::int32_t r = sets.find(label[u]);
-      if (cluster_of_root[r] < 0) {
-        cluster_of_root[r] = static_cast<std::int32_t>(clusters.size());
-        clusters.emplace_back();
-      }
-      label[u] = cluster_of_root[r];
       Cluster& cl = clusters[static_cast<std::size_t>(label[u])];
       ++cl.pixels;
       cl.min_u = std::min(cl.min_u, u), cl.max_u = std::max(cl.max_u, u);

@@ -8,6 +8,7 @@
 
 #include "cloud/rgbd_to_cloud.h"
 #include "geometry/ray_table.h"
+#include "segmentation/depth_components.h"
 #include "segmentation/instance.h"
 
 namespace swoop {
@@ -55,6 +56,15 @@ struct GeometricSegmenterConfig {
   std::uint32_t seed = 1;
 };
 
+// One frame as the segmenters see it, computed once and shared by them.
+struct FrameGeometry {
+  cv::Mat depth_m;             // CV_32FC1; 0 where there is no reading or it lies outside the depth range
+  std::vector<Plane> planes;   // find_planes
+  cv::Mat supported_by;        // CV_8SC1: the first plane that supports the reading, -1 where none or no reading
+  std::vector<int> supported_pixels;  // per plane, of the whole frame
+  cv::Mat off_support;         // CV_8UC1, 255 where a reading stands free of every plane
+};
+
 class GeometricSegmenter {
  public:
   explicit GeometricSegmenter(const CameraIntrinsics& intrinsics, GeometricSegmenterConfig config = {});
@@ -62,9 +72,16 @@ class GeometricSegmenter {
   // depth: CV_16UC1 (units of the depth scale) or CV_32FC1 (metres), at the camera's size.
   // Throws swoop::Error(size_mismatch / invalid_argument) for other images.
   std::vector<Instance> segment(const cv::Mat& depth) const;
+  std::vector<Instance> segment(const FrameGeometry& frame) const;
 
+  // Depth in metres, its support planes and what stands free of them; throws as segment does.
+  FrameGeometry analyse(const cv::Mat& depth) const;
   // The support planes of a frame, most populous first, then raised surfaces parallel to the first.
   std::vector<Plane> find_planes(const cv::Mat& depth_m) const;
+
+  const RayTable& rays() const { return rays_; }
+  const GeometricSegmenterConfig& config() const { return config_; }
+  DepthContinuity continuity() const;
 
  private:
   cv::Mat depth_in_metres(const cv::Mat& depth) const;

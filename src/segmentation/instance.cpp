@@ -44,7 +44,7 @@ std::optional<std::size_t> select_target(const std::vector<Instance>& instances,
                                          TargetPolicy policy) {
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < instances.size(); ++i) {
-    if (!class_name.empty() && instances[i].class_name != class_name) continue;
+    if (!instances[i].plannable() || (!class_name.empty() && instances[i].class_name != class_name)) continue;
     if (!best || better(instances[i], instances[*best], policy)) best = i;
   }
   return best;

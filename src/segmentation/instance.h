@@ -15,6 +15,10 @@ struct Instance {
   cv::Rect box_px;              // tight around the mask
   cv::Mat mask;                 // CV_8UC1 at the frame's full resolution, 255 on the instance
   double median_depth_m = 0.0;  // of the mask's valid depth, 0 when unknown
+  // Why this instance cannot be planned on (a detection whose box holds no usable depth); empty when it can.
+  // select_target never chooses such an instance.
+  std::string mask_problem;
+  bool plannable() const { return mask_problem.empty(); }
 };
 
 enum class TargetPolicy {
@@ -30,7 +34,8 @@ TargetPolicy target_policy_from_string(const std::string& name);  // throws std:
 // Intersection over union of two binary masks (0 when both are empty).
 double mask_iou(const cv::Mat& a, const cv::Mat& b);
 
-// Index of the chosen instance among those of `class_name` (any class when empty); nullopt when none.
+// Index of the chosen instance among the plannable ones of `class_name` (any class when empty); nullopt when
+// none.
 std::optional<std::size_t> select_target(const std::vector<Instance>& instances, const std::string& class_name,
                                          TargetPolicy policy);
 

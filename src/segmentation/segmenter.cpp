@@ -8,15 +8,16 @@ namespace swoop {
 
 namespace {
 
-class GeometricBackend : public Segmenter {
+// The geometric segmenter of the frame's camera: its ray table belongs to one camera.
+class GeometryForCamera {
  public:
-  explicit GeometricBackend(const GeometricSegmenterConfig& config) : config_(config) {}
-  std::vector<Instance> segment(const cv::Mat&, const cv::Mat& depth, const CameraIntrinsics& k) override {
-    if (!segmenter_ || !(intrinsics_ == k)) {  // its ray table belongs to one camera
+  explicit GeometryForCamera(const GeometricSegmenterConfig& config) : config_(config) {}
+  const GeometricSegmenter& operator()(const CameraIntrinsics& k) {
+    if (!segmenter_ || !(intrinsics_ == k)) {
       segmenter_.emplace(k, config_);
       intrinsics_ = k;
     }
-    return segmenter_->segment(depth);
+    return *segmenter_;
   }
 
  private:
@@ -25,14 +26,56 @@ class GeometricBackend : public Segmenter {
   std::optional<GeometricSegmenter> segmenter_;
 };
 
+class GeometricBackend : public Segmenter {
+ public:
+  explicit GeometricBackend(const GeometricSegmenterConfig& config) : geometry_(config) {}
+  std::vector<Instance> segment(const cv::Mat&, const cv::Mat& depth, const CameraIntrinsics& k) override {
+    return geometry_(k).segment(depth);
+  }
+
+ private:
+  GeometryForCamera geometry_;
+};
+
+void require_colour(const cv::Mat& color, const cv::Mat& depth, const char* name) {
+  if (color.empty()) throw Error(ErrorCode::invalid_argument, std::string("the ") + name + " segmenter needs a colour image");
+  if (color.size() != depth.size()) {
+    throw Error(ErrorCode::size_mismatch, std::string("the ") + name + " segmenter's colour image is " +
+                                              std::to_string(color.cols) + "x" + std::to_string(color.rows) +
+                                              " but the depth is " + std::to_string(depth.cols) + "x" +
+                                              std::to_string(depth.rows));
+  }
+}
+
+// Detections in colour; each one's mask from the depth inside its box, the support found once per frame.
+class YoloxBackend : public Segmenter {
+ public:
+  YoloxBackend(const YoloxConfig& yolox, const GeometricSegmenterConfig& geometric, const DepthMaskConfig& masks)
+      : detector_(yolox), geometry_(geometric), masks_(masks) {}
+  std::vector<Instance> segment(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics& k) override {
+    require_colour(color, depth, "yolox");
+    const GeometricSegmenter& geometry = geometry_(k);
+    const FrameGeometry frame = geometry.analyse(depth);
+    std::vector<Instance> instances;
+    for (const Detection& d : detector_.detect(color)) {
+      instances.push_back(mask_from_depth(d, frame, geometry, masks_));
+    }
+    return instances;
+  }
+
+ private:
+  YoloxDetector detector_;
+  GeometryForCamera geometry_;
+  DepthMaskConfig masks_;
+};
+
 // A colour-only network; the instances' depths come from the depth image.
 template <class Network, class Config>
 class ColourBackend : public Segmenter {
  public:
   ColourBackend(const Config& config, const char* name) : segmenter_(config), name_(name) {}
   std::vector<Instance> segment(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics& k) override {
-    if (color.empty())
-      throw Error(ErrorCode::invalid_argument, std::string("the ") + name_ + " segmenter needs a colour image");
+    require_colour(color, depth, name_);
     std::vector<Instance> instances = segmenter_.segment(color);
     assign_median_depth(instances, depth, k.depth_scale_m_per_unit);
     return instances;
@@ -47,6 +90,9 @@ class ColourBackend : public Segmenter {
 
 std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
   if (config.kind == SegmenterKind::geometric) return std::make_unique<GeometricBackend>(config.geometric);
+  if (config.kind == SegmenterKind::yolox) {
+    return std::make_unique<YoloxBackend>(config.yolox, config.geometric, config.depth_mask);
+  }
   if (config.kind == SegmenterKind::yoloseg) {
     if (config.yoloseg.model_path.empty()) {
       throw Error(ErrorCode::invalid_argument, "the yoloseg segmenter needs its ONNX model (--yoloseg-model)");

@@ -2,21 +2,24 @@
 // One interface over the segmentation backends, so that a server picks one by
 // name from its configuration: the weight-free geometric segmenter (depth),
 // Mask R-CNN or YOLOv5-seg (colour; instance depths filled in from the depth
-// image).
+// image), and YOLOX (colour detections, each given a mask from the depth inside its box).
 
 #include <memory>
 
 #include "core/enum_names.h"
 #include "segmentation/geometric_segmenter.h"
 #include "segmentation/mask_rcnn_segmenter.h"
+#include "segmentation/depth_mask.h"
 #include "segmentation/yolo_seg_segmenter.h"
+#include "segmentation/yolox_detector.h"
 
 namespace swoop {
 
-enum class SegmenterKind { geometric, maskrcnn, yoloseg };
-inline constexpr EnumNames<SegmenterKind, 3> kSegmenterNames{{{{SegmenterKind::geometric, "geometric"},
+enum class SegmenterKind { geometric, maskrcnn, yoloseg, yolox };
+inline constexpr EnumNames<SegmenterKind, 4> kSegmenterNames{{{{SegmenterKind::geometric, "geometric"},
                                                                {SegmenterKind::maskrcnn, "maskrcnn"},
-                                                               {SegmenterKind::yoloseg, "yoloseg"}}},
+                                                               {SegmenterKind::yoloseg, "yoloseg"},
+                                                               {SegmenterKind::yolox, "yolox"}}},
                                                              "segmenter"};
 
 struct SegmenterConfig {
@@ -24,6 +27,8 @@ struct SegmenterConfig {
   GeometricSegmenterConfig geometric;
   MaskRcnnConfig maskrcnn;  // graph_path (and weights_path) required for maskrcnn
   YoloSegConfig yoloseg;    // model_path required for yoloseg
+  YoloxConfig yolox;        // model_path defaults to yolox_nano/yolox_nano.onnx in default_model_dir()
+  DepthMaskConfig depth_mask;  // yolox: masks from depth; support planes and continuity as `geometric`
 };
 
 class Segmenter {

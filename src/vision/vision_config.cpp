@@ -25,6 +25,20 @@ void read_smoothing(const json& j, SmoothingConfig& s, const std::string& where)
   if (!(s.gate_m > 0.0) || !(s.max_age_s > 0.0)) fail(where, "gate_m and max_age_s must be positive");
 }
 
+void read_yolox(const json& j, YoloxConfig& y, const std::string& where) {
+  reject_unknown(j, {"model_path", "input_size_px", "score_threshold", "nms_iou", "threads"}, where);
+  if (j.contains("model_path")) y.model_path = text(j, "model_path", where);
+  if (j.contains("input_size_px")) y.input_size_px = integer(j, "input_size_px", where);
+  if (j.contains("score_threshold")) y.score_threshold = static_cast<float>(number(j, "score_threshold", where));
+  if (j.contains("nms_iou")) y.nms_iou = static_cast<float>(number(j, "nms_iou", where));
+  if (j.contains("threads")) y.threads = integer(j, "threads", where);
+  try {
+    validate(y);
+  } catch (const Error& e) {
+    fail(where, e.what());
+  }
+}
+
 }  // namespace
 
 VisionSettings vision_settings_from_json(const json& file, const std::string& source) {
@@ -32,8 +46,9 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   if (!file.is_object() || !file.contains("vision")) return v;
   const json& j = file["vision"];
   const std::string where = source + ": vision";
-  reject_unknown(j, {"segmenter", "target_class", "target_policy", "max_frame_age_s", "pose_at_capture", "smoothing"},
-                 where);
+  reject_unknown(
+      j, {"segmenter", "target_class", "target_policy", "max_frame_age_s", "pose_at_capture", "smoothing", "yolox"},
+      where);
   if (j.contains("segmenter")) {
     v.segmenter = enum_field(j, "segmenter", where, [](const std::string& t) { return kSegmenterNames.parse(t); });
   }
@@ -46,6 +61,7 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
         enum_field(j, "pose_at_capture", where, [](const std::string& t) { return kPoseAtCaptureNames.parse(t); });
   }
   if (j.contains("smoothing")) read_smoothing(j["smoothing"], v.smoothing, where + ": smoothing");
+  if (j.contains("yolox")) read_yolox(j["yolox"], v.yolox, where + ": yolox");
   return v;
 }
 
@@ -65,7 +81,13 @@ json to_json(const VisionSettings& v) {
             {"window", s.window},
             {"gate_m", s.gate_m},
             {"relock_after", s.relock_after},
-            {"max_age_s", s.max_age_s}}}};
+            {"max_age_s", s.max_age_s}}},
+          {"yolox",
+           {{"model_path", v.yolox.model_path},
+            {"input_size_px", v.yolox.input_size_px},
+            {"score_threshold", v.yolox.score_threshold},
+            {"nms_iou", v.yolox.nms_iou},
+            {"threads", v.yolox.threads}}}};
 }
 
 }  // namespace swoop

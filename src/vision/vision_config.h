@@ -14,6 +14,7 @@ namespace swoop {
 
 struct VisionSettings {
   SegmenterKind segmenter = SegmenterKind::geometric;
+  YoloxConfig yolox;  // for the yolox segmenter
   TargetSelection target;
   double max_frame_age_s = 0.5;
   PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
@@ -21,7 +22,8 @@ struct VisionSettings {
 };
 
 // {"segmenter", "target_class", "target_policy", "max_frame_age_s", "pose_at_capture",
-//  "smoothing": {"mode", "window", "gate_m", "relock_after", "max_age_s"}}, every key optional, unknown keys
+//  "smoothing": {"mode", "window", "gate_m", "relock_after", "max_age_s"},
+//  "yolox": {"model_path", "input_size_px", "score_threshold", "nms_iou", "threads"}}, every key optional, unknown keys
 // errors. A file without a "vision" section gives the defaults. Throws swoop::Error(invalid_config) and
 // read_json_file's errors.
 VisionSettings vision_settings_from_json(const nlohmann::json& file, const std::string& source);

@@ -10,6 +10,7 @@
 #include "io/cloud_io.h"
 #include "io/image_io.h"
 #include "io/json_config.h"
+#include "segmentation/instance.h"
 #include "sim/synthetic_scene.h"
 #include "support/test_data.h"
 #include "support/tiny_mask_rcnn.h"
@@ -155,6 +156,48 @@ TEST(SwoopPlan, MaskRcnnBackendWithTheTinyModel) {
   expect_one_line_error(swoop("plan " + files.args_without_mask() +
                               " --segment maskrcnn --target-class teddy\\ bear --maskrcnn-graph " + graph),
                         "found no teddy bear");
+}
+
+// The real YOLOX-Nano on the GraspNet mustard frame, as a user runs it: the bottle by name, every instance in the
+// JSON with its mask file, the far detections out of depth range listed as not plannable.
+TEST(SwoopPlan, YoloxFindsTheMustardBottleByNameAndSavesEveryMask) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  const std::string model = std::string(SWOOP_SOURCE_DIR) + "/../shared/models/yolox_nano/yolox_nano.onnx";
+  if (!fs::exists(model)) GTEST_SKIP() << "YOLOX model not found at " << model;
+  const std::string d = test::data_dir() + "/rgbd_6dof_graspnet/";
+  const fs::path masks = test::temp_dir("cli_yolox") / "masks";
+  const CliRun run = swoop("plan --color " + d + "mustard_color.png --depth " + d + "mustard_depth_mm.png --intrinsics " +
+                           d + "intrinsics.json --segment yolox --yolox-model " + model +
+                           " --target-class bottle --save-masks " + masks.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto plan = nlohmann::json::parse(run.out);
+  EXPECT_EQ(plan["status"], "ok") << plan["reason"];
+  const auto& seg = plan["segmentation"];
+  EXPECT_EQ(seg["backend"], "yolox");
+  const auto& target = seg["instances"][seg["target_index"].get<std::size_t>()];
+  EXPECT_EQ(target["class_name"], "bottle");
+  EXPECT_GT(target["score"].get<double>(), 0.8);
+  const cv::Mat saved = read_mask_image(target["mask_file"]);
+  EXPECT_GT(mask_iou(saved, read_mask_image(d + "mustard_object_mask.png")), 0.9);
+  for (const auto& instance : seg["instances"]) {
+    EXPECT_TRUE(fs::exists(instance["mask_file"].get<std::string>()));
+    if (!instance["plannable"].get<bool>()) {
+      EXPECT_FALSE(instance["mask_problem"].get<std::string>().empty());
+    }
+  }
+  // The bottle is about 8 cm wide and 0.45 m from the camera.
+  EXPECT_NEAR(plan["grasp_width_m"].get<double>(), 0.08, 0.015);
+  EXPECT_NEAR(plan["target"]["camera_m"][2].get<double>(), 0.47, 0.04);
+}
+
+TEST(SwoopPlanErrors, YoloxWithoutItsModelOrWithABadSetting) {
+  const FrameFiles files = write_synthetic_frame("cli_yolox_errors");
+  expect_one_line_error(swoop("plan " + files.args_without_mask() + " --segment yolox --yolox-model /no/model.onnx"),
+                        "/no/model.onnx: no such file");
+  const std::string config = (files.dir / "bad_yolox.json").string();
+  std::ofstream(config) << R"({"vision": {"yolox": {"input_size_px": 400}}})";
+  expect_one_line_error(swoop("plan " + files.args_without_mask() + " --segment yolox --config " + config),
+                        "multiple of 32");
 }
 
 TEST(SwoopPlanErrors, SegmenterThatFindsNothing) {

@@ -6,16 +6,15 @@
 
 #include "io/real_data.h"
 #include "sim/synthetic_scene.h"
+#include "support/sim_views.h"
 #include "support/test_data.h"
 
 namespace swoop {
 namespace {
 
-double best_iou(const std::vector<Instance>& instances, const cv::Mat& truth) {
-  double best = 0.0;
-  for (const Instance& i : instances) best = std::max(best, mask_iou(i.mask, truth));
-  return best;
-}
+using test::best_iou;
+using test::seen_from;
+using test::StandView;
 
 TEST(GeometricSegmenter, FindsTheSyntheticBottleOnTheFloor) {
   const SyntheticFrame f = render_bottle_scene();
@@ -91,31 +90,6 @@ TEST(GeometricSegmenter, RealFramesWithExactMasks) {
     ++checked;
   }
   EXPECT_EQ(checked, 6);
-}
-
-}  // namespace
-}  // namespace swoop
-
-#include "sim/renderer.h"
-#include "sim/scene.h"
-#include "sim/sensor_model.h"
-
-namespace swoop {
-namespace {
-
-struct StandView {
-  double distance_m, lateral_m;
-};
-
-// The drone at a view, facing the stand's centre (the world origin), and what its camera sees.
-SensedFrame seen_from(const Scene& scene, const StandView& view, RenderedFrame& frame, T_world_camera& camera) {
-  const CameraIntrinsics k = d455_color_640x480();
-  DronePose pose;
-  pose.position_m = {-view.distance_m, view.lateral_m, 0.85};
-  pose.attitude.yaw_rad = std::atan2(view.lateral_m, view.distance_m);  // under the default pose convention
-  camera = world_from_camera(pose, CameraMounting{}, PoseConvention{});
-  frame = render(scene, k, camera);
-  return sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, 1);
 }
 
 // A bottle on a 40 cm stand, seen by the original's camera on a drone hovering ahead: face-on, at an angle

@@ -38,10 +38,10 @@ inline void add_value(google::protobuf::RepeatedPtrField<onnx::ValueInfoProto>* 
 }
 
 inline void add_conv(onnx::GraphProto& g, const std::string& weights, const std::string& bias, const std::string& out,
-                     std::int64_t kernel) {
+                     std::int64_t kernel, const std::string& input = "images") {
   onnx::NodeProto* n = g.add_node();
   n->set_op_type("Conv");
-  n->add_input("images");
+  n->add_input(input);
   n->add_input(weights);
   n->add_input(bias);
   n->add_output(out);

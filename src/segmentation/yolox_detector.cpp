@@ -1,0 +1,102 @@
+#include "segmentation/yolox_detector.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "segmentation/dnn_support.h"
+#include "segmentation/yolo_seg_segmenter.h"
+
+namespace swoop {
+
+namespace {
+
+constexpr int kStrides[] = {8, 16, 32};
+
+// Grid offsets and log sizes to centre and size in input pixels, in place, stride by stride as YOLOX's
+// demo_postprocess does. False when the row count is not that of the three grids.
+bool decode_grids(cv::Mat& rows, int size) {
+  int r = 0;
+  for (int stride : kStrides) {
+    const int cells = size / stride;
+    for (int gy = 0; gy < cells; ++gy) {
+      for (int gx = 0; gx < cells; ++gx, ++r) {
+        if (r >= rows.rows) return false;
+        float* p = rows.ptr<float>(r);
+        p[0] = (p[0] + static_cast<float>(gx)) * static_cast<float>(stride);
+        p[1] = (p[1] + static_cast<float>(gy)) * static_cast<float>(stride);
+        p[2] = std::exp(p[2]) * static_cast<float>(stride);
+        p[3] = std::exp(p[3]) * static_cast<float>(stride);
+      }
+    }
+  }
+  return r == rows.rows;
+}
+
+}  // namespace
+
+std::string yolox_model_path(const YoloxConfig& config) {
+  if (!config.model_path.empty()) return config.model_path;
+  return (std::filesystem::path(default_model_dir()) / "yolox_nano" / "yolox_nano.onnx").string();
+}
+
+void validate(const YoloxConfig& config) {
+  if (!(config.score_threshold >= 0.0f && config.score_threshold <= 1.0f) ||
+      !(config.nms_iou >= 0.0f && config.nms_iou <= 1.0f)) {
+    throw Error(ErrorCode::invalid_config, "YOLOX score_threshold and nms_iou must lie in [0, 1]");
+  }
+  if (config.input_size_px < 32 || config.input_size_px % 32 != 0) {
+    throw Error(ErrorCode::invalid_config, "YOLOX input_size_px must be a positive multiple of 32, not " +
+                                               std::to_string(config.input_size_px));
+  }
+  if (config.threads < 0) throw Error(ErrorCode::invalid_config, "YOLOX threads must be >= 0 (0: OpenCV's choice)");
+}
+
+YoloxDetector::YoloxDetector(const YoloxConfig& config) : config_(config) {
+  if (config_.labels.empty()) config_.labels = coco80_labels();
+  validate(config);
+  config_.model_path = yolox_model_path(config);
+  const std::string model = read_model_file(config_.model_path);
+  try {
+    net_ = cv::dnn::readNetFromONNX(model.data(), model.size());
+  } catch (const cv::Exception& e) {
+    throw Error(ErrorCode::unsupported_format, config_.model_path + ": OpenCV DNN cannot load this model: " + e.msg);
+  }
+  choose_compute(net_, config.compute);
+  if (config.threads > 0) cv::setNumThreads(config.threads);
+}
+
+std::vector<Detection> YoloxDetector::detect(const cv::Mat& color_bgr) const {
+  if (color_bgr.type() != CV_8UC3 || color_bgr.empty()) {
+    throw Error(ErrorCode::invalid_argument, "YOLOX takes a non-empty 8-bit 3-channel colour image");
+  }
+  const int size = config_.input_size_px;
+  const Letterbox l = letterbox(color_bgr, size, LetterboxPlacement::top_left);
+  net_.setInput(cv::dnn::blobFromImage(l.image, 1.0, cv::Size(size, size), cv::Scalar(), false, false));
+  cv::Mat out;
+  try {
+    out = net_.forward();
+  } catch (const cv::Exception& e) {
+    throw Error(ErrorCode::corrupt_payload, "YOLOX forward pass failed: " + e.msg);
+  }
+  const int classes = static_cast<int>(config_.labels.size());
+  if (out.dims != 3 || out.size[2] != 5 + classes) {
+    throw Error(ErrorCode::corrupt_payload,
+                "YOLOX output is not [1, N, " + std::to_string(5 + classes) + "] for " + std::to_string(classes) +
+                    " classes");
+  }
+  cv::Mat rows = cv::Mat(out.size[1], out.size[2], CV_32F, out.ptr<float>()).clone();
+  if (!decode_grids(rows, size)) {
+    throw Error(ErrorCode::corrupt_payload, "YOLOX output has " + std::to_string(rows.rows) +
+                                                " rows, not those of the stride 8, 16 and 32 grids of a " +
+                                                std::to_string(size) + " px input");
+  }
+  std::vector<Detection> detections;
+  for (const ScoredBox& c : suppress_per_class(score_rows(rows, classes, config_.score_threshold), config_.nms_iou)) {
+    const cv::Rect box = l.to_frame(c.box, color_bgr.size());
+    if (box.area() == 0) continue;
+    detections.push_back({config_.labels[static_cast<std::size_t>(c.class_id)], c.class_id, c.score, box});
+  }
+  return detections;
+}
+
+}  // namespace swoop
