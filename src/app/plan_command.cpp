@@ -84,17 +84,6 @@ std::vector<Instance> run_segmenter(const PlanOptions& o, const CameraIntrinsics
   return make_segmenter(config)->segment(color, depth, intrinsics);
 }
 
-// Why instances of the class were not taken, when some were found: "; bottle 0: no object in the depth ...".
-std::string unplannable_note(const std::vector<Instance>& instances, const std::string& class_name) {
-  std::string note;
-  for (std::size_t i = 0; i < instances.size(); ++i) {
-    const Instance& inst = instances[i];
-    if (inst.plannable() || (!class_name.empty() && inst.class_name != class_name)) continue;
-    note += "; " + inst.class_name + " " + std::to_string(i) + ": " + inst.mask_problem;
-  }
-  return note;
-}
-
 // The target's mask from the chosen segmenter, and a report of every instance it found.
 cv::Mat segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
                        const cv::Mat& color, std::vector<Instance>& instances, nlohmann::json& report) {

@@ -106,8 +106,33 @@ json read_json_file(const std::string& path) {
   }
 }
 
+namespace {
+
+// A row-major K beside named fields (as 6-DoF GraspNet writes it) must say the same.
+void check_row_major_k(const json& j, const CameraIntrinsics& k, const std::string& source) {
+  const auto m = numbers(j, "K_row_major", 9, source);
+  const double named[] = {k.fx_px, k.fy_px, k.cx_px, k.cy_px}, in_k[] = {m[0], m[4], m[2], m[5]};
+  for (int i = 0; i < 4; ++i) {
+    if (std::abs(named[i] - in_k[i]) > 1e-6 * std::max(1.0, std::abs(named[i]))) {
+      fail(source, "'K_row_major' disagrees with fx, fy, cx, cy");
+    }
+  }
+}
+
+}  // namespace
+
 CameraIntrinsics intrinsics_from_json(const json& j, const std::string& source) {
   if (!j.is_object()) fail(source, "intrinsics must be a JSON object");
+  // Every key is known: a scale under another name (YCB-Video's "depth_png_scale") would otherwise be ignored
+  // and the depth read in the wrong unit.
+  reject_unknown(j,
+                 {"width", "height", "intrinsic_matrix", "fx", "fy", "cx", "cy", "ppx", "ppy", "K_row_major",
+                  "depth_scale_m_per_unit", "depth_png_scale_m_per_unit", "depth_scale", "distortion", "model",
+                  "coeffs", "note", "comment"},
+                 source);
+  for (const char* free_text : {"note", "comment"}) {
+    if (j.contains(free_text)) text(j, free_text, source);
+  }
   CameraIntrinsics k;
   k.width_px = integer(j, "width", source);
   k.height_px = integer(j, "height", source);
@@ -117,6 +142,12 @@ CameraIntrinsics intrinsics_from_json(const json& j, const std::string& source) 
     k.fy_px = m[4];
     k.cx_px = m[6];
     k.cy_px = m[7];
+  } else if (j.contains("K_row_major") && !j.contains("fx")) {
+    const auto m = numbers(j, "K_row_major", 9, source);
+    k.fx_px = m[0];
+    k.fy_px = m[4];
+    k.cx_px = m[2];
+    k.cy_px = m[5];
   } else {
     k.fx_px = number(j, "fx", source);
     k.fy_px = number(j, "fy", source);
@@ -131,6 +162,7 @@ CameraIntrinsics intrinsics_from_json(const json& j, const std::string& source) 
   if (const char* key = first_of(j, {"distortion", "model"})) {
     k.distortion = enum_field(j, key, source, distortion_from_string);
   }
+  if (j.contains("K_row_major")) check_row_major_k(j, k, source);
   if (j.contains("coeffs")) {
     const auto c = numbers(j, "coeffs", 5, source);
     std::copy(c.begin(), c.end(), k.coeffs.begin());

@@ -50,4 +50,14 @@ std::optional<std::size_t> select_target(const std::vector<Instance>& instances,
   return best;
 }
 
+std::string unplannable_note(const std::vector<Instance>& instances, const std::string& class_name) {
+  std::string note;
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const Instance& inst = instances[i];
+    if (inst.plannable() || (!class_name.empty() && inst.class_name != class_name)) continue;
+    note += "; " + inst.class_name + " " + std::to_string(i) + ": " + inst.mask_problem;
+  }
+  return note;
+}
+
 }  // namespace swoop

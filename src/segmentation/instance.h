@@ -39,4 +39,8 @@ double mask_iou(const cv::Mat& a, const cv::Mat& b);
 std::optional<std::size_t> select_target(const std::vector<Instance>& instances, const std::string& class_name,
                                          TargetPolicy policy);
 
+// Why the instances of `class_name` (any when empty) that cannot be planned on were left:
+// "; bottle 2: no object in the depth of its box (...)" per instance; empty when none was left.
+std::string unplannable_note(const std::vector<Instance>& instances, const std::string& class_name);
+
 }  // namespace swoop

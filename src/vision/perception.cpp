@@ -22,7 +22,8 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
   result.segment_ms = segment_time.elapsed_ms();
   if (!result.target) {
     result.reason = "no " + (config_.target.class_name.empty() ? "object" : config_.target.class_name) + " among " +
-                    std::to_string(result.instances.size()) + " instance(s)";
+                    std::to_string(result.instances.size()) + " instance(s)" +
+                    unplannable_note(result.instances, config_.target.class_name);
     return result;
   }
   const Stopwatch plan_time;

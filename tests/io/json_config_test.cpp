@@ -74,6 +74,48 @@ TEST(IntrinsicsJson, BadFilesGiveNamedErrors) {
             ErrorCode::invalid_config);
 }
 
+// YCB-Video's files name the depth scale "depth_png_scale" (units per metre): read silently, the depth would be
+// taken as millimetres. Every key must be one swoop knows.
+TEST(IntrinsicsJson, UnknownKeysAreRefusedWithTheKeyNamed) {
+  std::string message;
+  EXPECT_EQ(test::error_code_of(
+                [&] {
+                  intrinsics_from_json(nlohmann::json::parse(R"({"width": 640, "height": 480, "fx": 1066.778,
+                      "fy": 1067.487, "cx": 312.99, "cy": 241.31, "depth_png_scale": 10000})"),
+                                       "ycb.json");
+                },
+                &message),
+            ErrorCode::invalid_config);
+  EXPECT_NE(message.find("ycb.json: unknown key 'depth_png_scale'"), std::string::npos) << message;
+  EXPECT_EQ(test::error_code_of([] {
+              intrinsics_from_json(nlohmann::json::parse(R"({"width": 4, "height": 3, "fx": 1, "fy": 1, "cx": 2,
+                  "cy": 1.5, "note": 7})"),
+                                   "x");
+            }),
+            ErrorCode::invalid_config);  // a note is text
+}
+
+// 6-DoF GraspNet writes K row-major beside the named fields; alone it is read, beside them it must agree.
+TEST(IntrinsicsJson, RowMajorKIsReadAndCheckedAgainstTheNamedFields) {
+  const auto k = intrinsics_from_json(nlohmann::json::parse(R"({"width": 640, "height": 480,
+      "K_row_major": [600, 0, 320, 0, 601, 240, 0, 0, 1], "note": "from the npy"})"),
+                                      "k.json");
+  EXPECT_DOUBLE_EQ(k.fx_px, 600);
+  EXPECT_DOUBLE_EQ(k.fy_px, 601);
+  EXPECT_DOUBLE_EQ(k.cx_px, 320);
+  EXPECT_DOUBLE_EQ(k.cy_px, 240);
+  std::string message;
+  EXPECT_EQ(test::error_code_of(
+                [&] {
+                  intrinsics_from_json(nlohmann::json::parse(R"({"width": 640, "height": 480, "fx": 600, "fy": 601,
+                      "cx": 320, "cy": 240, "K_row_major": [600, 0, 240, 0, 601, 320, 0, 0, 1]})"),
+                                       "k.json");
+                },
+                &message),
+            ErrorCode::invalid_config);
+  EXPECT_NE(message.find("disagrees"), std::string::npos) << message;
+}
+
 TEST(PlannerConfigJson, DefaultsAreTheOriginalsAndRoundTrip) {
   const PlannerConfig defaults;
   EXPECT_DOUBLE_EQ(defaults.cloud.voxel_size_m, 0.01);

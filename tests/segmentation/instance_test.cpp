@@ -27,6 +27,18 @@ TEST(TargetSelection, EachPolicyPicksItsInstance) {
   EXPECT_FALSE(select_target({}, "", TargetPolicy::nearest));
 }
 
+TEST(TargetSelection, InstancesWithoutAMaskAreNeverChosenAndSaySo) {
+  std::vector<Instance> found = {make("bottle", 0.9f, 0.0, 0), make("bottle", 0.4f, 1.0, 5), make("cup", 0.8f, 0, 0)};
+  found[0].mask_problem = "no object in the depth of its box";
+  found[2].mask_problem = "its box's depth is mostly support";
+  EXPECT_EQ(select_target(found, "bottle", TargetPolicy::highest_score), 1u);
+  EXPECT_EQ(select_target(found, "", TargetPolicy::highest_score), 1u);
+  EXPECT_FALSE(select_target(found, "cup", TargetPolicy::highest_score));
+  EXPECT_EQ(unplannable_note(found, "cup"), "; cup 2: its box's depth is mostly support");
+  EXPECT_EQ(unplannable_note(found, ""),
+            "; bottle 0: no object in the depth of its box; cup 2: its box's depth is mostly support");
+}
+
 TEST(TargetSelection, NamesRoundTrip) {
   for (TargetPolicy p :
        {TargetPolicy::first, TargetPolicy::highest_score, TargetPolicy::nearest, TargetPolicy::largest}) {
