@@ -47,26 +47,23 @@ void require_colour(const cv::Mat& color, const cv::Mat& depth, const char* name
   }
 }
 
-// Detections in colour; each one's mask from the depth inside its box, the support found once per frame.
+// Detections in colour fused with the geometric clusters of the same frame; the support found once per frame.
 class YoloxBackend : public Segmenter {
  public:
-  YoloxBackend(const YoloxConfig& yolox, const GeometricSegmenterConfig& geometric, const DepthMaskConfig& masks)
-      : detector_(yolox), geometry_(geometric), masks_(masks) {}
+  YoloxBackend(const YoloxConfig& yolox, const GeometricSegmenterConfig& geometric, const FusionConfig& fusion)
+      : detector_(yolox), geometry_(geometric), fusion_(fusion) {}
   std::vector<Instance> segment(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics& k) override {
     require_colour(color, depth, "yolox");
     const GeometricSegmenter& geometry = geometry_(k);
     const FrameGeometry frame = geometry.analyse(depth);
-    std::vector<Instance> instances;
-    for (const Detection& d : detector_.detect(color)) {
-      instances.push_back(mask_from_depth(d, frame, geometry, masks_));
-    }
-    return instances;
+    return fuse_detections(detector_.detect(color), geometry.segment(frame), frame, geometry,
+                           DetectionSource::this_frame, fusion_);
   }
 
  private:
   YoloxDetector detector_;
   GeometryForCamera geometry_;
-  DepthMaskConfig masks_;
+  FusionConfig fusion_;
 };
 
 // A colour-only network; the instances' depths come from the depth image.
@@ -91,7 +88,7 @@ class ColourBackend : public Segmenter {
 std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
   if (config.kind == SegmenterKind::geometric) return std::make_unique<GeometricBackend>(config.geometric);
   if (config.kind == SegmenterKind::yolox) {
-    return std::make_unique<YoloxBackend>(config.yolox, config.geometric, config.depth_mask);
+    return std::make_unique<YoloxBackend>(config.yolox, config.geometric, config.fusion);
   }
   if (config.kind == SegmenterKind::yoloseg) {
     if (config.yoloseg.model_path.empty()) {

@@ -9,7 +9,7 @@
 #include "core/enum_names.h"
 #include "segmentation/geometric_segmenter.h"
 #include "segmentation/mask_rcnn_segmenter.h"
-#include "segmentation/depth_mask.h"
+#include "segmentation/detection_fusion.h"
 #include "segmentation/yolo_seg_segmenter.h"
 #include "segmentation/yolox_detector.h"
 
@@ -28,7 +28,7 @@ struct SegmenterConfig {
   MaskRcnnConfig maskrcnn;  // graph_path (and weights_path) required for maskrcnn
   YoloSegConfig yoloseg;    // model_path required for yoloseg
   YoloxConfig yolox;        // model_path defaults to yolox_nano/yolox_nano.onnx in default_model_dir()
-  DepthMaskConfig depth_mask;  // yolox: masks from depth; support planes and continuity as `geometric`
+  FusionConfig fusion;      // yolox: detections with the clusters; support planes and continuity as `geometric`
 };
 
 class Segmenter {

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/latest_slot.h"
 #include "vision/pose_history.h"
 
 namespace swoop {
@@ -90,31 +91,6 @@ class ReplyLog {
     }
   }
   std::ofstream out_;
-};
-
-// Holds the newest item only; a newer one replaces it unread.
-template <class T>
-class LatestSlot {
- public:
-  bool put(T item) {  // true when an unread item was replaced
-    std::lock_guard lock(mutex_);
-    const bool replaced = item_.has_value();
-    item_ = std::move(item);
-    ready_.notify_one();
-    return replaced;
-  }
-  std::optional<T> take(Milliseconds wait = Milliseconds(0)) {
-    std::unique_lock lock(mutex_);
-    ready_.wait_for(lock, wait, [&] { return item_.has_value(); });
-    std::optional<T> out = std::move(item_);
-    item_.reset();
-    return out;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable ready_;
-  std::optional<T> item_;
 };
 
 // The bridge thread adds poses, the planner reads them.

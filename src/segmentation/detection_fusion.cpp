@@ -1,0 +1,109 @@
+#include "segmentation/detection_fusion.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/statistics.h"
+
+namespace swoop {
+
+namespace {
+
+// The cluster holding the detection: most of the cluster's pixels in its box, at least min_share of the box.
+int holding_cluster(const Detection& d, const std::vector<Instance>& clusters, double min_share) {
+  int best = -1, best_pixels = 0;
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    const cv::Rect box = d.box_px & cv::Rect(0, 0, clusters[c].mask.cols, clusters[c].mask.rows);
+    const int pixels = cv::countNonZero(clusters[c].mask(box));
+    if (pixels > best_pixels) best = static_cast<int>(c), best_pixels = pixels;
+  }
+  return best_pixels >= min_share * d.box_px.area() ? best : -1;
+}
+
+// A cluster's pixels, each given to the detection whose box holds it, nearest box centre (in box sizes) first:
+// touching objects come apart along their boxes.
+std::vector<cv::Mat> split_by_boxes(const cv::Mat& cluster, const std::vector<const Detection*>& detections) {
+  std::vector<cv::Mat> parts(detections.size());
+  for (cv::Mat& p : parts) p = cv::Mat::zeros(cluster.size(), CV_8UC1);
+  const cv::Rect extent = cv::boundingRect(cluster);
+  for (int v = extent.y; v < extent.br().y; ++v) {
+    for (int u = extent.x; u < extent.br().x; ++u) {
+      if (!cluster.at<std::uint8_t>(v, u)) continue;
+      std::size_t nearest = 0;
+      double nearest_distance = 1e300;
+      for (std::size_t i = 0; i < detections.size(); ++i) {
+        const cv::Rect& b = detections[i]->box_px;
+        const double dx = (u - (b.x + b.width / 2.0)) / b.width, dy = (v - (b.y + b.height / 2.0)) / b.height;
+        const double distance = std::max(std::abs(dx), std::abs(dy));  // <= 0.5 inside the box
+        if (distance < nearest_distance) nearest = i, nearest_distance = distance;
+      }
+      parts[nearest].at<std::uint8_t>(v, u) = 255;
+    }
+  }
+  return parts;
+}
+
+Instance labelled(const Detection& d, cv::Mat mask, const cv::Mat& depth_m, int min_pixels) {
+  Instance inst;
+  inst.class_name = d.class_name;
+  inst.class_id = d.class_id;
+  inst.score = d.score;
+  inst.box_px = cv::boundingRect(mask);
+  std::vector<double> depths;
+  for (int v = inst.box_px.y; v < inst.box_px.br().y; ++v) {
+    for (int u = inst.box_px.x; u < inst.box_px.br().x; ++u) {
+      if (mask.at<std::uint8_t>(v, u) && depth_m.at<float>(v, u) > 0.0f) depths.push_back(depth_m.at<float>(v, u));
+    }
+  }
+  const int pixels = static_cast<int>(depths.size());
+  inst.median_depth_m = median(std::move(depths));
+  inst.mask = std::move(mask);
+  if (pixels < min_pixels) {
+    inst.mask_problem = "its share of the cluster it holds with other detections is " + std::to_string(pixels) +
+                        " pixels";
+  }
+  return inst;
+}
+
+// About the box's size: the cluster is the detected object, not it and what it touches. The box may be off
+// by much of its width (a box of an earlier frame, the drone moving), so its size is what is compared.
+bool sized_like(const Instance& cluster, const Detection& d, double max_area_ratio) {
+  return cluster.box_px.area() <= max_area_ratio * d.box_px.area();
+}
+
+}  // namespace
+
+std::vector<Instance> fuse_detections(const std::vector<Detection>& detections, const std::vector<Instance>& clusters,
+                                      const FrameGeometry& frame, const GeometricSegmenter& geometry,
+                                      DetectionSource source, const FusionConfig& config) {
+  std::vector<std::vector<const Detection*>> held(clusters.size());
+  std::vector<Instance> out;
+  for (const Detection& d : detections) {
+    const int c = holding_cluster(d, clusters, config.min_box_share);
+    if (c >= 0) {
+      held[static_cast<std::size_t>(c)].push_back(&d);
+    } else {
+      out.push_back(mask_from_depth(d, frame, geometry, config.depth_mask));  // no cluster: its own depth mask
+    }
+  }
+  std::vector<Instance> unexplained;
+  const int min_pixels = config.depth_mask.min_mask_pixels;
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    const std::vector<const Detection*>& ds = held[c];
+    if (ds.empty()) {
+      unexplained.push_back(clusters[c]);
+    } else if (ds.size() > 1) {
+      std::vector<cv::Mat> parts = split_by_boxes(clusters[c].mask, ds);
+      for (std::size_t i = 0; i < ds.size(); ++i) out.push_back(labelled(*ds[i], std::move(parts[i]), frame.depth_m, min_pixels));
+    } else if (source == DetectionSource::this_frame ||
+               !sized_like(clusters[c], *ds[0], config.max_cluster_to_box_area)) {
+      out.push_back(mask_from_depth(*ds[0], frame, geometry, config.depth_mask));  // exact box, or cut at it
+    } else {
+      out.push_back(labelled(*ds[0], clusters[c].mask.clone(), frame.depth_m, min_pixels));
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Instance& a, const Instance& b) { return a.score > b.score; });
+  out.insert(out.end(), std::make_move_iterator(unexplained.begin()), std::make_move_iterator(unexplained.end()));
+  return out;
+}
+
+}  // namespace swoop
