@@ -37,7 +37,7 @@ target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE 
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp
               segmentation/dnn_support.cpp segmentation/mask_rcnn_segmenter.cpp segmentation/yolo_seg_segmenter.cpp
-              segmentation/depth_components.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/detection_fusion.cpp segmentation/segmenter.cpp)
+              segmentation/depth_components.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/detection_fusion.cpp segmentation/detect_then_track.cpp segmentation/segmenter.cpp)
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core opencv_dnn PRIVATE opencv_imgproc)
 target_compile_definitions(swoop_segmentation PRIVATE SWOOP_DEFAULT_MODEL_DIR="${SWOOP_MODEL_DIR}")
 

@@ -30,6 +30,7 @@ swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transpor
 swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentation/geometric_segmenter_test.cpp
            segmentation/mask_rcnn_segmenter_test.cpp segmentation/yolo_seg_segmenter_test.cpp
            segmentation/yolox_detector_test.cpp segmentation/depth_mask_test.cpp segmentation/detection_fusion_test.cpp
+           segmentation/detect_then_track_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc onnx_proto protobuf::libprotobuf)
 # The tests build their own tiny ONNX models with Debian's ONNX protobuf definitions.
 target_compile_definitions(segmentation_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
@@ -41,7 +42,8 @@ add_dependencies(app_tests swoop)
 
 # The three processes (camera, vision, bridge) started for real and talking over loopback.
 swoop_test(system_tests SOURCES system/three_process_test.cpp
-           LIBS swoop_camera swoop_vision swoop_transport swoop_wire_proto)
+           LIBS swoop_camera swoop_vision swoop_transport swoop_wire_proto onnx_proto protobuf::libprotobuf)
+target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
 add_dependencies(system_tests swoop)
 swoop_test(vision_tests SOURCES vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp

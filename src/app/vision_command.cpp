@@ -19,8 +19,8 @@ struct VisionOptions {
   std::string pose_at_capture;
   std::string reply_csv, latency_csv;
   SegmenterOptions seg;
-  double max_frame_age_ms = 0.0, summary_every_s = 5.0, duration_s = 0.0;
-  bool age_from_receipt = false, verbose = false;
+  double max_frame_age_ms = 0.0, summary_every_s = 5.0, duration_s = 0.0, max_detection_age_ms = 0.0;
+  bool age_from_receipt = false, verbose = false, detect_then_track = false;
 };
 
 // The configuration file first, then what the command line overrides.
@@ -30,6 +30,9 @@ void apply_settings(const VisionOptions& o, VisionServerConfig& c) {
   SegmenterOptions seg = o.seg;
   if (seg.segmenter.empty()) seg.segmenter = kSegmenterNames.name(file.segmenter);
   c.perception.segmenter = seg.config(file.yolox);
+  c.perception.segmenter.detect_then_track = o.detect_then_track || file.detect_then_track;
+  c.perception.segmenter.max_detection_age_s =
+      o.max_detection_age_ms > 0.0 ? o.max_detection_age_ms / 1000.0 : file.max_detection_age_s;
   c.perception.target = file.target;
   if (!o.seg.target_class.empty()) c.perception.target.class_name = o.seg.target_class;
   if (!o.seg.target_policy.empty()) {
@@ -91,6 +94,10 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--config", o->config, "configuration JSON: planner sections and \"vision\" (config/default.json)");
   cmd->add_option("--intrinsics", o->intrinsics, "camera intrinsics for imagezmq frames (default: the D455)");
   add_segmenter_options(cmd, o->seg, "segmenter: geometric, yolox, maskrcnn or yoloseg (default: the config's)");
+  cmd->add_flag("--detect-then-track", o->detect_then_track,
+                "yolox: the detector on its own thread, every frame's clusters labelled from its newest detection");
+  cmd->add_option("--max-detection-age-ms", o->max_detection_age_ms,
+                  "detect-then-track: older detections label nothing (default: the config's)");
   cmd->add_option("--smoothing", o->smoothing, "robust, mean_of_last (the original's) or none");
   cmd->add_option("--pose-at-capture", o->pose_at_capture,
                   "interpolate (wait for the bridge's next pose) or extrapolate (plan at once; default: the config's)");

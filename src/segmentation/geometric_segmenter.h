@@ -94,4 +94,19 @@ class GeometricSegmenter {
   GeometricSegmenterConfig config_;
 };
 
+// The geometric segmenter of the frame's camera, made anew when the camera changes: its ray table belongs to
+// one camera.
+class GeometryForCamera {
+ public:
+  explicit GeometryForCamera(const GeometricSegmenterConfig& config) : config_(config) {}
+  const GeometricSegmenter& operator()(const CameraIntrinsics& k) {
+    if (!segmenter_ || !(segmenter_->rays().intrinsics() == k)) segmenter_.emplace(k, config_);
+    return *segmenter_;
+  }
+
+ private:
+  GeometricSegmenterConfig config_;
+  std::optional<GeometricSegmenter> segmenter_;
+};
+
 }  // namespace swoop

@@ -3,28 +3,12 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/stopwatch.h"
+#include "segmentation/detect_then_track.h"
 
 namespace swoop {
 
 namespace {
-
-// The geometric segmenter of the frame's camera: its ray table belongs to one camera.
-class GeometryForCamera {
- public:
-  explicit GeometryForCamera(const GeometricSegmenterConfig& config) : config_(config) {}
-  const GeometricSegmenter& operator()(const CameraIntrinsics& k) {
-    if (!segmenter_ || !(intrinsics_ == k)) {
-      segmenter_.emplace(k, config_);
-      intrinsics_ = k;
-    }
-    return *segmenter_;
-  }
-
- private:
-  GeometricSegmenterConfig config_;
-  CameraIntrinsics intrinsics_;
-  std::optional<GeometricSegmenter> segmenter_;
-};
 
 class GeometricBackend : public Segmenter {
  public:
@@ -56,14 +40,18 @@ class YoloxBackend : public Segmenter {
     require_colour(color, depth, "yolox");
     const GeometricSegmenter& geometry = geometry_(k);
     const FrameGeometry frame = geometry.analyse(depth);
-    return fuse_detections(detector_.detect(color), geometry.segment(frame), frame, geometry,
-                           DetectionSource::this_frame, fusion_);
+    const Stopwatch time;
+    const std::vector<Detection> detections = detector_.detect(color);
+    use_ = {time.elapsed_ms(), 0.0, ""};
+    return fuse_detections(detections, geometry.segment(frame), frame, geometry, DetectionSource::this_frame, fusion_);
   }
+  DetectionUse detection_use() const override { return use_; }
 
  private:
   YoloxDetector detector_;
   GeometryForCamera geometry_;
   FusionConfig fusion_;
+  DetectionUse use_;
 };
 
 // A colour-only network; the instances' depths come from the depth image.
@@ -86,6 +74,17 @@ class ColourBackend : public Segmenter {
 }  // namespace
 
 std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
+  if (config.detect_then_track) {
+    if (config.kind != SegmenterKind::yolox) {
+      throw Error(ErrorCode::invalid_config, "detect-then-track runs the yolox detector, not " +
+                                                 kSegmenterNames.name(config.kind));
+    }
+    if (!(config.max_detection_age_s > 0.0)) {
+      throw Error(ErrorCode::invalid_config, "detect-then-track needs a positive max_detection_age_s");
+    }
+    return std::make_unique<DetectThenTrack>(config.yolox, config.geometric, config.fusion,
+                                             config.max_detection_age_s);
+  }
   if (config.kind == SegmenterKind::geometric) return std::make_unique<GeometricBackend>(config.geometric);
   if (config.kind == SegmenterKind::yolox) {
     return std::make_unique<YoloxBackend>(config.yolox, config.geometric, config.fusion);

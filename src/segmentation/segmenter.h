@@ -29,6 +29,16 @@ struct SegmenterConfig {
   YoloSegConfig yoloseg;    // model_path required for yoloseg
   YoloxConfig yolox;        // model_path defaults to yolox_nano/yolox_nano.onnx in default_model_dir()
   FusionConfig fusion;      // yolox: detections with the clusters; support planes and continuity as `geometric`
+  // yolox: the detector on its own thread, each frame labelled from the newest detection (see detect_then_track.h)
+  bool detect_then_track = false;
+  double max_detection_age_s = 0.5;
+};
+
+// Which detection labelled the last frame, for backends that detect on other frames than they segment.
+struct DetectionUse {
+  double detect_ms = -1.0;  // the detector's own time on its frame; -1: no detection used
+  double age_ms = -1.0;     // from that frame to this one
+  std::string note;         // why none was used ("no detection yet", "newest detection 812 ms old"); else empty
 };
 
 class Segmenter {
@@ -38,9 +48,12 @@ class Segmenter {
   // Throws swoop::Error for images the backend cannot take. Not thread-safe.
   virtual std::vector<Instance> segment(const cv::Mat& color_bgr, const cv::Mat& depth,
                                         const CameraIntrinsics& intrinsics) = 0;
+  // After segment(); a backend that detects on the frame it segments says detect_ms of that frame, age 0.
+  virtual DetectionUse detection_use() const { return {}; }
 };
 
-// Throws swoop::Error (invalid_argument: maskrcnn without a graph; the backend's own load errors).
+// Throws swoop::Error (invalid_argument: maskrcnn without a graph; invalid_config: detect-then-track for another
+// backend than yolox, or a non-positive detection age; the backend's own load errors).
 std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config);
 
 }  // namespace swoop

@@ -12,6 +12,15 @@ namespace {
 
 double ms_between(std::int64_t from_ns, std::int64_t to_ns) { return static_cast<double>(to_ns - from_ns) * 1e-6; }
 
+StageSummary summarise(const std::vector<double>& values) {
+  return {quantile(values, 0.5), quantile(values, 0.95), quantile(values, 1.0)};
+}
+
+void print_row(std::ostream& text, const char* name, const StageSummary& s) {
+  text << "  " << std::left << std::setw(8) << name << std::right << std::setw(9) << s.p50_ms << std::setw(9)
+       << s.p95_ms << std::setw(9) << s.max_ms << "\n";
+}
+
 }  // namespace
 
 const char* to_string(LatencyStage stage) {
@@ -32,16 +41,20 @@ LatencyLog::LatencyLog(const std::string& csv_path) {
   if (!csv_) throw Error(ErrorCode::unreadable_file, csv_path + ": cannot write");
   csv_ << "sequence,captured_ns,sent_ns,received_ns,decoded_ns,picked_ns,segmented_ns,planned_ns,replied_ns";
   for (std::size_t s = 0; s < kLatencyStages; ++s) csv_ << "," << to_string(static_cast<LatencyStage>(s)) << "_ms";
-  csv_ << "\n";
+  csv_ << ",detect_ms,detection_age_ms\n";
 }
 
 void LatencyLog::add(const FrameTimeline& f) {
   frames_.push_back(f.stage_ms());
+  if (f.detect_ms >= 0.0) {
+    detect_ms_.push_back(f.detect_ms);
+    detection_age_ms_.push_back(f.detection_age_ms);
+  }
   if (!csv_.is_open()) return;
   csv_ << f.sequence << "," << f.captured_ns << "," << f.sent_ns << "," << f.received_ns << "," << f.decoded_ns << ","
        << f.picked_ns << "," << f.segmented_ns << "," << f.planned_ns << "," << f.replied_ns;
   for (double ms : frames_.back()) csv_ << "," << ms;
-  csv_ << "\n";
+  csv_ << "," << f.detect_ms << "," << f.detection_age_ms << "\n";
   csv_.flush();
 }
 
@@ -50,19 +63,24 @@ std::array<StageSummary, kLatencyStages> LatencyLog::summary() const {
   for (std::size_t s = 0; s < kLatencyStages; ++s) {
     std::vector<double> values;
     for (const auto& frame : frames_) values.push_back(frame[s]);
-    out[s] = {quantile(values, 0.5), quantile(values, 0.95), quantile(values, 1.0)};
+    out[s] = summarise(values);
   }
   return out;
 }
+
+StageSummary LatencyLog::detector_summary() const { return summarise(detect_ms_); }
+StageSummary LatencyLog::detection_age_summary() const { return summarise(detection_age_ms_); }
 
 std::string LatencyLog::summary_text() const {
   std::ostringstream text;
   text << "latency over " << frames_.size() << " planned frame(s), ms (p50 / p95 / max):\n"
        << std::fixed << std::setprecision(2);
   const auto stages = summary();
-  for (std::size_t s = 0; s < kLatencyStages; ++s) {
-    text << "  " << std::left << std::setw(8) << to_string(static_cast<LatencyStage>(s)) << std::right << std::setw(9)
-         << stages[s].p50_ms << std::setw(9) << stages[s].p95_ms << std::setw(9) << stages[s].max_ms << "\n";
+  for (std::size_t s = 0; s < kLatencyStages; ++s) print_row(text, to_string(static_cast<LatencyStage>(s)), stages[s]);
+  if (!detect_ms_.empty()) {
+    text << "  the detection each frame used, over " << detect_ms_.size() << " frame(s):\n";
+    print_row(text, "detector", detector_summary());
+    print_row(text, "det. age", detection_age_summary());
   }
   return text.str();
 }

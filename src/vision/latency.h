@@ -23,6 +23,9 @@ struct FrameTimeline {
   std::uint64_t sequence = 0;
   std::int64_t captured_ns = 0, sent_ns = 0, received_ns = 0, decoded_ns = 0, picked_ns = 0, segmented_ns = 0,
                planned_ns = 0, replied_ns = 0;
+  // The detection that labelled the frame: the detector's own time on its frame, and its age here (from that
+  // frame to this one; 0 when detected on this frame). -1: no detection.
+  double detect_ms = -1.0, detection_age_ms = -1.0;
   std::array<double, kLatencyStages> stage_ms() const;
 };
 
@@ -38,11 +41,15 @@ class LatencyLog {
   void add(const FrameTimeline& frame);
   std::size_t size() const { return frames_.size(); }
   std::array<StageSummary, kLatencyStages> summary() const;
-  // "frames 25: encode p50 4.1 p95 5.0 max 6.2 ms | ..." on one line per stage.
+  // Over the frames a detection labelled; zeros when none was.
+  StageSummary detector_summary() const;
+  StageSummary detection_age_summary() const;
+  // One line per stage, "  encode   4.10  5.00  6.20", then the detector's and the detection age's when any.
   std::string summary_text() const;
 
  private:
   std::vector<std::array<double, kLatencyStages>> frames_;
+  std::vector<double> detect_ms_, detection_age_ms_;
   std::ofstream csv_;
 };
 

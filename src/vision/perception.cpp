@@ -18,12 +18,14 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
   FramePerception result;
   const Stopwatch segment_time;
   result.instances = segmenter_->segment(color, depth, intrinsics);
+  result.detection = segmenter_->detection_use();
   result.target = select_target(result.instances, config_.target.class_name, config_.target.policy);
   result.segment_ms = segment_time.elapsed_ms();
   if (!result.target) {
     result.reason = "no " + (config_.target.class_name.empty() ? "object" : config_.target.class_name) + " among " +
                     std::to_string(result.instances.size()) + " instance(s)" +
-                    unplannable_note(result.instances, config_.target.class_name);
+                    unplannable_note(result.instances, config_.target.class_name) +
+                    (result.detection.note.empty() ? "" : "; " + result.detection.note);
     return result;
   }
   const Stopwatch plan_time;

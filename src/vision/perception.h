@@ -28,6 +28,7 @@ struct FramePerception {
   std::string reason;  // why there is no usable plan; empty when there is
   double segment_ms = 0.0;
   double plan_ms = 0.0;
+  DetectionUse detection;  // which detection labelled the frame (detecting backends)
   bool usable() const { return reason.empty(); }
   const Instance* target_instance() const { return target ? &instances[*target] : nullptr; }
 };

@@ -47,11 +47,19 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   const json& j = file["vision"];
   const std::string where = source + ": vision";
   reject_unknown(
-      j, {"segmenter", "target_class", "target_policy", "max_frame_age_s", "pose_at_capture", "smoothing", "yolox"},
+      j,
+      {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy", "max_frame_age_s",
+       "pose_at_capture", "smoothing", "yolox"},
       where);
   if (j.contains("segmenter")) {
     v.segmenter = enum_field(j, "segmenter", where, [](const std::string& t) { return kSegmenterNames.parse(t); });
   }
+  if (j.contains("detect_then_track")) {
+    if (!j["detect_then_track"].is_boolean()) fail(where, "'detect_then_track' must be true or false");
+    v.detect_then_track = j["detect_then_track"].get<bool>();
+  }
+  if (j.contains("max_detection_age_s")) v.max_detection_age_s = number(j, "max_detection_age_s", where);
+  if (!(v.max_detection_age_s > 0.0)) fail(where, "max_detection_age_s must be positive");
   if (j.contains("target_class")) v.target.class_name = text(j, "target_class", where);
   if (j.contains("target_policy")) v.target.policy = enum_field(j, "target_policy", where, target_policy_from_string);
   if (j.contains("max_frame_age_s")) v.max_frame_age_s = number(j, "max_frame_age_s", where);
@@ -72,6 +80,8 @@ VisionSettings load_vision_settings(const std::string& path) {
 json to_json(const VisionSettings& v) {
   const SmoothingConfig& s = v.smoothing;
   return {{"segmenter", kSegmenterNames.name(v.segmenter)},
+          {"detect_then_track", v.detect_then_track},
+          {"max_detection_age_s", v.max_detection_age_s},
           {"target_class", v.target.class_name},
           {"target_policy", to_string(v.target.policy)},
           {"max_frame_age_s", v.max_frame_age_s},

@@ -225,6 +225,8 @@ struct VisionServer::State {
     // The pose matters beyond the last transform: the round-section fit takes the vertical from it.
     const FramePerception result = perception.run(f.frame.color_bgr, f.frame.depth, f.frame.intrinsics, *pose);
     p.timeline.segmented_ns = p.timeline.picked_ns + static_cast<std::int64_t>(result.segment_ms * 1e6);
+    p.timeline.detect_ms = result.detection.detect_ms;
+    p.timeline.detection_age_ms = result.detection.age_ms;
     p.timeline.planned_ns = now_ns();
     if (!result.usable()) {
       p.reason = result.reason;

@@ -68,4 +68,13 @@ inline void write_tiny_yolox(const std::string& path, int size, const std::vecto
   model.SerializeToOstream(&out);
 }
 
+// A 64 px model that always sees a bottle at `box_px` of a 640-px-wide frame (scale 0.1, the letterbox in the
+// top-left corner): one stride-32 row whose offsets and sizes, in cells, put it there.
+inline void write_tiny_yolox_seeing(const std::string& path, double x, double y, double width, double height) {
+  const auto cells = [](double frame_px) { return static_cast<float>(frame_px * 0.1 / 32.0); };
+  write_tiny_yolox(path, 64,
+                   {{32, 0, 0, cells(x + width / 2.0), cells(y + height / 2.0), cells(width), cells(height), 0.9f, 39,
+                     0.95f}});
+}
+
 }  // namespace swoop::test

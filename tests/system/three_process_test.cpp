@@ -8,6 +8,7 @@
 #include "support/csv.h"
 #include "support/process.h"
 #include "support/test_data.h"
+#include "support/tiny_yolox.h"
 #include "transport/frame_recording.h"
 #include "vision/perception.h"
 
@@ -134,6 +135,33 @@ TEST(ThreeProcesses, ExtrapolatedPosesOnAMovingDrone) {
     EXPECT_GE(p.position_m.y(), -0.5 - 0.01);  // at most 100 ms of extrapolation past the path's end points
     EXPECT_LE(p.position_m.y(), 0.5 + 0.01);
   }
+}
+
+// Detect-then-track in the real vision server: a (tiny) YOLOX detector on its own thread names the synthetic
+// bottle, every reply to the bridge carries the class as its label, and the summary shows the detector.
+TEST(ThreeProcesses, DetectThenTrackNamesTheTargetInTheReplies) {
+  const System sys("system_detect_then_track");
+  const std::string model = (sys.dir / "tiny_yolox.onnx").string();
+  const SourceFrame frame = load_frame_source("synthetic").front();
+  const cv::Rect bottle = Perception(PerceptionConfig{})
+                              .run(frame.color_bgr, frame.depth, frame.intrinsics, DronePose{})
+                              .target_instance()
+                              ->box_px;
+  test::write_tiny_yolox_seeing(model, bottle.x, bottle.y, bottle.width, bottle.height);
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--segment", "yolox", "--yolox-model", model, "--yolox-input", "64",
+                                           "--detect-then-track", "--target-class", "bottle"});
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log() << camera->log();
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  for (const CsvRow& r : sys.rows("replies.csv")) {
+    if (r.at("kind") == "target") {
+      EXPECT_EQ(r.at("label"), "bottle");
+    }
+  }
+  EXPECT_NE(vision->log().find("detector"), std::string::npos) << vision->log();
+  EXPECT_NE(vision->log().find("det. age"), std::string::npos) << vision->log();
 }
 
 TEST(ThreeProcesses, RealFramesFromTheDataFolder) {
