@@ -32,6 +32,8 @@ struct BenchOptions {
   bool all_masked = false;
   bool codecs = false;
   bool transport = false;
+  bool segmenters = false;
+  SegmenterModels models;
 };
 
 struct Comparison {
@@ -147,8 +149,9 @@ nlohmann::json to_json(const std::vector<Comparison>& rows) {
 }
 
 void run_bench(const BenchOptions& o) {
-  reference::use_single_thread();
   const std::string data_dir = o.data_dir.empty() ? default_data_dir() : o.data_dir;
+  if (o.segmenters) return run_segmenter_bench(data_dir, o.repeat, o.models, o.json_path);
+  reference::use_single_thread();
   if (o.codecs) return run_codec_bench(data_dir, o.repeat, o.json_path);
   if (o.transport) return run_transport_bench(data_dir, o.repeat, o.json_path);
   std::vector<RealFrameFiles> frames = real_masked_frames(data_dir);
@@ -220,6 +223,13 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--repeat", options->repeat, "runs per frame")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_flag("--all-masked", options->all_masked, "every masked frame, not only the 6-DoF GraspNet ones");
   cmd->add_flag("--codecs", options->codecs, "the codec table (ratio, encode and decode time) instead");
+  cmd->add_flag("--segmenters", options->segmenters,
+                "ms per frame of each segmentation backend on the real colour frames (YOLOX at 320 and 416 when its "
+                "model is found; Mask R-CNN and YOLOv5-seg when their files are given), instead");
+  cmd->add_option("--yolox-model", options->models.yolox, "--segmenters: the YOLOX model (default: YOLOX-Nano's)");
+  cmd->add_option("--maskrcnn-graph", options->models.maskrcnn_graph, "--segmenters: Mask R-CNN's text graph");
+  cmd->add_option("--maskrcnn-weights", options->models.maskrcnn_weights, "--segmenters: its frozen graph");
+  cmd->add_option("--yoloseg-model", options->models.yoloseg, "--segmenters: a YOLOv5-seg ONNX export (640 px)");
   cmd->add_flag("--transport", options->transport,
                 "per-pair encode + transit + decode over loopback, native protocol vs the imagezmq way, instead");
   cmd->callback([options, &exit_code] { exit_code = run_reporting_errors("bench", [&] { run_bench(*options); }); });

@@ -36,6 +36,13 @@ inline void append(std::vector<double>& to, const std::vector<double>& from) {
   to.insert(to.end(), from.begin(), from.end());
 }
 
+// Model files for the segmenter bench; an empty path leaves that backend out (YOLOX: the default model's).
+struct SegmenterModels {
+  std::string yolox, maskrcnn_graph, maskrcnn_weights, yoloseg;
+};
+
+void run_segmenter_bench(const std::string& data_dir, int repeat, const SegmenterModels& models,
+                         const std::string& json_path);
 void run_codec_bench(const std::string& data_dir, int repeat, const std::string& json_path);
 void run_transport_bench(const std::string& data_dir, int repeat, const std::string& json_path);
 

@@ -1,5 +1,6 @@
 #include "segmentation/detection_fusion.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "core/statistics.h"
@@ -42,6 +43,24 @@ std::vector<cv::Mat> split_by_boxes(const cv::Mat& cluster, const std::vector<co
   return parts;
 }
 
+// Detections of one object under two classes (a "bottle" and a "cup" on one cylinder: NMS is per class) have
+// boxes that mostly overlap; each detection's leader is the first (highest score) whose box it overlaps so.
+std::vector<std::size_t> same_object_leaders(const std::vector<const Detection*>& ds, double min_iou) {
+  std::vector<std::size_t> leader(ds.size());
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    leader[i] = i;
+    for (std::size_t j = 0; j < i; ++j) {
+      const cv::Rect &a = ds[i]->box_px, &b = ds[j]->box_px;
+      const double iou = static_cast<double>((a & b).area()) / (a.area() + b.area() - (a & b).area());
+      if (leader[j] == j && iou > min_iou) {
+        leader[i] = j;
+        break;
+      }
+    }
+  }
+  return leader;
+}
+
 Instance labelled(const Detection& d, cv::Mat mask, const cv::Mat& depth_m, int min_pixels) {
   Instance inst;
   inst.class_name = d.class_name;
@@ -72,9 +91,13 @@ bool sized_like(const Instance& cluster, const Detection& d, double max_area_rat
 
 }  // namespace
 
-std::vector<Instance> fuse_detections(const std::vector<Detection>& detections, const std::vector<Instance>& clusters,
+std::vector<Instance> fuse_detections(const std::vector<Detection>& detections_in, const std::vector<Instance>& clusters,
                                       const FrameGeometry& frame, const GeometricSegmenter& geometry,
                                       DetectionSource source, const FusionConfig& config) {
+  // Highest score first, so that each cluster's detections are in that order and leaders come first.
+  std::vector<Detection> detections = detections_in;
+  std::stable_sort(detections.begin(), detections.end(),
+                   [](const Detection& a, const Detection& b) { return a.score > b.score; });
   std::vector<std::vector<const Detection*>> held(clusters.size());
   std::vector<Instance> out;
   for (const Detection& d : detections) {
@@ -92,8 +115,16 @@ std::vector<Instance> fuse_detections(const std::vector<Detection>& detections, 
     if (ds.empty()) {
       unexplained.push_back(clusters[c]);
     } else if (ds.size() > 1) {
-      std::vector<cv::Mat> parts = split_by_boxes(clusters[c].mask, ds);
-      for (std::size_t i = 0; i < ds.size(); ++i) out.push_back(labelled(*ds[i], std::move(parts[i]), frame.depth_m, min_pixels));
+      const std::vector<std::size_t> leader = same_object_leaders(ds, config.same_object_box_iou);
+      std::vector<const Detection*> objects;
+      for (std::size_t i = 0; i < ds.size(); ++i) {
+        if (leader[i] == i) objects.push_back(ds[i]);
+      }
+      const std::vector<cv::Mat> parts = split_by_boxes(clusters[c].mask, objects);
+      for (std::size_t i = 0; i < ds.size(); ++i) {
+        const auto part = std::find(objects.begin(), objects.end(), ds[leader[i]]) - objects.begin();
+        out.push_back(labelled(*ds[i], parts[static_cast<std::size_t>(part)].clone(), frame.depth_m, min_pixels));
+      }
     } else if (source == DetectionSource::this_frame ||
                !sized_like(clusters[c], *ds[0], config.max_cluster_to_box_area)) {
       out.push_back(mask_from_depth(*ds[0], frame, geometry, config.depth_mask));  // exact box, or cut at it

@@ -2,7 +2,7 @@
 // Detections (class, box) and the geometric segmenter's clusters (pixel-exact,
 // class-agnostic) of one frame, made one list of instances: each cluster
 // labelled by the detection it holds, a cluster holding several detections
-// (touching objects) split between them, a detection without a cluster masked
+// (touching objects) split between them (unless they are one object under two classes), a detection without a cluster masked
 // from the depth in its box, and the clusters no detection explains kept with
 // their size labels.
 
@@ -25,6 +25,9 @@ struct FusionConfig {
   // An earlier frame's detection labels the cluster it holds when the cluster's box is at most this many times
   // the detection's box; a larger cluster is the object joined to what it touches: masked from depth, cut at the box.
   double max_cluster_to_box_area = 2.0;
+  // Two detections in one cluster whose boxes overlap more than this are one object under two classes (NMS is per
+  // class): they share its mask instead of splitting it.
+  double same_object_box_iou = 0.5;
   DepthMaskConfig depth_mask;
 };
 

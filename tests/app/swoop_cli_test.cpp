@@ -307,5 +307,23 @@ TEST(SwoopBench, PrintsRatiosAndWritesJson) {
   EXPECT_EQ(bench["contacts_per_cloud"].size(), 7u);
 }
 
+TEST(SwoopBench, SegmentersSideBySideOnTheRealFrames) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  const fs::path dir = test::temp_dir("cli_bench_segmenters");
+  const CliRun run = swoop("bench --segmenters --repeat 1 --json " + (dir / "segmenters.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto backends = nlohmann::json::parse(slurp(dir / "segmenters.json"))["backends"];
+  ASSERT_GE(backends.size(), 1u);
+  EXPECT_EQ(backends[0]["backend"], "geometric");
+  for (const auto& b : backends) {
+    EXPECT_GT(b["median_ms"].get<double>(), 0.0) << b["backend"];
+    EXPECT_EQ(b["best_iou_per_masked_frame"].size(), 6u) << b["backend"];  // five GraspNet frames, the milk carton
+  }
+  const std::string model = std::string(SWOOP_SOURCE_DIR) + "/../shared/models/yolox_nano/yolox_nano.onnx";
+  if (fs::exists(model)) {
+    EXPECT_EQ(backends.size(), 3u) << run.out;  // geometric, yolox 320, yolox 416
+  }
+}
+
 }  // namespace
 }  // namespace swoop

@@ -61,6 +61,18 @@ TEST(DetectionFusion, AClusterHoldingTwoDetectionsIsSplitBetweenThem) {
   }
 }
 
+// Per-class NMS keeps a "bottle" and a "cup" on one cylinder: one object under two names, both given its mask.
+TEST(DetectionFusion, OneObjectUnderTwoClassesIsNotSplit) {
+  Scene scene;
+  scene.objects.push_back(make_bottle({0, 0}, 0.0));
+  const Fused f = fuse_scene(scene, {{0, "bottle"}, {0, "cup"}}, DetectionSource::earlier_frame);
+  const Instance* bottle = named(f.fused, "bottle");
+  const Instance* cup = named(f.fused, "cup");
+  ASSERT_TRUE(bottle && cup);
+  EXPECT_GT(mask_iou(bottle->mask, f.frame.instance_mask(0)), 0.85);
+  EXPECT_GT(mask_iou(cup->mask, f.frame.instance_mask(0)), 0.85);
+}
+
 // Detect-then-track: boxes from a frame before, 12 px off, still label the right clusters, pixel-exact.
 TEST(DetectionFusion, BoxesOfAnEarlierFrameLabelThisFramesClusters) {
   Scene scene;
