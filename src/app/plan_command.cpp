@@ -84,8 +84,8 @@ std::vector<Instance> run_segmenter(const PlanOptions& o, const CameraIntrinsics
   return make_segmenter(config)->segment(color, depth, intrinsics);
 }
 
-// The target's mask from the chosen segmenter, and a report of every instance it found.
-cv::Mat segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
+// The target among the chosen segmenter's instances, and a report of every instance it found.
+const Instance& segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
                        const cv::Mat& color, std::vector<Instance>& instances, nlohmann::json& report) {
   instances = run_segmenter(o, intrinsics, depth, color);
   const std::string policy = o.seg.target_policy.empty() ? "highest_score" : o.seg.target_policy;
@@ -101,7 +101,7 @@ cv::Mat segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics,
                           (o.seg.target_class.empty() ? "" : " of class '" + o.seg.target_class + "'");
   report = to_json(instances, *target, why, mask_files);
   report["backend"] = o.seg.segmenter;
-  return instances[*target].mask;
+  return instances[*target];
 }
 
 void run_plan(const PlanOptions& o) {
@@ -126,9 +126,15 @@ void run_plan(const PlanOptions& o) {
     }
     depth = read_depth_image(o.depth);
     if (!o.color.empty()) color = read_color_image(o.color);
-    mask =
-        o.mask.empty() ? segment_target(o, intrinsics, depth, color, instances, segmentation) : read_mask_image(o.mask);
-    plan = planner.plan(depth, mask, color, pose);
+    std::optional<Eigen::Vector3d> support_up;
+    if (o.mask.empty()) {
+      const Instance& target = segment_target(o, intrinsics, depth, color, instances, segmentation);
+      mask = target.mask;
+      support_up = target.support_up_camera;
+    } else {
+      mask = read_mask_image(o.mask);
+    }
+    plan = planner.plan(depth, mask, color, pose, support_up);
   }
 
   nlohmann::json result = to_json(plan);

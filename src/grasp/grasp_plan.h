@@ -21,6 +21,11 @@ enum class PlanStatus {
 
 std::string to_string(PlanStatus status);
 
+// Where the round-section fit took "up" from.
+enum class UpSource { pose, support_plane };
+inline constexpr EnumNames<UpSource, 2> kUpSourceNames{
+    {{{UpSource::pose, "pose"}, {UpSource::support_plane, "support_plane"}}}, "up source"};
+
 struct StageTimings {
   double deproject_ms = 0.0;
   double voxel_ms = 0.0;
@@ -61,6 +66,8 @@ struct GraspPlan {
   Position<WorldFrame> visible_centroid_world;
   std::optional<RoundSectionFit> round_section_camera;
   std::optional<Position<WorldFrame>> round_section_world;
+  UpSource up_source = UpSource::pose;
+  double up_disagreement_deg = -1.0;  // between the pose's up and the support plane's normal; -1: no plane given
 
   PrincipalAxes visible_axes;  // of the filtered visible cloud (camera frame)
   PrincipalAxes fused_axes;    // of the cloud fused with its half-turn copy (camera frame)

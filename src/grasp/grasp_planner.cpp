@@ -45,21 +45,24 @@ GraspPlanner::GraspPlanner(const PlannerConfig& config, const CameraIntrinsics& 
       T_body_camera_(swoop::body_from_camera(config.mounting)) {}
 
 GraspPlan GraspPlanner::plan(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr,
-                             const DronePose& pose) const {
+                             const DronePose& pose, const std::optional<Eigen::Vector3d>& support_up_camera) const {
   Stopwatch total;
-  GraspPlan plan = plan_filtered(run_cloud_stage(builder_, depth, mask, color_bgr, config_.cloud), pose);
+  GraspPlan plan =
+      plan_filtered(run_cloud_stage(builder_, depth, mask, color_bgr, config_.cloud), pose, support_up_camera);
   plan.timings.total_ms = total.elapsed_ms();
   return plan;
 }
 
-GraspPlan GraspPlanner::plan(PointCloud cloud_camera, const DronePose& pose) const {
+GraspPlan GraspPlanner::plan(PointCloud cloud_camera, const DronePose& pose,
+                             const std::optional<Eigen::Vector3d>& support_up_camera) const {
   Stopwatch total;
-  GraspPlan plan = plan_filtered(filter_cloud(std::move(cloud_camera), config_.cloud), pose);
+  GraspPlan plan = plan_filtered(filter_cloud(std::move(cloud_camera), config_.cloud), pose, support_up_camera);
   plan.timings.total_ms = total.elapsed_ms();
   return plan;
 }
 
-GraspPlan GraspPlanner::plan_filtered(CloudStageResult stage, const DronePose& pose) const {
+GraspPlan GraspPlanner::plan_filtered(CloudStageResult stage, const DronePose& pose,
+                                      const std::optional<Eigen::Vector3d>& support_up_camera) const {
   GraspPlan plan;
   plan.counts = {stage.points_masked, stage.points_after_voxel, stage.points_after_radius, 0, 0};
   plan.timings.deproject_ms = stage.deproject_ms;
@@ -70,7 +73,7 @@ GraspPlan GraspPlanner::plan_filtered(CloudStageResult stage, const DronePose& p
   plan.visible_axes = stage.axes;
 
   const T_world_camera world_from_camera = world_from_body(pose, config_.pose_convention) * T_body_camera_;
-  estimate_centre(plan, world_from_camera);
+  estimate_centre(plan, world_from_camera, support_up_camera);
 
   const GraspConfig& g = config_.grasp;
   if (plan.object_cloud.size() < g.min_points) {
@@ -89,11 +92,21 @@ GraspPlan GraspPlanner::plan_filtered(CloudStageResult stage, const DronePose& p
   return plan;
 }
 
-void GraspPlanner::estimate_centre(GraspPlan& plan, const T_world_camera& world_from_camera) const {
+void GraspPlanner::estimate_centre(GraspPlan& plan, const T_world_camera& world_from_camera,
+                                   const std::optional<Eigen::Vector3d>& support_up_camera) const {
   const Position<CameraFrame> centroid{plan.visible_axes.centroid_m};
   plan.visible_centroid_world = world_from_camera * centroid;
-  // Standing objects: their axis is the world's vertical, seen from the camera.
-  const Eigen::Vector3d up_camera = world_from_camera.inverse().rotate(Eigen::Vector3d::UnitZ());
+  // Standing objects: their axis is the vertical, seen from the camera: the pose's, or the support's normal when
+  // the two disagree (the frame is the better witness of where the object stands).
+  Eigen::Vector3d up_camera = world_from_camera.inverse().rotate(Eigen::Vector3d::UnitZ());
+  if (support_up_camera) {
+    plan.up_disagreement_deg =
+        radians_to_degrees(std::acos(std::clamp(up_camera.dot(support_up_camera->normalized()), -1.0, 1.0)));
+    if (plan.up_disagreement_deg > config_.grasp.max_up_disagreement_deg) {
+      up_camera = support_up_camera->normalized();
+      plan.up_source = UpSource::support_plane;
+    }
+  }
   plan.round_section_camera = fit_round_section(plan.object_cloud, up_camera);
   if (plan.round_section_camera) {
     plan.round_section_world = world_from_camera * Position<CameraFrame>{plan.round_section_camera->centre_m};

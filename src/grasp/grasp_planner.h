@@ -18,6 +18,9 @@ struct GraspConfig {
   double min_minor_extent_m = 0.002;    // thinner than this across the largest axis: degenerate
   ContactMethod contact_method = ContactMethod::across_line_of_sight;
   TargetEstimator target_estimator = TargetEstimator::round_section;  // which centre goes to the bridge
+  // The round-section fit's "up": the drone pose's, unless the frame's support plane (when found) is tilted
+  // from it by more than this: a camera not on the drone (top-down, on an arm) or a pose that is off.
+  double max_up_disagreement_deg = 5.0;
 };
 
 struct PlannerConfig {
@@ -32,18 +35,23 @@ class GraspPlanner {
   // Throws std::invalid_argument / swoop::Error for invalid intrinsics or parameters.
   GraspPlanner(const PlannerConfig& config, const CameraIntrinsics& intrinsics);
 
-  // Throws swoop::Error for bad frames (size_mismatch, empty_mask, no_valid_depth, ...).
-  GraspPlan plan(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr, const DronePose& pose) const;
+  // Throws swoop::Error for bad frames (size_mismatch, empty_mask, no_valid_depth, ...). support_up_camera: the
+  // normal of the plane the object stands on (unit, camera frame), when the segmenter found it.
+  GraspPlan plan(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr, const DronePose& pose,
+                 const std::optional<Eigen::Vector3d>& support_up_camera = std::nullopt) const;
   // An object cloud in the camera frame, already segmented (not yet filtered).
-  GraspPlan plan(PointCloud cloud_camera, const DronePose& pose) const;
+  GraspPlan plan(PointCloud cloud_camera, const DronePose& pose,
+                 const std::optional<Eigen::Vector3d>& support_up_camera = std::nullopt) const;
 
   const PlannerConfig& config() const { return config_; }
   const CameraIntrinsics& intrinsics() const { return builder_.intrinsics(); }
   const T_body_camera& body_from_camera() const { return T_body_camera_; }
 
  private:
-  GraspPlan plan_filtered(CloudStageResult stage, const DronePose& pose) const;
-  void estimate_centre(GraspPlan& plan, const T_world_camera& world_from_camera) const;
+  GraspPlan plan_filtered(CloudStageResult stage, const DronePose& pose,
+                          const std::optional<Eigen::Vector3d>& support_up_camera) const;
+  void estimate_centre(GraspPlan& plan, const T_world_camera& world_from_camera,
+                       const std::optional<Eigen::Vector3d>& support_up_camera) const;
   void plan_contacts(GraspPlan& plan, const T_world_camera& world_from_camera) const;
 
   PlannerConfig config_;

@@ -36,7 +36,7 @@ void read_cloud_section(const json& j, CloudStageConfig& c, const std::string& w
 void read_grasp_section(const json& j, GraspConfig& g, const std::string& where) {
   reject_unknown(j,
                  {"slab_thickness_m", "gripper_max_opening_m", "min_points", "min_minor_extent_m", "contact_method",
-                  "target_estimator"},
+                  "target_estimator", "max_up_disagreement_deg"},
                  where);
   if (j.contains("slab_thickness_m")) g.slab_thickness_m = number(j, "slab_thickness_m", where);
   if (j.contains("gripper_max_opening_m")) g.gripper_max_opening_m = number(j, "gripper_max_opening_m", where);
@@ -53,6 +53,10 @@ void read_grasp_section(const json& j, GraspConfig& g, const std::string& where)
     g.target_estimator =
         enum_field(j, "target_estimator", where, [](const std::string& t) { return kTargetEstimatorNames.parse(t); });
   }
+  if (j.contains("max_up_disagreement_deg")) {
+    g.max_up_disagreement_deg = number(j, "max_up_disagreement_deg", where);
+  }
+  if (!(g.max_up_disagreement_deg >= 0.0)) fail(where, "max_up_disagreement_deg must be >= 0");
   if (!(g.slab_thickness_m > 0.0)) fail(where, "slab_thickness_m must be positive");
   if (!(g.gripper_max_opening_m > 0.0)) fail(where, "gripper_max_opening_m must be positive");
 }
@@ -222,7 +226,8 @@ json to_json(const PlannerConfig& c) {
             {"min_points", c.grasp.min_points},
             {"min_minor_extent_m", c.grasp.min_minor_extent_m},
             {"contact_method", to_string(c.grasp.contact_method)},
-            {"target_estimator", kTargetEstimatorNames.name(c.grasp.target_estimator)}}},
+            {"target_estimator", kTargetEstimatorNames.name(c.grasp.target_estimator)},
+            {"max_up_disagreement_deg", c.grasp.max_up_disagreement_deg}}},
           {"mounting",
            {{"axis_map", axis_map},
             {"rotation_deg",

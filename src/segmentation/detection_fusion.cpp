@@ -133,6 +133,9 @@ std::vector<Instance> fuse_detections(const std::vector<Detection>& detections_i
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const Instance& a, const Instance& b) { return a.score > b.score; });
+  if (!frame.planes.empty()) {
+    for (Instance& i : out) i.support_up_camera = frame.planes.front().normal;
+  }
   out.insert(out.end(), std::make_move_iterator(unexplained.begin()), std::make_move_iterator(unexplained.end()));
   return out;
 }

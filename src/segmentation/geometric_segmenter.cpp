@@ -401,6 +401,7 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
         }
       }
     }
+    if (!planes.empty()) inst.support_up_camera = planes.front().normal;
     instances.push_back(std::move(inst));
   }
   return instances;

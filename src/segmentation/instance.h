@@ -1,6 +1,7 @@
 #pragma once
 // What every segmentation backend returns, and how the target is chosen among it.
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -19,6 +20,8 @@ struct Instance {
   // select_target never chooses such an instance.
   std::string mask_problem;
   bool plannable() const { return mask_problem.empty(); }
+  // The normal of the plane the instance stands on (unit, camera frame, away from the support), when found.
+  std::optional<Eigen::Vector3d> support_up_camera;
 };
 
 enum class TargetPolicy {

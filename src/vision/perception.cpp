@@ -30,7 +30,8 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
   }
   const Stopwatch plan_time;
   try {
-    result.plan = planner_for(intrinsics).plan(depth, result.instances[*result.target].mask, color, pose);
+    const Instance& target = result.instances[*result.target];
+    result.plan = planner_for(intrinsics).plan(depth, target.mask, color, pose, target.support_up_camera);
     if (!result.plan.usable()) result.reason = to_string(result.plan.status) + ": " + result.plan.reason;
   } catch (const Error& e) {
     result.reason = std::string(to_string(e.code())) + ": " + e.what();
