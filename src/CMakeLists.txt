@@ -10,7 +10,7 @@ target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud swoop_grasp nlo
 target_compile_definitions(swoop_io PRIVATE SWOOP_DEFAULT_DATA_DIR="${SWOOP_DATA_DIR}")
 
 swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud.cpp cloud/voxel_downsample.cpp cloud/radius_outlier_removal.cpp
-              cloud/principal_axes.cpp cloud/cloud_pipeline.cpp)
+              cloud/principal_axes.cpp cloud/euclidean_clusters.cpp cloud/cloud_pipeline.cpp)
 target_link_libraries(swoop_cloud PUBLIC swoop_geometry opencv_core PRIVATE opencv_imgproc)
 
 swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)

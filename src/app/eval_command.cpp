@@ -25,6 +25,7 @@ struct EvalOptions {
   std::vector<double> bottle{0.035, 0.15, 0.04, 0.013, 0.03};
   int per_position = 19;
   std::uint32_t seed = 1;
+  std::vector<std::uint32_t> seeds;  // several runs, each with its own draws
   bool distractors = false, fixed_heading = false, quiet = false;
 };
 
@@ -79,24 +80,56 @@ Progress progress_bar(bool quiet) {
   };
 }
 
-void run_eval(const EvalOptions& o) {
-  const LocalizationConfig config = experiment_config(o);
-  std::filesystem::create_directories(o.out_dir);
+// One seed's run: its report, CSV and figures in `out_dir`.
+nlohmann::json run_one(const EvalOptions& o, std::uint32_t seed, const std::string& out_dir,
+                       std::vector<std::pair<std::uint32_t, LocalizationReport>>& reports) {
+  EvalOptions seeded = o;
+  seeded.seed = seed;
+  std::filesystem::create_directories(out_dir);
   const Stopwatch watch;
-  const LocalizationRun run = run_localization(config, progress_bar(o.quiet));
+  const LocalizationRun run = run_localization(experiment_config(seeded), progress_bar(o.quiet));
   const double seconds = watch.elapsed_ms() / 1000.0;
   const LocalizationReport report = summarise(run);
   std::cout << report_text(run, report);
-  write_localization_csv(run, o.out_dir + "/localization.csv");
-  draw_localization_figures(run, o.out_dir);
-  if (!o.json_path.empty()) {
-    std::ofstream json(o.json_path);
-    if (!(json << to_json(run, report).dump(2) << "\n")) {
-      throw Error(ErrorCode::unreadable_file, o.json_path + ": cannot write");
+  write_localization_csv(run, out_dir + "/localization.csv");
+  draw_localization_figures(run, out_dir);
+  std::cout << "  " << run.measurements.size() << " measurements in " << seconds << " s; wrote " << out_dir
+            << "/{localization.csv,error_distribution.png,error_grid.png}\n";
+  reports.emplace_back(seed, report);
+  return to_json(run, report);
+}
+
+// Seed by seed, the numbers that say whether a drone could be sent off the object: along-view RMSE and the
+// horizontal error's median, p95 and max, for both estimators.
+void print_seed_table(const std::vector<std::pair<std::uint32_t, LocalizationReport>>& reports) {
+  std::cout << "\nper seed, cm           along RMSE   horizontal median    p95    max\n" << std::fixed
+            << std::setprecision(2);
+  for (const auto& [seed, r] : reports) {
+    for (const EstimatorReport* e : {&r.paper, &r.ours}) {
+      std::cout << "  seed " << std::left << std::setw(4) << seed << std::setw(28) << e->name << std::right
+                << std::setw(7) << e->along_view.rmse_m * 100 << std::setw(14) << e->horizontal_median_m * 100
+                << std::setw(8) << e->horizontal_p95_m * 100 << std::setw(7) << e->horizontal_max_m * 100 << "\n";
     }
   }
-  std::cout << "  " << run.measurements.size() << " measurements in " << seconds << " s; wrote " << o.out_dir
-            << "/{localization.csv,error_distribution.png,error_grid.png}\n";
+}
+
+void run_eval(const EvalOptions& o) {
+  std::vector<std::pair<std::uint32_t, LocalizationReport>> reports;
+  nlohmann::json json;
+  if (o.seeds.empty()) {
+    json = run_one(o, o.seed, o.out_dir, reports);
+  } else {
+    json = nlohmann::json::array();
+    for (std::uint32_t seed : o.seeds) {
+      json.push_back(run_one(o, seed, o.out_dir + "/seed_" + std::to_string(seed), reports));
+      json.back()["seed"] = seed;
+    }
+    print_seed_table(reports);
+  }
+  if (!o.json_path.empty()) {
+    std::ofstream file(o.json_path);
+    if (!(file << json.dump(2) << "\n")) throw Error(ErrorCode::unreadable_file, o.json_path + ": cannot write");
+  }
 }
 
 }  // namespace
@@ -140,7 +173,11 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--maskrcnn-graph", o->maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (--masks maskrcnn)");
   cmd->add_option("--maskrcnn-weights", o->maskrcnn_weights, "its frozen graph");
   cmd->add_option("--yoloseg-model", o->yoloseg_model, "YOLOv5-seg ONNX export, 640 px input (--masks yoloseg)");
-  cmd->add_option("--seed", o->seed, "seed of every random draw")->capture_default_str();
+  auto* seed = cmd->add_option("--seed", o->seed, "seed of every random draw")->capture_default_str();
+  cmd->add_option("--seeds", o->seeds,
+                  "run once per seed (each run's files in OUT_DIR/seed_N, the JSON an array) and end with a table "
+                  "of each seed's along-view RMSE and horizontal median, p95 and max")
+      ->excludes(seed);
   cmd->add_option("--out-dir", o->out_dir, "folder for the CSV and the figures")->capture_default_str();
   cmd->add_option("--json", o->json_path, "also write the report's numbers as JSON to this file");
   cmd->add_flag("--quiet", o->quiet, "no progress output");

@@ -179,7 +179,8 @@ class Experiment {
     try {
       const GraspPlan plan = planner_.plan(sensed.depth, mask, sensed.color_bgr, m.reported_pose);
       m.visible_centroid_m = plan.visible_centroid_world.metres;
-      if (plan.round_section_world) m.round_section_m = plan.round_section_world->metres;
+      m.ours_m = plan.target_world.metres;
+      m.centre_note = plan.centre_note;
       m.localized = plan.status != PlanStatus::too_few_points && plan.status != PlanStatus::degenerate_axes;
       m.planned = plan.usable();
       m.status = to_string(plan.status);

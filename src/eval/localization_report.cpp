@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/statistics.h"
 
 namespace swoop {
 
@@ -19,7 +20,7 @@ constexpr double kVerticalTolerance = 0.05;
 // The estimate of one estimator for a measurement; nothing when the measurement gave no plan.
 std::optional<Eigen::Vector3d> estimate(const LocalizationMeasurement& m, bool ours) {
   if (!m.localized) return std::nullopt;
-  return ours && m.round_section_m ? *m.round_section_m : m.visible_centroid_m;
+  return ours ? m.ours_m : m.visible_centroid_m;
 }
 
 Eigen::Vector3d across(const Eigen::Vector3d& view) { return Eigen::Vector3d::UnitZ().cross(view); }
@@ -43,6 +44,7 @@ EstimatorReport report_for(const LocalizationRun& run, bool ours, double half_wi
   EstimatorReport r;
   r.name = ours ? "round section (ours)" : "visible centroid (paper's)";
   std::array<std::vector<double>, 5> errors;  // x, y, z, along, across
+  std::vector<double> horizontal;
   double squared_3d = 0.0;
   std::size_t within = 0, grasped = 0;
   for (const LocalizationMeasurement& m : run.measurements) {
@@ -53,6 +55,7 @@ EstimatorReport report_for(const LocalizationRun& run, bool ours, double half_wi
     for (int i = 0; i < 3; ++i) errors[static_cast<std::size_t>(i)].push_back(e[i]);
     errors[3].push_back(along);
     errors[4].push_back(side);
+    horizontal.push_back(std::hypot(along, side));
     squared_3d += e.squaredNorm();
     within += std::abs(e.y()) <= half_width;
     grasped += m.planned && m.contacts_on_object && std::abs(along) <= half_width && std::abs(side) <= half_width &&
@@ -64,6 +67,9 @@ EstimatorReport report_for(const LocalizationRun& run, bool ours, double half_wi
   r.across_view = axis_error(errors[4]);
   if (r.estimates == 0) return r;
   r.rmse_3d_m = std::sqrt(squared_3d / static_cast<double>(r.estimates));
+  r.horizontal_median_m = quantile(horizontal, 0.5);
+  r.horizontal_p95_m = quantile(horizontal, 0.95);
+  r.horizontal_max_m = quantile(horizontal, 1.0);
   r.within_half_width = static_cast<double>(within) / static_cast<double>(r.estimates);
   r.grasp_success = static_cast<double>(grasped) / static_cast<double>(run.measurements.size());
   return r;
@@ -100,6 +106,8 @@ void print_estimator(std::ostringstream& out, const EstimatorReport& r) {
   out << "  " << std::setw(28) << ""
       << " bias" << cm(r.world[0].bias_m) << cm(r.world[1].bias_m) << cm(r.world[2].bias_m) << std::setw(7) << ""
       << cm(r.along_view.bias_m) << cm(r.across_view.bias_m) << "\n";
+  out << "  " << std::setw(28) << "" << " horizontal error: median" << cm(r.horizontal_median_m) << "  p95"
+      << cm(r.horizontal_p95_m) << "  max" << cm(r.horizontal_max_m) << "\n";
 }
 
 }  // namespace
@@ -162,6 +170,9 @@ nlohmann::json to_json(const EstimatorReport& r) {
           {"along_view", to_json(r.along_view)},
           {"across_view", to_json(r.across_view)},
           {"rmse_3d_m", r.rmse_3d_m},
+          {"horizontal_median_m", r.horizontal_median_m},
+          {"horizontal_p95_m", r.horizontal_p95_m},
+          {"horizontal_max_m", r.horizontal_max_m},
           {"within_half_width", r.within_half_width},
           {"grasp_success", r.grasp_success}};
 }
@@ -194,7 +205,7 @@ void write_localization_csv(const LocalizationRun& run, const std::string& path)
          "truth_z_m,localized,planned,mask_iou,centroid_x_m,centroid_y_m,centroid_z_m,section_x_m,section_y_m,section_"
          "z_m,"
          "centroid_err_x_m,centroid_err_y_m,centroid_err_z_m,section_err_x_m,section_err_y_m,section_err_z_m,"
-         "contacts_on_object,status,reason\n"
+         "contacts_on_object,status,reason,centre_note\n"
       << std::setprecision(6);
   for (const LocalizationMeasurement& m : run.measurements) {
     const auto put = [&](const Eigen::Vector3d& v) { out << "," << v.x() << "," << v.y() << "," << v.z(); };
@@ -211,7 +222,7 @@ void write_localization_csv(const LocalizationRun& run, const std::string& path)
     put(section);
     put(m.visible_centroid_m - m.truth_m);
     put(section - m.truth_m);
-    out << "," << m.contacts_on_object << "," << m.status << ",\"" << m.reason << "\"\n";
+    out << "," << m.contacts_on_object << "," << m.status << ",\"" << m.reason << "\",\"" << m.centre_note << "\"\n";
   }
 }
 

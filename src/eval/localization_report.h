@@ -21,6 +21,8 @@ struct EstimatorReport {
   std::array<AxisError, 3> world;  // x, y, z
   AxisError along_view, across_view;
   double rmse_3d_m = 0.0;
+  // The horizontal error's size (along and across together): where a drone is sent, and how far it can be off.
+  double horizontal_median_m = 0.0, horizontal_p95_m = 0.0, horizontal_max_m = 0.0;
   double within_half_width = 0.0;  // share with |y error| <= the object's half width (the paper's column)
   double grasp_success = 0.0;      // share of all measurements the grasp check passes
 };

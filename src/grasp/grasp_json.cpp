@@ -45,6 +45,8 @@ nlohmann::json to_json(const GraspPlan& plan) {
          plan.round_section_world ? json_vector(plan.round_section_world->metres) : nlohmann::json(nullptr)},
         {"round_section_radius_m",
          plan.round_section_camera ? nlohmann::json(plan.round_section_camera->radius_m) : nlohmann::json(nullptr)},
+        {"body_points", plan.body_points},
+        {"note", plan.centre_note},
         {"up_source", kUpSourceNames.name(plan.up_source)},
         {"up_disagreement_deg",
          plan.up_disagreement_deg >= 0.0 ? nlohmann::json(plan.up_disagreement_deg) : nlohmann::json(nullptr)}}},

@@ -66,6 +66,11 @@ struct GraspPlan {
   Position<WorldFrame> visible_centroid_world;
   std::optional<RoundSectionFit> round_section_camera;
   std::optional<Position<WorldFrame>> round_section_world;
+  // The largest piece of the object cloud (its main body), where the round section is fitted, and why the fit
+  // was not trusted when it was not.
+  std::size_t body_points = 0;
+  Position<CameraFrame> body_centroid_camera;
+  std::string centre_note;
   UpSource up_source = UpSource::pose;
   double up_disagreement_deg = -1.0;  // between the pose's up and the support plane's normal; -1: no plane given
 

@@ -6,6 +6,7 @@
 #include "core/enum_names.h"
 #include "core/stopwatch.h"
 #include "geometry/euler.h"
+#include "cloud/euclidean_clusters.h"
 #include "grasp/mirror.h"
 #include "grasp/slab.h"
 
@@ -35,6 +36,20 @@ std::string format_m(double metres) {
   s.precision(3);
   s << std::fixed << metres << " m";
   return s.str();
+}
+
+// The object is in front of what a mask leaks onto behind it: of the pieces with at least a fifth of the
+// largest one's points, the nearest to the camera (by mean range).
+std::size_t nearest_large_piece(const PointCloud& cloud, const EuclideanClusters& pieces) {
+  std::vector<double> range_sum(pieces.sizes.size(), 0.0);
+  for (std::size_t i = 0; i < cloud.size(); ++i) range_sum[static_cast<std::size_t>(pieces.label[i])] += cloud.points_m[i].norm();
+  const std::size_t largest = pieces.sizes[pieces.largest()];
+  std::size_t best = pieces.largest();
+  for (std::size_t p = 0; p < pieces.sizes.size(); ++p) {
+    const auto mean = [&](std::size_t q) { return range_sum[q] / static_cast<double>(pieces.sizes[q]); };
+    if (5 * pieces.sizes[p] >= largest && mean(p) < mean(best)) best = p;
+  }
+  return best;
 }
 
 }  // namespace
@@ -107,15 +122,43 @@ void GraspPlanner::estimate_centre(GraspPlan& plan, const T_world_camera& world_
       plan.up_source = UpSource::support_plane;
     }
   }
-  plan.round_section_camera = fit_round_section(plan.object_cloud, up_camera);
+  plan.round_section_camera = fit_main_body(plan, up_camera);
   if (plan.round_section_camera) {
     plan.round_section_world = world_from_camera * Position<CameraFrame>{plan.round_section_camera->centre_m};
   }
-  const bool round = config_.grasp.target_estimator == TargetEstimator::round_section && plan.round_section_camera;
+  const bool wanted = config_.grasp.target_estimator == TargetEstimator::round_section;
+  const bool round = wanted && plan.round_section_camera;
   plan.target_estimator = round ? TargetEstimator::round_section : TargetEstimator::visible_centroid;
-  plan.target_camera = round ? Position<CameraFrame>{plan.round_section_camera->centre_m} : centroid;
+  // Without a trusted fit, the centroid of what was seen of the object's main body (the paper's centroid when
+  // the round section is not asked for).
+  plan.target_camera = round ? Position<CameraFrame>{plan.round_section_camera->centre_m}
+                       : wanted && plan.body_points > 0 ? plan.body_centroid_camera
+                                                         : centroid;
   plan.target_body = T_body_camera_ * plan.target_camera;
   plan.target_world = world_from_camera * plan.target_camera;
+}
+
+// The round-section fit on the object's main body: a mask that leaks onto the background behind gives a cloud
+// in pieces, and only the largest is the object. A fit that lands further from that body's centroid than its
+// own radius (plus a margin) is not trusted: the body's centroid is sent instead, with the reason.
+std::optional<RoundSectionFit> GraspPlanner::fit_main_body(GraspPlan& plan, const Eigen::Vector3d& up_camera) const {
+  const GraspConfig& g = config_.grasp;
+  if (plan.object_cloud.empty()) return std::nullopt;
+  const EuclideanClusters pieces = euclidean_clusters(plan.object_cloud, g.body_link_m);
+  const std::size_t main = nearest_large_piece(plan.object_cloud, pieces);
+  const PointCloud body = pieces.sizes.size() == 1 ? plan.object_cloud : cluster_points(plan.object_cloud, pieces, main);
+  plan.body_points = body.size();
+  plan.body_centroid_camera = Position<CameraFrame>{centroid(body)};
+  std::optional<RoundSectionFit> fit = fit_round_section(body, up_camera);
+  if (!fit) return fit;
+  Eigen::Vector3d off = fit->centre_m - plan.body_centroid_camera.metres;
+  off -= off.dot(up_camera) * up_camera;
+  if (off.norm() > fit->radius_m + g.max_centre_beyond_radius_m) {
+    plan.centre_note = "round section " + format_m(off.norm()) + " from the body's centroid, beyond its radius " +
+                       format_m(fit->radius_m) + ": the centroid is sent";
+    return std::nullopt;
+  }
+  return fit;
 }
 
 void GraspPlanner::plan_contacts(GraspPlan& plan, const T_world_camera& world_from_camera) const {

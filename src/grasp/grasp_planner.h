@@ -21,6 +21,11 @@ struct GraspConfig {
   // The round-section fit's "up": the drone pose's, unless the frame's support plane (when found) is tilted
   // from it by more than this: a camera not on the drone (top-down, on an arm) or a pose that is off.
   double max_up_disagreement_deg = 5.0;
+  // The object's main body for the round-section fit: points closer than this joined (the radius filter's reach).
+  double body_link_m = 0.05;
+  // A fit whose axis lies further than its radius plus this from the body's centroid (across the vertical) is
+  // not trusted.
+  double max_centre_beyond_radius_m = 0.02;
 };
 
 struct PlannerConfig {
@@ -53,6 +58,7 @@ class GraspPlanner {
   void estimate_centre(GraspPlan& plan, const T_world_camera& world_from_camera,
                        const std::optional<Eigen::Vector3d>& support_up_camera) const;
   void plan_contacts(GraspPlan& plan, const T_world_camera& world_from_camera) const;
+  std::optional<RoundSectionFit> fit_main_body(GraspPlan& plan, const Eigen::Vector3d& up_camera) const;
 
   PlannerConfig config_;
   MaskedCloudBuilder builder_;

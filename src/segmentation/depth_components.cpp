@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "segmentation/label_sets.h"
+#include "core/label_sets.h"
 
 namespace swoop {
 

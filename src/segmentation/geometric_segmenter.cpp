@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "segmentation/depth_components.h"
-#include "segmentation/label_sets.h"
+#include "core/label_sets.h"
 
 namespace swoop {
 

@@ -292,6 +292,27 @@ TEST(SwoopEval, LocalizationOnAReducedGridWritesItsReport) {
   expect_one_line_error(swoop("eval localization --bottle 0.03 0.15 0.04 0.05 0.03"), "neck");
 }
 
+TEST(SwoopEval, SeveralSeedsEndWithATableOfTheWorstErrors) {
+  const fs::path dir = test::temp_dir("cli_eval_seeds");
+  const CliRun run = swoop("eval localization --object teddy --per-position 2 --distances 1.0 --laterals 0.5 "
+                           "--quiet --seeds 3 4 --out-dir " +
+                           dir.string() + " --json " + (dir / "seeds.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("horizontal error: median"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("seed 4   round section (ours)"), std::string::npos) << run.out;
+  const auto runs = nlohmann::json::parse(slurp(dir / "seeds.json"));
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[1]["seed"], 4);
+  for (const auto& r : runs) {
+    const auto& ours = r["round_section"];
+    EXPECT_LE(ours["horizontal_median_m"].get<double>(), ours["horizontal_max_m"].get<double>());
+  }
+  EXPECT_TRUE(fs::exists(dir / "seed_3" / "localization.csv"));
+  const CliRun both = swoop("eval localization --seed 1 --seeds 2 3");
+  EXPECT_NE(both.exit_code, 0);
+  EXPECT_NE(both.err.find("--seed excludes --seeds"), std::string::npos) << both.err;
+}
+
 TEST(SwoopBench, PrintsRatiosAndWritesJson) {
   SWOOP_SKIP_WITHOUT_DATA();
   const fs::path dir = test::temp_dir("cli_bench");

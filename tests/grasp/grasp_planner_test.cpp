@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
 
 #include "grasp/grasp_json.h"
 #include "reference/open3d_reference.h"
@@ -66,6 +67,26 @@ TEST(GraspPlanner, TheThreeContactMethodsAgreeOnTheTarget) {
   // Along the line of sight the half-turn copy pivots on the biased centroid: the width shrinks.
   EXPECT_LT(along.grasp_width_m, across.grasp_width_m);
   EXPECT_EQ(original.status, PlanStatus::ok);
+}
+
+// A mask leaking over the bottle's top onto the floor far behind it (more pixels than the bottle): the round
+// section is fitted to the near piece, the bottle, and lands where it does on the clean mask.
+TEST(GraspPlanner, AMaskLeakingOntoTheFloorBehindDoesNotMoveTheTarget) {
+  const SyntheticFrame& f = bottle_frame();
+  const GraspPlanner planner({}, f.intrinsics);
+  const GraspPlan clean = planner.plan(f.depth, f.mask, f.color_bgr, f.pose);
+  const cv::Rect bottle = cv::boundingRect(f.mask);
+  cv::Mat leaky = f.mask.clone();
+  leaky(cv::Rect(bottle.x - bottle.width, bottle.y - bottle.height / 2, 3 * bottle.width, bottle.height / 2) &
+        cv::Rect(0, 0, f.mask.cols, f.mask.rows))
+      .setTo(255);
+  ASSERT_GT(cv::countNonZero(leaky), 1.5 * cv::countNonZero(f.mask));
+  const GraspPlan leaked = planner.plan(f.depth, leaky, f.color_bgr, f.pose);
+  ASSERT_EQ(leaked.target_estimator, TargetEstimator::round_section) << leaked.centre_note;
+  EXPECT_LT((leaked.target_world.metres - clean.target_world.metres).norm(), 0.005);
+  EXPECT_LT(leaked.body_points, leaked.object_cloud.size());
+  // The paper's centroid follows the leak.
+  EXPECT_GT((leaked.visible_centroid_world.metres - clean.visible_centroid_world.metres).norm(), 0.1);
 }
 
 TEST(GraspPlanner, TooFewPointsIsReportedWithAReason) {

@@ -26,7 +26,8 @@ void expect_sane_plan(const GraspPlan& plan, const PlannerConfig& config) {
     const Eigen::Vector3d t = plan.target_camera.metres;
     const double r = plan.round_section_camera->radius_m;
     EXPECT_TRUE((t.array() >= lo.array() - r).all() && (t.array() <= hi.array() + r).all()) << t.transpose();
-    EXPECT_GE(t.z(), c.z() - 1e-9);  // further from the camera than the centroid, never nearer
+    // Further from the camera than the centroid of the piece it was fitted to, never nearer.
+    EXPECT_GE(t.z(), plan.body_centroid_camera.metres.z() - 1e-9);
   }
   EXPECT_TRUE(plan.target_world.metres.allFinite());
   if (plan.status == PlanStatus::too_few_points || plan.status == PlanStatus::degenerate_axes) return;
