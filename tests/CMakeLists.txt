@@ -30,7 +30,7 @@ swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transpor
 swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentation/geometric_segmenter_test.cpp
            segmentation/mask_rcnn_segmenter_test.cpp segmentation/yolo_seg_segmenter_test.cpp
            segmentation/yolox_detector_test.cpp segmentation/depth_mask_test.cpp segmentation/detection_fusion_test.cpp
-           segmentation/detect_then_track_test.cpp
+           segmentation/detect_then_track_test.cpp segmentation/clutter_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc onnx_proto protobuf::libprotobuf)
 # The tests build their own tiny ONNX models with Debian's ONNX protobuf definitions.
 target_compile_definitions(segmentation_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)

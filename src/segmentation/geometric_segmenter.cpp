@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <opencv2/imgproc.hpp>
 #include <random>
+#include <set>
 
 #include "core/error.h"
 #include "segmentation/depth_components.h"
@@ -64,15 +66,64 @@ struct Cluster {
   }
 };
 
+constexpr double kMinSharedColumns = 0.5;
+constexpr int kTouchGapPx = 6;
+
+// For each cluster, the clusters with a pixel at most kTouchGapPx to its right or below.
+std::vector<std::set<std::int32_t>> touching_clusters(const cv::Mat& labels, std::size_t count) {
+  std::vector<std::set<std::int32_t>> touching(count);
+  for (int v = 0; v < labels.rows; ++v) {
+    const auto* row = labels.ptr<std::int32_t>(v);
+    for (int u = 0; u < labels.cols; ++u) {
+      const std::int32_t a = row[u];
+      if (a < 0) continue;
+      for (int d = 1; d <= kTouchGapPx; ++d) {
+        const std::int32_t right = u + d < labels.cols ? row[u + d] : -1;
+        const std::int32_t down = v + d < labels.rows ? labels.at<std::int32_t>(v + d, u) : -1;
+        for (const std::int32_t b : {right, down}) {
+          if (b >= 0 && b != a) {
+            touching[static_cast<std::size_t>(a)].insert(b);
+            touching[static_cast<std::size_t>(b)].insert(a);
+          }
+        }
+      }
+    }
+  }
+  return touching;
+}
+
 // Parts of one object that a depth step splits apart (a mug's inside and its
 // wall) overlap in the image and in space, and side by side: over most of the
 // shorter one's height (z, up from the floor). An object and the stand it stands
 // on, once the stand's top is removed, touch at one height only.
-bool same_object(const Cluster& a, const Cluster& b, double margin_m) {
+bool same_object(const Cluster& a, const Cluster& b, double margin_m, double support_gap_m) {
   if ((a.box() & b.box()).area() == 0) return false;
   const Eigen::Array3d overlap = a.hi.cwiseMin(b.hi).array() - a.lo.cwiseMax(b.lo).array();
+  if (!(overlap.head<2>() >= -margin_m).all()) return false;
+  // One object's parts lie one behind the other or one on the other in the image (a mug's inside above its
+  // front wall, a handle against it): they share most of the narrower one's columns. Two objects side by side
+  // only touch, column to column.
+  const int shared_columns = std::min(a.max_u, b.max_u) - std::max(a.min_u, b.min_u) + 1;
+  const int narrower = std::min(a.max_u - a.min_u, b.max_u - b.min_u) + 1;
+  if (shared_columns < kMinSharedColumns * narrower) return false;
   const double shorter_m = std::min(a.hi.z() - a.lo.z(), b.hi.z() - b.lo.z());
-  return (overlap >= -margin_m).all() && overlap.z() >= 0.25 * shorter_m;
+  // Heights that overlap, or a part on top of another where a crease was cut (a bottle's neck on its shoulder,
+  // seen from above), meeting within less than the removed band of a support surface: an object on a stand is
+  // further from the stand.
+  return overlap.z() >= 0.25 * shorter_m || overlap.z() > -support_gap_m;
+}
+
+// The body of a stand or table: its top at a raised surface's height, as wide as that surface. Support, never an
+// object to grasp. Heights are the floor frame's z (up the floor's normal) plus the floor's offset.
+bool holds_up_a_surface(const Cluster& c, const std::vector<Plane>& planes, double threshold_m) {
+  for (std::size_t i = 1; i < planes.size(); ++i) {
+    if (!planes[i].raised) continue;
+    const double surface_height_m = planes.front().offset_m - planes[i].offset_m;
+    const double top_m = c.hi.z() + planes.front().offset_m;
+    const double width_m = (c.hi - c.lo).head<2>().maxCoeff();
+    if (std::abs(top_m - surface_height_m) < 3 * threshold_m && width_m > 0.8 * planes[i].radius_m) return true;
+  }
+  return false;
 }
 
 // Up-facing depth samples joined on the sampling lattice: their points and heights above the floor.
@@ -302,7 +353,36 @@ FrameGeometry GeometricSegmenter::analyse(const cv::Mat& depth) const {
       }
     }
   }
+  cut_creases(z, frame.off_support);
   return frame;
+}
+
+// Objects standing side by side meet in a concave crease, a line up the image: there the depth lies behind the
+// mean of the depths a few pixels to either side (a convex surface is nearer, a plane level with it). Such
+// lines, tall and thin (not the blob of a mug's or bowl's inside, concave all over), and the one-pixel bridges of
+// noise that remain on a removed support (a bin's floor), are taken out of what may be labelled, so touching
+// objects come apart.
+void GeometricSegmenter::cut_creases(const cv::Mat& z, cv::Mat& free) const {
+  const int s = config_.crease_step_px;
+  cv::Mat crease(z.size(), CV_8UC1, cv::Scalar(0));
+  for (int v = 0; v < z.rows; ++v) {
+    const float* row = z.ptr<float>(v);
+    const auto* ok = free.ptr<std::uint8_t>(v);
+    auto* out = crease.ptr<std::uint8_t>(v);
+    for (int u = s; u < z.cols - s; ++u) {
+      if (!ok[u] || !ok[u - s] || !ok[u + s]) continue;
+      const float limit = std::max(config_.crease_min_depth_m, config_.crease_per_z2 * row[u] * row[u]);
+      out[u] = row[u] - 0.5f * (row[u - s] + row[u + s]) > limit ? 255 : 0;
+    }
+  }
+  cv::Mat parts, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(crease, parts, stats, centroids, 8, CV_32S);
+  for (int i = 1; i < n; ++i) {
+    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    if (h < config_.crease_min_length_px || h < 3 * w) crease.setTo(0, parts == i);
+  }
+  free.setTo(0, crease);
+  cv::morphologyEx(free, free, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
 }
 
 DepthContinuity GeometricSegmenter::continuity() const {
@@ -344,7 +424,9 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
     }
   }
 
-  // Merge the parts of one object, larger clusters absorbing smaller ones.
+  // Merge the parts of one object, larger clusters absorbing smaller ones they touch in the image (within the
+  // width of a cut crease): not the objects standing inside a bin's walls.
+  std::vector<std::set<std::int32_t>> touching = touching_clusters(labels, clusters.size());
   std::vector<std::size_t> order(clusters.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return clusters[a].pixels > clusters[b].pixels; });
@@ -353,9 +435,13 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
     if (big.merged_into >= 0 || big.pixels < config_.min_pixels) continue;
     for (std::size_t j = i + 1; j < order.size(); ++j) {
       Cluster& small = clusters[order[j]];
-      if (small.merged_into < 0 && same_object(big, small, config_.continuity_min_step_m)) {
+      const auto b = static_cast<std::int32_t>(order[i]), s = static_cast<std::int32_t>(order[j]);
+      if (small.merged_into < 0 && touching[order[i]].count(s) && same_object(big, small, config_.continuity_min_step_m, config_.plane_threshold_m)) {
         big.absorb(small);
-        small.merged_into = static_cast<int>(order[i]);
+        small.merged_into = b;
+        for (std::int32_t n : touching[order[j]]) {
+          if (n != b) touching[order[i]].insert(n);
+        }
       }
     }
   }
@@ -370,6 +456,7 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
     if (cl.merged_into >= 0 || cl.pixels < config_.min_pixels) continue;
     const bool on_border = cl.min_u == 0 || cl.min_v == 0 || cl.max_u == width - 1 || cl.max_v == height - 1;
     if (config_.drop_border_clusters && on_border) continue;
+    if (holds_up_a_surface(cl, planes, config_.plane_threshold_m)) continue;
     Eigen::Vector3d extent = cl.hi - cl.lo;
     std::sort(extent.data(), extent.data() + 3);
     if (extent[2] < config_.min_extent_m || extent[2] > config_.max_extent_m) continue;

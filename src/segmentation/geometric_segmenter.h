@@ -46,6 +46,14 @@ struct GeometricSegmenterConfig {
   int sample_stride_px = 4;        // depth sampling for plane fitting
   double continuity_ratio = 0.03;  // neighbours join when |dz| < max(min step, ratio * z)
   double continuity_min_step_m = 0.01;
+  // Concave creases between touching objects: a pixel further behind the mean of its neighbours
+  // crease_step_px to either side than max(crease_min_depth_m, crease_per_z2 * z^2) is a boundary. The z^2 term
+  // is 4 sigma of a D455's noise on that difference (sigma_z = 2.2 mm at 1 m, growing with z^2), so noise alone
+  // rarely cuts; at 1 m two touching bottles meet 2 cm behind the mean.
+  int crease_step_px = 3;
+  int crease_min_length_px = 12;  // a crease line at least this tall, and three times taller than wide
+  float crease_min_depth_m = 0.004f;
+  float crease_per_z2 = 0.011f;
   int min_pixels = 150;
   double min_extent_m = 0.03;  // largest 3-D extent of a kept cluster
   double max_extent_m = 0.6;
@@ -86,6 +94,7 @@ class GeometricSegmenter {
  private:
   cv::Mat depth_in_metres(const cv::Mat& depth) const;
   struct Sample;
+  void cut_creases(const cv::Mat& depth_m, cv::Mat& free) const;
   void add_raised_surfaces(const cv::Mat& depth_m, const std::vector<Sample>& samples,
                            std::vector<Plane>& planes) const;
   std::optional<Eigen::Vector3d> normal_at(const cv::Mat& depth_m, int u, int v) const;

@@ -41,17 +41,26 @@ const Instance* named(const std::vector<Instance>& instances, const std::string&
   return nullptr;
 }
 
-// Two bottles side by side, touching: one cluster to the geometric segmenter, two instances after fusion.
+// Two bottles side by side, touching, that a segmenter gave as one cluster: two instances after fusion.
 TEST(DetectionFusion, AClusterHoldingTwoDetectionsIsSplitBetweenThem) {
   Scene scene;
   scene.objects.push_back(make_bottle({0, -0.036}, 0.0));
   scene.objects.push_back(make_bottle({0, 0.036}, 0.0, BottleShape{0.035, 0.10, 0.03, 0.013, 0.02}));
+  RenderedFrame frame;
+  T_world_camera camera;
+  const SensedFrame sensed = seen_from(scene, {1.0, 0.2}, frame, camera);
+  const GeometricSegmenter geometry(d455_color_640x480());
+  const FrameGeometry geometry_of_frame = geometry.analyse(sensed.depth);
+  Instance both;
+  both.class_name = "object";
+  both.mask = frame.instance_mask(0) | frame.instance_mask(1);
+  both.box_px = cv::boundingRect(both.mask);
   for (const DetectionSource source : {DetectionSource::this_frame, DetectionSource::earlier_frame}) {
-    const Fused f = fuse_scene(scene, {{0, "bottle"}, {1, "cup"}}, source);
-    ASSERT_EQ(std::count_if(f.clusters.begin(), f.clusters.end(),
-                            [&](const Instance& c) { return mask_iou(c.mask, f.frame.instance_mask(0)) > 0.3; }),
-              1)
-        << "the scene must touch: one cluster over both";
+    Fused f;
+    f.frame = frame;
+    const std::vector<Detection> detections = {{"bottle", 39, 0.8f, cv::boundingRect(frame.instance_mask(0))},
+                                               {"cup", 41, 0.7f, cv::boundingRect(frame.instance_mask(1))}};
+    f.fused = fuse_detections(detections, {both}, geometry_of_frame, geometry, source);
     const Instance* tall = named(f.fused, "bottle");
     const Instance* short_one = named(f.fused, "cup");
     ASSERT_TRUE(tall && short_one);

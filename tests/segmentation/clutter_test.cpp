@@ -1,0 +1,154 @@
+// The geometric segmenter on cluttered scenes built with the simulator (which renders each object's exact
+// mask): touching objects, flat parts on a tray, a pile in a bin, a top-down view of a table, an object on a
+// stand. Recall at IoU >= 0.5 over every object of every scene (14 of 16 today: a bottle touching the side of a
+// box that stands 1.5 cm in front of it is one cluster with it), and the chosen target always lies on the
+// objects.
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "segmentation/geometric_segmenter.h"
+#include "sim/renderer.h"
+#include "sim/scene.h"
+#include "sim/sensor_model.h"
+#include "support/sim_views.h"
+
+namespace swoop {
+namespace {
+
+SceneObject box_part(const std::string& name, const Eigen::Vector3d& centre, const Eigen::Vector3d& size,
+                     double yaw = 0.0) {
+  return make_object(name, {90, 140, 60}, {std::make_shared<Box>(centre, size, yaw)}, 20000);
+}
+
+// A tray (1 cm thick, 40 x 30 cm) holding flat parts 2 cm high.
+Scene tray_scene() {
+  Scene s;
+  s.objects.push_back(box_part("part", {-0.08, -0.06, 0.02}, {0.10, 0.06, 0.02}, 0.3));
+  s.objects.push_back(box_part("part", {0.08, 0.05, 0.02}, {0.08, 0.08, 0.02}, -0.2));
+  s.objects.push_back(box_part("part", {0.06, -0.09, 0.02}, {0.12, 0.04, 0.02}, 0.9));
+  s.objects.push_back(make_object("tray", {160, 160, 160}, {std::make_shared<Box>(Eigen::Vector3d(0, 0, 0.005), Eigen::Vector3d(0.30, 0.40, 0.01))}, 2000));
+  return s;
+}
+
+// An open bin (walls 15 cm high) holding three objects.
+Scene bin_scene() {
+  Scene s;
+  s.objects.push_back(make_bottle({0.02, -0.06}, 0.01, BottleShape{0.03, 0.08, 0.02, 0.012, 0.02}));
+  s.objects.push_back(make_box({-0.05, 0.07}, 0.01, {0.08, 0.06, 0.06}, 0.4));
+  s.objects.push_back(make_cup({0.07, 0.06}, 0.01));
+  std::vector<std::shared_ptr<const Shape>> walls = {
+      std::make_shared<Box>(Eigen::Vector3d(0, 0, 0.005), Eigen::Vector3d(0.30, 0.36, 0.01)),
+      std::make_shared<Box>(Eigen::Vector3d(0.145, 0, 0.075), Eigen::Vector3d(0.01, 0.36, 0.15)),
+      std::make_shared<Box>(Eigen::Vector3d(-0.145, 0, 0.075), Eigen::Vector3d(0.01, 0.36, 0.15)),
+      std::make_shared<Box>(Eigen::Vector3d(0, 0.175, 0.075), Eigen::Vector3d(0.30, 0.01, 0.15)),
+      std::make_shared<Box>(Eigen::Vector3d(0, -0.175, 0.075), Eigen::Vector3d(0.30, 0.01, 0.15))};
+  s.objects.push_back(make_object("bin", {120, 80, 40}, walls, 2000));
+  return s;
+}
+
+// Five objects on the floor, close together.
+Scene table_scene() {
+  Scene s;
+  s.objects.push_back(make_bottle({0, 0}, 0.0));
+  s.objects.push_back(make_cup({0.12, 0.10}, 0.0));
+  s.objects.push_back(make_box({-0.10, 0.14}, 0.0, {0.10, 0.07, 0.12}, 0.5));
+  s.objects.push_back(make_box({0.10, -0.12}, 0.0, {0.06, 0.06, 0.05}, 0.2));
+  s.objects.push_back(make_teddy({-0.15, -0.12}, 0.0, 0.6));
+  return s;
+}
+
+// Two bottles side by side, touching; a tall bottle touching a short box.
+Scene touching_similar() {
+  Scene s;
+  s.objects.push_back(make_bottle({0, -0.036}, 0.0));
+  s.objects.push_back(make_bottle({0, 0.036}, 0.0));
+  return s;
+}
+Scene touching_different() {
+  Scene s;
+  s.objects.push_back(make_bottle({0, 0}, 0.0));
+  s.objects.push_back(make_box({0.0, 0.085}, 0.0, {0.1, 0.1, 0.06}, 0.0));
+  return s;
+}
+
+// A camera looking straight down from `height_m`, image x along world +x.
+T_world_camera top_down(double height_m) {
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d(1, 0, 0);
+  r.col(1) = Eigen::Vector3d(0, -1, 0);
+  r.col(2) = Eigen::Vector3d(0, 0, -1);
+  return T_world_camera(r, Eigen::Vector3d(0.01, 0.02, height_m));
+}
+
+struct Case {
+  std::string name;
+  Scene scene;
+  std::vector<std::size_t> objects;  // the indices that must be found (not the tray, bin or stand)
+  std::optional<T_world_camera> camera;  // else the drone's view at 1 m
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  out.push_back({"touching, similar heights", touching_similar(), {0, 1}, {}});
+  out.push_back({"touching, different heights", touching_different(), {0, 1}, {}});
+  out.push_back({"flat parts on a tray", tray_scene(), {0, 1, 2}, top_down(0.8)});
+  out.push_back({"pile in a bin", bin_scene(), {0, 1, 2}, top_down(0.9)});
+  out.push_back({"cluttered table, top-down", table_scene(), {0, 1, 2, 3, 4}, top_down(1.0)});
+  Scene stand;
+  stand.objects.push_back(make_bottle({0, 0}, 0.4));
+  stand.objects.push_back(make_stand({0, 0}, 0.4, 0.35));
+  out.push_back({"bottle on a stand", stand, {0}, {}});
+  return out;
+}
+
+struct Outcome {
+  int found = 0, total = 0;
+};
+
+Outcome run_case(const Case& c) {
+  const CameraIntrinsics k = d455_color_640x480();
+  RenderedFrame frame;
+  SensedFrame sensed;
+  if (c.camera) {
+    frame = render(c.scene, k, *c.camera);
+    sensed = sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, 1);
+  } else {
+    T_world_camera camera;
+    sensed = test::seen_from(c.scene, {1.0, 0.25}, frame, camera);
+  }
+  const auto instances = GeometricSegmenter(k).segment(sensed.depth);
+  Outcome o;
+  for (std::size_t i : c.objects) {
+    const double iou = test::best_iou(instances, frame.instance_mask(i));
+    o.found += iou >= 0.5;
+    ++o.total;
+    std::printf("  %-30s object %zu (%s): best IoU %.2f\n", c.name.c_str(), i, c.scene.objects[i].class_name.c_str(),
+                iou);
+  }
+  // The chosen target lies on the objects (at least 90 % of its pixels), never on the support, a stand or a wall.
+  const auto target = select_target(instances, "", TargetPolicy::highest_score);
+  EXPECT_TRUE(target) << c.name;
+  if (target) {
+    const cv::Mat& chosen = instances[*target].mask;
+    cv::Mat objects = cv::Mat::zeros(chosen.size(), CV_8UC1);
+    for (std::size_t i : c.objects) objects |= frame.instance_mask(i);
+    EXPECT_GE(cv::countNonZero(chosen & objects), 0.9 * cv::countNonZero(chosen)) << c.name << ": the target is off the objects";
+  }
+  return o;
+}
+
+TEST(Clutter, RecallOverEveryObjectOfEveryScene) {
+  Outcome all;
+  for (const Case& c : cases()) {
+    const Outcome o = run_case(c);
+    all.found += o.found;
+    all.total += o.total;
+  }
+  std::printf("  recall at IoU >= 0.5: %d of %d\n", all.found, all.total);
+  EXPECT_GE(all.found, 0.8 * all.total);
+}
+
+}  // namespace
+}  // namespace swoop
