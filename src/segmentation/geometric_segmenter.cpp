@@ -71,23 +71,30 @@ constexpr int kTouchGapPx = 6;
 
 // For each cluster, the clusters with a pixel at most kTouchGapPx to its right or below.
 std::vector<std::set<std::int32_t>> touching_clusters(const cv::Mat& labels, std::size_t count) {
-  std::vector<std::set<std::int32_t>> touching(count);
+  std::vector<std::uint64_t> pairs;  // (a << 32 | b), a < b; neighbouring pixels repeat a pair: skip repeats
+  std::uint64_t last = ~std::uint64_t{0};
+  const auto add = [&](std::int32_t a, std::int32_t b) {
+    if (b < 0 || a == b) return;
+    const std::uint64_t pair = static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
+    if (pair != last) pairs.push_back(last = pair);
+  };
   for (int v = 0; v < labels.rows; ++v) {
     const auto* row = labels.ptr<std::int32_t>(v);
     for (int u = 0; u < labels.cols; ++u) {
-      const std::int32_t a = row[u];
-      if (a < 0) continue;
+      if (row[u] < 0) continue;
       for (int d = 1; d <= kTouchGapPx; ++d) {
-        const std::int32_t right = u + d < labels.cols ? row[u + d] : -1;
-        const std::int32_t down = v + d < labels.rows ? labels.at<std::int32_t>(v + d, u) : -1;
-        for (const std::int32_t b : {right, down}) {
-          if (b >= 0 && b != a) {
-            touching[static_cast<std::size_t>(a)].insert(b);
-            touching[static_cast<std::size_t>(b)].insert(a);
-          }
-        }
+        if (u + d < labels.cols) add(row[u], row[u + d]);
+        if (v + d < labels.rows) add(row[u], labels.ptr<std::int32_t>(v + d)[u]);
       }
     }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<std::set<std::int32_t>> touching(count);
+  for (const std::uint64_t pair : pairs) {
+    const auto a = static_cast<std::int32_t>(pair >> 32), b = static_cast<std::int32_t>(pair & 0xFFFFFFFFu);
+    touching[static_cast<std::size_t>(a)].insert(b);
+    touching[static_cast<std::size_t>(b)].insert(a);
   }
   return touching;
 }
@@ -377,11 +384,18 @@ void GeometricSegmenter::cut_creases(const cv::Mat& z, cv::Mat& free) const {
   }
   cv::Mat parts, stats, centroids;
   const int n = cv::connectedComponentsWithStats(crease, parts, stats, centroids, 8, CV_32S);
+  std::vector<std::uint8_t> line(static_cast<std::size_t>(n), 0);
   for (int i = 1; i < n; ++i) {
     const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
-    if (h < config_.crease_min_length_px || h < 3 * w) crease.setTo(0, parts == i);
+    line[static_cast<std::size_t>(i)] = h >= config_.crease_min_length_px && h >= 3 * w;
   }
-  free.setTo(0, crease);
+  for (int v = 0; v < z.rows; ++v) {
+    const auto* part = parts.ptr<std::int32_t>(v);
+    auto* out = free.ptr<std::uint8_t>(v);
+    for (int u = 0; u < z.cols; ++u) {
+      if (line[static_cast<std::size_t>(part[u])]) out[u] = 0;
+    }
+  }
   cv::morphologyEx(free, free, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
 }
 
