@@ -25,7 +25,9 @@ struct BackendRow {
 
 std::vector<BackendRow> backends(const SegmenterModels& models) {
   std::vector<BackendRow> rows;
-  const auto add = [&](const std::string& name, const SegmenterConfig& c) { rows.push_back({name, make_segmenter(c), {}, {}}); };
+  const auto add = [&](const std::string& name, const SegmenterConfig& c) {
+    rows.push_back({name, make_segmenter(c), {}, {}});
+  };
   SegmenterConfig geometric;
   add("geometric", geometric);
   for (int size : {320, 416}) {

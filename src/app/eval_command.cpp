@@ -102,8 +102,8 @@ nlohmann::json run_one(const EvalOptions& o, std::uint32_t seed, const std::stri
 // Seed by seed, the numbers that say whether a drone could be sent off the object: along-view RMSE and the
 // horizontal error's median, p95 and max, for both estimators.
 void print_seed_table(const std::vector<std::pair<std::uint32_t, LocalizationReport>>& reports) {
-  std::cout << "\nper seed, cm           along RMSE   horizontal median    p95    max\n" << std::fixed
-            << std::setprecision(2);
+  std::cout << "\nper seed, cm           along RMSE   horizontal median    p95    max\n"
+            << std::fixed << std::setprecision(2);
   for (const auto& [seed, r] : reports) {
     for (const EstimatorReport* e : {&r.paper, &r.ours}) {
       std::cout << "  seed " << std::left << std::setw(4) << seed << std::setw(28) << e->name << std::right

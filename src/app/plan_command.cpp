@@ -86,12 +86,12 @@ std::vector<Instance> run_segmenter(const PlanOptions& o, const CameraIntrinsics
 
 // The target among the chosen segmenter's instances, and a report of every instance it found.
 const Instance& segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
-                       const cv::Mat& color, std::vector<Instance>& instances, nlohmann::json& report) {
+                               const cv::Mat& color, std::vector<Instance>& instances, nlohmann::json& report) {
   instances = run_segmenter(o, intrinsics, depth, color);
   const std::string policy = o.seg.target_policy.empty() ? "highest_score" : o.seg.target_policy;
   const auto target = select_target(instances, o.seg.target_class, target_policy_from_string(policy));
-  const std::vector<std::string> mask_files = o.save_masks.empty() ? std::vector<std::string>{}
-                                                                   : save_masks(o.save_masks, instances);
+  const std::vector<std::string> mask_files =
+      o.save_masks.empty() ? std::vector<std::string>{} : save_masks(o.save_masks, instances);
   if (!target) {
     throw Error(ErrorCode::empty_mask, o.depth + ": the " + o.seg.segmenter + " segmenter found no " +
                                            (o.seg.target_class.empty() ? "object" : o.seg.target_class) +

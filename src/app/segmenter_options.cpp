@@ -32,7 +32,8 @@ void add_segmenter_options(CLI::App* cmd, SegmenterOptions& o, const std::string
   const auto yolox = [&](const char* name, auto member, const char* help) {
     using Value = std::remove_reference_t<decltype(YoloxConfig{}.*member)>;
     cmd->add_option_function<Value>(
-        name, [&o, member](const Value& v) { o.yolox_overrides.push_back([member, v](YoloxConfig& c) { c.*member = v; }); },
+        name,
+        [&o, member](const Value& v) { o.yolox_overrides.push_back([member, v](YoloxConfig& c) { c.*member = v; }); },
         help);
   };
   yolox("--yolox-model", &YoloxConfig::model_path,

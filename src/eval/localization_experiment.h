@@ -80,8 +80,8 @@ struct LocalizationMeasurement {
   std::string reason;      // why not
   double mask_iou = 0.0;
   Eigen::Vector3d visible_centroid_m = Eigen::Vector3d::Zero();  // the paper's estimate, world frame
-  Eigen::Vector3d ours_m = Eigen::Vector3d::Zero();  // what swoop sends: the round section, or its fallback
-  std::string centre_note;                           // why the round section was not sent, when it was not
+  Eigen::Vector3d ours_m = Eigen::Vector3d::Zero();              // what swoop sends: the round section, or its fallback
+  std::string centre_note;                                       // why the round section was not sent, when it was not
   bool contacts_on_object = false;
 };
 

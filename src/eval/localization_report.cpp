@@ -106,8 +106,9 @@ void print_estimator(std::ostringstream& out, const EstimatorReport& r) {
   out << "  " << std::setw(28) << ""
       << " bias" << cm(r.world[0].bias_m) << cm(r.world[1].bias_m) << cm(r.world[2].bias_m) << std::setw(7) << ""
       << cm(r.along_view.bias_m) << cm(r.across_view.bias_m) << "\n";
-  out << "  " << std::setw(28) << "" << " horizontal error: median" << cm(r.horizontal_median_m) << "  p95"
-      << cm(r.horizontal_p95_m) << "  max" << cm(r.horizontal_max_m) << "\n";
+  out << "  " << std::setw(28) << ""
+      << " horizontal error: median" << cm(r.horizontal_median_m) << "  p95" << cm(r.horizontal_p95_m) << "  max"
+      << cm(r.horizontal_max_m) << "\n";
 }
 
 }  // namespace

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "cloud/euclidean_clusters.h"
 #include "core/enum_names.h"
 #include "core/stopwatch.h"
 #include "geometry/euler.h"
-#include "cloud/euclidean_clusters.h"
 #include "grasp/mirror.h"
 #include "grasp/slab.h"
 
@@ -42,7 +42,8 @@ std::string format_m(double metres) {
 // largest one's points, the nearest to the camera (by mean range).
 std::size_t nearest_large_piece(const PointCloud& cloud, const EuclideanClusters& pieces) {
   std::vector<double> range_sum(pieces.sizes.size(), 0.0);
-  for (std::size_t i = 0; i < cloud.size(); ++i) range_sum[static_cast<std::size_t>(pieces.label[i])] += cloud.points_m[i].norm();
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    range_sum[static_cast<std::size_t>(pieces.label[i])] += cloud.points_m[i].norm();
   const std::size_t largest = pieces.sizes[pieces.largest()];
   std::size_t best = pieces.largest();
   for (std::size_t p = 0; p < pieces.sizes.size(); ++p) {
@@ -59,8 +60,8 @@ GraspPlanner::GraspPlanner(const PlannerConfig& config, const CameraIntrinsics& 
       builder_(intrinsics, config.cloud.depth_range),
       T_body_camera_(swoop::body_from_camera(config.mounting)) {}
 
-GraspPlan GraspPlanner::plan(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr,
-                             const DronePose& pose, const std::optional<Eigen::Vector3d>& support_up_camera) const {
+GraspPlan GraspPlanner::plan(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr, const DronePose& pose,
+                             const std::optional<Eigen::Vector3d>& support_up_camera) const {
   Stopwatch total;
   GraspPlan plan =
       plan_filtered(run_cloud_stage(builder_, depth, mask, color_bgr, config_.cloud), pose, support_up_camera);
@@ -131,9 +132,9 @@ void GraspPlanner::estimate_centre(GraspPlan& plan, const T_world_camera& world_
   plan.target_estimator = round ? TargetEstimator::round_section : TargetEstimator::visible_centroid;
   // Without a trusted fit, the centroid of what was seen of the object's main body (the paper's centroid when
   // the round section is not asked for).
-  plan.target_camera = round ? Position<CameraFrame>{plan.round_section_camera->centre_m}
+  plan.target_camera = round                            ? Position<CameraFrame>{plan.round_section_camera->centre_m}
                        : wanted && plan.body_points > 0 ? plan.body_centroid_camera
-                                                         : centroid;
+                                                        : centroid;
   plan.target_body = T_body_camera_ * plan.target_camera;
   plan.target_world = world_from_camera * plan.target_camera;
 }
@@ -146,7 +147,8 @@ std::optional<RoundSectionFit> GraspPlanner::fit_main_body(GraspPlan& plan, cons
   if (plan.object_cloud.empty()) return std::nullopt;
   const EuclideanClusters pieces = euclidean_clusters(plan.object_cloud, g.body_link_m);
   const std::size_t main = nearest_large_piece(plan.object_cloud, pieces);
-  const PointCloud body = pieces.sizes.size() == 1 ? plan.object_cloud : cluster_points(plan.object_cloud, pieces, main);
+  const PointCloud body =
+      pieces.sizes.size() == 1 ? plan.object_cloud : cluster_points(plan.object_cloud, pieces, main);
   plan.body_points = body.size();
   plan.body_centroid_camera = Position<CameraFrame>{centroid(body)};
   std::optional<RoundSectionFit> fit = fit_round_section(body, up_camera);

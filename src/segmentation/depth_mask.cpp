@@ -69,12 +69,7 @@ cv::Mat off_support(const FrameGeometry& frame, const cv::Rect& region) {
 
 Instance mask_from_depth(const Detection& detection, const FrameGeometry& frame, const GeometricSegmenter& geometry,
                          const DepthMaskConfig& config) {
-  Instance inst;
-  inst.class_name = detection.class_name;
-  inst.class_id = detection.class_id;
-  inst.score = detection.score;
-  inst.box_px = detection.box_px;
-  inst.mask = cv::Mat::zeros(frame.depth_m.size(), CV_8UC1);
+  Instance inst = instance_of(detection, frame.depth_m.size());
   const cv::Rect box = detection.box_px & cv::Rect(cv::Point(0, 0), frame.depth_m.size());
   const cv::Rect region = grown(box, config.box_margin, frame.depth_m.size());
   const DepthComponents components =
@@ -94,7 +89,8 @@ Instance mask_from_depth(const Detection& detection, const FrameGeometry& frame,
     int best = -1;
     for (std::size_t i = 0; i < parts.size(); ++i) {
       if (parts[i].pixels < config.min_part_pixels || (framed_only && !framed[i])) continue;
-      if (best < 0 || parts[i].inside_box > parts[static_cast<std::size_t>(best)].inside_box) best = static_cast<int>(i);
+      if (best < 0 || parts[i].inside_box > parts[static_cast<std::size_t>(best)].inside_box)
+        best = static_cast<int>(i);
     }
     return best;
   };

@@ -62,10 +62,7 @@ std::vector<std::size_t> same_object_leaders(const std::vector<const Detection*>
 }
 
 Instance labelled(const Detection& d, cv::Mat mask, const cv::Mat& depth_m, int min_pixels) {
-  Instance inst;
-  inst.class_name = d.class_name;
-  inst.class_id = d.class_id;
-  inst.score = d.score;
+  Instance inst = instance_of(d, mask.size());
   inst.box_px = cv::boundingRect(mask);
   std::vector<double> depths;
   for (int v = inst.box_px.y; v < inst.box_px.br().y; ++v) {
@@ -77,8 +74,8 @@ Instance labelled(const Detection& d, cv::Mat mask, const cv::Mat& depth_m, int 
   inst.median_depth_m = median(std::move(depths));
   inst.mask = std::move(mask);
   if (pixels < min_pixels) {
-    inst.mask_problem = "its share of the cluster it holds with other detections is " + std::to_string(pixels) +
-                        " pixels";
+    inst.mask_problem =
+        "its share of the cluster it holds with other detections is " + std::to_string(pixels) + " pixels";
   }
   return inst;
 }
@@ -91,9 +88,10 @@ bool sized_like(const Instance& cluster, const Detection& d, double max_area_rat
 
 }  // namespace
 
-std::vector<Instance> fuse_detections(const std::vector<Detection>& detections_in, const std::vector<Instance>& clusters,
-                                      const FrameGeometry& frame, const GeometricSegmenter& geometry,
-                                      DetectionSource source, const FusionConfig& config) {
+std::vector<Instance> fuse_detections(const std::vector<Detection>& detections_in,
+                                      const std::vector<Instance>& clusters, const FrameGeometry& frame,
+                                      const GeometricSegmenter& geometry, DetectionSource source,
+                                      const FusionConfig& config) {
   // Highest score first, so that each cluster's detections are in that order and leaders come first.
   std::vector<Detection> detections = detections_in;
   std::stable_sort(detections.begin(), detections.end(),

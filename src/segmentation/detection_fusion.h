@@ -2,9 +2,8 @@
 // Detections (class, box) and the geometric segmenter's clusters (pixel-exact,
 // class-agnostic) of one frame, made one list of instances: each cluster
 // labelled by the detection it holds, a cluster holding several detections
-// (touching objects) split between them (unless they are one object under two classes), a detection without a cluster masked
-// from the depth in its box, and the clusters no detection explains kept with
-// their size labels.
+// (touching objects) split between them (unless they are one object under two classes), a detection without a cluster
+// masked from the depth in its box, and the clusters no detection explains kept with their size labels.
 
 #include <vector>
 

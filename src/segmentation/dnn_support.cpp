@@ -41,6 +41,18 @@ void choose_compute(cv::dnn::Net& net, const std::string& compute) {
   throw Error(ErrorCode::invalid_config, "unknown compute '" + compute + "' (expected cpu, opencl or cuda)");
 }
 
+cv::dnn::Net load_onnx(const std::string& path, const std::string& compute) {
+  const std::string model = read_model_file(path);
+  cv::dnn::Net net;
+  try {
+    net = cv::dnn::readNetFromONNX(model.data(), model.size());
+  } catch (const cv::Exception& e) {
+    throw Error(ErrorCode::unsupported_format, path + ": OpenCV DNN cannot load this model: " + e.msg);
+  }
+  choose_compute(net, compute);
+  return net;
+}
+
 cv::Rect Letterbox::to_frame(const cv::Rect2d& b, const cv::Size& frame) const {
   const cv::Point tl(cvRound((b.x - offset.x) / scale), cvRound((b.y - offset.y) / scale));
   const cv::Point br(cvRound((b.br().x - offset.x) / scale), cvRound((b.br().y - offset.y) / scale));
@@ -52,8 +64,9 @@ Letterbox letterbox(const cv::Mat& frame, int size, LetterboxPlacement placement
   l.scale = std::min(static_cast<double>(size) / frame.cols, static_cast<double>(size) / frame.rows);
   // YOLOX truncates the scaled size (int(w * r)); YOLOv5 rounds it.
   const bool corner = placement == LetterboxPlacement::top_left;
-  const cv::Size scaled = corner ? cv::Size(static_cast<int>(frame.cols * l.scale), static_cast<int>(frame.rows * l.scale))
-                                 : cv::Size(cvRound(frame.cols * l.scale), cvRound(frame.rows * l.scale));
+  const cv::Size scaled = corner
+                              ? cv::Size(static_cast<int>(frame.cols * l.scale), static_cast<int>(frame.rows * l.scale))
+                              : cv::Size(cvRound(frame.cols * l.scale), cvRound(frame.rows * l.scale));
   if (!corner) l.offset = {(size - scaled.width) / 2.0, (size - scaled.height) / 2.0};
   l.content = cv::Rect(cvRound(l.offset.x), cvRound(l.offset.y), scaled.width, scaled.height);
   l.image = cv::Mat(size, size, CV_8UC3, cv::Scalar(114, 114, 114));
@@ -70,7 +83,8 @@ std::vector<ScoredBox> score_rows(const cv::Mat& rows, int classes, float thresh
     const float* best = std::max_element(p + 5, p + 5 + classes);
     const float score = p[4] * *best;
     if (score < threshold) continue;
-    out.push_back({cv::Rect2d(p[0] - p[2] / 2, p[1] - p[3] / 2, p[2], p[3]), static_cast<int>(best - (p + 5)), score, r});
+    out.push_back(
+        {cv::Rect2d(p[0] - p[2] / 2, p[1] - p[3] / 2, p[2], p[3]), static_cast<int>(best - (p + 5)), score, r});
   }
   return out;
 }

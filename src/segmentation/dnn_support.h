@@ -16,6 +16,9 @@ std::string default_model_dir();
 std::string read_model_file(const std::string& path);
 // "cpu", "opencl" or "cuda"; throws swoop::Error(invalid_config) for one this OpenCV build lacks.
 void choose_compute(cv::dnn::Net& net, const std::string& compute);
+// An ONNX model set to run on `compute`; throws read_model_file's and choose_compute's errors, and
+// unsupported_format for a file OpenCV cannot load.
+cv::dnn::Net load_onnx(const std::string& path, const std::string& compute);
 
 // Where the frame lands inside the square network input: scaled by `scale` (aspect kept), placed at `offset`,
 // the rest filled with grey 114. YOLOv5 centres the frame; YOLOX puts it in the top-left corner.

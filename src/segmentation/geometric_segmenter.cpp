@@ -10,8 +10,8 @@
 #include <set>
 
 #include "core/error.h"
-#include "segmentation/depth_components.h"
 #include "core/label_sets.h"
+#include "segmentation/depth_components.h"
 
 namespace swoop {
 
@@ -75,7 +75,8 @@ std::vector<std::set<std::int32_t>> touching_clusters(const cv::Mat& labels, std
   std::uint64_t last = ~std::uint64_t{0};
   const auto add = [&](std::int32_t a, std::int32_t b) {
     if (b < 0 || a == b) return;
-    const std::uint64_t pair = static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
+    const std::uint64_t pair =
+        static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
     if (pair != last) pairs.push_back(last = pair);
   };
   for (int v = 0; v < labels.rows; ++v) {
@@ -450,7 +451,8 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
     for (std::size_t j = i + 1; j < order.size(); ++j) {
       Cluster& small = clusters[order[j]];
       const auto b = static_cast<std::int32_t>(order[i]), s = static_cast<std::int32_t>(order[j]);
-      if (small.merged_into < 0 && touching[order[i]].count(s) && same_object(big, small, config_.continuity_min_step_m, config_.plane_threshold_m)) {
+      if (small.merged_into < 0 && touching[order[i]].count(s) &&
+          same_object(big, small, config_.continuity_min_step_m, config_.plane_threshold_m)) {
         big.absorb(small);
         small.merged_into = b;
         for (std::int32_t n : touching[order[j]]) {

@@ -66,11 +66,11 @@ struct GeometricSegmenterConfig {
 
 // One frame as the segmenters see it, computed once and shared by them.
 struct FrameGeometry {
-  cv::Mat depth_m;             // CV_32FC1; 0 where there is no reading or it lies outside the depth range
-  std::vector<Plane> planes;   // find_planes
-  cv::Mat supported_by;        // CV_8SC1: the first plane that supports the reading, -1 where none or no reading
+  cv::Mat depth_m;                    // CV_32FC1; 0 where there is no reading or it lies outside the depth range
+  std::vector<Plane> planes;          // find_planes
+  cv::Mat supported_by;               // CV_8SC1: the first plane that supports the reading, -1 where none or no reading
   std::vector<int> supported_pixels;  // per plane, of the whole frame
-  cv::Mat off_support;         // CV_8UC1, 255 where a reading stands free of every plane
+  cv::Mat off_support;                // CV_8UC1, 255 where a reading stands free of every plane
 };
 
 class GeometricSegmenter {

@@ -36,6 +36,16 @@ bool better(const Instance& a, const Instance& b, TargetPolicy policy) {
 
 }  // namespace
 
+Instance instance_of(const Detection& d, const cv::Size& frame) {
+  Instance inst;
+  inst.class_name = d.class_name;
+  inst.class_id = d.class_id;
+  inst.score = d.score;
+  inst.box_px = d.box_px;
+  inst.mask = cv::Mat::zeros(frame, CV_8UC1);
+  return inst;
+}
+
 double mask_iou(const cv::Mat& a, const cv::Mat& b) {
   return static_cast<double>(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
 }

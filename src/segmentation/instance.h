@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "segmentation/detection.h"
+
 namespace swoop {
 
 struct Instance {
@@ -33,6 +35,10 @@ enum class TargetPolicy {
 
 std::string to_string(TargetPolicy policy);
 TargetPolicy target_policy_from_string(const std::string& name);  // throws std::invalid_argument
+
+// A detection's class, id and score on an instance whose mask is still to be found: empty, at `frame`'s size,
+// its box the detection's.
+Instance instance_of(const Detection& detection, const cv::Size& frame);
 
 // Intersection over union of two binary masks (0 when both are empty).
 double mask_iou(const cv::Mat& a, const cv::Mat& b);

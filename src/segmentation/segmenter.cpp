@@ -22,7 +22,8 @@ class GeometricBackend : public Segmenter {
 };
 
 void require_colour(const cv::Mat& color, const cv::Mat& depth, const char* name) {
-  if (color.empty()) throw Error(ErrorCode::invalid_argument, std::string("the ") + name + " segmenter needs a colour image");
+  if (color.empty())
+    throw Error(ErrorCode::invalid_argument, std::string("the ") + name + " segmenter needs a colour image");
   if (color.size() != depth.size()) {
     throw Error(ErrorCode::size_mismatch, std::string("the ") + name + " segmenter's colour image is " +
                                               std::to_string(color.cols) + "x" + std::to_string(color.rows) +
@@ -76,14 +77,13 @@ class ColourBackend : public Segmenter {
 std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
   if (config.detect_then_track) {
     if (config.kind != SegmenterKind::yolox) {
-      throw Error(ErrorCode::invalid_config, "detect-then-track runs the yolox detector, not " +
-                                                 kSegmenterNames.name(config.kind));
+      throw Error(ErrorCode::invalid_config,
+                  "detect-then-track runs the yolox detector, not " + kSegmenterNames.name(config.kind));
     }
     if (!(config.max_detection_age_s > 0.0)) {
       throw Error(ErrorCode::invalid_config, "detect-then-track needs a positive max_detection_age_s");
     }
-    return std::make_unique<DetectThenTrack>(config.yolox, config.geometric, config.fusion,
-                                             config.max_detection_age_s);
+    return std::make_unique<DetectThenTrack>(config.yolox, config.geometric, config.fusion, config.max_detection_age_s);
   }
   if (config.kind == SegmenterKind::geometric) return std::make_unique<GeometricBackend>(config.geometric);
   if (config.kind == SegmenterKind::yolox) {

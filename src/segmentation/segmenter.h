@@ -7,9 +7,9 @@
 #include <memory>
 
 #include "core/enum_names.h"
+#include "segmentation/detection_fusion.h"
 #include "segmentation/geometric_segmenter.h"
 #include "segmentation/mask_rcnn_segmenter.h"
-#include "segmentation/detection_fusion.h"
 #include "segmentation/yolo_seg_segmenter.h"
 #include "segmentation/yolox_detector.h"
 

@@ -24,13 +24,7 @@ YoloSegSegmenter::YoloSegSegmenter(const YoloSegConfig& config) : config_(config
       !(config.mask_threshold >= 0.0f && config.mask_threshold <= 1.0f) || config.input_size_px < 32) {
     throw Error(ErrorCode::invalid_config, "YOLOv5-seg thresholds must lie in [0, 1] and the input be >= 32 px");
   }
-  const std::string model = read_model_file(config.model_path);
-  try {
-    net_ = cv::dnn::readNetFromONNX(model.data(), model.size());
-  } catch (const cv::Exception& e) {
-    throw Error(ErrorCode::unsupported_format, config.model_path + ": OpenCV DNN cannot load this model: " + e.msg);
-  }
-  choose_compute(net_, config.compute);
+  net_ = load_onnx(config.model_path, config.compute);
 }
 
 std::vector<Instance> YoloSegSegmenter::segment(const cv::Mat& color_bgr) const {

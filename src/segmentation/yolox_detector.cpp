@@ -45,8 +45,8 @@ void validate(const YoloxConfig& config) {
     throw Error(ErrorCode::invalid_config, "YOLOX score_threshold and nms_iou must lie in [0, 1]");
   }
   if (config.input_size_px < 32 || config.input_size_px % 32 != 0) {
-    throw Error(ErrorCode::invalid_config, "YOLOX input_size_px must be a positive multiple of 32, not " +
-                                               std::to_string(config.input_size_px));
+    throw Error(ErrorCode::invalid_config,
+                "YOLOX input_size_px must be a positive multiple of 32, not " + std::to_string(config.input_size_px));
   }
   if (config.threads < 0) throw Error(ErrorCode::invalid_config, "YOLOX threads must be >= 0 (0: OpenCV's choice)");
 }
@@ -55,13 +55,7 @@ YoloxDetector::YoloxDetector(const YoloxConfig& config) : config_(config) {
   if (config_.labels.empty()) config_.labels = coco80_labels();
   validate(config);
   config_.model_path = yolox_model_path(config);
-  const std::string model = read_model_file(config_.model_path);
-  try {
-    net_ = cv::dnn::readNetFromONNX(model.data(), model.size());
-  } catch (const cv::Exception& e) {
-    throw Error(ErrorCode::unsupported_format, config_.model_path + ": OpenCV DNN cannot load this model: " + e.msg);
-  }
-  choose_compute(net_, config.compute);
+  net_ = load_onnx(config_.model_path, config.compute);
   if (config.threads > 0) cv::setNumThreads(config.threads);
 }
 
@@ -80,9 +74,8 @@ std::vector<Detection> YoloxDetector::detect(const cv::Mat& color_bgr) const {
   }
   const int classes = static_cast<int>(config_.labels.size());
   if (out.dims != 3 || out.size[2] != 5 + classes) {
-    throw Error(ErrorCode::corrupt_payload,
-                "YOLOX output is not [1, N, " + std::to_string(5 + classes) + "] for " + std::to_string(classes) +
-                    " classes");
+    throw Error(ErrorCode::corrupt_payload, "YOLOX output is not [1, N, " + std::to_string(5 + classes) + "] for " +
+                                                std::to_string(classes) + " classes");
   }
   cv::Mat rows = cv::Mat(out.size[1], out.size[2], CV_32F, out.ptr<float>()).clone();
   if (!decode_grids(rows, size)) {

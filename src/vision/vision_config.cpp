@@ -46,11 +46,10 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   if (!file.is_object() || !file.contains("vision")) return v;
   const json& j = file["vision"];
   const std::string where = source + ": vision";
-  reject_unknown(
-      j,
-      {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy", "max_frame_age_s",
-       "pose_at_capture", "smoothing", "yolox"},
-      where);
+  reject_unknown(j,
+                 {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy",
+                  "max_frame_age_s", "pose_at_capture", "smoothing", "yolox"},
+                 where);
   if (j.contains("segmenter")) {
     v.segmenter = enum_field(j, "segmenter", where, [](const std::string& t) { return kSegmenterNames.parse(t); });
   }

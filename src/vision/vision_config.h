@@ -14,7 +14,7 @@ namespace swoop {
 
 struct VisionSettings {
   SegmenterKind segmenter = SegmenterKind::geometric;
-  YoloxConfig yolox;  // for the yolox segmenter
+  YoloxConfig yolox;                 // for the yolox segmenter
   bool detect_then_track = false;    // yolox: the detector on its own thread (see detect_then_track.h)
   double max_detection_age_s = 0.5;  // detect-then-track: older detections label nothing
   TargetSelection target;

@@ -166,9 +166,9 @@ TEST(SwoopPlan, YoloxFindsTheMustardBottleByNameAndSavesEveryMask) {
   if (!fs::exists(model)) GTEST_SKIP() << "YOLOX model not found at " << model;
   const std::string d = test::data_dir() + "/rgbd_6dof_graspnet/";
   const fs::path masks = test::temp_dir("cli_yolox") / "masks";
-  const CliRun run = swoop("plan --color " + d + "mustard_color.png --depth " + d + "mustard_depth_mm.png --intrinsics " +
-                           d + "intrinsics.json --segment yolox --yolox-model " + model +
-                           " --target-class bottle --save-masks " + masks.string());
+  const CliRun run = swoop("plan --color " + d + "mustard_color.png --depth " + d +
+                           "mustard_depth_mm.png --intrinsics " + d + "intrinsics.json --segment yolox --yolox-model " +
+                           model + " --target-class bottle --save-masks " + masks.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto plan = nlohmann::json::parse(run.out);
   EXPECT_EQ(plan["status"], "ok") << plan["reason"];
@@ -294,9 +294,10 @@ TEST(SwoopEval, LocalizationOnAReducedGridWritesItsReport) {
 
 TEST(SwoopEval, SeveralSeedsEndWithATableOfTheWorstErrors) {
   const fs::path dir = test::temp_dir("cli_eval_seeds");
-  const CliRun run = swoop("eval localization --object teddy --per-position 2 --distances 1.0 --laterals 0.5 "
-                           "--quiet --seeds 3 4 --out-dir " +
-                           dir.string() + " --json " + (dir / "seeds.json").string());
+  const CliRun run = swoop(
+      "eval localization --object teddy --per-position 2 --distances 1.0 --laterals 0.5 "
+      "--quiet --seeds 3 4 --out-dir " +
+      dir.string() + " --json " + (dir / "seeds.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("horizontal error: median"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("seed 4   round section (ours)"), std::string::npos) << run.out;

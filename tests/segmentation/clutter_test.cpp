@@ -28,7 +28,9 @@ Scene tray_scene() {
   s.objects.push_back(box_part("part", {-0.08, -0.06, 0.02}, {0.10, 0.06, 0.02}, 0.3));
   s.objects.push_back(box_part("part", {0.08, 0.05, 0.02}, {0.08, 0.08, 0.02}, -0.2));
   s.objects.push_back(box_part("part", {0.06, -0.09, 0.02}, {0.12, 0.04, 0.02}, 0.9));
-  s.objects.push_back(make_object("tray", {160, 160, 160}, {std::make_shared<Box>(Eigen::Vector3d(0, 0, 0.005), Eigen::Vector3d(0.30, 0.40, 0.01))}, 2000));
+  s.objects.push_back(
+      make_object("tray", {160, 160, 160},
+                  {std::make_shared<Box>(Eigen::Vector3d(0, 0, 0.005), Eigen::Vector3d(0.30, 0.40, 0.01))}, 2000));
   return s;
 }
 
@@ -85,7 +87,7 @@ T_world_camera top_down(double height_m) {
 struct Case {
   std::string name;
   Scene scene;
-  std::vector<std::size_t> objects;  // the indices that must be found (not the tray, bin or stand)
+  std::vector<std::size_t> objects;      // the indices that must be found (not the tray, bin or stand)
   std::optional<T_world_camera> camera;  // else the drone's view at 1 m
 };
 
@@ -134,7 +136,8 @@ Outcome run_case(const Case& c) {
     const cv::Mat& chosen = instances[*target].mask;
     cv::Mat objects = cv::Mat::zeros(chosen.size(), CV_8UC1);
     for (std::size_t i : c.objects) objects |= frame.instance_mask(i);
-    EXPECT_GE(cv::countNonZero(chosen & objects), 0.9 * cv::countNonZero(chosen)) << c.name << ": the target is off the objects";
+    EXPECT_GE(cv::countNonZero(chosen & objects), 0.9 * cv::countNonZero(chosen))
+        << c.name << ": the target is off the objects";
   }
   return o;
 }

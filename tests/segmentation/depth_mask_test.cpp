@@ -104,8 +104,7 @@ TEST(DepthMask, ATouchingNeighbourOutsideTheBoxIsCutAtTheBox) {
   const cv::Mat truth = s.frame.instance_mask(0);
   const Instance bottle = masked(s, detection_around(truth, 0.0));
   EXPECT_GT(mask_iou(bottle.mask, truth), 0.75);
-  EXPECT_LT(cv::countNonZero(bottle.mask & s.frame.instance_mask(1)),
-            0.1 * cv::countNonZero(s.frame.instance_mask(1)));
+  EXPECT_LT(cv::countNonZero(bottle.mask & s.frame.instance_mask(1)), 0.1 * cv::countNonZero(s.frame.instance_mask(1)));
 }
 
 }  // namespace

@@ -116,9 +116,9 @@ TEST(Yolox, TheSegmenterNeedsColourOfTheDepthsSize) {
 // mask from depth that matches the authors' exact mask.
 std::string real_yolox() { return yolox_model_path({}); }
 
-#define SWOOP_SKIP_WITHOUT_YOLOX()                                                                              \
-  do {                                                                                                          \
-    SWOOP_SKIP_WITHOUT_DATA();                                                                                  \
+#define SWOOP_SKIP_WITHOUT_YOLOX()                                                                           \
+  do {                                                                                                       \
+    SWOOP_SKIP_WITHOUT_DATA();                                                                               \
     if (!std::filesystem::exists(real_yolox())) GTEST_SKIP() << "YOLOX model not found at " << real_yolox(); \
   } while (0)
 
@@ -132,7 +132,8 @@ class RealYolox : public ::testing::TestWithParam<RealCase> {};
 TEST_P(RealYolox, FindsTheObjectByClassWithAnExactMaskFromDepth) {
   SWOOP_SKIP_WITHOUT_YOLOX();
   const auto frames = real_masked_frames(test::data_dir());
-  const auto files = std::find_if(frames.begin(), frames.end(), [](const auto& f) { return f.name == GetParam().frame; });
+  const auto files =
+      std::find_if(frames.begin(), frames.end(), [](const auto& f) { return f.name == GetParam().frame; });
   ASSERT_NE(files, frames.end());
   const RealFrame frame = load_real_frame(*files);
   SegmenterConfig c;

@@ -24,7 +24,9 @@ struct TinyYoloxRow {
   float class_score = 0.95f;
 };
 
-inline int tiny_yolox_rows(int size) { return (size / 8) * (size / 8) + (size / 16) * (size / 16) + (size / 32) * (size / 32); }
+inline int tiny_yolox_rows(int size) {
+  return (size / 8) * (size / 8) + (size / 16) * (size / 16) + (size / 32) * (size / 32);
+}
 
 inline void write_tiny_yolox(const std::string& path, int size, const std::vector<TinyYoloxRow>& detections) {
   constexpr int kRow = 85;
@@ -72,9 +74,9 @@ inline void write_tiny_yolox(const std::string& path, int size, const std::vecto
 // top-left corner): one stride-32 row whose offsets and sizes, in cells, put it there.
 inline void write_tiny_yolox_seeing(const std::string& path, double x, double y, double width, double height) {
   const auto cells = [](double frame_px) { return static_cast<float>(frame_px * 0.1 / 32.0); };
-  write_tiny_yolox(path, 64,
-                   {{32, 0, 0, cells(x + width / 2.0), cells(y + height / 2.0), cells(width), cells(height), 0.9f, 39,
-                     0.95f}});
+  write_tiny_yolox(
+      path, 64,
+      {{32, 0, 0, cells(x + width / 2.0), cells(y + height / 2.0), cells(width), cells(height), 0.9f, 39, 0.95f}});
 }
 
 }  // namespace swoop::test
