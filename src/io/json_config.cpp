@@ -36,7 +36,7 @@ void read_cloud_section(const json& j, CloudStageConfig& c, const std::string& w
 void read_grasp_section(const json& j, GraspConfig& g, const std::string& where) {
   reject_unknown(j,
                  {"slab_thickness_m", "gripper_max_opening_m", "min_points", "min_minor_extent_m", "contact_method",
-                  "target_estimator", "max_up_disagreement_deg"},
+                  "target_estimator", "max_up_disagreement_deg", "body_link_m", "max_centre_beyond_radius_m"},
                  where);
   if (j.contains("slab_thickness_m")) g.slab_thickness_m = number(j, "slab_thickness_m", where);
   if (j.contains("gripper_max_opening_m")) g.gripper_max_opening_m = number(j, "gripper_max_opening_m", where);
@@ -57,6 +57,12 @@ void read_grasp_section(const json& j, GraspConfig& g, const std::string& where)
     g.max_up_disagreement_deg = number(j, "max_up_disagreement_deg", where);
   }
   if (!(g.max_up_disagreement_deg >= 0.0)) fail(where, "max_up_disagreement_deg must be >= 0");
+  if (j.contains("body_link_m")) g.body_link_m = number(j, "body_link_m", where);
+  if (!(g.body_link_m > 0.0)) fail(where, "body_link_m must be positive");
+  if (j.contains("max_centre_beyond_radius_m")) {
+    g.max_centre_beyond_radius_m = number(j, "max_centre_beyond_radius_m", where);
+  }
+  if (!(g.max_centre_beyond_radius_m >= 0.0)) fail(where, "max_centre_beyond_radius_m must be >= 0");
   if (!(g.slab_thickness_m > 0.0)) fail(where, "slab_thickness_m must be positive");
   if (!(g.gripper_max_opening_m > 0.0)) fail(where, "gripper_max_opening_m must be positive");
 }
@@ -227,7 +233,9 @@ json to_json(const PlannerConfig& c) {
             {"min_minor_extent_m", c.grasp.min_minor_extent_m},
             {"contact_method", to_string(c.grasp.contact_method)},
             {"target_estimator", kTargetEstimatorNames.name(c.grasp.target_estimator)},
-            {"max_up_disagreement_deg", c.grasp.max_up_disagreement_deg}}},
+            {"max_up_disagreement_deg", c.grasp.max_up_disagreement_deg},
+            {"body_link_m", c.grasp.body_link_m},
+            {"max_centre_beyond_radius_m", c.grasp.max_centre_beyond_radius_m}}},
           {"mounting",
            {{"axis_map", axis_map},
             {"rotation_deg",
