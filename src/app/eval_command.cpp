@@ -18,7 +18,7 @@ namespace {
 
 struct EvalOptions {
   std::string object = "bottle", masks = "degraded", mesh, mesh_class = "bottle", config, out_dir = "swoop_eval_output";
-  std::string maskrcnn_graph, maskrcnn_weights, yoloseg_model, json_path;
+  std::string maskrcnn_graph, maskrcnn_weights, yoloseg_model, yolox_model, json_path;
   std::vector<double> distances, laterals;
   double mesh_scale = 1.0, height_m = 0.85, stand_m = 0.0, noise_scale = 1.0;
   std::vector<double> hover_jitter{0.01, 0.01}, mocap_noise{0.001, 0.002};
@@ -57,6 +57,7 @@ LocalizationConfig experiment_config(const EvalOptions& o) {
   c.segmenter.maskrcnn.graph_path = o.maskrcnn_graph;
   c.segmenter.maskrcnn.weights_path = o.maskrcnn_weights;
   c.segmenter.yoloseg.model_path = o.yoloseg_model;
+  c.segmenter.yolox.model_path = o.yolox_model;
   if (!o.config.empty()) c.planner = load_planner_config(o.config);
   c.seed = o.seed;
   return c;
@@ -140,7 +141,7 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   eval->require_subcommand(1);
   CLI::App* cmd = eval->add_subcommand("localization", "Localization error over the paper's grid of drone positions");
   cmd->add_option("--object", o->object, "bottle, teddy, cup, box, or mesh (with --mesh)")->capture_default_str();
-  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric, maskrcnn or yoloseg")
+  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric, maskrcnn, yoloseg or yolox")
       ->capture_default_str();
   cmd->add_option("--bottle", o->bottle,
                   "bottle body radius, body height, shoulder height, neck radius, neck height (m)")
@@ -173,6 +174,7 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--maskrcnn-graph", o->maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (--masks maskrcnn)");
   cmd->add_option("--maskrcnn-weights", o->maskrcnn_weights, "its frozen graph");
   cmd->add_option("--yoloseg-model", o->yoloseg_model, "YOLOv5-seg ONNX export, 640 px input (--masks yoloseg)");
+  cmd->add_option("--yolox-model", o->yolox_model, "YOLOX ONNX export (--masks yolox; default: YOLOX-Nano's path)");
   auto* seed = cmd->add_option("--seed", o->seed, "seed of every random draw")->capture_default_str();
   cmd->add_option("--seeds", o->seeds,
                   "run once per seed (each run's files in OUT_DIR/seed_N, the JSON an array) and end with a table "

@@ -119,6 +119,7 @@ class Experiment {
       }
       s.kind = c.masks == MaskSource::geometric  ? SegmenterKind::geometric
                : c.masks == MaskSource::maskrcnn ? SegmenterKind::maskrcnn
+               : c.masks == MaskSource::yolox    ? SegmenterKind::yolox
                                                  : SegmenterKind::yoloseg;
       segmenter_ = make_segmenter(s);
     }
@@ -160,7 +161,8 @@ class Experiment {
         return degrade_mask(truth, config_.mask_model, seed);
       case MaskSource::geometric:
       case MaskSource::maskrcnn:
-      case MaskSource::yoloseg: {
+      case MaskSource::yoloseg:
+      case MaskSource::yolox: {
         const auto instances = segmenter_->segment(sensed.color_bgr, sensed.depth, intrinsics_);
         const std::string wanted = config_.masks == MaskSource::geometric ? "" : coco_class(config_);
         const auto chosen = select_target(instances, wanted, TargetPolicy::highest_score);

@@ -28,12 +28,13 @@ inline constexpr EnumNames<ObjectKind, 5> kObjectNames{{{{ObjectKind::bottle, "b
                                                          {ObjectKind::mesh, "mesh"}}},
                                                        "object"};
 
-enum class MaskSource { ideal, degraded, geometric, maskrcnn, yoloseg };
-inline constexpr EnumNames<MaskSource, 5> kMaskSourceNames{{{{MaskSource::ideal, "ideal"},
+enum class MaskSource { ideal, degraded, geometric, maskrcnn, yoloseg, yolox };
+inline constexpr EnumNames<MaskSource, 6> kMaskSourceNames{{{{MaskSource::ideal, "ideal"},
                                                              {MaskSource::degraded, "degraded"},
                                                              {MaskSource::geometric, "geometric"},
                                                              {MaskSource::maskrcnn, "maskrcnn"},
-                                                             {MaskSource::yoloseg, "yoloseg"}}},
+                                                             {MaskSource::yoloseg, "yoloseg"},
+                                                             {MaskSource::yolox, "yolox"}}},
                                                            "mask source"};
 
 struct LocalizationGrid {
@@ -59,7 +60,7 @@ struct LocalizationConfig {
   double mocap_noise_m = 0.001, mocap_noise_rad = 0.002;  // the reported pose around the true one
   DepthSensorModel sensor;
   MaskDegradation mask_model;
-  // For geometric, maskrcnn and yoloseg (its kind is set from `masks`). Without a size prior of its own, the
+  // For geometric, maskrcnn, yoloseg and yolox (its kind is set from `masks`). Without a size prior of its own, the
   // geometric segmenter is told the target's size, as a user would say "bottle-sized".
   SegmenterConfig segmenter;
   PlannerConfig planner;

@@ -290,6 +290,8 @@ TEST(SwoopEval, LocalizationOnAReducedGridWritesItsReport) {
   expect_one_line_error(swoop("eval localization --object unicorn"), "unknown object");
   expect_one_line_error(swoop("eval localization --object mesh"), "--mesh");
   expect_one_line_error(swoop("eval localization --bottle 0.03 0.15 0.04 0.05 0.03"), "neck");
+  expect_one_line_error(swoop("eval localization --masks yolox --yolox-model /no/yolox.onnx"),
+                        "/no/yolox.onnx: no such file");
 }
 
 TEST(SwoopEval, SeveralSeedsEndWithATableOfTheWorstErrors) {
