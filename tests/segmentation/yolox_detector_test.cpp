@@ -64,10 +64,14 @@ TEST(Yolox, ScoreThresholdIsObjectnessTimesClassScore) {
 }
 
 TEST(Yolox, TheDefaultModelIsYoloxNanoInTheModelDirectory) {
+  const char* before = std::getenv("SWOOP_MODEL_DIR");
+  const std::string saved = before ? before : "";
   ::setenv("SWOOP_MODEL_DIR", "/opt/models", 1);
   EXPECT_EQ(yolox_model_path({}), "/opt/models/yolox_nano/yolox_nano.onnx");
   ::unsetenv("SWOOP_MODEL_DIR");
-  EXPECT_EQ(yolox_model_path({}), std::string(SWOOP_SOURCE_DIR) + "/../shared/models/yolox_nano/yolox_nano.onnx");
+  EXPECT_EQ(yolox_model_path({}), default_model_dir() + "/yolox_nano/yolox_nano.onnx");  // the build's folder
+  EXPECT_NE(default_model_dir(), "/opt/models");
+  if (before) ::setenv("SWOOP_MODEL_DIR", saved.c_str(), 1);
   YoloxConfig given;
   given.model_path = "m.onnx";
   EXPECT_EQ(yolox_model_path(given), "m.onnx");
