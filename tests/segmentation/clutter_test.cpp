@@ -1,11 +1,14 @@
 // The geometric segmenter on cluttered scenes built with the simulator (which renders each object's exact
-// mask): touching objects, flat parts on a tray, a pile in a bin, a top-down view of a table, an object on a
-// stand. Recall at IoU >= 0.5 over every object of every scene (14 of 16 today: a bottle touching the side of a
-// box that stands 1.5 cm in front of it is one cluster with it), and the chosen target always lies on the
-// objects.
+// mask): touching objects, flat parts on a tray, a pile in a bin, a top-down view of a table, a bowl, a mug on its
+// side, an object on a stand. Recall at IoU >= 0.5 over every object of every scene (16 of 18 today: a bottle
+// touching the side of a box that stands 1.5 cm in front of it is one cluster with it), and the chosen target
+// always lies on the objects.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 
 #include "segmentation/geometric_segmenter.h"
@@ -13,6 +16,7 @@
 #include "sim/scene.h"
 #include "sim/sensor_model.h"
 #include "support/sim_views.h"
+#include "support/test_data.h"
 
 namespace swoop {
 namespace {
@@ -75,6 +79,50 @@ Scene touching_different() {
   return s;
 }
 
+// A closed solid of revolution written as an OBJ: the profile (radius, position along the axis) traversed
+// once around the cross-section; the axis vertical, or horizontal along y (lying on its side).
+std::string revolved_obj(const std::string& name, const std::vector<Eigen::Vector2d>& profile, bool lying) {
+  const std::string path = (test::temp_dir("clutter_" + name) / (name + ".obj")).string();
+  std::ofstream obj(path);
+  constexpr int kSegments = 48;
+  for (int k = 0; k < kSegments; ++k) {
+    const double a = 2 * std::numbers::pi * k / kSegments;
+    for (const Eigen::Vector2d& p : profile) {
+      const double u = p.x() * std::cos(a), w = p.x() * std::sin(a);
+      if (lying) {
+        obj << "v " << u << " " << p.y() << " " << w << "\n";
+      } else {
+        obj << "v " << u << " " << w << " " << p.y() << "\n";
+      }
+    }
+  }
+  const auto n = static_cast<int>(profile.size());
+  const auto index = [&](int k, int i) { return (k % kSegments) * n + (i % n) + 1; };
+  for (int k = 0; k < kSegments; ++k) {
+    for (int i = 0; i < n; ++i) {
+      obj << "f " << index(k, i) << " " << index(k + 1, i) << " " << index(k + 1, i + 1) << "\n";
+      obj << "f " << index(k, i) << " " << index(k + 1, i + 1) << " " << index(k, i + 1) << "\n";
+    }
+  }
+  return path;
+}
+
+// A bowl (16 cm across, 7 cm deep, 6 mm walls) and a mug (8 cm across, 10 cm long) lying on its side, both open.
+Scene bowl_scene() {
+  Scene s;
+  const std::vector<Eigen::Vector2d> bowl = {{0.001, 0.0},  {0.05, 0.0},    {0.08, 0.07},
+                                             {0.074, 0.07}, {0.045, 0.006}, {0.001, 0.006}};
+  s.objects.push_back(make_mesh_object(revolved_obj("bowl", bowl, false), "bowl", {0, 0}, 0.0));
+  return s;
+}
+Scene lying_mug_scene() {
+  Scene s;
+  const std::vector<Eigen::Vector2d> mug = {{0.001, -0.05}, {0.04, -0.05},   {0.04, 0.05},
+                                            {0.034, 0.05},  {0.034, -0.044}, {0.001, -0.044}};
+  s.objects.push_back(make_mesh_object(revolved_obj("mug", mug, true), "cup", {0, 0}, 0.0));
+  return s;
+}
+
 // A camera looking straight down from `height_m`, image x along world +x.
 T_world_camera top_down(double height_m) {
   Eigen::Matrix3d r;
@@ -98,6 +146,8 @@ std::vector<Case> cases() {
   out.push_back({"flat parts on a tray", tray_scene(), {0, 1, 2}, top_down(0.8)});
   out.push_back({"pile in a bin", bin_scene(), {0, 1, 2}, top_down(0.9)});
   out.push_back({"cluttered table, top-down", table_scene(), {0, 1, 2, 3, 4}, top_down(1.0)});
+  out.push_back({"bowl", bowl_scene(), {0}, {}});
+  out.push_back({"mug on its side", lying_mug_scene(), {0}, {}});
   Scene stand;
   stand.objects.push_back(make_bottle({0, 0}, 0.4));
   stand.objects.push_back(make_stand({0, 0}, 0.4, 0.35));
