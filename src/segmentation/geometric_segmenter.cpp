@@ -71,6 +71,7 @@ constexpr int kTouchGapPx = 6;
 
 // For each cluster, the clusters with a pixel at most kTouchGapPx to its right or below.
 std::vector<std::set<std::int32_t>> touching_clusters(const cv::Mat& labels, std::size_t count) {
+  if (count < 2) return std::vector<std::set<std::int32_t>>(count);
   std::vector<std::uint64_t> pairs;  // (a << 32 | b), a < b; neighbouring pixels repeat a pair: skip repeats
   std::uint64_t last = ~std::uint64_t{0};
   const auto add = [&](std::int32_t a, std::int32_t b) {
@@ -185,6 +186,24 @@ std::string size_class(double extent_m) {
   if (extent_m < 0.12) return "small_object";
   if (extent_m < 0.3) return "object";
   return "large_object";
+}
+
+// The tall thin components of the crease mask cut out of `free`.
+void cut_crease_lines(const cv::Mat& crease, cv::Mat& free, int min_length_px) {
+  cv::Mat parts, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(crease, parts, stats, centroids, 8, CV_32S);
+  std::vector<std::uint8_t> line(static_cast<std::size_t>(n), 0);
+  for (int i = 1; i < n; ++i) {
+    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    line[static_cast<std::size_t>(i)] = h >= min_length_px && h >= 3 * w;
+  }
+  for (int v = 0; v < parts.rows; ++v) {
+    const auto* part = parts.ptr<std::int32_t>(v);
+    auto* out = free.ptr<std::uint8_t>(v);
+    for (int u = 0; u < parts.cols; ++u) {
+      if (line[static_cast<std::size_t>(part[u])]) out[u] = 0;
+    }
+  }
 }
 
 }  // namespace
@@ -383,20 +402,7 @@ void GeometricSegmenter::cut_creases(const cv::Mat& z, cv::Mat& free) const {
       out[u] = row[u] - 0.5f * (row[u - s] + row[u + s]) > limit ? 255 : 0;
     }
   }
-  cv::Mat parts, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(crease, parts, stats, centroids, 8, CV_32S);
-  std::vector<std::uint8_t> line(static_cast<std::size_t>(n), 0);
-  for (int i = 1; i < n; ++i) {
-    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
-    line[static_cast<std::size_t>(i)] = h >= config_.crease_min_length_px && h >= 3 * w;
-  }
-  for (int v = 0; v < z.rows; ++v) {
-    const auto* part = parts.ptr<std::int32_t>(v);
-    auto* out = free.ptr<std::uint8_t>(v);
-    for (int u = 0; u < z.cols; ++u) {
-      if (line[static_cast<std::size_t>(part[u])]) out[u] = 0;
-    }
-  }
+  if (cv::countNonZero(crease) > 0) cut_crease_lines(crease, free, config_.crease_min_length_px);
   cv::morphologyEx(free, free, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
 }
 
