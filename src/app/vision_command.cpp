@@ -70,8 +70,10 @@ void run_vision(const VisionOptions& o) {
   VisionServer server(config, std::cout);
   std::cout << "vision: frames " << kFrameProtocolNames.name(config.frames.protocol) << " on "
             << server.frame_endpoint() << ", bridge " << config.bridge_endpoint << ", segmenter "
-            << kSegmenterNames.name(config.perception.segmenter.kind) << ", smoothing "
-            << kSmoothingNames.name(config.smoothing.mode) << ", pose at capture "
+            << kSegmenterNames.name(config.perception.segmenter.kind)
+            << (config.perception.segmenter.detect_then_track ? " (detect-then-track)" : "")
+            << (config.perception.target.class_name.empty() ? "" : ", target " + config.perception.target.class_name)
+            << ", smoothing " << kSmoothingNames.name(config.smoothing.mode) << ", pose at capture "
             << kPoseAtCaptureNames.name(config.pose_at_capture) << ", max frame age " << config.max_frame_age_s * 1000
             << " ms" << std::endl;
   server.run(stop);

@@ -160,6 +160,8 @@ TEST(ThreeProcesses, DetectThenTrackNamesTheTargetInTheReplies) {
       EXPECT_EQ(r.at("label"), "bottle");
     }
   }
+  EXPECT_NE(vision->log().find("segmenter yolox (detect-then-track), target bottle"), std::string::npos)
+      << vision->log();
   EXPECT_NE(vision->log().find("detector"), std::string::npos) << vision->log();
   EXPECT_NE(vision->log().find("det. age"), std::string::npos) << vision->log();
 }
