@@ -182,6 +182,14 @@ Eigen::Vector3d robust_extents(std::vector<Eigen::Vector3f> points) {  // by val
   return extents;
 }
 
+// How well a measured extent matches the expected one: a Gaussian in the log of their ratio, sigma 0.2 (a 20 %
+// misfit costs 40 %): sharp enough that a box 18 % shorter than the bottle it stands beside loses to the bottle,
+// whose own extents at 2 m are read within a few percent.
+double size_match(double measured_m, double expected_m) {
+  const double misfit = std::log(measured_m / expected_m) / 0.2;
+  return std::exp(-0.5 * misfit * misfit);
+}
+
 std::string size_class(double extent_m) {
   if (extent_m < 0.12) return "small_object";
   if (extent_m < 0.3) return "object";
@@ -490,9 +498,8 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
     double prior = 1.0;
     if (has_size_prior) {
       const Eigen::Vector3d robust = robust_extents(std::move(cl.point_samples));
-      if (config_.expected_length_m > 0.0)
-        prior *= std::exp(-std::abs(std::log(robust[2] / config_.expected_length_m)));
-      if (config_.expected_width_m > 0.0) prior *= std::exp(-std::abs(std::log(robust[1] / config_.expected_width_m)));
+      if (config_.expected_length_m > 0.0) prior *= size_match(robust[2], config_.expected_length_m);
+      if (config_.expected_width_m > 0.0) prior *= size_match(robust[1], config_.expected_width_m);
     }
     inst.score = static_cast<float>(std::min(1.0, fill * prior));
     if (!cl.depth_samples.empty()) {

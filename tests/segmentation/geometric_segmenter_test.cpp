@@ -148,8 +148,8 @@ TEST(Plane, ARaisedSurfaceSupportsOnlyWhatIsOnItAndWithinReach) {
   EXPECT_TRUE(floor.supports({0.0, 1.5, 2.0}, 0.01));  // a floor supports the whole half-space behind it
 }
 
-// A box and a cup beside the bottle, seen from far to either side; told the bottle's size, the segmenter scores
-// the bottle highest for every noise draw (its extents, read between percentiles, ignore the flying pixels).
+// A box and a cup beside the bottle, seen from far to either side and from 1.8 m; told the bottle's size, the segmenter
+// scores the bottle highest for every noise draw (its extents, read between percentiles, ignore the flying pixels).
 TEST(GeometricSegmenter, SizePriorPicksTheBottleAmongDistractors) {
   Scene scene;
   scene.objects.push_back(make_bottle({0, 0}, 0.0));
@@ -158,11 +158,12 @@ TEST(GeometricSegmenter, SizePriorPicksTheBottleAmongDistractors) {
   GeometricSegmenterConfig config;
   config.expected_length_m = 0.22;
   config.expected_width_m = 0.07;
-  for (const StandView view : {StandView{1.56, 1.5}, StandView{1.56, -1.5}}) {
+  for (const StandView view : {StandView{1.56, 1.5}, StandView{1.56, -1.5}, StandView{1.56, -0.5}, StandView{1.8, -1.0},
+                               StandView{1.8, -0.5}}) {
     RenderedFrame frame;
     T_world_camera camera;
     seen_from(scene, view, frame, camera);
-    for (std::uint32_t seed : {1u, 2u, 3u}) {
+    for (std::uint32_t seed = 1; seed <= 8; ++seed) {
       const CameraIntrinsics k = d455_color_640x480();
       const SensedFrame sensed = sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, seed);
       const auto instances = GeometricSegmenter(k, config).segment(sensed.depth);
