@@ -53,12 +53,6 @@ std::vector<BackendRow> backends(const SegmenterModels& models) {
   return rows;
 }
 
-double best_iou(const std::vector<Instance>& instances, const cv::Mat& truth) {
-  double best = 0.0;
-  for (const Instance& i : instances) best = std::max(best, mask_iou(i.mask, truth));
-  return best;
-}
-
 }  // namespace
 
 void run_segmenter_bench(const std::string& data_dir, int repeat, const SegmenterModels& models,
@@ -77,7 +71,7 @@ void run_segmenter_bench(const std::string& data_dir, int repeat, const Segmente
     };
     for (BackendRow& row : rows) {
       const auto instances = segment(row);  // the warm-up
-      if (f.has_object_mask()) row.best_iou.push_back(best_iou(instances, f.mask));
+      if (f.has_object_mask()) row.best_iou.push_back(best_mask_iou(instances, f.mask));
     }
     for (int r = 0; r < repeat; ++r) {
       for (BackendRow& row : rows) row.ms.push_back(time_ms([&] { return segment(row).size(); }));

@@ -126,13 +126,7 @@ Instance mask_from_depth(const Detection& detection, const FrameGeometry& frame,
     return inst;
   }
   inst.box_px = cv::boundingRect(inst.mask);
-  std::vector<double> depths;
-  for (int v = inst.box_px.y; v < inst.box_px.br().y; ++v) {
-    for (int u = inst.box_px.x; u < inst.box_px.br().x; ++u) {
-      if (inst.mask.at<std::uint8_t>(v, u)) depths.push_back(frame.depth_m.at<float>(v, u));
-    }
-  }
-  inst.median_depth_m = median(std::move(depths));
+  inst.median_depth_m = mask_median_depth_m(inst.mask, frame.depth_m);
   return inst;
 }
 

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
-#include "core/statistics.h"
-
 namespace swoop {
 
 namespace {
@@ -64,14 +62,8 @@ std::vector<std::size_t> same_object_leaders(const std::vector<const Detection*>
 Instance labelled(const Detection& d, cv::Mat mask, const cv::Mat& depth_m, int min_pixels) {
   Instance inst = instance_of(d, mask.size());
   inst.box_px = cv::boundingRect(mask);
-  std::vector<double> depths;
-  for (int v = inst.box_px.y; v < inst.box_px.br().y; ++v) {
-    for (int u = inst.box_px.x; u < inst.box_px.br().x; ++u) {
-      if (mask.at<std::uint8_t>(v, u) && depth_m.at<float>(v, u) > 0.0f) depths.push_back(depth_m.at<float>(v, u));
-    }
-  }
-  const int pixels = static_cast<int>(depths.size());
-  inst.median_depth_m = median(std::move(depths));
+  inst.median_depth_m = mask_median_depth_m(mask, depth_m);
+  const int pixels = cv::countNonZero(mask & (depth_m > 0.0f));
   inst.mask = std::move(mask);
   if (pixels < min_pixels) {
     inst.mask_problem =

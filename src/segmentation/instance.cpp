@@ -1,5 +1,8 @@
 #include "segmentation/instance.h"
 
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "core/enum_names.h"
@@ -48,6 +51,29 @@ Instance instance_of(const Detection& d, const cv::Size& frame) {
 
 double mask_iou(const cv::Mat& a, const cv::Mat& b) {
   return static_cast<double>(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
+}
+
+double best_mask_iou(const std::vector<Instance>& instances, const cv::Mat& truth) {
+  double best = 0.0;
+  for (const Instance& i : instances) best = std::max(best, mask_iou(i.mask, truth));
+  return best;
+}
+
+double mask_median_depth_m(const cv::Mat& mask, const cv::Mat& depth, double depth_scale_m_per_unit) {
+  const bool units = depth.type() == CV_16UC1;
+  const cv::Rect box = cv::boundingRect(mask);
+  std::vector<double> values;
+  for (int v = box.y; v < box.br().y; ++v) {
+    const auto* in = mask.ptr<std::uint8_t>(v);
+    for (int u = box.x; u < box.br().x; ++u) {
+      if (!in[u]) continue;
+      const double z = units ? depth.at<std::uint16_t>(v, u) * depth_scale_m_per_unit : depth.at<float>(v, u);
+      if (z > 0.0 && std::isfinite(z)) values.push_back(z);
+    }
+  }
+  if (values.empty()) return 0.0;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+  return values[values.size() / 2];
 }
 
 std::optional<std::size_t> select_target(const std::vector<Instance>& instances, const std::string& class_name,

@@ -42,6 +42,12 @@ Instance instance_of(const Detection& detection, const cv::Size& frame);
 
 // Intersection over union of two binary masks (0 when both are empty).
 double mask_iou(const cv::Mat& a, const cv::Mat& b);
+// The best IoU of any instance's mask with `truth` (0 for none).
+double best_mask_iou(const std::vector<Instance>& instances, const cv::Mat& truth);
+
+// The median of the valid depths under a mask, in metres: depth CV_16UC1 in units of depth_scale_m_per_unit, or
+// CV_32FC1 in metres; zero, NaN and infinite readings left out; 0 when none is valid.
+double mask_median_depth_m(const cv::Mat& mask, const cv::Mat& depth, double depth_scale_m_per_unit = 1.0);
 
 // Index of the chosen instance among the plannable ones of `class_name` (any class when empty); nullopt when
 // none.

@@ -187,20 +187,7 @@ std::vector<Instance> MaskRcnnSegmenter::decode(const cv::Mat& detections, const
 }
 
 void assign_median_depth(std::vector<Instance>& instances, const cv::Mat& depth, double depth_scale_m_per_unit) {
-  const double scale = depth.type() == CV_16UC1 ? depth_scale_m_per_unit : 1.0;
-  for (Instance& inst : instances) {
-    std::vector<double> values;
-    for (int v = inst.box_px.y; v < inst.box_px.y + inst.box_px.height; ++v) {
-      for (int u = inst.box_px.x; u < inst.box_px.x + inst.box_px.width; ++u) {
-        if (!inst.mask.at<std::uint8_t>(v, u)) continue;
-        const double z = depth.type() == CV_16UC1 ? depth.at<std::uint16_t>(v, u) * scale : depth.at<float>(v, u);
-        if (z > 0.0 && std::isfinite(z)) values.push_back(z);
-      }
-    }
-    if (values.empty()) continue;
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-    inst.median_depth_m = values[values.size() / 2];
-  }
+  for (Instance& inst : instances) inst.median_depth_m = mask_median_depth_m(inst.mask, depth, depth_scale_m_per_unit);
 }
 
 }  // namespace swoop

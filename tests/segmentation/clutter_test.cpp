@@ -173,7 +173,7 @@ Outcome run_case(const Case& c) {
   const auto instances = GeometricSegmenter(k).segment(sensed.depth);
   Outcome o;
   for (std::size_t i : c.objects) {
-    const double iou = test::best_iou(instances, frame.instance_mask(i));
+    const double iou = best_mask_iou(instances, frame.instance_mask(i));
     o.found += iou >= 0.5;
     ++o.total;
     std::printf("  %-30s object %zu (%s): best IoU %.2f\n", c.name.c_str(), i, c.scene.objects[i].class_name.c_str(),

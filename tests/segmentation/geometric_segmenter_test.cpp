@@ -12,7 +12,6 @@
 namespace swoop {
 namespace {
 
-using test::best_iou;
 using test::seen_from;
 using test::StandView;
 
@@ -81,7 +80,7 @@ TEST(GeometricSegmenter, RealFramesWithExactMasks) {
     SCOPED_TRACE(files.name);
     const RealFrame frame = load_real_frame(files);
     const auto instances = GeometricSegmenter(files.intrinsics).segment(frame.depth);
-    EXPECT_GE(best_iou(instances, frame.mask), 0.8);
+    EXPECT_GE(best_mask_iou(instances, frame.mask), 0.8);
     if (files.set == "rgbd_6dof_graspnet") {  // one object in front, clutter far behind
       const auto target = select_target(instances, "", TargetPolicy::highest_score);
       ASSERT_TRUE(target);
@@ -104,7 +103,7 @@ TEST_P(BottleOnAStand, IsSeparatedFromTheStand) {
   T_world_camera camera;
   const SensedFrame sensed = seen_from(scene, GetParam(), frame, camera);
   const auto instances = GeometricSegmenter(d455_color_640x480()).segment(sensed.depth);
-  EXPECT_GT(best_iou(instances, frame.instance_mask(0)), 0.75);
+  EXPECT_GT(best_mask_iou(instances, frame.instance_mask(0)), 0.75);
 }
 
 INSTANTIATE_TEST_SUITE_P(Views, BottleOnAStand,

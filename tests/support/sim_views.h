@@ -28,10 +28,4 @@ inline SensedFrame seen_from(const Scene& scene, const StandView& view, Rendered
   return sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, seed);
 }
 
-inline double best_iou(const std::vector<Instance>& instances, const cv::Mat& truth) {
-  double best = 0.0;
-  for (const Instance& i : instances) best = std::max(best, mask_iou(i.mask, truth));
-  return best;
-}
-
 }  // namespace swoop::test

@@ -24,14 +24,14 @@ struct TiltedView {
   }
 };
 
-// The camera pitched down 60 degrees instead of the mounting's 30, the drone 0.7 m ahead of a bottle.
-TiltedView tilted_view() {
+// The camera pitched down `pitch_deg` instead of the mounting's 30, the drone `ahead_m` from a bottle, 0.95 m up.
+TiltedView tilted_view(double pitch_deg = 60.0, double ahead_m = 0.55) {
   TiltedView v;
   v.scene.objects.push_back(make_bottle({0, 0}, 0.0));
   DronePose pose;
-  pose.position_m = {-0.55, 0.0, 0.95};
+  pose.position_m = {-ahead_m, 0.0, 0.95};
   CameraMounting steep;
-  steep.rotation.pitch_rad = degrees_to_radians(-60.0);
+  steep.rotation.pitch_rad = degrees_to_radians(-pitch_deg);
   const T_world_camera camera = world_from_camera(pose, steep, PoseConvention{});
   const CameraIntrinsics k = d455_color_640x480();
   const RenderedFrame frame = render(v.scene, k, camera);
@@ -41,11 +41,11 @@ TiltedView tilted_view() {
   return v;
 }
 
-FramePerception perceive(const TiltedView& v, double max_up_disagreement_deg) {
+FramePerception perceive(const TiltedView& v, double max_up_disagreement_deg, double ahead_m = 0.55) {
   PerceptionConfig c;
   c.planner.grasp.max_up_disagreement_deg = max_up_disagreement_deg;
   DronePose told;  // the pose the planner is given: level, with the 30-degree mounting
-  told.position_m = {-0.55, 0.0, 0.95};
+  told.position_m = {-ahead_m, 0.0, 0.95};
   return Perception(c).run(v.sensed.color_bgr, v.sensed.depth, d455_color_640x480(), told);
 }
 
@@ -61,6 +61,21 @@ TEST(SupportUp, ThePlanesNormalReplacesAPoseThatDisagrees) {
   const FramePerception by_pose = perceive(v, 180.0);  // the pose's up, whatever the plane says
   ASSERT_TRUE(by_pose.usable()) << by_pose.reason;
   EXPECT_EQ(by_pose.plan.up_source, UpSource::pose);
+  EXPECT_GT(v.horizontal_error_m(by_pose.plan.target_camera), 2 * plane_error_m);
+}
+
+// A nearly top-down camera (pitched 75 degrees, 0.25 m behind the bottle, 0.95 m up) where the pose says 30:
+// horizontal error 2.0 mm with the plane's up, 5.3 mm with the pose's.
+TEST(SupportUp, ANearlyTopDownCameraTakesUpFromThePlane) {
+  const TiltedView v = tilted_view(75.0, 0.25);
+  const FramePerception by_plane = perceive(v, 5.0, 0.25);
+  ASSERT_TRUE(by_plane.usable()) << by_plane.reason;
+  EXPECT_EQ(by_plane.plan.up_source, UpSource::support_plane);
+  EXPECT_NEAR(by_plane.plan.up_disagreement_deg, 45.0, 2.0);
+  const double plane_error_m = v.horizontal_error_m(by_plane.plan.target_camera);
+  const FramePerception by_pose = perceive(v, 180.0, 0.25);
+  ASSERT_TRUE(by_pose.usable()) << by_pose.reason;
+  EXPECT_LT(plane_error_m, 0.01);
   EXPECT_GT(v.horizontal_error_m(by_pose.plan.target_camera), 2 * plane_error_m);
 }
 
