@@ -26,7 +26,10 @@ void BM_GeometricSegmenterSyntheticNoisy(benchmark::State& state) {
 }
 BENCHMARK(BM_GeometricSegmenterSyntheticNoisy)->Unit(benchmark::kMillisecond);
 
-void BM_GeometricSegmenterRealFrame(benchmark::State& state) {
+// The whole segmenter, and its first half alone (depth in metres, planes, support, creases): the second half
+// (components, merging, instances) costs the difference.
+template <bool kAnalyseOnly>
+void BM_GeometricRealFrame(benchmark::State& state) {
   const auto frames = swoop::real_masked_frames(swoop::default_data_dir());
   const auto index = static_cast<std::size_t>(state.range(0));
   if (index >= frames.size()) {
@@ -36,8 +39,17 @@ void BM_GeometricSegmenterRealFrame(benchmark::State& state) {
   const auto frame = swoop::load_real_frame(frames[index]);
   const swoop::GeometricSegmenter segmenter(frames[index].intrinsics);
   state.SetLabel(frames[index].name);
-  for (auto _ : state) benchmark::DoNotOptimize(segmenter.segment(frame.depth).size());
+  for (auto _ : state) {
+    if constexpr (kAnalyseOnly) {
+      benchmark::DoNotOptimize(segmenter.analyse(frame.depth).planes.size());
+    } else {
+      benchmark::DoNotOptimize(segmenter.segment(frame.depth).size());
+    }
+  }
 }
+void BM_GeometricSegmenterRealFrame(benchmark::State& state) { BM_GeometricRealFrame<false>(state); }
+void BM_GeometricAnalyseRealFrame(benchmark::State& state) { BM_GeometricRealFrame<true>(state); }
 BENCHMARK(BM_GeometricSegmenterRealFrame)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeometricAnalyseRealFrame)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 
 }  // namespace

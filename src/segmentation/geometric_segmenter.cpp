@@ -80,13 +80,18 @@ std::vector<std::set<std::int32_t>> touching_clusters(const cv::Mat& labels, std
         static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
     if (pair != last) pairs.push_back(last = pair);
   };
+  // A pixel whose right (lower) neighbour has its label finds nothing that neighbour does not find going right
+  // (down): only the last pixel of each run looks.
   for (int v = 0; v < labels.rows; ++v) {
     const auto* row = labels.ptr<std::int32_t>(v);
+    const auto* below = v + 1 < labels.rows ? labels.ptr<std::int32_t>(v + 1) : nullptr;
     for (int u = 0; u < labels.cols; ++u) {
       if (row[u] < 0) continue;
-      for (int d = 1; d <= kTouchGapPx; ++d) {
-        if (u + d < labels.cols) add(row[u], row[u + d]);
-        if (v + d < labels.rows) add(row[u], labels.ptr<std::int32_t>(v + d)[u]);
+      if (u + 1 < labels.cols && row[u + 1] != row[u]) {
+        for (int d = 1; d <= kTouchGapPx && u + d < labels.cols; ++d) add(row[u], row[u + d]);
+      }
+      if (below && below[u] != row[u]) {
+        for (int d = 1; d <= kTouchGapPx && v + d < labels.rows; ++d) add(row[u], labels.ptr<std::int32_t>(v + d)[u]);
       }
     }
   }
@@ -196,23 +201,55 @@ std::string size_class(double extent_m) {
   return "large_object";
 }
 
-// The tall thin components of the crease mask cut out of `free`.
-void cut_crease_lines(const cv::Mat& crease, cv::Mat& free, int min_length_px) {
-  cv::Mat parts, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(crease, parts, stats, centroids, 8, CV_32S);
-  std::vector<std::uint8_t> line(static_cast<std::size_t>(n), 0);
-  for (int i = 1; i < n; ++i) {
-    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
-    line[static_cast<std::size_t>(i)] = h >= min_length_px && h >= 3 * w;
+// The 8-connected components of the crease pixels, labelled as the pixels are found row by row (they are few,
+// so nothing scans the whole image again); each component's bounding box tells a line from a blob.
+class CreaseComponents {
+ public:
+  explicit CreaseComponents(int width) : above_(static_cast<std::size_t>(width) + 2, -1), here_(above_) {}
+
+  void start_row(int v) {
+    for (std::size_t i = row_above_; i < row_here_; ++i) above_[pixels_[i].column()] = -1;
+    std::swap(above_, here_);
+    row_above_ = row_here_, row_here_ = pixels_.size(), v_ = v;
   }
-  for (int v = 0; v < parts.rows; ++v) {
-    const auto* part = parts.ptr<std::int32_t>(v);
-    auto* out = free.ptr<std::uint8_t>(v);
-    for (int u = 0; u < parts.cols; ++u) {
-      if (line[static_cast<std::size_t>(part[u])]) out[u] = 0;
+  // Pixels of a row from left to right.
+  void add(int u) {
+    const auto c = static_cast<std::size_t>(u) + 1;  // columns shifted by one: u - 1 exists at the border
+    std::int32_t label = -1;
+    for (const std::int32_t n : {here_[c - 1], above_[c - 1], above_[c], above_[c + 1]}) {
+      if (n < 0) continue;
+      if (label < 0) {
+        label = n;
+      } else {
+        sets_.join(label, n);
+      }
+    }
+    if (label < 0) label = sets_.add();
+    here_[c] = label;
+    pixels_.push_back({u, v_, label});
+  }
+  // Clears in `free` the pixels of components at least min_length_px tall and three times taller than wide.
+  void cut_lines(cv::Mat& free, int min_length_px) {
+    std::vector<cv::Rect> box(sets_.size());
+    for (const Pixel& p : pixels_) box[static_cast<std::size_t>(sets_.find(p.label))] |= cv::Rect(p.u, p.v, 1, 1);
+    for (const Pixel& p : pixels_) {
+      const cv::Rect& b = box[static_cast<std::size_t>(sets_.find(p.label))];
+      if (b.height >= min_length_px && b.height >= 3 * b.width) free.at<std::uint8_t>(p.v, p.u) = 0;
     }
   }
-}
+
+ private:
+  struct Pixel {
+    int u, v;
+    std::int32_t label;
+    std::size_t column() const { return static_cast<std::size_t>(u) + 1; }
+  };
+  std::vector<std::int32_t> above_, here_;  // labels of the row above and of this one, -1 where no crease
+  std::vector<Pixel> pixels_;
+  std::size_t row_above_ = 0, row_here_ = 0;  // where each row's pixels begin
+  int v_ = 0;
+  LabelSets sets_;
+};
 
 }  // namespace
 
@@ -399,18 +436,18 @@ FrameGeometry GeometricSegmenter::analyse(const cv::Mat& depth) const {
 // objects come apart.
 void GeometricSegmenter::cut_creases(const cv::Mat& z, cv::Mat& free) const {
   const int s = config_.crease_step_px;
-  cv::Mat crease(z.size(), CV_8UC1, cv::Scalar(0));
+  CreaseComponents creases(z.cols);
   for (int v = 0; v < z.rows; ++v) {
     const float* row = z.ptr<float>(v);
     const auto* ok = free.ptr<std::uint8_t>(v);
-    auto* out = crease.ptr<std::uint8_t>(v);
+    creases.start_row(v);
     for (int u = s; u < z.cols - s; ++u) {
       if (!ok[u] || !ok[u - s] || !ok[u + s]) continue;
       const float limit = std::max(config_.crease_min_depth_m, config_.crease_per_z2 * row[u] * row[u]);
-      out[u] = row[u] - 0.5f * (row[u - s] + row[u + s]) > limit ? 255 : 0;
+      if (row[u] - 0.5f * (row[u - s] + row[u + s]) > limit) creases.add(u);
     }
   }
-  if (cv::countNonZero(crease) > 0) cut_crease_lines(crease, free, config_.crease_min_length_px);
+  creases.cut_lines(free, config_.crease_min_length_px);
   cv::morphologyEx(free, free, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
 }
 
