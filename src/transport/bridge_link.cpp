@@ -10,17 +10,16 @@ namespace {
 
 constexpr std::size_t kMaxDetectionBytes = 1024;
 
-SocketOptions detection_socket_options() {
+SocketOptions socket_options(std::size_t max_message_bytes) {
   SocketOptions options;
-  options.max_message_bytes = kMaxDetectionBytes;
+  options.max_message_bytes = max_message_bytes;
   return options;
 }
 
 }  // namespace
 
-BridgeServer::BridgeServer(const std::string& bridge_endpoint) : socket_(SocketType::rep, detection_socket_options()) {
-  socket_.connect(bridge_endpoint);
-}
+BridgeServer::BridgeServer(const std::string& bridge_endpoint)
+    : socket_(SocketType::rep, bridge_endpoint, socket_options(kMaxBridgeRequestBytes)) {}
 
 std::optional<PoseRequest> BridgeServer::wait_for_pose(Milliseconds timeout) {
   auto request = socket_.receive(timeout);
@@ -41,7 +40,7 @@ std::optional<PoseRequest> BridgeServer::wait_for_pose(Milliseconds timeout) {
 void BridgeServer::reply(const std::string& detection) { socket_.send({detection}); }
 
 BridgeClient::BridgeClient(const PeerEndpoint& endpoint, Milliseconds reply_timeout)
-    : client_(endpoint, reply_timeout, detection_socket_options()) {}
+    : client_(endpoint, reply_timeout, socket_options(kMaxDetectionBytes)) {}
 
 std::optional<BridgeReply> BridgeClient::exchange(const DronePose& pose) {
   const auto reply = client_.request({encode_pose(pose)});

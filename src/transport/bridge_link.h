@@ -11,10 +11,14 @@
 #include "geometry/mounting.h"
 #include "transport/detection_message.h"
 #include "transport/lazy_pirate.h"
+#include "transport/persistent_connection.h"
 
 namespace swoop {
 
 constexpr const char* kDefaultBridgeEndpoint = "tcp://127.0.0.1:2222";
+// Requests up to this size reach the decoder and are answered (a Detection is at most 1024 bytes: "Nothing"
+// to anything larger); ZeroMQ drops a connection that sends more, before buffering it.
+constexpr std::size_t kMaxBridgeRequestBytes = 64u << 10;
 
 struct PoseRequest {
   DronePose pose;
@@ -28,13 +32,19 @@ class BridgeServer {
 
   // The bridge's next pose, or nothing within `timeout`. A request that is not a valid pose is answered
   // "Nothing" at once (so the bridge is never left waiting) and then thrown as swoop::Error
-  // (malformed_message for a multipart request; decode_pose's errors otherwise).
+  // (malformed_message for a multipart request; decode_pose's errors otherwise, oversized_payload above the
+  // 1024 bytes of a Detection). Only a request over kMaxBridgeRequestBytes goes unanswered: ZeroMQ drops
+  // the connection, and it is reopened.
   std::optional<PoseRequest> wait_for_pose(Milliseconds timeout);
   // Exactly one reply per pose received.
   void reply(const std::string& detection);
 
+  // The link to the bridge is reopened whenever it is lost (persistent_connection.h): why, since the last call.
+  std::vector<std::string> take_link_resets() { return socket_.take_reopens(); }
+  int link_reset_count() const { return socket_.reopen_count(); }
+
  private:
-  ZmqSocket socket_;
+  PersistentConnection socket_;
 };
 
 // The bridge's side, for the stand-in `swoop bridge`, the tests and benchmarks.

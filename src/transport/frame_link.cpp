@@ -4,6 +4,7 @@
 #include "core/clock.h"
 #include "core/error.h"
 #include "transport/imagezmq_message.h"
+#include "transport/persistent_connection.h"
 
 namespace swoop {
 
@@ -131,21 +132,37 @@ class NativeReceiver : public FrameReceiver {
   ZmqSocket socket_;
 };
 
+// The hub's socket: a bound REP (imagezmq), or a SUB connected to the publisher and kept connected.
+class HubSocket {
+ public:
+  explicit HubSocket(const FrameLinkConfig& c) {
+    if (c.protocol == FrameProtocol::imagezmq) {
+      rep_.emplace(SocketType::rep).bind(c.endpoint);
+    } else {
+      sub_.emplace(SocketType::sub, c.endpoint, SocketOptions{});
+    }
+  }
+  std::optional<Multipart> receive(Milliseconds timeout) {
+    return rep_ ? rep_->receive(timeout) : sub_->receive(timeout);
+  }
+  void reply(const std::string& text) {
+    if (rep_) rep_->send({text});
+  }
+  std::string endpoint() const { return rep_ ? rep_->last_endpoint() : sub_->endpoint(); }
+  std::vector<std::string> take_resets() { return sub_ ? sub_->take_reopens() : std::vector<std::string>{}; }
+  int reset_count() const { return sub_ ? sub_->reopen_count() : 0; }
+
+ private:
+  std::optional<ZmqSocket> rep_;
+  std::optional<PersistentConnection> sub_;
+};
+
 // Pairs colour and depth by arrival order, as the original hub, and checks the names where it can:
 // a depth message must follow a colour message of the same sender.
 class ImagezmqReceiver : public FrameReceiver {
  public:
   ImagezmqReceiver(const FrameLinkConfig& c, const CameraIntrinsics& k)
-      : intrinsics_(k),
-        limits_(c.limits),
-        replies_(c.protocol == FrameProtocol::imagezmq),
-        socket_(replies_ ? SocketType::rep : SocketType::sub) {
-    if (replies_) {
-      socket_.bind(c.endpoint);
-    } else {
-      socket_.connect(c.endpoint);
-    }
-  }
+      : intrinsics_(k), limits_(c.limits), socket_(c) {}
 
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
     auto message = socket_.receive(timeout);
@@ -154,12 +171,14 @@ class ImagezmqReceiver : public FrameReceiver {
     try {
       return take(*message, received);
     } catch (const Error& e) {
-      if (replies_) socket_.send({error_reply(e)});
+      socket_.reply(error_reply(e));
       pending_color_.clear();
       throw;
     }
   }
-  std::string endpoint() const override { return socket_.last_endpoint(); }
+  std::string endpoint() const override { return socket_.endpoint(); }
+  std::vector<std::string> take_link_resets() override { return socket_.take_resets(); }
+  int link_reset_count() const override { return socket_.reset_count(); }
 
  private:
   std::optional<ReceivedFrame> take(const Multipart& m, std::int64_t received) {
@@ -175,7 +194,7 @@ class ImagezmqReceiver : public FrameReceiver {
       pending_color_ = m[1];
       pending_name_ = header.msg;
       color_received_ns_ = received;
-      if (replies_) socket_.send({"OK"});
+      socket_.reply("OK");
       return std::nullopt;
     }
     const bool named_apart = header.msg.ends_with("_depth") && header.msg != pending_name_ + "_depth";
@@ -192,7 +211,7 @@ class ImagezmqReceiver : public FrameReceiver {
     r.frame.times = {color_received_ns_, color_received_ns_};
     r.received_ns = received;
     pending_color_.clear();
-    if (replies_) socket_.send({"OK"});
+    socket_.reply("OK");
     r.decoded_ns = now_ns();
     return r;
   }
@@ -209,8 +228,7 @@ class ImagezmqReceiver : public FrameReceiver {
 
   CameraIntrinsics intrinsics_;
   DecodeLimits limits_;
-  bool replies_;
-  ZmqSocket socket_;
+  HubSocket socket_;
   std::string pending_color_, pending_name_;
   std::int64_t color_received_ns_ = 0;
   std::uint64_t sequence_ = 0;

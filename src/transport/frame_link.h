@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/enum_names.h"
 #include "transport/frame_message.h"
@@ -78,6 +79,10 @@ class FrameReceiver {
   // (the REP peer is answered "ERROR ...", so it is never left waiting) and thrown as swoop::Error.
   virtual std::optional<ReceivedFrame> receive(Milliseconds timeout) = 0;
   virtual std::string endpoint() const = 0;
+  // A receiver that connects out (imagezmq_pub's SUB) reopens its link whenever it is lost
+  // (persistent_connection.h): why, since the last call. A bound one has no link of its own to lose.
+  virtual std::vector<std::string> take_link_resets() { return {}; }
+  virtual int link_reset_count() const { return 0; }
 };
 
 // imagezmq carries no intrinsics: `intrinsics` (the receiver's configuration) are used for its frames.

@@ -31,6 +31,8 @@ int zmq_type(SocketType type) {
       return ZMQ_PUB;
     case SocketType::sub:
       return ZMQ_SUB;
+    case SocketType::pair:
+      return ZMQ_PAIR;
   }
   return ZMQ_REQ;
 }
@@ -50,6 +52,9 @@ ZmqSocket::ZmqSocket(SocketType type, const SocketOptions& options) : type_(type
   set_int(socket_, ZMQ_SNDHWM, options.high_water_mark);
   set_int(socket_, ZMQ_RCVHWM, options.high_water_mark);
   set_int(socket_, ZMQ_SNDTIMEO, static_cast<int>(options.send_timeout.count()));
+  set_int(socket_, ZMQ_HEARTBEAT_IVL, static_cast<int>(options.heartbeat_interval.count()));
+  set_int(socket_, ZMQ_HEARTBEAT_TIMEOUT, static_cast<int>(options.heartbeat_timeout.count()));
+  set_int(socket_, ZMQ_HANDSHAKE_IVL, static_cast<int>(options.handshake_timeout.count()));
   if (type == SocketType::sub && zmq_setsockopt(socket_, ZMQ_SUBSCRIBE, "", 0) != 0) fail("zmq_setsockopt");
 }
 
@@ -85,6 +90,10 @@ void ZmqSocket::connect(const std::string& endpoint) {
 void ZmqSocket::allow_new_request_before_reply() {
   set_int(socket_, ZMQ_REQ_CORRELATE, 1);
   set_int(socket_, ZMQ_REQ_RELAXED, 1);
+}
+
+void ZmqSocket::publish_events(const std::string& inproc_endpoint, int events) {
+  if (zmq_socket_monitor(socket_, inproc_endpoint.c_str(), events) != 0) fail("zmq_socket_monitor");
 }
 
 std::string ZmqSocket::last_endpoint() const {

@@ -16,12 +16,17 @@ namespace swoop {
 using Multipart = std::vector<std::string>;
 using Milliseconds = std::chrono::milliseconds;
 
-enum class SocketType { req, rep, pub, sub };
+enum class SocketType { req, rep, pub, sub, pair };
 
 struct SocketOptions {
   std::size_t max_message_bytes = 64u << 20;  // ZeroMQ drops a peer that sends a larger frame
   int high_water_mark = 2;                    // messages queued per peer before new ones are dropped (pub)
   Milliseconds send_timeout{1000};            // a send that cannot leave in this time fails
+  // ZMTP heartbeats: a PING every interval; a peer that sends no whole frame for the timeout after one (gone
+  // off the Wi-Fi, stopped, or stalled half-way through a frame) is disconnected. 0 turns them off.
+  Milliseconds heartbeat_interval{1000};
+  Milliseconds heartbeat_timeout{3000};
+  Milliseconds handshake_timeout{3000};  // a connection that has not completed the ZMTP handshake by then is dropped
 };
 
 class ZmqSocket {
@@ -49,6 +54,8 @@ class ZmqSocket {
   std::optional<Multipart> receive(Milliseconds timeout);
 
   SocketType type() const { return type_; }
+  // Publishes the socket's connection events (ZMQ_EVENT_* bits) on an inproc PAIR endpoint (socket_monitor.h).
+  void publish_events(const std::string& inproc_endpoint, int events);
 
  private:
   void close();

@@ -174,9 +174,21 @@ struct VisionServer::State {
   double age_s(std::int64_t reference_ns) const { return static_cast<double>(now_ns() - reference_ns) * 1e-9; }
   bool too_old(std::int64_t reference_ns) const { return age_s(reference_ns) > config.max_frame_age_s; }
 
+  // Lost links are reopened by the transport; each reopen is said once and counted.
+  void note_resets(const char* link, const std::string& endpoint, const std::vector<std::string>& why,
+                   std::uint64_t VisionCounters::*counter) {
+    for (const std::string& w : why) {
+      std::uint64_t total = 0;
+      count([&](VisionCounters& c) { total = ++(c.*counter); });
+      log << "vision: " << link << " link to " << endpoint << " lost: " << w << "; reopened (" << total << " so far)"
+          << std::endl;
+    }
+  }
+
   // Thread 1: frames off the wire, decoded, into the frame slot.
   void receive_frames(const std::atomic<bool>& stop) {
     while (!stop) {
+      note_resets("frame", receiver->endpoint(), receiver->take_link_resets(), &VisionCounters::frame_link_resets);
       try {
         if (auto frame = receiver->receive(config.poll)) {
           const bool replaced = frames.put(std::move(*frame));
@@ -316,12 +328,23 @@ struct VisionServer::State {
     const std::int64_t now = now_ns();
     if (static_cast<double>(now - last_summary_ns) < config.summary_every_s * 1e9) return;
     last_summary_ns = now;
-    log << "vision: " << latency.summary_text() << std::flush;
+    log << summary_text() << std::flush;
+  }
+
+  std::string summary_text() const {
+    const VisionCounters c = [&] {
+      const std::lock_guard lock(counters_mutex);
+      return counters;
+    }();
+    return "vision: " + latency.summary_text() + "  links: bridge reopened " + std::to_string(c.bridge_link_resets) +
+           ", frames reopened " + std::to_string(c.frame_link_resets) + "; refused " + std::to_string(c.poses_refused) +
+           " request(s), " + std::to_string(c.frames_refused) + " frame(s)\n";
   }
 
   void serve_bridge(const std::atomic<bool>& stop) {
     last_summary_ns = now_ns();
     while (!stop) {
+      note_resets("bridge", config.bridge_endpoint, bridge.take_link_resets(), &VisionCounters::bridge_link_resets);
       try {
         if (auto pose = bridge.wait_for_pose(config.poll)) serve_pose(*pose);
       } catch (const Error& e) {
@@ -367,7 +390,7 @@ void VisionServer::run(const std::atomic<bool>& stop) {
   stop_workers = true;
   receiver.join();
   planner.join();
-  state_->log << "vision: " << state_->latency.summary_text() << std::flush;
+  state_->log << state_->summary_text() << std::flush;
 }
 
 VisionCounters VisionServer::counters() const {

@@ -47,6 +47,7 @@ struct VisionCounters {
   std::uint64_t frames_received = 0, frames_refused = 0, frames_overwritten = 0, frames_stale = 0;
   std::uint64_t frames_planned = 0, plans_overwritten = 0;
   std::uint64_t poses = 0, poses_refused = 0, targets = 0, repeats = 0, nothings = 0;
+  std::uint64_t bridge_link_resets = 0, frame_link_resets = 0;  // lost links reopened
   bool closing_sent = false;
 };
 

@@ -40,6 +40,20 @@ inline int free_port() {
   return ntohs(address.sin_port);
 }
 
+// Whether a listener could bind the loopback port now (a ZeroMQ socket frees its port a moment after it closes).
+inline bool port_free(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int yes = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+  ::close(fd);
+  return bound;
+}
+
 inline std::string loopback(int port) { return "tcp://127.0.0.1:" + std::to_string(port); }
 
 // Polls `condition` every 50 ms until it holds or `seconds` pass.

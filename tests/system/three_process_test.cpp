@@ -6,9 +6,11 @@
 
 #include "camera/frame_source.h"
 #include "support/csv.h"
+#include "support/not_zeromq.h"
 #include "support/process.h"
 #include "support/test_data.h"
 #include "support/tiny_yolox.h"
+#include "transport/bridge_link.h"
 #include "transport/frame_recording.h"
 #include "vision/perception.h"
 
@@ -217,6 +219,75 @@ TEST(ThreeProcesses, KilledPeersComeBackWithoutARestartAndNothingStaleIsSent) {
   EXPECT_GE(sys.count("replies.csv", "kind", "nothing"), 5u);
 }
 
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// Hostile or wrong peers on the bridge's port while the real bridge is away: a request over a Detection's 1024
+// bytes is answered "Nothing"; one over the socket's cap, a web server and a ZeroMQ socket of the wrong type
+// each lose the vision server's connection, which libzmq alone would never make again. Each loss is logged and
+// counted, and the real bridge is then served.
+TEST(ThreeProcesses, BridgeLinkOutlivesOversizedRequestsAndWrongPeersOnItsPort) {
+  const System sys("system_bridge_faults");
+  auto vision = sys.vision("replies.csv");
+  auto camera = sys.camera("camera.log");
+  const std::string bridge_endpoint = test::loopback(sys.bridge_port);
+  {
+    LazyPirateClient rogue({bridge_endpoint, EndpointRole::bind}, std::chrono::milliseconds(2000));
+    const auto answer = rogue.request({std::string(1025, 'x')});
+    ASSERT_TRUE(answer.has_value()) << vision->log();
+    EXPECT_EQ(answer->front(), encode_nothing());
+    EXPECT_FALSE(rogue.request({std::string(kMaxBridgeRequestBytes + 1, 'x')}).has_value());
+    EXPECT_TRUE(test::eventually([&] { return occurrences(vision->log(), "bridge link to") >= 1; }, 5.0))
+        << vision->log();
+  }
+  ASSERT_TRUE(test::eventually([&] { return test::port_free(sys.bridge_port); }, 5.0));
+  {
+    const test::NotZeroMqListener web(sys.bridge_port);
+    EXPECT_TRUE(test::eventually([&] { return web.connections() >= 1; }, 5.0));
+  }
+  {
+    ZmqSocket wrong_type(SocketType::pub);
+    wrong_type.bind(bridge_endpoint);
+    EXPECT_TRUE(test::eventually([&] { return occurrences(vision->log(), "bridge link to") >= 2; }, 8.0))
+        << vision->log();
+  }
+  ASSERT_TRUE(test::eventually([&] { return test::port_free(sys.bridge_port); }, 5.0));
+  auto bridge = sys.bridge("bridge.csv");
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "target", 5)) << vision->log() << bridge->log();
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  const std::string log = vision->log();
+  EXPECT_NE(log.find("refused a bridge request (oversized_payload)"), std::string::npos) << log;
+  EXPECT_EQ(log.find("bridge reopened 0,"), std::string::npos) << log;  // the final summary counts them
+  EXPECT_NE(log.find("bridge reopened "), std::string::npos) << log;
+}
+
+// imagezmq's PUB/SUB: a part over the 64 MiB cap from the camera's endpoint loses the subscription; it is
+// reopened, and the real publisher that binds the port next is served.
+TEST(ThreeProcesses, ImagezmqSubscriptionOutlivesAPartOverTheCap) {
+  const System sys("system_sub_fault");
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--protocol", "imagezmq_pub", "--age-from-receipt"});
+  {
+    ZmqSocket rogue(SocketType::pub);
+    rogue.bind(test::loopback(sys.frame_port));
+    const std::string huge((64u << 20) + 1, 'x');
+    EXPECT_TRUE(test::eventually(
+        [&] {
+          rogue.send({huge});
+          return vision->log().find("frame link to") != std::string::npos;
+        },
+        10.0))
+        << vision->log();
+  }
+  ASSERT_TRUE(test::eventually([&] { return test::port_free(sys.frame_port); }, 5.0));
+  auto camera = sys.camera("camera.log", {"--protocol", "imagezmq_pub"});
+  EXPECT_TRUE(sys.more("replies.csv", "kind", "target", 5)) << vision->log() << camera->log();
+}
+
 class OriginalFrameProtocols : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OriginalFrameProtocols, VisionServesAnImagezmqPublisher) {
@@ -242,6 +313,8 @@ TEST(ThreeProcesses, RecordedStreamReplaysBitExactAndIsServed) {
   const std::string second = (sys.dir / "second.swoop").string();
   recorder =
       sys.start("record2.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", second, "--frames", "6"});
+  // Six frames sent once: the recorder must be listening before the first, or it waits for a sixth forever.
+  ASSERT_TRUE(test::eventually([&] { return !test::port_free(sys.frame_port); }, 10.0)) << recorder->log();
   camera = sys.camera("replay.log", {"--source", "recording:" + first, "--once"}, "0");
   ASSERT_EQ(recorder->wait(20), 0) << recorder->log() << camera->log();
   EXPECT_EQ(camera->wait(10), 0) << camera->log();

@@ -6,6 +6,8 @@
 #include <thread>
 
 #include "sim/synthetic_scene.h"
+#include "support/not_zeromq.h"
+#include "support/process.h"
 #include "support/test_data.h"
 #include "transport/bridge_link.h"
 #include "transport/frame_link.h"
@@ -151,6 +153,97 @@ TEST(BridgeLink, MalformedPoseIsAnsweredNothingAndReportedAsError) {
   }
 }
 
+// The vision side on its own thread, answering every pose "Nothing" as the server does, until destroyed.
+class ServingVisionSide {
+ public:
+  explicit ServingVisionSide(const std::string& bridge_endpoint)
+      : vision_(bridge_endpoint), thread_([this] { serve(); }) {}
+  ~ServingVisionSide() {
+    stop_ = true;
+    thread_.join();
+  }
+  int oversized() const { return oversized_; }
+  int resets() const { return resets_; }
+
+ private:
+  void serve() {
+    while (!stop_) {
+      resets_ += static_cast<int>(vision_.take_link_resets().size());
+      try {
+        if (vision_.wait_for_pose(20ms)) vision_.reply(encode_nothing());
+      } catch (const Error& e) {
+        oversized_ += e.code() == ErrorCode::oversized_payload;
+      }
+    }
+  }
+  BridgeServer vision_;
+  std::atomic<bool> stop_{false};
+  std::atomic<int> oversized_{0}, resets_{0};
+  std::thread thread_;
+};
+
+// A pose through a bound bridge REQ, retried while the vision side is reconnecting.
+std::optional<Multipart> pose_answered(LazyPirateClient& bridge, int tries = 6) {
+  for (int i = 0; i < tries; ++i) {
+    if (auto reply = bridge.request({encode_pose(DronePose{})})) return reply;
+  }
+  return std::nullopt;
+}
+
+TEST(BridgeLink, RequestLargerThanADetectionIsAnsweredNothing) {
+  LazyPirateClient bridge({"tcp://127.0.0.1:*", EndpointRole::bind}, 2000ms);
+  const ServingVisionSide vision(bridge.endpoint());
+  const auto reply = bridge.request({std::string(1025, 'x')});
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->front(), encode_nothing());
+  EXPECT_TRUE(test::eventually([&] { return vision.oversized() == 1; }, 2.0));  // counted after answering
+  EXPECT_TRUE(pose_answered(bridge, 1).has_value());
+  EXPECT_EQ(vision.resets(), 0);
+}
+
+// libzmq drops a connection that sends a frame over the cap and, on a socket that connected out, never
+// reconnects it: without the reopen, no request would be answered again.
+TEST(BridgeLink, RequestOverTheSocketCapLosesTheConnectionWhichIsReopened) {
+  LazyPirateClient bridge({"tcp://127.0.0.1:*", EndpointRole::bind}, 1000ms);
+  const ServingVisionSide vision(bridge.endpoint());
+  ASSERT_TRUE(pose_answered(bridge, 2).has_value());
+  EXPECT_FALSE(bridge.request({std::string(kMaxBridgeRequestBytes + 1, 'x')}).has_value());
+  const auto reply = pose_answered(bridge);
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->front(), encode_nothing());
+  EXPECT_GE(vision.resets(), 1);
+}
+
+// While the bridge is down its port is lent: first to a web server, then to a ZeroMQ socket of the wrong type
+// (libzmq refuses the handshake as a protocol error and, on a socket that connected out, gives the endpoint up).
+TEST(BridgeLink, WrongPeersOnTheBridgePortThenTheRealBridgeIsServed) {
+  const int port = test::free_port();
+  const std::string endpoint = test::loopback(port);
+  const ServingVisionSide vision(endpoint);
+  {
+    const test::NotZeroMqListener web(port);
+    ASSERT_TRUE(web.bound());
+    EXPECT_TRUE(test::eventually([&] { return web.connections() >= 1; }, 5.0));
+  }
+  {
+    ZmqSocket wrong_type(SocketType::pub);
+    wrong_type.bind(endpoint);
+    EXPECT_TRUE(test::eventually([&] { return vision.resets() >= 1; }, 8.0));
+  }
+  // libzmq closes a socket's listener on its own thread, a moment after zmq_close: the port frees shortly.
+  std::optional<LazyPirateClient> bridge;
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        try {
+          bridge.emplace(PeerEndpoint{endpoint, EndpointRole::bind}, 1000ms);
+        } catch (const Error&) {
+        }
+        return bridge.has_value();
+      },
+      2.0));
+  EXPECT_TRUE(pose_answered(*bridge).has_value());
+}
+
 TEST(BridgeLink, NoBridgeMeansNoPoseNotAHang) {
   BridgeServer vision("tcp://127.0.0.1:1");  // nothing listens there
   EXPECT_FALSE(vision.wait_for_pose(50ms).has_value());
@@ -278,6 +371,50 @@ TEST(FrameLink, ImagezmqAcceptsATimestampMsgAndCompactJson) {
   sender.join();
   ASSERT_TRUE(received.has_value());
   EXPECT_EQ(cv::countNonZero(received->frame.depth != scene().depth), 0);
+}
+
+// A part over the 64 MiB cap from the publisher's endpoint: libzmq drops the subscription and would never
+// make it again; the receiver reopens it, and the real publisher's frames arrive.
+TEST(FrameLink, SubscriptionLostToAPartOverTheCapIsReopened) {
+  const std::string endpoint = test::loopback(test::free_port());
+  FrameLinkConfig config;
+  config.protocol = FrameProtocol::imagezmq_pub;
+  config.endpoint = endpoint;
+  config.sender_name = "jetson";
+  auto receiver = make_frame_receiver(config, scene().intrinsics);
+  {
+    ZmqSocket rogue(SocketType::pub);
+    rogue.bind(endpoint);
+    const std::string huge((64u << 20) + 1, 'x');
+    EXPECT_TRUE(test::eventually(
+        [&] {
+          rogue.send({huge});
+          EXPECT_FALSE(receiver->receive(100ms).has_value());
+          return receiver->link_reset_count() >= 1;
+        },
+        10.0));
+  }
+  EXPECT_EQ(receiver->take_link_resets().size(), static_cast<std::size_t>(receiver->link_reset_count()));
+  std::unique_ptr<FrameSender> sender;
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        try {
+          sender = make_frame_sender(config);  // the rogue's port frees a moment after it closes
+        } catch (const Error&) {
+        }
+        return sender != nullptr;
+      },
+      2.0));
+  const FrameMessage m = sender->encode_for_link(scene().color_bgr, scene().depth, scene().intrinsics, 1, {});
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        sender->send(m);
+        for (int part = 0; part < 2; ++part) {
+          if (receiver->receive(100ms)) return true;
+        }
+        return false;
+      },
+      10.0));
 }
 
 TEST(FrameLink, SenderWithoutReceiverDropsTheFrameAndReopens) {

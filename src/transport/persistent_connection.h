@@ -1,0 +1,52 @@
+#pragma once
+// A socket that connects out to one peer and stays connected. ZeroMQ reconnects
+// a connection that broke, but not one it dropped for a protocol error (a frame
+// over the size cap, something that is not ZeroMQ listening on the port, a peer
+// of the wrong socket type): libzmq then forgets the endpoint for good and the
+// link is dead without a word. This socket watches its connection events and,
+// when the peer is lost for any reason, closes and reopens itself, waiting
+// longer between reopens while they keep failing; each reopen is counted and
+// described for the owner's log.
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "transport/zmq_socket.h"
+
+namespace swoop {
+
+class PersistentConnection {
+ public:
+  // Throws swoop::Error(socket_error) for an endpoint that cannot be used.
+  PersistentConnection(SocketType type, std::string endpoint, const SocketOptions& options);
+
+  // Reopens first when the peer was lost, then waits as ZmqSocket::receive. A REP answers with send after
+  // each request received, before its next receive.
+  std::optional<Multipart> receive(Milliseconds timeout);
+  void send(const Multipart& parts) { socket_.send(parts); }
+
+  int reopen_count() const { return reopen_count_; }
+  // What lost the peer, one line per reopen since the last call.
+  std::vector<std::string> take_reopens();
+  const std::string& endpoint() const { return endpoint_; }
+
+ private:
+  void watch_and_connect();
+  void read_events();
+
+  SocketType type_;
+  std::string endpoint_;
+  SocketOptions options_;
+  ZmqSocket socket_;
+  ZmqSocket events_{SocketType::pair};
+  std::string lost_;  // why the peer was lost, empty while it is not
+  bool handshake_since_open_ = false;
+  Milliseconds reopen_gap_;
+  std::chrono::steady_clock::time_point opened_at_;
+  int reopen_count_ = 0;
+  std::vector<std::string> reopens_;
+};
+
+}  // namespace swoop
