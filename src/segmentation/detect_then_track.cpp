@@ -28,7 +28,7 @@ void DetectThenTrack::detect_frames() {
     const Stopwatch time;
     try {
       d.detections = detector_.detect(frame->color_bgr);
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {  // swoop::Error or OpenCV's: the frame has no detections, the thread goes on
       d.error = e.what();
     }
     d.detect_ms = time.elapsed_ms();

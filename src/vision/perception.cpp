@@ -17,10 +17,17 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
                                 const DronePose& pose) {
   FramePerception result;
   const Stopwatch segment_time;
-  result.instances = segmenter_->segment(color, depth, intrinsics);
+  try {
+    result.instances = segmenter_->segment(color, depth, intrinsics);
+  } catch (const Error& e) {  // a failed forward pass, a depth image of another camera
+    result.reason = std::string("segmenter failed (") + to_string(e.code()) + "): " + e.what();
+  } catch (const std::exception& e) {
+    result.reason = std::string("segmenter failed: ") + e.what();
+  }
+  result.segment_ms = segment_time.elapsed_ms();
+  if (!result.usable()) return result;
   result.detection = segmenter_->detection_use();
   result.target = select_target(result.instances, config_.target.class_name, config_.target.policy);
-  result.segment_ms = segment_time.elapsed_ms();
   if (!result.target) {
     result.reason = "no " + (config_.target.class_name.empty() ? "object" : config_.target.class_name) + " among " +
                     std::to_string(result.instances.size()) + " instance(s)" +

@@ -38,7 +38,8 @@ class Perception {
   explicit Perception(const PerceptionConfig& config);  // throws make_segmenter's errors
 
   // Frames that cannot be planned on (no instance of the class, empty mask, no valid depth, degenerate
-  // cloud) give a FramePerception with a reason, not an exception. Not thread-safe.
+  // cloud, a segmenter that failed on the frame) give a FramePerception with a reason, not an exception.
+  // Not thread-safe.
   FramePerception run(const cv::Mat& color_bgr, const cv::Mat& depth, const CameraIntrinsics& intrinsics,
                       const DronePose& pose);
 

@@ -48,7 +48,7 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   const std::string where = source + ": vision";
   reject_unknown(j,
                  {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy",
-                  "max_frame_age_s", "pose_at_capture", "smoothing", "yolox"},
+                  "max_frame_age_s", "max_capture_lead_s", "pose_at_capture", "smoothing", "yolox"},
                  where);
   if (j.contains("segmenter")) {
     v.segmenter = enum_field(j, "segmenter", where, [](const std::string& t) { return kSegmenterNames.parse(t); });
@@ -63,6 +63,8 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   if (j.contains("target_policy")) v.target.policy = enum_field(j, "target_policy", where, target_policy_from_string);
   if (j.contains("max_frame_age_s")) v.max_frame_age_s = number(j, "max_frame_age_s", where);
   if (!(v.max_frame_age_s > 0.0)) fail(where, "max_frame_age_s must be positive");
+  if (j.contains("max_capture_lead_s")) v.max_capture_lead_s = number(j, "max_capture_lead_s", where);
+  if (!(v.max_capture_lead_s >= 0.0)) fail(where, "max_capture_lead_s must not be negative");
   if (j.contains("pose_at_capture")) {
     v.pose_at_capture =
         enum_field(j, "pose_at_capture", where, [](const std::string& t) { return kPoseAtCaptureNames.parse(t); });
@@ -84,6 +86,7 @@ json to_json(const VisionSettings& v) {
           {"target_class", v.target.class_name},
           {"target_policy", to_string(v.target.policy)},
           {"max_frame_age_s", v.max_frame_age_s},
+          {"max_capture_lead_s", v.max_capture_lead_s},
           {"pose_at_capture", kPoseAtCaptureNames.name(v.pose_at_capture)},
           {"smoothing",
            {{"mode", kSmoothingNames.name(s.mode)},

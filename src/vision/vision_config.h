@@ -19,12 +19,13 @@ struct VisionSettings {
   double max_detection_age_s = 0.5;  // detect-then-track: older detections label nothing
   TargetSelection target;
   double max_frame_age_s = 0.5;
+  double max_capture_lead_s = 0.2;  // frames stamped further ahead of this machine's clock are refused
   PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
   SmoothingConfig smoothing;
 };
 
 // {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy", "max_frame_age_s",
-//  "pose_at_capture",
+//  "max_capture_lead_s", "pose_at_capture",
 //  "smoothing": {"mode", "window", "gate_m", "relock_after", "max_age_s"},
 //  "yolox": {"model_path", "input_size_px", "score_threshold", "nms_iou", "threads"}}, every key optional, unknown keys
 // errors. A file without a "vision" section gives the defaults. Throws swoop::Error(invalid_config) and

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/latest_slot.h"
+#include "core/shared_log.h"
 #include "vision/pose_history.h"
 
 namespace swoop {
@@ -139,7 +140,7 @@ Reply reply_about(const PlannedFrame& p, ReplyKind kind) {
 
 struct VisionServer::State {
   VisionServerConfig config;
-  std::ostream& log;
+  mutable SharedLog log;
   std::unique_ptr<FrameReceiver> receiver;
   BridgeServer bridge;
   Perception perception;
@@ -171,6 +172,24 @@ struct VisionServer::State {
     change(counters);
   }
 
+  std::int64_t reference_ns(const ReceivedFrame& f) const {
+    return config.age_from_receipt ? f.received_ns : f.frame.times.capture_ns;
+  }
+
+  // Refused and counted; said for the first such frame only, since a forger sends them at its own rate.
+  bool from_the_future(const ReceivedFrame& f) {
+    const double lead_s = -age_s(reference_ns(f));
+    if (lead_s <= config.max_capture_lead_s) return false;
+    std::uint64_t n = 0;
+    count([&](VisionCounters& c) { n = ++c.frames_from_future; });
+    if (n == 1) {
+      log.say("vision: refused frame ", f.frame.sequence, ": stamped ", milliseconds(lead_s),
+              " ms ahead of this clock (more than ", milliseconds(config.max_capture_lead_s),
+              " ms); such frames are counted in the summary\n");
+    }
+    return true;
+  }
+
   double age_s(std::int64_t reference_ns) const { return static_cast<double>(now_ns() - reference_ns) * 1e-9; }
   bool too_old(std::int64_t reference_ns) const { return age_s(reference_ns) > config.max_frame_age_s; }
 
@@ -180,46 +199,62 @@ struct VisionServer::State {
     for (const std::string& w : why) {
       std::uint64_t total = 0;
       count([&](VisionCounters& c) { total = ++(c.*counter); });
-      log << "vision: " << link << " link to " << endpoint << " lost: " << w << "; reopened (" << total << " so far)"
-          << std::endl;
+      log.say("vision: ", link, " link to ", endpoint, " lost: ", w, "; reopened (", total, " so far)\n");
+    }
+  }
+
+  // The last guard of every thread: whatever escapes one step (an allocation that failed, a library's own
+  // exception) is said and counted, and the thread goes on with the next step instead of ending the process.
+  template <class Step>
+  void guarded(const char* thread, Step&& step) {
+    try {
+      step();
+    } catch (const std::exception& e) {
+      count([](VisionCounters& c) { ++c.unexpected_errors; });
+      log.say("vision: ", thread, " thread: unexpected error: ", e.what(), "; going on\n");
     }
   }
 
   // Thread 1: frames off the wire, decoded, into the frame slot.
   void receive_frames(const std::atomic<bool>& stop) {
-    while (!stop) {
-      note_resets("frame", receiver->endpoint(), receiver->take_link_resets(), &VisionCounters::frame_link_resets);
-      try {
-        if (auto frame = receiver->receive(config.poll)) {
-          const bool replaced = frames.put(std::move(*frame));
-          count([&](VisionCounters& c) {
-            ++c.frames_received;
-            c.frames_overwritten += replaced;
-          });
-        }
-      } catch (const Error& e) {
-        count([](VisionCounters& c) { ++c.frames_refused; });
-        log << "vision: refused a frame (" << swoop::to_string(e.code()) << "): " << e.what() << std::endl;
+    while (!stop) guarded("receiver", [&] { receive_frame(); });
+  }
+
+  void receive_frame() {
+    note_resets("frame", receiver->endpoint(), receiver->take_link_resets(), &VisionCounters::frame_link_resets);
+    try {
+      if (auto frame = receiver->receive(config.poll)) {
+        if (from_the_future(*frame)) return;
+        const bool replaced = frames.put(std::move(*frame));
+        count([&](VisionCounters& c) {
+          ++c.frames_received;
+          c.frames_overwritten += replaced;
+        });
       }
+    } catch (const Error& e) {
+      count([](VisionCounters& c) { ++c.frames_refused; });
+      log.say("vision: refused a frame (", swoop::to_string(e.code()), "): ", e.what(), "\n");
     }
   }
 
   // Thread 2: the newest frame segmented and planned, into the plan slot.
   void plan_frames(const std::atomic<bool>& stop) {
-    while (!stop) {
-      std::optional<ReceivedFrame> frame = frames.take(config.poll);
-      if (!frame) continue;
-      const std::int64_t reference = config.age_from_receipt ? frame->received_ns : frame->frame.times.capture_ns;
-      if (too_old(reference)) {
-        count([](VisionCounters& c) { ++c.frames_stale; });
-        continue;
-      }
-      const bool replaced = plans.put(plan(*frame, reference));
-      count([&](VisionCounters& c) {
-        ++c.frames_planned;
-        c.plans_overwritten += replaced;
-      });
+    while (!stop) guarded("planner", [&] { plan_newest_frame(); });
+  }
+
+  void plan_newest_frame() {
+    std::optional<ReceivedFrame> frame = frames.take(config.poll);
+    if (!frame) return;
+    const std::int64_t reference = reference_ns(*frame);
+    if (too_old(reference)) {
+      count([](VisionCounters& c) { ++c.frames_stale; });
+      return;
     }
+    const bool replaced = plans.put(plan(*frame, reference));
+    count([&](VisionCounters& c) {
+      ++c.frames_planned;
+      c.plans_overwritten += replaced;
+    });
   }
 
   PlannedFrame plan(const ReceivedFrame& f, std::int64_t reference) {
@@ -314,13 +349,14 @@ struct VisionServer::State {
   }
 
   void print(const Reply& r) const {
-    log << "vision: frame " << r.frame_sequence << " " << to_string(r.kind);
+    std::ostringstream line;
+    line << "vision: frame " << r.frame_sequence << " " << to_string(r.kind);
     if (r.sent) {
-      log << std::fixed << std::setprecision(3) << " world (" << r.sent->metres.x() << ", " << r.sent->metres.y()
-          << ", " << r.sent->metres.z() << ") m, yaw " << std::setprecision(1) << r.yaw_deg << " deg, " << r.label;
+      line << std::fixed << std::setprecision(3) << " world (" << r.sent->metres.x() << ", " << r.sent->metres.y()
+           << ", " << r.sent->metres.z() << ") m, yaw " << std::setprecision(1) << r.yaw_deg << " deg, " << r.label;
     }
-    if (!r.reason.empty()) log << " (" << r.reason << ")";
-    log << std::endl;
+    if (!r.reason.empty()) line << " (" << r.reason << ")";
+    log.say(line.str(), "\n");
   }
 
   void maybe_summarise() {
@@ -328,7 +364,7 @@ struct VisionServer::State {
     const std::int64_t now = now_ns();
     if (static_cast<double>(now - last_summary_ns) < config.summary_every_s * 1e9) return;
     last_summary_ns = now;
-    log << summary_text() << std::flush;
+    log.say(summary_text());
   }
 
   std::string summary_text() const {
@@ -336,23 +372,28 @@ struct VisionServer::State {
       const std::lock_guard lock(counters_mutex);
       return counters;
     }();
-    return "vision: " + latency.summary_text() + "  links: bridge reopened " + std::to_string(c.bridge_link_resets) +
-           ", frames reopened " + std::to_string(c.frame_link_resets) + "; refused " + std::to_string(c.poses_refused) +
-           " request(s), " + std::to_string(c.frames_refused) + " frame(s)\n";
+    std::ostringstream text;
+    text << "vision: " << latency.summary_text() << "  links: bridge reopened " << c.bridge_link_resets
+         << ", frames reopened " << c.frame_link_resets << "; refused " << c.poses_refused << " request(s), "
+         << c.frames_refused << " frame(s), " << c.frames_from_future << " stamped ahead; unexpected errors "
+         << c.unexpected_errors << "\n";
+    return text.str();
   }
 
   void serve_bridge(const std::atomic<bool>& stop) {
     last_summary_ns = now_ns();
-    while (!stop) {
-      note_resets("bridge", config.bridge_endpoint, bridge.take_link_resets(), &VisionCounters::bridge_link_resets);
-      try {
-        if (auto pose = bridge.wait_for_pose(config.poll)) serve_pose(*pose);
-      } catch (const Error& e) {
-        count([](VisionCounters& c) { ++c.poses_refused; });
-        log << "vision: refused a bridge request (" << swoop::to_string(e.code()) << "): " << e.what() << std::endl;
-      }
-      maybe_summarise();
+    while (!stop) guarded("bridge", [&] { serve_next_pose(); });
+  }
+
+  void serve_next_pose() {
+    note_resets("bridge", config.bridge_endpoint, bridge.take_link_resets(), &VisionCounters::bridge_link_resets);
+    try {
+      if (auto pose = bridge.wait_for_pose(config.poll)) serve_pose(*pose);
+    } catch (const Error& e) {
+      count([](VisionCounters& c) { ++c.poses_refused; });
+      log.say("vision: refused a bridge request (", swoop::to_string(e.code()), "): ", e.what(), "\n");
     }
+    maybe_summarise();
   }
 
   void send_closing() {
@@ -364,15 +405,14 @@ struct VisionServer::State {
           r.kind = ReplyKind::closing;
           r.pose = request->pose;
           send(r);
-          log << "vision: sent closing to the bridge" << std::endl;
+          log.say("vision: sent closing to the bridge\n");
           return;
         }
-      } catch (const Error&) {
-        continue;  // answered "Nothing" already; wait for a proper request
+      } catch (const std::exception&) {
+        continue;  // a refused request was answered "Nothing" already; wait for a proper one
       }
     }
-    log << "vision: the bridge did not ask within " << config.closing_wait.count() << " ms; no closing sent"
-        << std::endl;
+    log.say("vision: the bridge did not ask within ", config.closing_wait.count(), " ms; no closing sent\n");
   }
 };
 
@@ -390,7 +430,7 @@ void VisionServer::run(const std::atomic<bool>& stop) {
   stop_workers = true;
   receiver.join();
   planner.join();
-  state_->log << state_->summary_text() << std::flush;
+  state_->log.say(state_->summary_text());
 }
 
 VisionCounters VisionServer::counters() const {

@@ -30,7 +30,10 @@ struct VisionServerConfig {
   PerceptionConfig perception;
   SmoothingConfig smoothing;
   double max_frame_age_s = 0.5;  // a frame older than this (since capture) is never used
-  double max_pose_gap_s = 0.1;   // no bridge pose this close to a frame's capture time: no target
+  // A frame stamped further ahead of this machine's clock is refused: a camera clock gone wrong, or a forger
+  // whose frames would never age and so crowd out the real ones.
+  double max_capture_lead_s = 0.2;
+  double max_pose_gap_s = 0.1;  // no bridge pose this close to a frame's capture time: no target
   // interpolate: wait for the bridge's first pose after the capture (exact, one bridge period later);
   // extrapolate: plan at once, moving the newest pose on at the velocity between the newest two.
   PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
@@ -45,9 +48,11 @@ struct VisionServerConfig {
 
 struct VisionCounters {
   std::uint64_t frames_received = 0, frames_refused = 0, frames_overwritten = 0, frames_stale = 0;
+  std::uint64_t frames_from_future = 0;  // refused: stamped more than max_capture_lead_s ahead
   std::uint64_t frames_planned = 0, plans_overwritten = 0;
   std::uint64_t poses = 0, poses_refused = 0, targets = 0, repeats = 0, nothings = 0;
   std::uint64_t bridge_link_resets = 0, frame_link_resets = 0;  // lost links reopened
+  std::uint64_t unexpected_errors = 0;  // exceptions that escaped a step of a thread: logged, the thread went on
   bool closing_sent = false;
 };
 

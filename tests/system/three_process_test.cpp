@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <thread>
+
 #include "camera/frame_source.h"
 #include "support/csv.h"
 #include "support/not_zeromq.h"
@@ -11,6 +14,7 @@
 #include "support/test_data.h"
 #include "support/tiny_yolox.h"
 #include "transport/bridge_link.h"
+#include "transport/frame_link.h"
 #include "transport/frame_recording.h"
 #include "vision/perception.h"
 
@@ -217,6 +221,69 @@ TEST(ThreeProcesses, KilledPeersComeBackWithoutARestartAndNothingStaleIsSent) {
     }
   }
   EXPECT_GE(sys.count("replies.csv", "kind", "nothing"), 5u);
+}
+
+// A segmenter that fails on every frame (a YOLOX export for 64 px run at 96: its output fits no 96 px grid): each
+// frame gives "Nothing" with the reason, and the server goes on serving instead of ending in std::terminate.
+TEST(ThreeProcesses, SegmenterFailingOnEveryFrameGivesNothingAndTheServerServesOn) {
+  const System sys("system_failing_segmenter");
+  const std::string model = (sys.dir / "tiny_yolox.onnx").string();
+  test::write_tiny_yolox(model, 64, {});
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--segment", "yolox", "--yolox-model", model, "--yolox-input", "96"});
+  auto camera = sys.camera("camera.log");
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        for (const CsvRow& r : sys.rows("replies.csv")) {
+          if (r.at("reason").find("segmenter failed (corrupt_payload): YOLOX output") != std::string::npos) {
+            return true;
+          }
+        }
+        return false;
+      },
+      15.0))
+      << vision->log();
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "nothing", 5)) << vision->log();
+  EXPECT_TRUE(vision->running());
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  EXPECT_EQ(sys.count("replies.csv", "kind", "target"), 0u);
+}
+
+// A forger beside the real camera sends frames stamped 10 s ahead at twice its rate: they never age, so they
+// would crowd the real frames out of the one-item slot. They are refused on receipt and counted; every target
+// rests on a real frame.
+TEST(ThreeProcesses, FramesStampedAheadOfTheClockAreRefusedAndCounted) {
+  const System sys("system_future_frames");
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv");
+  auto camera = sys.camera("camera.log");
+  FrameLinkConfig link;
+  link.endpoint = test::loopback(sys.frame_port);
+  link.reply_timeout = std::chrono::milliseconds(300);
+  const auto forger = make_frame_sender(link);
+  const SourceFrame f = load_frame_source("synthetic").front();
+  std::atomic<bool> stop{false};
+  std::thread forging([&] {
+    for (std::uint64_t n = 1000; !stop; ++n) {
+      const std::int64_t ahead = now_ns() + 10'000'000'000;
+      forger->send(forger->encode_for_link(f.color_bgr, f.depth, f.intrinsics, n, {ahead, ahead}));
+      std::this_thread::sleep_for(std::chrono::milliseconds(33));
+    }
+  });
+  EXPECT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log();
+  stop = true;
+  forging.join();
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  for (const CsvRow& r : sys.rows("replies.csv")) {
+    if (r.at("kind") == "target") {
+      EXPECT_LT(std::stoull(r.at("frame_sequence")), 1000u);
+    }
+  }
+  const std::string log = vision->log();
+  EXPECT_NE(log.find("ms ahead of this clock (more than 200 ms)"), std::string::npos) << log;
+  EXPECT_EQ(log.find(" 0 stamped ahead"), std::string::npos) << log;
 }
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
