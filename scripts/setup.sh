@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev
-  libopencv-dev
+  libopencv-dev libjpeg62-turbo-dev
   libopen3d-dev
   nlohmann-json3-dev libcli11-dev libzstd-dev libzmq3-dev
   libprotobuf-dev protobuf-compiler libonnx-dev

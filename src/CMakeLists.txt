@@ -18,8 +18,9 @@ target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_jso
 
 # Lossy colour and lossless depth codecs for the camera -> vision stream.
 find_library(ZSTD_LIBRARY zstd REQUIRED)
-swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/color_codec.cpp)
-target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE opencv_imgcodecs ${ZSTD_LIBRARY})
+find_package(JPEG REQUIRED)
+swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/color_codec.cpp codec/jpeg_decoder.cpp)
+target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE opencv_imgcodecs JPEG::JPEG ${ZSTD_LIBRARY})
 
 # The links to the other processes: the bridge's Vision.Detection, byte-compatible with the original.
 find_package(Protobuf REQUIRED)

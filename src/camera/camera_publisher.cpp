@@ -4,8 +4,8 @@
 #include <ostream>
 #include <thread>
 
-#include "core/error.h"
 #include "core/clock.h"
+#include "core/error.h"
 
 namespace swoop {
 
@@ -13,15 +13,21 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Sleeps until `when` in short slices, so that a stop ends a long wait (a gap in a recording) at once.
+void sleep_until_or_stopped(Clock::time_point when, const std::atomic<bool>& stop) {
+  constexpr auto kSlice = std::chrono::milliseconds(50);
+  while (!stop && Clock::now() < when) std::this_thread::sleep_until(std::min(when, Clock::now() + kSlice));
+}
+
 // Waits for the next tick of `period` after `start`; returns how many ticks were missed.
-std::uint64_t wait_for_tick(Clock::time_point& next, Clock::duration period) {
+std::uint64_t wait_for_tick(Clock::time_point& next, Clock::duration period, const std::atomic<bool>& stop) {
   std::uint64_t missed = 0;
   const auto now = Clock::now();
   while (next + period <= now) {
     next += period;
     ++missed;
   }
-  std::this_thread::sleep_until(next);
+  sleep_until_or_stopped(next, stop);
   next += period;
   return missed;
 }
@@ -63,7 +69,8 @@ void CameraPublisher::run(const std::vector<SourceFrame>& frames, const std::ato
   for (std::uint64_t sequence = 1; !done(stop); ++sequence) {
     const std::size_t index = (sequence - 1) % frames.size();
     if (!config_.loop && sequence > frames.size()) break;
-    if (period != Clock::duration::zero()) counters_.skipped_ticks += wait_for_tick(next, period);
+    if (period != Clock::duration::zero()) counters_.skipped_ticks += wait_for_tick(next, period, stop);
+    if (done(stop)) break;
     const SourceFrame& f = frames[index];
     const std::int64_t captured = now_ns();
     FrameMessage message = sender_->encode_for_link(f.color_bgr, f.depth, f.intrinsics, sequence, {captured, 0});
@@ -89,10 +96,12 @@ void CameraPublisher::replay(FrameRecordingReader& recording, const std::atomic<
     if (!message) break;
     const std::int64_t recorded = frame_times_of(message->header).capture_ns;
     if (config_.recorded_rate && previous_capture) {
-      std::this_thread::sleep_for(std::chrono::nanoseconds(std::max<std::int64_t>(0, recorded - *previous_capture)));
+      const auto gap = std::chrono::nanoseconds(std::max<std::int64_t>(0, recorded - *previous_capture));
+      sleep_until_or_stopped(Clock::now() + gap, stop);
     } else if (!config_.recorded_rate && period != Clock::duration::zero()) {
-      counters_.skipped_ticks += wait_for_tick(next, period);
+      counters_.skipped_ticks += wait_for_tick(next, period, stop);
     }
+    if (done(stop)) break;
     previous_capture = recorded;
     const std::int64_t captured = now_ns();
     message->header = restamp_frame_header(message->header, {captured, captured});

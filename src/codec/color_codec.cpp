@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "codec/image_header.h"
+#include "codec/jpeg_decoder.h"
 #include "core/error.h"
 
 namespace swoop {
@@ -19,11 +20,9 @@ std::vector<std::uint8_t> encode_color_jpeg(const cv::Mat& bgr, int quality) {
 
 cv::Mat decode_color(std::span<const std::uint8_t> payload, const DecodeLimits& limits) {
   const ImageHeader header = read_image_header(payload);
-  if (header.width_px > limits.max_width_px || header.height_px > limits.max_height_px) {
-    throw Error(ErrorCode::oversized_payload, "colour payload declares " + std::to_string(header.width_px) + "x" +
-                                                  std::to_string(header.height_px) + " pixels, beyond the limit");
-  }
+  require_within(header.width_px, header.height_px, limits, "colour payload");
   if (header.bits_per_channel != 8) throw Error(ErrorCode::corrupt_payload, "colour payload is not 8-bit");
+  if (header.format == ImageFormat::jpeg) return decode_jpeg_bgr(payload);
   cv::Mat bgr;
   try {
     bgr = cv::imdecode(cv::Mat(1, static_cast<int>(payload.size()), CV_8UC1, const_cast<std::uint8_t*>(payload.data())),

@@ -26,6 +26,18 @@ constexpr EnumNames<DepthCodec, 3> kCodecNames{
 std::string to_string(DepthCodec codec) { return kCodecNames.name(codec); }
 DepthCodec depth_codec_from_string(const std::string& name) { return kCodecNames.parse(name); }
 
+void require_within(int width, int height, const DecodeLimits& limits, const char* what) {
+  if (width <= 0 || height <= 0) {
+    throw Error(ErrorCode::corrupt_payload, std::string(what) + " declares an empty image");
+  }
+  if (width > limits.max_width_px || height > limits.max_height_px) {
+    throw Error(ErrorCode::oversized_payload, std::string(what) + " declares " + std::to_string(width) + "x" +
+                                                  std::to_string(height) + " pixels, beyond the limit of " +
+                                                  std::to_string(limits.max_width_px) + "x" +
+                                                  std::to_string(limits.max_height_px));
+  }
+}
+
 namespace {
 
 constexpr char kMagic[4] = {'R', 'V', 'L', '1'};
@@ -45,17 +57,6 @@ void require_depth(const cv::Mat& depth) {
   }
 }
 
-void require_within(int width, int height, const DecodeLimits& limits, const char* what) {
-  if (width <= 0 || height <= 0) {
-    throw Error(ErrorCode::corrupt_payload, std::string(what) + " declares an empty image");
-  }
-  if (width > limits.max_width_px || height > limits.max_height_px) {
-    throw Error(ErrorCode::oversized_payload, std::string(what) + " declares " + std::to_string(width) + "x" +
-                                                  std::to_string(height) + " pixels, beyond the limit of " +
-                                                  std::to_string(limits.max_width_px) + "x" +
-                                                  std::to_string(limits.max_height_px));
-  }
-}
 
 // A fast 32-bit checksum of the pixels: four independent multiply-xor lanes over
 // 64-bit words (CRC-32 through zlib cost more than the whole RVL encoding).

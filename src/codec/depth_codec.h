@@ -22,6 +22,10 @@ struct DecodeLimits {
   int max_height_px = 4096;
 };
 
+// Throws swoop::Error: corrupt_payload for an empty declared size, oversized_payload beyond the limits; `what`
+// names the payload in the message.
+void require_within(int width_px, int height_px, const DecodeLimits& limits, const char* what);
+
 // zstd's fastest level (ZSTD_minCLevel() in zstd 1.5): no match search to speak of,
 // Huffman-coded literals. RVL leaves few repeats for zstd to find; the gain is in the
 // skew of its byte statistics, so on the real frames this level compresses better than

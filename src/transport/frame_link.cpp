@@ -161,8 +161,7 @@ class HubSocket {
 // a depth message must follow a colour message of the same sender.
 class ImagezmqReceiver : public FrameReceiver {
  public:
-  ImagezmqReceiver(const FrameLinkConfig& c, const CameraIntrinsics& k)
-      : intrinsics_(k), limits_(c.limits), socket_(c) {}
+  ImagezmqReceiver(const FrameLinkConfig& c, const CameraIntrinsics& k) : intrinsics_(k), socket_(c) {}
 
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
     auto message = socket_.receive(timeout);
@@ -205,8 +204,10 @@ class ImagezmqReceiver : public FrameReceiver {
     r.frame.sequence = ++sequence_;
     r.frame.intrinsics = intrinsics_;
     r.frame.depth_codec = DepthCodec::png;
-    r.frame.color_bgr = decode_color(as_bytes(pending_color_), limits_);
-    r.frame.depth = decode_depth(as_bytes(m[1]), DepthCodec::png, limits_);
+    // No more than the configured camera is decoded: a larger declaration is refused first.
+    const DecodeLimits camera{intrinsics_.width_px, intrinsics_.height_px};
+    r.frame.color_bgr = decode_color(as_bytes(pending_color_), camera);
+    r.frame.depth = decode_depth(as_bytes(m[1]), DepthCodec::png, camera);
     check_size(r.frame);
     r.frame.times = {color_received_ns_, color_received_ns_};
     r.received_ns = received;
@@ -227,7 +228,6 @@ class ImagezmqReceiver : public FrameReceiver {
   }
 
   CameraIntrinsics intrinsics_;
-  DecodeLimits limits_;
   HubSocket socket_;
   std::string pending_color_, pending_name_;
   std::int64_t color_received_ns_ = 0;

@@ -147,8 +147,10 @@ DecodedFrame decode_frame(std::span<const std::uint8_t> header_bytes, std::span<
   frame.times = {header.capture_time_ns(), header.send_time_ns()};
   frame.intrinsics = from_wire(header.intrinsics(), limits);
   frame.depth_codec = from_wire(header.depth_codec());
-  frame.color_bgr = decode_color(color, limits);
-  frame.depth = decode_depth(depth, frame.depth_codec, limits);
+  // Payloads may declare no more than the header's camera: a forged size is refused before it is decoded.
+  const DecodeLimits own{frame.intrinsics.width_px, frame.intrinsics.height_px};
+  frame.color_bgr = decode_color(color, own);
+  frame.depth = decode_depth(depth, frame.depth_codec, own);
   require_size(frame.color_bgr, frame.intrinsics, "colour");
   require_size(frame.depth, frame.intrinsics, "depth");
   return frame;

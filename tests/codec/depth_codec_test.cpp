@@ -191,5 +191,28 @@ TEST(ColorCodec, BadPayloadsAreNamedErrors) {
             ErrorCode::invalid_argument);
 }
 
+// OpenCV's imdecode gives such payloads grey filler and no word: ours refuses them, and decodes whole ones to
+// the same pixels.
+TEST(ColorCodec, CutOrDamagedJpegIsRefusedNotFilledWithGrey) {
+  const auto payload = encode_color_jpeg(render_bottle_scene().color_bgr);
+  const cv::Mat whole = decode_color(payload);
+  const cv::Mat by_opencv = cv::imdecode(payload, cv::IMREAD_COLOR);
+  EXPECT_EQ(cv::norm(whole, by_opencv, cv::NORM_INF), 0.0);
+  const auto cut = [&](double fraction) {
+    return std::vector<std::uint8_t>(
+        payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(fraction * static_cast<double>(payload.size())));
+  };
+  for (double fraction : {0.5, 0.9, 0.99}) {
+    const auto prefix = cut(fraction);
+    EXPECT_FALSE(cv::imdecode(prefix, cv::IMREAD_COLOR).empty()) << "OpenCV accepts the cut at " << fraction;
+    EXPECT_EQ(test::error_code_of([&] { decode_color(prefix); }), ErrorCode::truncated_payload) << fraction;
+  }
+  const std::vector<std::uint8_t> no_end_marker(payload.begin(), payload.end() - 2);
+  EXPECT_EQ(test::error_code_of([&] { decode_color(no_end_marker); }), ErrorCode::truncated_payload);
+  auto cut_then_marked = cut(0.5);
+  cut_then_marked.insert(cut_then_marked.end(), {0xFF, 0xD9});  // a forged end after half the data
+  EXPECT_EQ(test::error_code_of([&] { decode_color(cut_then_marked); }), ErrorCode::corrupt_payload);
+}
+
 }  // namespace
 }  // namespace swoop

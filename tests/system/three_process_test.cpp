@@ -15,6 +15,7 @@
 #include "support/tiny_yolox.h"
 #include "transport/bridge_link.h"
 #include "transport/frame_link.h"
+#include "transport/frame_message.h"
 #include "transport/frame_recording.h"
 #include "vision/perception.h"
 
@@ -398,6 +399,24 @@ TEST(ThreeProcesses, RecordedStreamReplaysBitExactAndIsServed) {
   auto vision = sys.vision("replies.csv");
   camera = sys.camera("replay2.log", {"--source", "recording:" + first});
   EXPECT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log() << camera->log();
+}
+
+// A recording with a minute's gap between its frames, replayed at its recorded rate: a stop ends the wait at once.
+TEST(ThreeProcesses, StopEndsAReplayWaitingThroughARecordedGap) {
+  const System sys("system_recorded_gap");
+  const std::string path = (sys.dir / "gap.swoop").string();
+  {
+    const SourceFrame f = load_frame_source("synthetic").front();
+    FrameRecordingWriter writer(path);
+    for (std::int64_t captured : {std::int64_t{1'000'000'000}, std::int64_t{61'000'000'000}}) {
+      writer.write(encode_frame(f.color_bgr, f.depth, f.intrinsics, 1, {captured, captured}));
+    }
+  }
+  auto camera = sys.camera("camera.log", {"--source", "recording:" + path, "--recorded-rate"});
+  ASSERT_TRUE(test::eventually([&] { return camera->log().find("->") != std::string::npos; }, 10.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the gap
+  camera->signal(SIGTERM);
+  EXPECT_EQ(camera->wait(3), 0) << camera->log();
 }
 
 TEST(ThreeProcesses, BadArgumentsAndBusyPortsAreOneLineErrors) {

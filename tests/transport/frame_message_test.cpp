@@ -48,8 +48,10 @@ TEST(FrameMessage, HeaderMustAgreeWithThePayloads) {
   half.width_px = 320;
   half.height_px = 240;
   const FrameMessage wrong = encode_frame(scene().color_bgr, scene().depth, half, 1, {});
-  EXPECT_EQ(test::error_code_of([&] { round_trip(wrong); }, &message), ErrorCode::corrupt_payload);
-  EXPECT_NE(message.find("640x480 but the header says 320x240"), std::string::npos);
+  // Refused before decoding: the payloads may not declare more than the header's camera.
+  EXPECT_EQ(test::error_code_of([&] { round_trip(wrong); }, &message), ErrorCode::oversized_payload);
+  EXPECT_NE(message.find("colour payload declares 640x480 pixels, beyond the limit of 320x240"), std::string::npos)
+      << message;
 }
 
 TEST(FrameMessage, ForeignOrDamagedHeadersAreNamedErrors) {

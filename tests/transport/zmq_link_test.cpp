@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
 #include <thread>
 
+#include "codec/color_codec.h"
 #include "sim/synthetic_scene.h"
 #include "support/not_zeromq.h"
 #include "support/process.h"
@@ -359,6 +361,37 @@ TEST(FrameLink, ImagezmqDepthWithoutColourIsRefused) {
   sender.join();
   ASSERT_TRUE(reply.has_value());
   EXPECT_TRUE(reply->front().starts_with("ERROR malformed_message")) << reply->front();
+}
+
+// Frames larger than the camera are refused before they are decoded: imagezmq's against the configured camera,
+// native ones against the largest camera a header may declare.
+TEST(FrameLink, FramesLargerThanTheCameraAreRefusedBeforeDecoding) {
+  ImagezmqHub hub;
+  cv::Mat big_color, big_depth;
+  cv::resize(scene().color_bgr, big_color, {1280, 960});
+  cv::resize(scene().depth, big_depth, {1280, 960}, 0, 0, cv::INTER_NEAREST);
+  const std::vector<std::uint8_t> color = encode_color_jpeg(big_color, 95), depth = encode_depth(big_depth, DepthCodec::png);
+  std::optional<Multipart> reply;
+  std::thread sender([&] {
+    hub.original->request({imagezmq_jpg_header("jetson"), std::string(color.begin(), color.end())});
+    reply = hub.original->request({imagezmq_jpg_header("jetson_depth"), std::string(depth.begin(), depth.end())});
+  });
+  EXPECT_FALSE(hub.receiver->receive(2000ms).has_value());  // the colour half
+  std::string message;
+  EXPECT_EQ(test::error_code_of([&] { hub.receiver->receive(2000ms); }, &message), ErrorCode::oversized_payload);
+  EXPECT_NE(message.find("declares 1280x960 pixels, beyond the limit of 640x480"), std::string::npos) << message;
+  sender.join();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_TRUE(reply->front().starts_with("ERROR oversized_payload")) << reply->front();
+
+  CameraIntrinsics huge = scene().intrinsics;
+  huge.width_px = huge.height_px = 4096;
+  const cv::Mat tiny_color(8, 8, CV_8UC3, cv::Scalar::all(0)), tiny_depth(8, 8, CV_16UC1, cv::Scalar(0));
+  const FrameMessage forged = encode_frame(tiny_color, tiny_depth, huge, 1, {});
+  EXPECT_EQ(test::error_code_of([&] {
+              decode_frame(as_bytes(forged.header), forged.color, forged.depth, FrameLinkConfig{}.limits);
+            }),
+            ErrorCode::oversized_payload);
 }
 
 TEST(FrameLink, ImagezmqAcceptsATimestampMsgAndCompactJson) {
