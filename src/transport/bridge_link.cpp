@@ -19,7 +19,8 @@ SocketOptions socket_options(std::size_t max_message_bytes) {
 }  // namespace
 
 BridgeServer::BridgeServer(const std::string& bridge_endpoint)
-    : socket_(SocketType::rep, bridge_endpoint, socket_options(kMaxBridgeRequestBytes)) {}
+    : socket_(SocketType::rep, bridge_endpoint, socket_options(kMaxBridgeRequestBytes),
+              GateConfig{MessageBounds{kMaxBridgeRequestParts + kReqEnvelopeParts, kMaxBridgeRequestBytes}}) {}
 
 std::optional<PoseRequest> BridgeServer::wait_for_pose(Milliseconds timeout) {
   auto request = socket_.receive(timeout);

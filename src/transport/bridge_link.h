@@ -19,6 +19,7 @@ constexpr const char* kDefaultBridgeEndpoint = "tcp://127.0.0.1:2222";
 // Requests up to this size reach the decoder and are answered (a Detection is at most 1024 bytes: "Nothing"
 // to anything larger); ZeroMQ drops a connection that sends more, before buffering it.
 constexpr std::size_t kMaxBridgeRequestBytes = 64u << 10;
+constexpr std::size_t kMaxBridgeRequestParts = 8;  // a pose is one; a few more reach the decoder and are answered
 
 struct PoseRequest {
   DronePose pose;
@@ -39,9 +40,9 @@ class BridgeServer {
   // Exactly one reply per pose received.
   void reply(const std::string& detection);
 
-  // The link to the bridge is reopened whenever it is lost (persistent_connection.h): why, since the last call.
+  // The link to the bridge is reopened whenever it is lost (persistent_connection.h), and dropped when a
+  // request breaks its bounds (zmtp_gate.h): one line for each, since the last call.
   std::vector<std::string> take_link_resets() { return socket_.take_reopens(); }
-  int link_reset_count() const { return socket_.reopen_count(); }
 
  private:
   PersistentConnection socket_;

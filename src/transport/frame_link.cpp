@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "transport/imagezmq_message.h"
 #include "transport/persistent_connection.h"
+#include "transport/zmtp_gate.h"
 
 namespace swoop {
 
@@ -92,12 +93,23 @@ class ImagezmqPubSender : public FrameSender {
   ZmqSocket socket_;
 };
 
+// Header, colour and depth, within three raw images of the largest camera a header may declare.
+GateConfig native_gate(const DecodeLimits& limits) {
+  return {frame_message_bounds(3 + kReqEnvelopeParts, limits.max_width_px, limits.max_height_px)};
+}
+
+// imagezmq's JSON and one image, within three raw images of the configured camera (and a REQ's envelope).
+GateConfig imagezmq_gate(const CameraIntrinsics& k, FrameProtocol protocol) {
+  const std::size_t envelope = protocol == FrameProtocol::imagezmq ? kReqEnvelopeParts : 0;
+  return {frame_message_bounds(2 + envelope, k.width_px, k.height_px)};
+}
+
 class NativeReceiver : public FrameReceiver {
  public:
   explicit NativeReceiver(const FrameLinkConfig& c)
-      : limits_(c.limits), keep_payloads_(c.keep_payloads), socket_(SocketType::rep) {
-    socket_.bind(c.endpoint);
-  }
+      : limits_(c.limits),
+        keep_payloads_(c.keep_payloads),
+        listener_(SocketType::rep, c.endpoint, native_gate(c.limits)) {}
 
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
     auto message = socket_.receive(timeout);
@@ -124,36 +136,37 @@ class NativeReceiver : public FrameReceiver {
     received.decoded_ns = now_ns();
     return received;
   }
-  std::string endpoint() const override { return socket_.last_endpoint(); }
+  std::string endpoint() const override { return listener_.endpoint(); }
+  std::vector<std::string> take_link_resets() override { return listener_.take_drops(); }
 
  private:
   DecodeLimits limits_;
   bool keep_payloads_;
-  ZmqSocket socket_;
+  GuardedListener listener_;
+  ZmqSocket& socket_ = listener_.socket();
 };
 
 // The hub's socket: a bound REP (imagezmq), or a SUB connected to the publisher and kept connected.
 class HubSocket {
  public:
-  explicit HubSocket(const FrameLinkConfig& c) {
+  HubSocket(const FrameLinkConfig& c, const CameraIntrinsics& k) {
     if (c.protocol == FrameProtocol::imagezmq) {
-      rep_.emplace(SocketType::rep).bind(c.endpoint);
+      rep_.emplace(SocketType::rep, c.endpoint, imagezmq_gate(k, c.protocol));
     } else {
-      sub_.emplace(SocketType::sub, c.endpoint, SocketOptions{});
+      sub_.emplace(SocketType::sub, c.endpoint, SocketOptions{}, imagezmq_gate(k, c.protocol));
     }
   }
   std::optional<Multipart> receive(Milliseconds timeout) {
-    return rep_ ? rep_->receive(timeout) : sub_->receive(timeout);
+    return rep_ ? rep_->socket().receive(timeout) : sub_->receive(timeout);
   }
   void reply(const std::string& text) {
-    if (rep_) rep_->send({text});
+    if (rep_) rep_->socket().send({text});
   }
-  std::string endpoint() const { return rep_ ? rep_->last_endpoint() : sub_->endpoint(); }
-  std::vector<std::string> take_resets() { return sub_ ? sub_->take_reopens() : std::vector<std::string>{}; }
-  int reset_count() const { return sub_ ? sub_->reopen_count() : 0; }
+  std::string endpoint() const { return rep_ ? rep_->endpoint() : sub_->endpoint(); }
+  std::vector<std::string> take_resets() { return sub_ ? sub_->take_reopens() : rep_->take_drops(); }
 
  private:
-  std::optional<ZmqSocket> rep_;
+  std::optional<GuardedListener> rep_;
   std::optional<PersistentConnection> sub_;
 };
 
@@ -161,7 +174,7 @@ class HubSocket {
 // a depth message must follow a colour message of the same sender.
 class ImagezmqReceiver : public FrameReceiver {
  public:
-  ImagezmqReceiver(const FrameLinkConfig& c, const CameraIntrinsics& k) : intrinsics_(k), socket_(c) {}
+  ImagezmqReceiver(const FrameLinkConfig& c, const CameraIntrinsics& k) : intrinsics_(k), socket_(c, k) {}
 
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
     auto message = socket_.receive(timeout);
@@ -177,7 +190,6 @@ class ImagezmqReceiver : public FrameReceiver {
   }
   std::string endpoint() const override { return socket_.endpoint(); }
   std::vector<std::string> take_link_resets() override { return socket_.take_resets(); }
-  int link_reset_count() const override { return socket_.reset_count(); }
 
  private:
   std::optional<ReceivedFrame> take(const Multipart& m, std::int64_t received) {

@@ -86,9 +86,9 @@ class FrameReceiver {
   virtual std::optional<ReceivedFrame> receive(Milliseconds timeout) = 0;
   virtual std::string endpoint() const = 0;
   // A receiver that connects out (imagezmq_pub's SUB) reopens its link whenever it is lost
-  // (persistent_connection.h): why, since the last call. A bound one has no link of its own to lose.
+  // (persistent_connection.h); on TCP every receiver drops a connection over its message bounds
+  // (zmtp_gate.h): one line for each, since the last call.
   virtual std::vector<std::string> take_link_resets() { return {}; }
-  virtual int link_reset_count() const { return 0; }
 };
 
 // imagezmq carries no intrinsics: `intrinsics` (the receiver's configuration) are used for its frames.

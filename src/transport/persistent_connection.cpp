@@ -38,12 +38,16 @@ std::string describe(std::uint16_t event, std::uint32_t value) {
 
 }  // namespace
 
-PersistentConnection::PersistentConnection(SocketType type, std::string endpoint, const SocketOptions& options)
+PersistentConnection::PersistentConnection(SocketType type, std::string endpoint, const SocketOptions& options,
+                                           const std::optional<GateConfig>& gate)
     : type_(type),
       endpoint_(std::move(endpoint)),
       options_(options),
       socket_(type, options),
       reopen_gap_(kFirstReopenGap) {
+  if (gate && endpoint_.starts_with("tcp://")) {
+    gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::connect, endpoint_, *gate);
+  }
   watch_and_connect();
 }
 
@@ -51,7 +55,7 @@ void PersistentConnection::watch_and_connect() {
   const std::string monitor = unique_monitor_endpoint();
   socket_.publish_events(monitor, kWatchedEvents);
   events_.connect(monitor);
-  socket_.connect(endpoint_);
+  socket_.connect(gate_ ? gate_->internal_endpoint() : endpoint_);
   lost_.clear();
   handshake_since_open_ = false;
   opened_at_ = std::chrono::steady_clock::now();
@@ -68,16 +72,19 @@ void PersistentConnection::read_events() {
     if (event == ZMQ_EVENT_HANDSHAKE_SUCCEEDED) {
       handshake_since_open_ = true;
       reopen_gap_ = kFirstReopenGap;
-    } else if (lost_.empty()) {
-      lost_ = describe(event, value);
+      continue;
     }
+    // Before any handshake, a connection that breaks is one libzmq makes again by itself (a peer not up yet,
+    // the gate that found nobody at the far end); a refused handshake, or a loss after one, it may not.
+    const bool refused = event == ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL || event == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH;
+    if (lost_.empty() && (refused || handshake_since_open_)) lost_ = describe(event, value);
   }
 }
 
 std::optional<Multipart> PersistentConnection::receive(Milliseconds timeout) {
   read_events();
   if (!lost_.empty() && std::chrono::steady_clock::now() - opened_at_ >= reopen_gap_) {
-    reopens_.push_back(lost_);
+    reopens_.push_back("lost: " + lost_ + "; reopened");
     ++reopen_count_;
     if (!handshake_since_open_) reopen_gap_ = std::min(reopen_gap_ * 2, kLongestReopenGap);
     events_ = ZmqSocket(SocketType::pair);  // the old monitor ends with its socket
@@ -87,6 +94,12 @@ std::optional<Multipart> PersistentConnection::receive(Milliseconds timeout) {
   return socket_.receive(timeout);
 }
 
-std::vector<std::string> PersistentConnection::take_reopens() { return std::exchange(reopens_, {}); }
+std::vector<std::string> PersistentConnection::take_reopens() {
+  std::vector<std::string> lines = std::exchange(reopens_, {});
+  if (gate_) {
+    for (std::string& drop : gate_->take_drops()) lines.push_back(std::move(drop));
+  }
+  return lines;
+}
 
 }  // namespace swoop

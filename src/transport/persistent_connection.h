@@ -9,18 +9,22 @@
 // described for the owner's log.
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "transport/zmq_socket.h"
+#include "transport/zmtp_gate.h"
 
 namespace swoop {
 
 class PersistentConnection {
  public:
+  // With a gate, a TCP peer's bytes pass through a ZmtpGate (zmtp_gate.h) that bounds whole messages.
   // Throws swoop::Error(socket_error) for an endpoint that cannot be used.
-  PersistentConnection(SocketType type, std::string endpoint, const SocketOptions& options);
+  PersistentConnection(SocketType type, std::string endpoint, const SocketOptions& options,
+                       const std::optional<GateConfig>& gate = std::nullopt);
 
   // Reopens first when the peer was lost, then waits as ZmqSocket::receive. A REP answers with send after
   // each request received, before its next receive.
@@ -28,7 +32,7 @@ class PersistentConnection {
   void send(const Multipart& parts) { socket_.send(parts); }
 
   int reopen_count() const { return reopen_count_; }
-  // What lost the peer, one line per reopen since the last call.
+  // What lost the peer, one line per reopen (and per connection the gate dropped) since the last call.
   std::vector<std::string> take_reopens();
   const std::string& endpoint() const { return endpoint_; }
 
@@ -39,6 +43,7 @@ class PersistentConnection {
   SocketType type_;
   std::string endpoint_;
   SocketOptions options_;
+  std::unique_ptr<ZmtpGate> gate_;
   ZmqSocket socket_;
   ZmqSocket events_{SocketType::pair};
   std::string lost_;  // why the peer was lost, empty while it is not

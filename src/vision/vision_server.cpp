@@ -193,13 +193,13 @@ struct VisionServer::State {
   double age_s(std::int64_t reference_ns) const { return static_cast<double>(now_ns() - reference_ns) * 1e-9; }
   bool too_old(std::int64_t reference_ns) const { return age_s(reference_ns) > config.max_frame_age_s; }
 
-  // Lost links are reopened by the transport; each reopen is said once and counted.
+  // Lost links are reopened, and connections over the bounds dropped, by the transport: each said and counted.
   void note_resets(const char* link, const std::string& endpoint, const std::vector<std::string>& why,
                    std::uint64_t VisionCounters::*counter) {
     for (const std::string& w : why) {
       std::uint64_t total = 0;
       count([&](VisionCounters& c) { total = ++(c.*counter); });
-      log.say("vision: ", link, " link to ", endpoint, " lost: ", w, "; reopened (", total, " so far)\n");
+      log.say("vision: ", link, " link ", endpoint, ": ", w, " (", total, " so far)\n");
     }
   }
 

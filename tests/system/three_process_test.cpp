@@ -308,7 +308,7 @@ TEST(ThreeProcesses, BridgeLinkOutlivesOversizedRequestsAndWrongPeersOnItsPort) 
     ASSERT_TRUE(answer.has_value()) << vision->log();
     EXPECT_EQ(answer->front(), encode_nothing());
     EXPECT_FALSE(rogue.request({std::string(kMaxBridgeRequestBytes + 1, 'x')}).has_value());
-    EXPECT_TRUE(test::eventually([&] { return occurrences(vision->log(), "bridge link to") >= 1; }, 5.0))
+    EXPECT_TRUE(test::eventually([&] { return occurrences(vision->log(), "bridge link ") >= 1; }, 5.0))
         << vision->log();
   }
   ASSERT_TRUE(test::eventually([&] { return test::port_free(sys.bridge_port); }, 5.0));
@@ -319,7 +319,7 @@ TEST(ThreeProcesses, BridgeLinkOutlivesOversizedRequestsAndWrongPeersOnItsPort) 
   {
     ZmqSocket wrong_type(SocketType::pub);
     wrong_type.bind(bridge_endpoint);
-    EXPECT_TRUE(test::eventually([&] { return occurrences(vision->log(), "bridge link to") >= 2; }, 8.0))
+    EXPECT_TRUE(test::eventually([&] { return occurrences(vision->log(), "bridge link ") >= 2; }, 8.0))
         << vision->log();
   }
   ASSERT_TRUE(test::eventually([&] { return test::port_free(sys.bridge_port); }, 5.0));
@@ -346,7 +346,7 @@ TEST(ThreeProcesses, ImagezmqSubscriptionOutlivesAPartOverTheCap) {
     EXPECT_TRUE(test::eventually(
         [&] {
           rogue.send({huge});
-          return vision->log().find("frame link to") != std::string::npos;
+          return vision->log().find("frame link ") != std::string::npos;
         },
         10.0))
         << vision->log();

@@ -370,7 +370,8 @@ TEST(FrameLink, FramesLargerThanTheCameraAreRefusedBeforeDecoding) {
   cv::Mat big_color, big_depth;
   cv::resize(scene().color_bgr, big_color, {1280, 960});
   cv::resize(scene().depth, big_depth, {1280, 960}, 0, 0, cv::INTER_NEAREST);
-  const std::vector<std::uint8_t> color = encode_color_jpeg(big_color, 95), depth = encode_depth(big_depth, DepthCodec::png);
+  const std::vector<std::uint8_t> color = encode_color_jpeg(big_color, 95),
+                                  depth = encode_depth(big_depth, DepthCodec::png);
   std::optional<Multipart> reply;
   std::thread sender([&] {
     hub.original->request({imagezmq_jpg_header("jetson"), std::string(color.begin(), color.end())});
@@ -388,9 +389,8 @@ TEST(FrameLink, FramesLargerThanTheCameraAreRefusedBeforeDecoding) {
   huge.width_px = huge.height_px = 4096;
   const cv::Mat tiny_color(8, 8, CV_8UC3, cv::Scalar::all(0)), tiny_depth(8, 8, CV_16UC1, cv::Scalar(0));
   const FrameMessage forged = encode_frame(tiny_color, tiny_depth, huge, 1, {});
-  EXPECT_EQ(test::error_code_of([&] {
-              decode_frame(as_bytes(forged.header), forged.color, forged.depth, FrameLinkConfig{}.limits);
-            }),
+  EXPECT_EQ(test::error_code_of(
+                [&] { decode_frame(as_bytes(forged.header), forged.color, forged.depth, FrameLinkConfig{}.limits); }),
             ErrorCode::oversized_payload);
 }
 
@@ -408,7 +408,7 @@ TEST(FrameLink, ImagezmqAcceptsATimestampMsgAndCompactJson) {
 
 // A part over the 64 MiB cap from the publisher's endpoint: libzmq drops the subscription and would never
 // make it again; the receiver reopens it, and the real publisher's frames arrive.
-TEST(FrameLink, SubscriptionLostToAPartOverTheCapIsReopened) {
+TEST(FrameLink, SubscriptionOutlivesAMessageOverItsBounds) {
   const std::string endpoint = test::loopback(test::free_port());
   FrameLinkConfig config;
   config.protocol = FrameProtocol::imagezmq_pub;
@@ -418,16 +418,19 @@ TEST(FrameLink, SubscriptionLostToAPartOverTheCapIsReopened) {
   {
     ZmqSocket rogue(SocketType::pub);
     rogue.bind(endpoint);
-    const std::string huge((64u << 20) + 1, 'x');
+    const std::string huge(4u << 20, 'x');  // over three raw 640x480 images, under libzmq's 64 MiB part cap
+    std::vector<std::string> lines;
     EXPECT_TRUE(test::eventually(
         [&] {
           rogue.send({huge});
           EXPECT_FALSE(receiver->receive(100ms).has_value());
-          return receiver->link_reset_count() >= 1;
+          lines = receiver->take_link_resets();
+          return !lines.empty();
         },
         10.0));
+    ASSERT_FALSE(lines.empty());
+    EXPECT_NE(lines.front().find("dropped: message of more than 2830336 bytes"), std::string::npos) << lines.front();
   }
-  EXPECT_EQ(receiver->take_link_resets().size(), static_cast<std::size_t>(receiver->link_reset_count()));
   std::unique_ptr<FrameSender> sender;
   ASSERT_TRUE(test::eventually(
       [&] {
