@@ -6,3 +6,8 @@ add_executable(swoop_microbench cloud/cloud_benchmarks.cpp grasp/grasp_benchmark
 swoop_warnings(swoop_microbench)
 target_link_libraries(swoop_microbench PRIVATE swoop_cloud swoop_grasp swoop_sim swoop_reference swoop_segmentation swoop_io
                       benchmark::benchmark_main)
+
+# The hostile ZMTP peer of the memory tests, for scripts/bench_memory_attacks.sh.
+add_executable(swoop_zmtp_flood transport/zmtp_flood.cpp)
+swoop_warnings(swoop_zmtp_flood)
+target_include_directories(swoop_zmtp_flood PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -299,6 +299,10 @@ bool ZmtpGate::pump(Connection& c) {
     return false;
   }
   const Io from_inside = read_into(c.inside, c.to_outside, [](std::span<std::uint8_t> bytes) { return bytes.size(); });
+  if (from_inside == Io::ended && c.in_message) {
+    drop(c, "ended by the ZeroMQ socket half-way through a message (a peer silent past its heartbeat timeout)");
+    return false;
+  }
   if (from_outside == Io::ended || from_inside == Io::ended) return false;
   if (write_from(c.inside, c.to_inside) == Io::ended || write_from(c.outside, c.to_outside) == Io::ended) return false;
   const bool in_message = c.inspector.mid_message();

@@ -91,6 +91,16 @@ class Process {
   Process& operator=(const Process&) = delete;
 
   void signal(int sig) { ::kill(pid_, sig); }
+  pid_t pid() const { return pid_; }
+  // A line of /proc/PID/status in KiB ("VmRSS", "VmHWM"), 0 when it cannot be read.
+  long status_kib(const std::string& key) const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.starts_with(key + ":")) return std::stol(line.substr(key.size() + 1));
+    }
+    return 0;
+  }
   bool running() {
     if (exited_) return false;
     int status = 0;

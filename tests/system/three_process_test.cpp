@@ -13,6 +13,7 @@
 #include "support/process.h"
 #include "support/test_data.h"
 #include "support/tiny_yolox.h"
+#include "support/zmtp_flood.h"
 #include "transport/bridge_link.h"
 #include "transport/frame_link.h"
 #include "transport/frame_message.h"
@@ -331,6 +332,42 @@ TEST(ThreeProcesses, BridgeLinkOutlivesOversizedRequestsAndWrongPeersOnItsPort) 
   EXPECT_NE(log.find("refused a bridge request (oversized_payload)"), std::string::npos) << log;
   EXPECT_EQ(log.find("bridge reopened 0,"), std::string::npos) << log;  // the final summary counts them
   EXPECT_NE(log.find("bridge reopened "), std::string::npos) << log;
+}
+
+// The memory attacks on the frame port while the real camera streams: one message whose 1 MiB parts never end
+// (before the gate the server grew one to one with it: 3 GB in 18 s), then twenty connections each stalled
+// half-way through a declared 16 MiB part. The gate drops the first at its part bound, admits three of the
+// others (the camera holds the fourth connection) and they end within 5 s; the server's peak grows by tens of
+// MiB, not hundreds, and the camera is served again after.
+TEST(ThreeProcesses, MemoryAttacksOnTheFramePortAreBoundedAndTheCameraIsServed) {
+  const System sys("system_memory_attacks");
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv");
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("bridge.csv", "answer", "target", 5)) << vision->log();
+  const long before_kib = vision->status_kib("VmRSS");
+
+  const int flood = test::connect_loopback_tcp(sys.frame_port);
+  ASSERT_GE(flood, 0);
+  const std::uint64_t taken = test::flood_one_message(flood, 1u << 20, 300u << 20);
+  ::close(flood);
+  EXPECT_LT(taken, 64u << 20);
+
+  std::vector<int> stalled;
+  for (int i = 0; i < 20; ++i) {
+    const int fd = test::connect_loopback_tcp(sys.frame_port);
+    if (fd >= 0) test::declare_and_stall(fd, 16u << 20);
+    stalled.push_back(fd);
+  }
+  // Ended within 5 s: by libzmq's heartbeat (no PONG can come half-way through a frame) or the gate's stall limit.
+  EXPECT_TRUE(test::eventually([&] { return vision->log().find("half-way") != std::string::npos; }, 10.0))
+      << vision->log();
+  for (const int fd : stalled) ::close(fd);
+  EXPECT_LT(vision->status_kib("VmHWM") - before_kib, 100 * 1024) << "peak growth in KiB";
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "target", 5)) << vision->log() << camera->log();
+  const std::string log = vision->log();
+  EXPECT_NE(log.find("dropped: message of more than 5 parts"), std::string::npos) << log;
+  EXPECT_NE(log.find("connection refused: 4 open, the limit"), std::string::npos) << log;
 }
 
 // imagezmq's PUB/SUB: a part over the 64 MiB cap from the camera's endpoint loses the subscription; it is

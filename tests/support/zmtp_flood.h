@@ -1,0 +1,96 @@
+#pragma once
+// A hostile ZMTP peer for the memory tests and scripts/bench_memory_attacks.sh:
+// it greets as a REQ (NULL mechanism) and then sends one message whose parts
+// never end, or declares a large part and stalls in it. Raw sockets: libzmq
+// itself would hold an unfinished message back.
+
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "support/zmtp_bytes.h"
+
+namespace swoop::test {
+
+inline int connect_loopback_tcp(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// "ipc:///path" or "ipc://@abstract": where a local ZeroMQ socket listens without a gate.
+inline int connect_ipc(const std::string& endpoint) {
+  std::string path = endpoint.substr(std::strlen("ipc://"));
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::memcpy(address.sun_path, path.data(), std::min(path.size(), sizeof address.sun_path - 1));
+  if (path.starts_with("@")) address.sun_path[0] = '\0';
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  const auto size = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + path.size() + (path[0] == '@' ? 0 : 1));
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), size) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+inline bool send_all(int fd, const Bytes& bytes) {
+  std::size_t sent = 0;
+  while (sent < bytes.size()) {
+    const ssize_t n = ::send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) return false;
+    sent += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// Greeting and READY as a REQ, then the server's greeting and READY awaited (libzmq takes data sent before
+// its own READY went out for a handshake command, and refuses it), then the REQ's empty delimiter.
+inline bool open_as_req(int fd) {
+  if (!send_all(fd, zmtp_greeting() + zmtp_ready("REQ"))) return false;
+  std::size_t got = 0;
+  std::uint8_t reply[256];
+  const std::size_t want = 64 + 2;  // its greeting and at least the head of its READY
+  for (int tries = 0; got < want && tries < 100; ++tries) {
+    pollfd item{fd, POLLIN, 0};
+    if (::poll(&item, 1, 20) <= 0) continue;
+    const ssize_t n = ::recv(fd, reply, sizeof reply, 0);
+    if (n <= 0) return false;
+    got += static_cast<std::size_t>(n);
+  }
+  ::usleep(20000);  // the rest of its READY, and its own handshake done
+  return got >= want && send_all(fd, zmtp_frame(0x01, ""));
+}
+
+// One message of `part_bytes` parts, all marked MORE, until the peer closes or `limit_bytes` went out.
+// Returns the bytes sent.
+inline std::uint64_t flood_one_message(int fd, std::size_t part_bytes, std::uint64_t limit_bytes) {
+  if (!open_as_req(fd)) return 0;
+  const Bytes part = zmtp_frame(0x01, std::string(part_bytes, 'x'));
+  std::uint64_t sent = 0;
+  while (sent < limit_bytes && send_all(fd, part)) sent += part.size();
+  return sent;
+}
+
+// Declares a part of `part_bytes` and sends half of it; the connection is left open, stalled.
+inline bool declare_and_stall(int fd, std::size_t part_bytes) {
+  Bytes half = zmtp_frame(0x01, std::string(part_bytes, 'x'));
+  half.resize(half.size() - part_bytes / 2);
+  return open_as_req(fd) && send_all(fd, half);
+}
+
+}  // namespace swoop::test
