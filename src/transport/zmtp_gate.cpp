@@ -138,6 +138,7 @@ struct ZmtpGate::Connection {
   ZmtpInspector inspector;
   bool in_message = false;
   SteadyClock::time_point message_since;
+  SteadyClock::time_point last_message = SteadyClock::now();  // admitted, or its last message ended
   std::string peer;
   bool closed = false;
 
@@ -234,11 +235,25 @@ void ZmtpGate::drop(Connection& c, const std::string& why) {
   c.close();
 }
 
+// At the limit, the connection whose last message is oldest makes room, if it has been idle for a while: a few
+// idle peers (they answer heartbeats, so nothing else ends them) cannot lock the camera out.
+void ZmtpGate::evict_the_idlest() {
+  const auto idlest = std::min_element(connections_.begin(), connections_.end(),
+                                       [](const auto& a, const auto& b) { return a.last_message < b.last_message; });
+  if (idlest == connections_.end()) return;
+  const auto idle = SteadyClock::now() - idlest->last_message;
+  if (idle < config_.idle_before_eviction) return;
+  drop(*idlest, "idle for " + std::to_string(std::chrono::duration_cast<Milliseconds>(idle).count()) +
+                    " ms, closed to admit a new connection");
+  connections_.erase(idlest);
+}
+
 // A new connection on the listening side: paired with its other half, or closed at once.
 void ZmtpGate::admit() {
   const int fd = ::accept(listener_, nullptr, nullptr);
   if (fd < 0) return;
   set_nonblocking(fd);
+  if (static_cast<int>(connections_.size()) >= config_.max_connections) evict_the_idlest();
   const auto open = static_cast<int>(connections_.size());
   if (open >= config_.max_connections) {
     ::close(fd);
@@ -307,6 +322,7 @@ bool ZmtpGate::pump(Connection& c) {
   if (write_from(c.inside, c.to_inside) == Io::ended || write_from(c.outside, c.to_outside) == Io::ended) return false;
   const bool in_message = c.inspector.mid_message();
   if (in_message && !c.in_message) c.message_since = SteadyClock::now();
+  if (!in_message && c.in_message) c.last_message = SteadyClock::now();
   c.in_message = in_message;
   if (in_message && SteadyClock::now() - c.message_since > config_.stall_timeout) {
     drop(c, "a message stalled half-way for more than " + std::to_string(config_.stall_timeout.count()) + " ms");

@@ -26,8 +26,10 @@ namespace swoop {
 
 struct GateConfig {
   MessageBounds bounds;
-  int max_connections = 4;  // a camera needs one (two for imagezmq REQ); the bridge one
+  int max_connections = 4;           // a camera needs one (two for imagezmq REQ); the bridge one
   Milliseconds stall_timeout{5000};  // a message begun and not finished by then: dropped
+  // At the limit, a connection without a message for this long is closed to admit a new one.
+  Milliseconds idle_before_eviction{1000};
 };
 
 struct GateCounters {
@@ -60,6 +62,7 @@ class ZmtpGate {
   struct Connection;
   void serve();
   void admit();
+  void evict_the_idlest();
   bool pump(Connection& c);
   void drop(Connection& c, const std::string& why);
 

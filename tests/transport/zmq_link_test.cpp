@@ -14,6 +14,7 @@
 #include "transport/bridge_link.h"
 #include "transport/frame_link.h"
 #include "transport/imagezmq_message.h"
+#include "transport/zmtp_gate.h"
 
 namespace swoop {
 namespace {
@@ -451,6 +452,27 @@ TEST(FrameLink, SubscriptionOutlivesAMessageOverItsBounds) {
         return false;
       },
       10.0));
+}
+
+// Four idle ZeroMQ peers (they answer heartbeats, so nothing else would end them) hold every connection the gate
+// allows; a camera that connects next is still served: the idlest makes room for it.
+TEST(ZmtpGate, IdlePeersAtTheConnectionLimitMakeRoomForANewOne) {
+  GuardedListener rep(SocketType::rep, "tcp://127.0.0.1:*", GateConfig{});
+  std::vector<LazyPirateClient> idle;
+  for (int i = 0; i < GateConfig{}.max_connections; ++i) {
+    idle.emplace_back(PeerEndpoint{rep.endpoint(), EndpointRole::connect}, 1000ms);
+  }
+  std::this_thread::sleep_for(1500ms);  // connected, handshaken, idle past the eviction limit
+  LazyPirateClient camera({rep.endpoint(), EndpointRole::connect}, 2000ms);
+  std::optional<Multipart> reply;
+  std::thread sender([&] { reply = camera.request({"frame"}); });
+  const auto request = rep.socket().receive(3000ms);
+  if (request) rep.socket().send({"OK"});
+  sender.join();
+  ASSERT_TRUE(reply.has_value());
+  const auto drops = rep.take_drops();
+  ASSERT_FALSE(drops.empty());
+  EXPECT_NE(drops.front().find("closed to admit a new connection"), std::string::npos) << drops.front();
 }
 
 TEST(FrameLink, SenderWithoutReceiverDropsTheFrameAndReopens) {
