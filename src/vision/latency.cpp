@@ -12,8 +12,14 @@ namespace {
 
 double ms_between(std::int64_t from_ns, std::int64_t to_ns) { return static_cast<double>(to_ns - from_ns) * 1e-6; }
 
-StageSummary summarise(const std::vector<double>& values) {
+StageSummary summarise(const std::deque<double>& window) {
+  const std::vector<double> values(window.begin(), window.end());
   return {quantile(values, 0.5), quantile(values, 0.95), quantile(values, 1.0)};
+}
+
+template <class T>
+void keep_window(std::deque<T>& values) {
+  if (values.size() > LatencyLog::kWindow) values.pop_front();
 }
 
 void print_row(std::ostream& text, const char* name, const StageSummary& s) {
@@ -45,10 +51,15 @@ LatencyLog::LatencyLog(const std::string& csv_path) {
 }
 
 void LatencyLog::add(const FrameTimeline& f) {
+  const std::lock_guard lock(mutex_);
+  ++added_;
   frames_.push_back(f.stage_ms());
+  keep_window(frames_);
   if (f.detect_ms >= 0.0) {
     detect_ms_.push_back(f.detect_ms);
     detection_age_ms_.push_back(f.detection_age_ms);
+    keep_window(detect_ms_);
+    keep_window(detection_age_ms_);
   }
   if (!csv_.is_open()) return;
   csv_ << f.sequence << "," << f.captured_ns << "," << f.sent_ns << "," << f.received_ns << "," << f.decoded_ns << ","
@@ -58,29 +69,52 @@ void LatencyLog::add(const FrameTimeline& f) {
   csv_.flush();
 }
 
+std::size_t LatencyLog::size() const {
+  const std::lock_guard lock(mutex_);
+  return added_;
+}
+
 std::array<StageSummary, kLatencyStages> LatencyLog::summary() const {
+  const std::lock_guard lock(mutex_);
+  return summary_locked();
+}
+
+std::array<StageSummary, kLatencyStages> LatencyLog::summary_locked() const {
   std::array<StageSummary, kLatencyStages> out{};
   for (std::size_t s = 0; s < kLatencyStages; ++s) {
-    std::vector<double> values;
+    std::deque<double> values;
     for (const auto& frame : frames_) values.push_back(frame[s]);
     out[s] = summarise(values);
   }
   return out;
 }
 
-StageSummary LatencyLog::detector_summary() const { return summarise(detect_ms_); }
-StageSummary LatencyLog::detection_age_summary() const { return summarise(detection_age_ms_); }
+StageSummary LatencyLog::detector_summary() const {
+  const std::lock_guard lock(mutex_);
+  return summarise(detect_ms_);
+}
+
+StageSummary LatencyLog::detection_age_summary() const {
+  const std::lock_guard lock(mutex_);
+  return summarise(detection_age_ms_);
+}
 
 std::string LatencyLog::summary_text() const {
+  const std::lock_guard lock(mutex_);
+  return summary_text_locked();
+}
+
+std::string LatencyLog::summary_text_locked() const {
   std::ostringstream text;
-  text << "latency over " << frames_.size() << " planned frame(s), ms (p50 / p95 / max):\n"
-       << std::fixed << std::setprecision(2);
-  const auto stages = summary();
+  text << "latency over ";
+  if (added_ > frames_.size()) text << "the newest " << frames_.size() << " of ";
+  text << added_ << " planned frame(s), ms (p50 / p95 / max):\n" << std::fixed << std::setprecision(2);
+  const auto stages = summary_locked();
   for (std::size_t s = 0; s < kLatencyStages; ++s) print_row(text, to_string(static_cast<LatencyStage>(s)), stages[s]);
   if (!detect_ms_.empty()) {
     text << "  the detection each frame used, over " << detect_ms_.size() << " frame(s):\n";
-    print_row(text, "detector", detector_summary());
-    print_row(text, "det. age", detection_age_summary());
+    print_row(text, "detector", summarise(detect_ms_));
+    print_row(text, "det. age", summarise(detection_age_ms_));
   }
   return text.str();
 }

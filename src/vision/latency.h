@@ -8,7 +8,9 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <fstream>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -33,13 +35,17 @@ struct StageSummary {
   double p50_ms = 0.0, p95_ms = 0.0, max_ms = 0.0;
 };
 
+// The summaries cover the newest kWindow frames (about 11 minutes at 15 fps): what a long flight keeps is
+// bounded, and so is the cost of a summary. Thread-safe: frames come from the reply thread, summaries are
+// made on another.
 class LatencyLog {
  public:
+  static constexpr std::size_t kWindow = 10000;
   // With a path, every frame is also written as one CSV row (sequence, the timestamps, the stage durations).
   explicit LatencyLog(const std::string& csv_path = "");  // throws swoop::Error(unreadable_file)
 
   void add(const FrameTimeline& frame);
-  std::size_t size() const { return frames_.size(); }
+  std::size_t size() const;  // every frame added, the window's and older
   std::array<StageSummary, kLatencyStages> summary() const;
   // Over the frames a detection labelled; zeros when none was.
   StageSummary detector_summary() const;
@@ -48,8 +54,13 @@ class LatencyLog {
   std::string summary_text() const;
 
  private:
-  std::vector<std::array<double, kLatencyStages>> frames_;
-  std::vector<double> detect_ms_, detection_age_ms_;
+  std::array<StageSummary, kLatencyStages> summary_locked() const;
+  std::string summary_text_locked() const;
+
+  mutable std::mutex mutex_;
+  std::deque<std::array<double, kLatencyStages>> frames_;
+  std::deque<double> detect_ms_, detection_age_ms_;
+  std::size_t added_ = 0;
   std::ofstream csv_;
 };
 

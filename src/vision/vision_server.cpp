@@ -217,10 +217,12 @@ struct VisionServer::State {
 
   // Thread 1: frames off the wire, decoded, into the frame slot.
   void receive_frames(const std::atomic<bool>& stop) {
+    last_summary_ns = now_ns();
     while (!stop) guarded("receiver", [&] { receive_frame(); });
   }
 
   void receive_frame() {
+    maybe_summarise();  // here, not on the reply thread
     note_resets("frame", receiver->endpoint(), receiver->take_link_resets(), &VisionCounters::frame_link_resets);
     try {
       if (auto frame = receiver->receive(config.poll)) {
@@ -381,7 +383,6 @@ struct VisionServer::State {
   }
 
   void serve_bridge(const std::atomic<bool>& stop) {
-    last_summary_ns = now_ns();
     while (!stop) guarded("bridge", [&] { serve_next_pose(); });
   }
 
@@ -393,7 +394,6 @@ struct VisionServer::State {
       count([](VisionCounters& c) { ++c.poses_refused; });
       log.say("vision: refused a bridge request (", swoop::to_string(e.code()), "): ", e.what(), "\n");
     }
-    maybe_summarise();
   }
 
   void send_closing() {

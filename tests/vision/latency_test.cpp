@@ -42,5 +42,19 @@ TEST(Latency, SummaryAndCsvCoverEveryFrame) {
   EXPECT_NEAR(std::stod(rows[3].at("segment_ms")), 18.0, 1e-9);
 }
 
+// A long flight: the summary covers the newest window only, so neither memory nor a summary's cost grows with
+// the flight. The oldest frames (slow ones here) drop out of it.
+TEST(Latency, SummaryCoversTheNewestWindowOfALongFlight) {
+  LatencyLog log;
+  FrameTimeline slow = timeline(0, 0);
+  slow.replied_ns += 1000 * kMs;
+  for (std::uint64_t i = 0; i < 5; ++i) log.add(slow);
+  for (std::uint64_t i = 0; i < LatencyLog::kWindow; ++i) log.add(timeline(i, 0));
+  EXPECT_EQ(log.size(), LatencyLog::kWindow + 5);
+  EXPECT_DOUBLE_EQ(log.summary()[static_cast<std::size_t>(LatencyStage::total)].max_ms, 78.0);
+  EXPECT_NE(log.summary_text().find("latency over the newest 10000 of 10005 planned frame(s)"), std::string::npos)
+      << log.summary_text();
+}
+
 }  // namespace
 }  // namespace swoop
