@@ -47,7 +47,7 @@ target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
 add_dependencies(system_tests swoop)
 swoop_test(vision_tests SOURCES vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
-           vision/support_up_test.cpp
+           vision/support_up_test.cpp vision/workspace_test.cpp
            LIBS swoop_vision swoop_sim)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
 swoop_test(camera_tests SOURCES camera/frame_source_test.cpp LIBS swoop_camera swoop_io swoop_sim)

@@ -42,6 +42,7 @@ void apply_settings(const VisionOptions& o, VisionServerConfig& c) {
   if (!o.smoothing.empty()) c.smoothing.mode = parse_or_fail([&] { return kSmoothingNames.parse(o.smoothing); });
   c.max_frame_age_s = o.max_frame_age_ms > 0.0 ? o.max_frame_age_ms / 1000.0 : file.max_frame_age_s;
   c.max_capture_lead_s = file.max_capture_lead_s;
+  c.workspace = file.workspace;
   c.pose_at_capture = file.pose_at_capture;
   if (!o.pose_at_capture.empty()) {
     c.pose_at_capture = parse_or_fail([&] { return kPoseAtCaptureNames.parse(o.pose_at_capture); });

@@ -25,6 +25,15 @@ void read_smoothing(const json& j, SmoothingConfig& s, const std::string& where)
   if (!(s.gate_m > 0.0) || !(s.max_age_s > 0.0)) fail(where, "gate_m and max_age_s must be positive");
 }
 
+void read_workspace(const json& j, Workspace& w, const std::string& where) {
+  reject_unknown(j, {"min_m", "max_m", "max_tilt_rad"}, where);
+  if (j.contains("min_m")) w.min_m = vector3(j, "min_m", where);
+  if (j.contains("max_m")) w.max_m = vector3(j, "max_m", where);
+  if (j.contains("max_tilt_rad")) w.max_tilt_rad = number(j, "max_tilt_rad", where);
+  if (!(w.min_m.array() < w.max_m.array()).all()) fail(where, "min_m must lie below max_m on every axis");
+  if (!(w.max_tilt_rad > 0.0)) fail(where, "max_tilt_rad must be positive");
+}
+
 void read_yolox(const json& j, YoloxConfig& y, const std::string& where) {
   reject_unknown(j, {"model_path", "input_size_px", "score_threshold", "nms_iou", "threads"}, where);
   if (j.contains("model_path")) y.model_path = text(j, "model_path", where);
@@ -48,7 +57,7 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   const std::string where = source + ": vision";
   reject_unknown(j,
                  {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy",
-                  "max_frame_age_s", "max_capture_lead_s", "pose_at_capture", "smoothing", "yolox"},
+                  "max_frame_age_s", "max_capture_lead_s", "pose_at_capture", "smoothing", "workspace", "yolox"},
                  where);
   if (j.contains("segmenter")) {
     v.segmenter = enum_field(j, "segmenter", where, [](const std::string& t) { return kSegmenterNames.parse(t); });
@@ -70,6 +79,7 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
         enum_field(j, "pose_at_capture", where, [](const std::string& t) { return kPoseAtCaptureNames.parse(t); });
   }
   if (j.contains("smoothing")) read_smoothing(j["smoothing"], v.smoothing, where + ": smoothing");
+  if (j.contains("workspace")) read_workspace(j["workspace"], v.workspace, where + ": workspace");
   if (j.contains("yolox")) read_yolox(j["yolox"], v.yolox, where + ": yolox");
   return v;
 }
@@ -94,6 +104,10 @@ json to_json(const VisionSettings& v) {
             {"gate_m", s.gate_m},
             {"relock_after", s.relock_after},
             {"max_age_s", s.max_age_s}}},
+          {"workspace",
+           {{"min_m", {v.workspace.min_m.x(), v.workspace.min_m.y(), v.workspace.min_m.z()}},
+            {"max_m", {v.workspace.max_m.x(), v.workspace.max_m.y(), v.workspace.max_m.z()}},
+            {"max_tilt_rad", v.workspace.max_tilt_rad}}},
           {"yolox",
            {{"model_path", v.yolox.model_path},
             {"input_size_px", v.yolox.input_size_px},

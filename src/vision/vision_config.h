@@ -9,6 +9,7 @@
 #include "vision/perception.h"
 #include "vision/pose_history.h"
 #include "vision/target_smoother.h"
+#include "vision/workspace.h"
 
 namespace swoop {
 
@@ -22,11 +23,13 @@ struct VisionSettings {
   double max_capture_lead_s = 0.2;  // frames stamped further ahead of this machine's clock are refused
   PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
   SmoothingConfig smoothing;
+  Workspace workspace;
 };
 
 // {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy", "max_frame_age_s",
 //  "max_capture_lead_s", "pose_at_capture",
 //  "smoothing": {"mode", "window", "gate_m", "relock_after", "max_age_s"},
+//  "workspace": {"min_m": [x, y, z], "max_m": [x, y, z], "max_tilt_rad"},
 //  "yolox": {"model_path", "input_size_px", "score_threshold", "nms_iou", "threads"}}, every key optional, unknown keys
 // errors. A file without a "vision" section gives the defaults. Throws swoop::Error(invalid_config) and
 // read_json_file's errors.

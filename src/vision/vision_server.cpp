@@ -13,6 +13,7 @@
 #include "core/latest_slot.h"
 #include "core/shared_log.h"
 #include "vision/pose_history.h"
+#include "vision/workspace.h"
 
 namespace swoop {
 
@@ -300,6 +301,10 @@ struct VisionServer::State {
       r.reason = "stale frame: " + milliseconds(age_s(p.reference_ns)) + " ms old";
       return r;
     }
+    if (auto why = config.workspace.refuses(*p.target_world)) {
+      r.reason = *why;
+      return r;
+    }
     r.kind = ReplyKind::target;
     r.raw = *p.target_world;
     smoother.add({*r.raw, p.reference_ns});
@@ -339,6 +344,15 @@ struct VisionServer::State {
   // Thread 3 (the caller's): every pose answered at once.
   void serve_pose(const PoseRequest& request) {
     count([](VisionCounters& c) { ++c.poses; });
+    if (auto why = config.workspace.refuses(request.pose)) {
+      count([](VisionCounters& c) { ++c.poses_refused; });
+      Reply nothing;
+      nothing.pose = request.pose;
+      nothing.reason = *why;
+      send(nothing);  // answered, never used: not in the pose history, no plan placed with it
+      print(nothing);
+      return;
+    }
     poses.add(request.pose, request.received_ns);
     std::optional<PlannedFrame> plan = plans.take();
     const Reply r = plan ? place(*plan, request.pose) : repeat_or_nothing(request.pose);

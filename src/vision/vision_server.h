@@ -20,6 +20,7 @@
 #include "vision/perception.h"
 #include "vision/pose_history.h"
 #include "vision/target_smoother.h"
+#include "vision/workspace.h"
 
 namespace swoop {
 
@@ -33,6 +34,7 @@ struct VisionServerConfig {
   // A frame stamped further ahead of this machine's clock is refused: a camera clock gone wrong, or a forger
   // whose frames would never age and so crowd out the real ones.
   double max_capture_lead_s = 0.2;
+  Workspace workspace;          // poses and targets outside it are refused with the reason
   double max_pose_gap_s = 0.1;  // no bridge pose this close to a frame's capture time: no target
   // interpolate: wait for the bridge's first pose after the capture (exact, one bridge period later);
   // extrapolate: plan at once, moving the newest pose on at the velocity between the newest two.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <fstream>
 #include <thread>
 
 #include "camera/frame_source.h"
@@ -286,6 +287,31 @@ TEST(ThreeProcesses, FramesStampedAheadOfTheClockAreRefusedAndCounted) {
   const std::string log = vision->log();
   EXPECT_NE(log.find("ms ahead of this clock (more than 200 ms)"), std::string::npos) << log;
   EXPECT_EQ(log.find(" 0 stamped ahead"), std::string::npos) << log;
+}
+
+// A bridge that sends a finite but absurd pose (x = 3e38): every such request is answered "Nothing" with the
+// reason, no target is ever placed with it, and the server goes on.
+TEST(ThreeProcesses, AbsurdPosesAreAnsweredNothingAndNeverUsed) {
+  const System sys("system_absurd_pose");
+  const fs::path poses = sys.dir / "poses.csv";
+  std::ofstream(poses) << "time_s,x,y,z,roll,pitch,yaw\n0,3e38,0,1,0,0,0\n100,3e38,0,1,0,0,0\n";
+  auto bridge = sys.bridge("bridge.csv", {"--poses-csv", poses.string()});
+  auto vision = sys.vision("replies.csv");
+  auto camera = sys.camera("camera.log");
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        for (const CsvRow& r : sys.rows("replies.csv")) {
+          if (r.at("reason").find("drone pose (3e+38, 0, 1) m lies outside the workspace") != std::string::npos) {
+            return true;
+          }
+        }
+        return false;
+      },
+      15.0))
+      << vision->log();
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "nothing", 5)) << bridge->log();
+  EXPECT_EQ(sys.count("replies.csv", "kind", "target"), 0u);
+  EXPECT_TRUE(vision->running());
 }
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
