@@ -55,9 +55,10 @@ class ImagezmqReqSender : public FrameSender {
         depth_({c.endpoint, EndpointRole::connect}, c.reply_timeout) {}
 
   SendOutcome send(const FrameMessage& frame) override {
-    const SendOutcome color = outcome_of(color_.request({imagezmq_jpg_header(name_), as_string(frame.color)}));
+    ++frames_;
+    const SendOutcome color = outcome_of(color_.request({imagezmq_jpg_header(name_, frames_), as_string(frame.color)}));
     if (!color.delivered) return color;
-    return outcome_of(depth_.request({imagezmq_jpg_header(name_ + "_depth"), as_string(frame.depth)}));
+    return outcome_of(depth_.request({imagezmq_jpg_header(name_ + "_depth", frames_), as_string(frame.depth)}));
   }
   FrameMessage encode_for_link(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics&, std::uint64_t,
                                const FrameTimes&) const override {
@@ -68,6 +69,7 @@ class ImagezmqReqSender : public FrameSender {
 
  private:
   std::string name_;
+  std::uint64_t frames_ = 0;  // tags both halves of a frame
   LazyPirateClient color_, depth_;
 };
 
@@ -77,8 +79,9 @@ class ImagezmqPubSender : public FrameSender {
     socket_.bind(c.endpoint);
   }
   SendOutcome send(const FrameMessage& frame) override {
-    socket_.send({imagezmq_jpg_header(name_), as_string(frame.color)});
-    socket_.send({imagezmq_jpg_header(name_ + "_depth"), as_string(frame.depth)});
+    ++frames_;
+    socket_.send({imagezmq_jpg_header(name_, frames_), as_string(frame.color)});
+    socket_.send({imagezmq_jpg_header(name_ + "_depth", frames_), as_string(frame.depth)});
     return {true, {}};  // PUB cannot know; the original neither
   }
   FrameMessage encode_for_link(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics&, std::uint64_t,
@@ -90,6 +93,7 @@ class ImagezmqPubSender : public FrameSender {
 
  private:
   std::string name_;
+  std::uint64_t frames_ = 0;  // tags both halves of a frame
   ZmqSocket socket_;
 };
 
@@ -204,6 +208,7 @@ class ImagezmqReceiver : public FrameReceiver {
     if (!is_depth) {
       pending_color_ = m[1];
       pending_name_ = header.msg;
+      pending_frame_ = header.frame;
       color_received_ns_ = received;
       socket_.reply("OK");
       return std::nullopt;
@@ -211,6 +216,12 @@ class ImagezmqReceiver : public FrameReceiver {
     const bool named_apart = header.msg.ends_with("_depth") && header.msg != pending_name_ + "_depth";
     if (pending_color_.empty() || named_apart) {
       throw Error(ErrorCode::malformed_message, "imagezmq depth '" + header.msg + "' without its colour message");
+    }
+    // A message lost on PUB/SUB would otherwise pair one frame's colour with the next one's depth.
+    if (header.frame != pending_frame_) {
+      throw Error(ErrorCode::malformed_message, "imagezmq depth of frame " + frame_name(header.frame) +
+                                                    " after the colour of frame " + frame_name(pending_frame_) +
+                                                    ": not one frame");
     }
     ReceivedFrame r;
     r.frame.sequence = ++sequence_;
@@ -241,7 +252,12 @@ class ImagezmqReceiver : public FrameReceiver {
 
   CameraIntrinsics intrinsics_;
   HubSocket socket_;
+  static std::string frame_name(std::optional<std::uint64_t> frame) {
+    return frame ? std::to_string(*frame) : "(untagged)";
+  }
+
   std::string pending_color_, pending_name_;
+  std::optional<std::uint64_t> pending_frame_;
   std::int64_t color_received_ns_ = 0;
   std::uint64_t sequence_ = 0;
 };

@@ -26,7 +26,13 @@ std::string python_json(const nlohmann::ordered_json& j) {
 
 }  // namespace
 
-std::string imagezmq_jpg_header(const std::string& msg) { return python_json({{"msg", msg}}); }
+constexpr const char* kFrameKey = "swoop_frame";
+
+std::string imagezmq_jpg_header(const std::string& msg, std::optional<std::uint64_t> frame) {
+  nlohmann::ordered_json j{{"msg", msg}};
+  if (frame) j[kFrameKey] = *frame;
+  return python_json(j);
+}
 
 std::string imagezmq_image_header(const std::string& msg, const std::string& dtype, const std::vector<int>& shape) {
   return python_json({{"msg", msg}, {"dtype", dtype}, {"shape", shape}});
@@ -45,6 +51,10 @@ ImagezmqHeader parse_imagezmq_header(const std::string& frame) {
   if (!j.is_object() || !j.contains("msg")) throw Error(ErrorCode::corrupt_payload, "imagezmq header lacks \"msg\"");
   ImagezmqHeader header;
   header.msg = j["msg"].is_string() ? j["msg"].get<std::string>() : j["msg"].dump();
+  if (j.contains(kFrameKey)) {
+    if (!j[kFrameKey].is_number_unsigned()) throw Error(ErrorCode::corrupt_payload, "imagezmq frame number is not one");
+    header.frame = j[kFrameKey].get<std::uint64_t>();
+  }
   if (j.contains("dtype")) {
     if (!j["dtype"].is_string()) throw Error(ErrorCode::corrupt_payload, "imagezmq \"dtype\" is not a string");
     header.dtype = j["dtype"].get<std::string>();

@@ -12,14 +12,18 @@
 namespace swoop {
 
 struct ImagezmqHeader {
-  std::string msg;                   // a non-string msg (one version sent a float timestamp) is kept as its JSON text
+  std::string msg;  // a non-string msg (one version sent a float timestamp) is kept as its JSON text
+  // swoop's senders tag a colour message and its depth message with the same number, so that a receiver pairs
+  // them by content; the original hub ignores the key.
+  std::optional<std::uint64_t> frame;
   std::optional<std::string> dtype;  // send_image only
   std::vector<int> shape;            // send_image only
   bool is_raw_image() const { return dtype.has_value(); }
 };
 
-// The header frame exactly as imagezmq (pyzmq's json dump, spaces after : and ,) writes it.
-std::string imagezmq_jpg_header(const std::string& msg);
+// The header frame exactly as imagezmq (pyzmq's json dump, spaces after : and ,) writes it, with swoop's
+// "swoop_frame" key when a frame number is given.
+std::string imagezmq_jpg_header(const std::string& msg, std::optional<std::uint64_t> frame = std::nullopt);
 std::string imagezmq_image_header(const std::string& msg, const std::string& dtype, const std::vector<int>& shape);
 
 // Accepts any JSON spacing. Throws swoop::Error(corrupt_payload) for malformed JSON, a missing "msg",

@@ -395,6 +395,34 @@ TEST(FrameLink, FramesLargerThanTheCameraAreRefusedBeforeDecoding) {
             ErrorCode::oversized_payload);
 }
 
+// After a lost message on PUB/SUB the next depth would follow an earlier frame's colour: swoop's senders tag
+// both halves, and halves of two frames are refused; an original publisher's untagged halves pair by order.
+TEST(FrameLink, ImagezmqHalvesOfTwoFramesAreRefused) {
+  ImagezmqHub hub;
+  const auto exchange = [&](const std::string& header, const std::string& payload) {
+    std::optional<Multipart> reply;
+    std::thread sender([&] { reply = hub.original->request({header, payload}); });
+    std::string refusal;
+    std::optional<ReceivedFrame> frame;
+    try {
+      frame = hub.receiver->receive(2000ms);
+    } catch (const Error& e) {
+      refusal = e.what();
+    }
+    sender.join();
+    return std::pair{refusal, frame.has_value()};
+  };
+  exchange(imagezmq_jpg_header("jetson", 1), hub.color());
+  const auto [refusal, paired] = exchange(imagezmq_jpg_header("jetson_depth", 2), hub.depth());
+  EXPECT_FALSE(paired);
+  EXPECT_NE(refusal.find("imagezmq depth of frame 2 after the colour of frame 1"), std::string::npos) << refusal;
+  exchange(imagezmq_jpg_header("jetson", 3), hub.color());
+  EXPECT_TRUE(exchange(imagezmq_jpg_header("jetson_depth", 3), hub.depth()).second);
+  exchange(imagezmq_jpg_header("jetson"), hub.color());
+  EXPECT_TRUE(exchange(imagezmq_jpg_header("jetson_depth"), hub.depth()).second);
+  EXPECT_EQ(imagezmq_jpg_header("jetson", 7), R"({"msg": "jetson", "swoop_frame": 7})");
+}
+
 TEST(FrameLink, ImagezmqAcceptsATimestampMsgAndCompactJson) {
   ImagezmqHub hub;
   std::thread sender([&] {
