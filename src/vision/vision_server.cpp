@@ -389,8 +389,8 @@ struct VisionServer::State {
       return counters;
     }();
     std::ostringstream text;
-    text << "vision: " << latency.summary_text() << "  links: bridge reopened " << c.bridge_link_resets
-         << ", frames reopened " << c.frame_link_resets << "; refused " << c.poses_refused << " request(s), "
+    text << "vision: " << latency.summary_text() << "  links (reopened or connections dropped): bridge "
+         << c.bridge_link_resets << ", frames " << c.frame_link_resets << "; refused " << c.poses_refused << " request(s), "
          << c.frames_refused << " frame(s), " << c.frames_from_future << " stamped ahead; unexpected errors "
          << c.unexpected_errors << "\n";
     return text.str();

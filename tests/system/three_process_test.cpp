@@ -356,8 +356,8 @@ TEST(ThreeProcesses, BridgeLinkOutlivesOversizedRequestsAndWrongPeersOnItsPort) 
   EXPECT_EQ(vision->wait(10), 0) << vision->log();
   const std::string log = vision->log();
   EXPECT_NE(log.find("refused a bridge request (oversized_payload)"), std::string::npos) << log;
-  EXPECT_EQ(log.find("bridge reopened 0,"), std::string::npos) << log;  // the final summary counts them
-  EXPECT_NE(log.find("bridge reopened "), std::string::npos) << log;
+  EXPECT_EQ(log.find("connections dropped): bridge 0,"), std::string::npos) << log;  // the summary counts them
+  EXPECT_NE(log.find("connections dropped): bridge "), std::string::npos) << log;
 }
 
 // The memory attacks on the frame port while the real camera streams: one message whose 1 MiB parts never end
