@@ -14,18 +14,14 @@
 #include <thread>
 #include <vector>
 
+#include "support/process.h"
+
 namespace swoop::test {
 
 class NotZeroMqListener {
  public:
   explicit NotZeroMqListener(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
-    const int yes = 1;
-    ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    address.sin_port = htons(static_cast<std::uint16_t>(port));
-    bound_ = ::bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 && ::listen(fd_, 16) == 0;
+    bound_ = bind_loopback(fd_, port) && ::listen(fd_, 16) == 0;
     thread_ = std::thread([this] { serve(); });
   }
   ~NotZeroMqListener() {

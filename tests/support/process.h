@@ -40,16 +40,26 @@ inline int free_port() {
   return ntohs(address.sin_port);
 }
 
-// Whether a listener could bind the loopback port now (a ZeroMQ socket frees its port a moment after it closes).
-inline bool port_free(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  const int yes = 1;
-  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+inline sockaddr_in loopback_address(int port) {
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   address.sin_port = htons(static_cast<std::uint16_t>(port));
-  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+  return address;
+}
+
+// Binds `fd` to the loopback port as a listener would (SO_REUSEADDR, as libzmq sets it).
+inline bool bind_loopback(int fd, int port) {
+  const int yes = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  const sockaddr_in address = loopback_address(port);
+  return ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0;
+}
+
+// Whether a listener could bind the loopback port now (a ZeroMQ socket frees its port a moment after it closes).
+inline bool port_free(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  const bool bound = bind_loopback(fd, port);
   ::close(fd);
   return bound;
 }

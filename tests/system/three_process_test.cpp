@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 #include <thread>
@@ -63,6 +64,16 @@ struct System {
     return start(log, args);
   }
   std::vector<CsvRow> rows(const std::string& csv) const { return test::read_csv(dir / csv); }
+  // Waits until a row of the reply CSV gives a reason that contains `text`.
+  bool reason_appears(const std::string& csv, const std::string& text, double seconds = 15.0) const {
+    return test::eventually(
+        [&] {
+          const auto all = rows(csv);
+          return std::any_of(all.begin(), all.end(),
+                             [&](const CsvRow& r) { return r.at("reason").find(text) != std::string::npos; });
+        },
+        seconds);
+  }
   std::size_t count(const std::string& csv, const std::string& column, const std::string& value) const {
     return test::count_rows(rows(csv), column, value);
   }
@@ -235,17 +246,7 @@ TEST(ThreeProcesses, SegmenterFailingOnEveryFrameGivesNothingAndTheServerServesO
   auto bridge = sys.bridge("bridge.csv");
   auto vision = sys.vision("replies.csv", {"--segment", "yolox", "--yolox-model", model, "--yolox-input", "96"});
   auto camera = sys.camera("camera.log");
-  EXPECT_TRUE(test::eventually(
-      [&] {
-        for (const CsvRow& r : sys.rows("replies.csv")) {
-          if (r.at("reason").find("segmenter failed (corrupt_payload): YOLOX output") != std::string::npos) {
-            return true;
-          }
-        }
-        return false;
-      },
-      15.0))
-      << vision->log();
+  EXPECT_TRUE(sys.reason_appears("replies.csv", "segmenter failed (corrupt_payload): YOLOX output")) << vision->log();
   EXPECT_TRUE(sys.more("bridge.csv", "answer", "nothing", 5)) << vision->log();
   EXPECT_TRUE(vision->running());
   vision->signal(SIGTERM);
@@ -298,16 +299,7 @@ TEST(ThreeProcesses, AbsurdPosesAreAnsweredNothingAndNeverUsed) {
   auto bridge = sys.bridge("bridge.csv", {"--poses-csv", poses.string()});
   auto vision = sys.vision("replies.csv");
   auto camera = sys.camera("camera.log");
-  EXPECT_TRUE(test::eventually(
-      [&] {
-        for (const CsvRow& r : sys.rows("replies.csv")) {
-          if (r.at("reason").find("drone pose (3e+38, 0, 1) m lies outside the workspace") != std::string::npos) {
-            return true;
-          }
-        }
-        return false;
-      },
-      15.0))
+  EXPECT_TRUE(sys.reason_appears("replies.csv", "drone pose (3e+38, 0, 1) m lies outside the workspace"))
       << vision->log();
   EXPECT_TRUE(sys.more("bridge.csv", "answer", "nothing", 5)) << bridge->log();
   EXPECT_EQ(sys.count("replies.csv", "kind", "target"), 0u);
