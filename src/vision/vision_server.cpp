@@ -1,5 +1,6 @@
 #include "vision/vision_server.h"
 
+#include <cctype>
 #include <condition_variable>
 #include <fstream>
 #include <iomanip>
@@ -155,6 +156,12 @@ struct VisionServer::State {
   VisionCounters counters;
   std::optional<PlannedFrame> last;  // the last one sent as a target, for repeats while its frame is young
   std::int64_t last_summary_ns = 0;
+  static constexpr std::chrono::seconds kRepeatLineEvery{5};
+  struct {
+    std::string kind;
+    std::chrono::steady_clock::time_point said_at;
+    std::uint64_t unsaid = 0;
+  } quiet_;  // the bridge thread's
 
   State(const VisionServerConfig& c, std::ostream& l)
       : config(c),
@@ -350,7 +357,7 @@ struct VisionServer::State {
       nothing.pose = request.pose;
       nothing.reason = *why;
       send(nothing);  // answered, never used: not in the pose history, no plan placed with it
-      print(nothing);
+      say_nothing(nothing);
       return;
     }
     poses.add(request.pose, request.received_ns);
@@ -361,7 +368,26 @@ struct VisionServer::State {
       plan->timeline.replied_ns = now_ns();
       latency.add(plan->timeline);
     }
-    if (config.print_frames || (r.kind == ReplyKind::nothing && !r.reason.empty())) print(r);
+    if (config.print_frames) {
+      print(r);
+    } else if (r.kind == ReplyKind::nothing && !r.reason.empty()) {
+      say_nothing(r);
+    }
+  }
+
+  // A reason repeated reply after reply (no frame yet; a bridge sending the same absurd pose at its own rate)
+  // is said once, then counted and said again with the count every few seconds: no peer floods the log.
+  void say_nothing(const Reply& r) {
+    std::string kind = r.reason;  // the reason without its numbers (ages, frame numbers)
+    std::erase_if(kind, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+    const auto now = std::chrono::steady_clock::now();
+    if (kind == quiet_.kind && now - quiet_.said_at < kRepeatLineEvery) {
+      ++quiet_.unsaid;
+      return;
+    }
+    if (quiet_.unsaid > 0) log.say("vision: ", quiet_.unsaid, " more repl(ies) like that\n");
+    quiet_ = {kind, now, 0};
+    print(r);
   }
 
   void print(const Reply& r) const {
@@ -390,9 +416,9 @@ struct VisionServer::State {
     }();
     std::ostringstream text;
     text << "vision: " << latency.summary_text() << "  links (reopened or connections dropped): bridge "
-         << c.bridge_link_resets << ", frames " << c.frame_link_resets << "; refused " << c.poses_refused << " request(s), "
-         << c.frames_refused << " frame(s), " << c.frames_from_future << " stamped ahead; unexpected errors "
-         << c.unexpected_errors << "\n";
+         << c.bridge_link_resets << ", frames " << c.frame_link_resets << "; refused " << c.poses_refused
+         << " request(s), " << c.frames_refused << " frame(s), " << c.frames_from_future
+         << " stamped ahead; unexpected errors " << c.unexpected_errors << "\n";
     return text.str();
   }
 

@@ -85,6 +85,12 @@ struct System {
   }
 };
 
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 DronePose pose_of(const CsvRow& r) {
   return {{cell(r, "pose_x_m"), cell(r, "pose_y_m"), cell(r, "pose_z_m")},
           {cell(r, "pose_roll_rad"), cell(r, "pose_pitch_rad"), cell(r, "pose_yaw_rad")}};
@@ -304,12 +310,9 @@ TEST(ThreeProcesses, AbsurdPosesAreAnsweredNothingAndNeverUsed) {
   EXPECT_TRUE(sys.more("bridge.csv", "answer", "nothing", 5)) << bridge->log();
   EXPECT_EQ(sys.count("replies.csv", "kind", "target"), 0u);
   EXPECT_TRUE(vision->running());
-}
-
-std::size_t occurrences(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
+  // Said once (and again with a count every 5 s), not once per request: a bridge cannot flood the log.
+  EXPECT_TRUE(sys.more("replies.csv", "kind", "nothing", 10)) << vision->log();
+  EXPECT_LE(occurrences(vision->log(), "lies outside the workspace"), 2u) << vision->log();
 }
 
 // Hostile or wrong peers on the bridge's port while the real bridge is away: a request over a Detection's 1024
