@@ -138,7 +138,8 @@ struct ZmtpGate::Connection {
   ZmtpInspector inspector;
   bool in_message = false;
   SteadyClock::time_point message_since;
-  SteadyClock::time_point last_message = SteadyClock::now();  // admitted, or its last message ended
+  SteadyClock::time_point admitted_at = SteadyClock::now();
+  SteadyClock::time_point last_message = admitted_at;  // admitted, or its last message ended
   std::string peer;
   bool closed = false;
 
@@ -251,7 +252,12 @@ void ZmtpGate::evict_the_idlest() {
 // A new connection on the listening side: paired with its other half, or closed at once.
 void ZmtpGate::admit() {
   const int fd = ::accept(listener_, nullptr, nullptr);
-  if (fd < 0) return;
+  if (fd < 0) {
+    // Out of descriptors (the process's, not the gate's): the listener stays readable; waiting a poll period
+    // keeps this thread from spinning until one frees.
+    if (errno == EMFILE || errno == ENFILE) std::this_thread::sleep_for(std::chrono::milliseconds(kPollMs));
+    return;
+  }
   set_nonblocking(fd);
   if (static_cast<int>(connections_.size()) >= config_.max_connections) evict_the_idlest();
   const auto open = static_cast<int>(connections_.size());
@@ -296,6 +302,9 @@ void ZmtpGate::admit() {
 // Moves what can move; false when the connection ended.
 bool ZmtpGate::pump(Connection& c) {
   if (c.reaching_out) {
+    // A far end that drops the SYNs would keep the connect pending for minutes: given up with libzmq's
+    // handshake (which ends the inside then), so the next attempt finds a slot.
+    if (SteadyClock::now() - c.admitted_at > config_.connect_timeout) return false;
     int error = 0;
     socklen_t size = sizeof error;
     pollfd item{c.outside, POLLOUT, 0};
@@ -343,7 +352,10 @@ void ZmtpGate::serve() {
       fds.push_back({c.outside, out_events, 0});
       fds.push_back({c.inside, in_events, 0});
     }
-    if (::poll(fds.data(), fds.size(), kPollMs) < 0 && errno != EINTR) return;
+    if (::poll(fds.data(), fds.size(), kPollMs) < 0 && errno != EINTR) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(kPollMs));  // never ends the thread: the port would die
+      continue;
+    }
     if (fds[0].revents & POLLIN) admit();
     for (Connection& c : connections_) {
       if (!c.closed && !pump(c)) c.close();
