@@ -30,7 +30,13 @@ PoseHistory::PoseHistory(double tolerance_s, double keep_s, PoseAtCapture after_
       after_newest_(after_newest) {}
 
 void PoseHistory::add(const DronePose& pose, std::int64_t time_ns) {
-  if (!poses_.empty() && time_ns <= poses_.back().time_ns) return;
+  if (!poses_.empty() && time_ns <= poses_.back().time_ns) {
+    if (poses_.back().time_ns - time_ns <= keep_ns_) return;  // out of order: ignored
+    // Further back than the history reaches: this machine's clock stepped back. The old clock's history means
+    // nothing against frames stamped on the new one, and skipping every pose until the clock caught up again
+    // would leave the drone without targets for as long.
+    poses_.clear();
+  }
   poses_.push_back({time_ns, pose});
   while (poses_.front().time_ns < time_ns - keep_ns_) poses_.pop_front();
 }

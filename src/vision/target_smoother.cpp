@@ -68,13 +68,17 @@ bool TargetSmoother::add_robust(const TimedTarget& estimate) {
   return false;
 }
 
-void TargetSmoother::forget_older_than(std::int64_t oldest_ns) {
-  while (!window_.empty() && window_.front().time_ns < oldest_ns) window_.pop_front();
-  while (!outliers_.empty() && outliers_.front().time_ns < oldest_ns) outliers_.pop_front();
+// Estimates stamped further ahead than their age limit were made before this machine's clock stepped back
+// (they come first: the window is in arrival order): as stale as the old ones.
+void TargetSmoother::forget_outside(std::int64_t oldest_ns, std::int64_t newest_ns) {
+  const auto outside = [&](const TimedTarget& e) { return e.time_ns < oldest_ns || e.time_ns > newest_ns; };
+  while (!window_.empty() && outside(window_.front())) window_.pop_front();
+  while (!outliers_.empty() && outside(outliers_.front())) outliers_.pop_front();
 }
 
 std::optional<Position<WorldFrame>> TargetSmoother::current(std::int64_t now_ns) {
-  forget_older_than(now_ns - static_cast<std::int64_t>(config_.max_age_s * 1e9));
+  const auto max_age_ns = static_cast<std::int64_t>(config_.max_age_s * 1e9);
+  forget_outside(now_ns - max_age_ns, now_ns + max_age_ns);
   if (window_.empty()) return std::nullopt;
   if (config_.mode == SmoothingMode::robust) return Position<WorldFrame>{componentwise_median(window_)};
   return Position<WorldFrame>{mean(window_)};

@@ -47,7 +47,7 @@ class TargetSmoother {
   std::size_t size() const { return window_.size(); }
 
  private:
-  void forget_older_than(std::int64_t oldest_ns);
+  void forget_outside(std::int64_t oldest_ns, std::int64_t newest_ns);
   bool add_robust(const TimedTarget& estimate);
 
   SmoothingConfig config_;

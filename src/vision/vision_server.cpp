@@ -107,7 +107,7 @@ class SharedPoses {
   void add(const DronePose& pose, std::int64_t time_ns) {
     const std::lock_guard lock(mutex_);
     history_.add(pose, time_ns);
-    newest_ns_ = std::max(newest_ns_, time_ns);
+    newest_ns_ = time_ns;  // the newest to arrive, even after a clock step back
     arrived_.notify_all();
   }
   // The pose at `time_ns`; to interpolate, waiting up to the tolerance for a pose after it.
@@ -199,7 +199,12 @@ struct VisionServer::State {
   }
 
   double age_s(std::int64_t reference_ns) const { return static_cast<double>(now_ns() - reference_ns) * 1e-9; }
-  bool too_old(std::int64_t reference_ns) const { return age_s(reference_ns) > config.max_frame_age_s; }
+  // Or stamped ahead of the clock by more than a camera's clock may lead: a frame from before this machine's
+  // clock stepped back, as stale as an old one.
+  bool too_old(std::int64_t reference_ns) const {
+    const double age = age_s(reference_ns);
+    return age > config.max_frame_age_s || age < -config.max_capture_lead_s;
+  }
 
   // Lost links are reopened, and connections over the bounds dropped, by the transport: each said and counted.
   void note_resets(const char* link, const std::string& endpoint, const std::vector<std::string>& why,

@@ -77,11 +77,26 @@ TEST(PoseHistory, NoExtrapolationFromAnOldVelocity) {
   EXPECT_EQ(single.at(50 * kMs)->position_m.x(), 3.0);
 }
 
+// This machine's clock steps back an hour (NTP correcting it): the old history is dropped and the poses on
+// the new clock serve at once, instead of every pose being skipped for an hour.
+TEST(PoseHistory, AClockStepBackStartsTheHistoryAfresh) {
+  PoseHistory h(0.1);
+  const std::int64_t hour = 3'600'000 * kMs;
+  h.add({{9, 9, 9}, {}}, hour + 1000 * kMs);
+  h.add({{9, 9, 9}, {}}, hour + 1100 * kMs);
+  h.add({{0, 0, 1}, {}}, 1000 * kMs);
+  h.add({{1, 0, 1}, {}}, 1100 * kMs);
+  const auto p = h.at(1050 * kMs);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(p->position_m.x(), 0.5, 1e-12);
+  EXPECT_FALSE(h.at(hour + 1050 * kMs).has_value());
+}
+
 TEST(PoseHistory, KeepsOnlyTheRecentPast) {
   PoseHistory h(0.1, 1.0);
   for (int i = 0; i <= 30; ++i) h.add({{double(i), 0, 0}, {}}, i * 100 * kMs);
   EXPECT_LE(h.size(), 11u);
-  h.add({{-1, 0, 0}, {}}, 5 * kMs);  // out of order: ignored
+  h.add({{-1, 0, 0}, {}}, 2950 * kMs);  // out of order, within the history: ignored
   EXPECT_EQ(h.at(3000 * kMs)->position_m.x(), 30.0);
 }
 

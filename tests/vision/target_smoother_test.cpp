@@ -22,6 +22,17 @@ TEST(TargetSmoother, MeanOfLastTenAsTheOriginal) {
   EXPECT_DOUBLE_EQ(s.current(12)->metres.x(), 7.5);
 }
 
+// This machine's clock steps back an hour: the estimates stamped on the old clock lie an hour "ahead" and are
+// as stale as old ones; the answer rests on the new clock's estimates alone.
+TEST(TargetSmoother, EstimatesFromBeforeAClockStepBackAreForgotten) {
+  TargetSmoother s(mode(SmoothingMode::mean_of_last));
+  const std::int64_t hour = 3600 * kSecond;
+  for (int i = 0; i < 5; ++i) s.add(at(9, 9, 9, hour + i));
+  EXPECT_FALSE(s.current(10 * kSecond).has_value());
+  s.add(at(1, 0, 0, 10 * kSecond));
+  EXPECT_DOUBLE_EQ(s.current(10 * kSecond)->metres.x(), 1.0);
+}
+
 TEST(TargetSmoother, NoneAnswersTheLatest) {
   TargetSmoother s(mode(SmoothingMode::none));
   s.add(at(1, 2, 3, 0));
