@@ -11,6 +11,7 @@
 #include "support/not_zeromq.h"
 #include "support/process.h"
 #include "support/test_data.h"
+#include "support/zmtp_flood.h"
 #include "transport/bridge_link.h"
 #include "transport/frame_link.h"
 #include "transport/imagezmq_message.h"
@@ -245,6 +246,34 @@ TEST(BridgeLink, WrongPeersOnTheBridgePortThenTheRealBridgeIsServed) {
       },
       2.0));
   EXPECT_TRUE(pose_answered(*bridge).has_value());
+}
+
+// A "bridge" that answers the vision side's connection with one endless message: the vision side's gate drops the
+// connection at the message bound (8 parts + a REQ's envelope), and the vision side goes on trying.
+TEST(BridgeLink, AnEndlessMessageFromTheBridgesPortIsDroppedAtItsBound) {
+  const int port = test::free_port();
+  const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_TRUE(test::bind_loopback(listener, port) && ::listen(listener, 4) == 0);
+  BridgeServer vision(test::loopback(port));
+  std::uint64_t taken = 0;
+  std::thread hostile([&] {
+    const int fd = ::accept(listener, nullptr, nullptr);
+    taken = test::flood_one_message(fd, 1u << 10, 64u << 20);
+    ::close(fd);
+  });
+  std::vector<std::string> lines;
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        vision.wait_for_pose(20ms);
+        for (std::string& l : vision.take_link_resets()) lines.push_back(std::move(l));
+        return !lines.empty();
+      },
+      10.0));
+  hostile.join();
+  ::close(listener);
+  EXPECT_LT(taken, 8u << 20);  // of the 64 MiB it would send: what the socket buffers took before the drop
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.front().find("dropped: message of more than 10 parts"), std::string::npos) << lines.front();
 }
 
 TEST(BridgeLink, NoBridgeMeansNoPoseNotAHang) {
