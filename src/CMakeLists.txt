@@ -31,7 +31,7 @@ target_include_directories(swoop_wire_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY
 target_link_libraries(swoop_wire_proto PUBLIC protobuf::libprotobuf)
 find_library(ZMQ_LIBRARY zmq REQUIRED)
 swoop_library(transport transport/detection_message.cpp transport/frame_message.cpp transport/imagezmq_message.cpp
-              transport/zmq_socket.cpp transport/persistent_connection.cpp transport/zmtp_inspector.cpp transport/zmtp_gate.cpp transport/lazy_pirate.cpp transport/bridge_link.cpp transport/frame_link.cpp
+              transport/zmq_socket.cpp transport/persistent_connection.cpp transport/zmtp_inspector.cpp transport/zmtp_gate.cpp transport/curve_certificate.cpp transport/lazy_pirate.cpp transport/bridge_link.cpp transport/frame_link.cpp
               transport/frame_recording.cpp)
 target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto ${ZMQ_LIBRARY}
                       nlohmann_json::nlohmann_json)
@@ -68,7 +68,7 @@ swoop_library(reference reference/open3d_reference.cpp)
 target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE OpenMP::OpenMP_CXX opencv_imgproc)
 
 add_executable(swoop app/main.cpp app/plan_command.cpp app/demo_command.cpp app/bench_command.cpp
-               app/bench_codecs.cpp app/bench_segmenters.cpp app/bench_transport.cpp app/overlay.cpp app/segmenter_options.cpp app/stop_signal.cpp app/camera_command.cpp
+               app/bench_codecs.cpp app/bench_segmenters.cpp app/bench_transport.cpp app/overlay.cpp app/segmenter_options.cpp app/stop_signal.cpp app/camera_command.cpp app/keys_command.cpp
                app/vision_command.cpp app/bridge_command.cpp app/record_command.cpp app/eval_command.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -216,6 +216,22 @@ TEST(SwoopPlanErrors, SegmenterThatFindsNothing) {
                         "one of --mask or --segment");
 }
 
+// A key pair a peer can be given half of; an existing pair is not replaced by accident.
+TEST(SwoopKeys, WritesAPairAndKeepsAnExistingOne) {
+  const fs::path dir = test::temp_dir("cli_keys");
+  const CliRun made = swoop("keys vision --dir " + dir.string());
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const std::string first = slurp(dir / "vision.key_secret");
+  EXPECT_NE(first.find("secret-key = \""), std::string::npos) << first;
+  EXPECT_NE(made.out.find(slurp(dir / "vision.key").substr(slurp(dir / "vision.key").find("public-key = \"") + 14, 40)),
+            std::string::npos)
+      << made.out;
+  expect_one_line_error(swoop("keys vision --dir " + dir.string()), "--force");
+  EXPECT_EQ(slurp(dir / "vision.key_secret"), first);
+  EXPECT_EQ(swoop("keys vision --force --dir " + dir.string()).exit_code, 0);
+  EXPECT_NE(slurp(dir / "vision.key_secret"), first);
+}
+
 TEST(SwoopPlanErrors, MissingFile) {
   const FrameFiles files = write_synthetic_frame("cli_missing");
   expect_one_line_error(
