@@ -102,10 +102,10 @@ GateConfig native_gate(const DecodeLimits& limits) {
   return {frame_message_bounds(3 + kReqEnvelopeParts, limits.max_width_px, limits.max_height_px)};
 }
 
-// imagezmq's JSON and one image, within three raw images of the configured camera (and a REQ's envelope).
-GateConfig imagezmq_gate(const CameraIntrinsics& k, FrameProtocol protocol) {
-  const std::size_t envelope = protocol == FrameProtocol::imagezmq ? kReqEnvelopeParts : 0;
-  return {frame_message_bounds(2 + envelope, k.width_px, k.height_px)};
+// imagezmq's JSON and one image (after a REQ's envelope, when a REQ sends), within three raw images of the
+// configured camera.
+GateConfig imagezmq_gate(const CameraIntrinsics& k, std::size_t envelope_parts) {
+  return {frame_message_bounds(2 + envelope_parts, k.width_px, k.height_px)};
 }
 
 class NativeReceiver : public FrameReceiver {
@@ -116,7 +116,7 @@ class NativeReceiver : public FrameReceiver {
         listener_(SocketType::rep, c.endpoint, native_gate(c.limits)) {}
 
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
-    auto message = socket_.receive(timeout);
+    auto message = listener_.socket().receive(timeout);
     if (!message) return std::nullopt;
     ReceivedFrame received;
     received.received_ns = now_ns();
@@ -128,10 +128,10 @@ class NativeReceiver : public FrameReceiver {
       const Multipart& m = *message;
       received.frame = decode_frame(as_bytes(m[0]), as_bytes(m[1]), as_bytes(m[2]), limits_);
     } catch (const Error& e) {
-      socket_.send({error_reply(e)});
+      listener_.socket().send({error_reply(e)});
       throw;
     }
-    socket_.send({"OK"});
+    listener_.socket().send({"OK"});
     if (keep_payloads_) {
       Multipart& m = *message;
       received.payloads = {std::move(m[0]), {m[1].begin(), m[1].end()}, {m[2].begin(), m[2].end()}};
@@ -147,7 +147,6 @@ class NativeReceiver : public FrameReceiver {
   DecodeLimits limits_;
   bool keep_payloads_;
   GuardedListener listener_;
-  ZmqSocket& socket_ = listener_.socket();
 };
 
 // The hub's socket: a bound REP (imagezmq), or a SUB connected to the publisher and kept connected.
@@ -155,9 +154,9 @@ class HubSocket {
  public:
   HubSocket(const FrameLinkConfig& c, const CameraIntrinsics& k) {
     if (c.protocol == FrameProtocol::imagezmq) {
-      rep_.emplace(SocketType::rep, c.endpoint, imagezmq_gate(k, c.protocol));
+      rep_.emplace(SocketType::rep, c.endpoint, imagezmq_gate(k, kReqEnvelopeParts));
     } else {
-      sub_.emplace(SocketType::sub, c.endpoint, SocketOptions{}, imagezmq_gate(k, c.protocol));
+      sub_.emplace(SocketType::sub, c.endpoint, SocketOptions{}, imagezmq_gate(k, 0));
     }
   }
   std::optional<Multipart> receive(Milliseconds timeout) {
@@ -250,12 +249,12 @@ class ImagezmqReceiver : public FrameReceiver {
     }
   }
 
-  CameraIntrinsics intrinsics_;
-  HubSocket socket_;
   static std::string frame_name(std::optional<std::uint64_t> frame) {
     return frame ? std::to_string(*frame) : "(untagged)";
   }
 
+  CameraIntrinsics intrinsics_;
+  HubSocket socket_;
   std::string pending_color_, pending_name_;
   std::optional<std::uint64_t> pending_frame_;
   std::int64_t color_received_ns_ = 0;

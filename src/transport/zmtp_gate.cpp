@@ -26,8 +26,11 @@ using SteadyClock = std::chrono::steady_clock;
 constexpr std::size_t kBufferBytes = 256u << 10;
 constexpr int kPollMs = 50;
 
-[[noreturn]] void fail(const std::string& what) {
-  throw Error(ErrorCode::socket_error, what + ": " + std::strerror(errno));
+// Closes `fd` and throws with the errno the failed call left (close may change it).
+[[noreturn]] void close_and_fail(int fd, const std::string& what) {
+  const int error = errno;
+  ::close(fd);
+  throw Error(ErrorCode::socket_error, what + ": " + std::strerror(error));
 }
 
 void set_nonblocking(int fd) { ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK); }
@@ -181,19 +184,15 @@ ZmtpGate::ZmtpGate(Side side, const std::string& tcp_endpoint, const GateConfig&
     ::setsockopt(listener_, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
     if (::bind(listener_, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0 ||
         ::listen(listener_, 64) != 0) {
-      const int error = errno;
-      ::close(listener_);
-      errno = error;
-      fail("cannot bind " + tcp_endpoint);
+      close_and_fail(listener_, "cannot bind " + tcp_endpoint);
     }
   } else {
     if (port_ == 0) throw Error(ErrorCode::socket_error, "cannot connect to a port '*': " + tcp_endpoint);
-    ipv4_address(host_, port_);  // a name that does not resolve fails here, not silently later
+    far_end_ = ipv4_address(host_, port_);  // a name that does not resolve fails here, not silently later
     const auto [address, size] = unix_address(internal_name_);
     listener_ = ::socket(AF_UNIX, SOCK_STREAM, 0);
     if (::bind(listener_, reinterpret_cast<const sockaddr*>(&address), size) != 0 || ::listen(listener_, 16) != 0) {
-      ::close(listener_);
-      fail("cannot open the gate's inside for " + tcp_endpoint);
+      close_and_fail(listener_, "cannot open the gate's inside for " + tcp_endpoint);
     }
   }
   set_nonblocking(listener_);
@@ -217,22 +216,18 @@ std::string ZmtpGate::tcp_endpoint() const {
   return "tcp://" + std::string(text) + ":" + std::to_string(ntohs(address.sin_port));
 }
 
-GateCounters ZmtpGate::counters() const {
-  const std::lock_guard lock(mutex_);
-  return counters_;
-}
-
 std::vector<std::string> ZmtpGate::take_drops() {
   const std::lock_guard lock(mutex_);
   return std::exchange(drops_, {});
 }
 
+void ZmtpGate::note(std::string line) {
+  const std::lock_guard lock(mutex_);
+  if (drops_.size() < kMaxPendingDrops) drops_.push_back(std::move(line));
+}
+
 void ZmtpGate::drop(Connection& c, const std::string& why) {
-  {
-    const std::lock_guard lock(mutex_);
-    ++counters_.dropped;
-    if (drops_.size() < kMaxPendingDrops) drops_.push_back("connection from " + c.peer + " dropped: " + why);
-  }
+  note("connection from " + c.peer + " dropped: " + why);
   c.close();
 }
 
@@ -263,11 +258,7 @@ void ZmtpGate::admit() {
   const auto open = static_cast<int>(connections_.size());
   if (open >= config_.max_connections) {
     ::close(fd);
-    const std::lock_guard lock(mutex_);
-    ++counters_.over_connection_limit;
-    if (drops_.size() < kMaxPendingDrops) {
-      drops_.push_back("connection refused: " + std::to_string(open) + " open, the limit");
-    }
+    note("connection refused: " + std::to_string(open) + " open, the limit");
     return;
   }
   Connection c(config_.bounds);
@@ -285,8 +276,7 @@ void ZmtpGate::admit() {
     c.peer = host_ + ":" + std::to_string(port_);
     c.outside = ::socket(AF_INET, SOCK_STREAM, 0);
     set_nonblocking(c.outside);
-    const sockaddr_in address = ipv4_address(host_, port_);
-    if (::connect(c.outside, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0 &&
+    if (::connect(c.outside, reinterpret_cast<const sockaddr*>(&far_end_), sizeof far_end_) != 0 &&
         errno != EINPROGRESS) {
       c.close();  // nobody listens: libzmq tries again, as it would without the gate
       return;
@@ -295,8 +285,6 @@ void ZmtpGate::admit() {
   }
   set_nonblocking(c.inside);
   connections_.push_back(std::move(c));
-  const std::lock_guard lock(mutex_);
-  ++counters_.connections;
 }
 
 // Moves what can move; false when the connection ended.

@@ -11,6 +11,8 @@
 // a peer can make the process hold at most max_connections x (two buffers +
 // max_message_bytes).
 
+#include <netinet/in.h>
+
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -33,12 +35,6 @@ struct GateConfig {
   Milliseconds idle_before_eviction{1000};
 };
 
-struct GateCounters {
-  std::uint64_t connections = 0;            // passed on
-  std::uint64_t over_connection_limit = 0;  // closed at once: max_connections were open
-  std::uint64_t dropped = 0;                // for breaking the bounds or stalling
-};
-
 class ZmtpGate {
  public:
   enum class Side {
@@ -54,8 +50,7 @@ class ZmtpGate {
 
   const std::string& internal_endpoint() const { return internal_endpoint_; }  // "ipc://@swoop-gate-..."
   std::string tcp_endpoint() const;                                            // the port resolved
-  GateCounters counters() const;
-  // One line per dropped connection since the last call (at most kMaxPendingDrops; the counters hold all).
+  // One line per connection dropped or refused since the last call (at most kMaxPendingDrops between calls).
   std::vector<std::string> take_drops();
   static constexpr std::size_t kMaxPendingDrops = 64;
 
@@ -66,16 +61,17 @@ class ZmtpGate {
   void evict_the_idlest();
   bool pump(Connection& c);
   void drop(Connection& c, const std::string& why);
+  void note(std::string line);
 
   Side side_;
   GateConfig config_;
   std::string host_;
   int port_ = 0;
+  sockaddr_in far_end_{};  // connect side: resolved once, not on every attempt of libzmq's
   std::string internal_name_, internal_endpoint_;
   int listener_ = -1;
   std::vector<Connection> connections_;
-  mutable std::mutex mutex_;  // counters_ and drops_
-  GateCounters counters_;
+  std::mutex mutex_;  // drops_
   std::vector<std::string> drops_;
   std::atomic<bool> stop_{false};
   std::thread thread_;

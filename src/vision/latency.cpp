@@ -12,9 +12,12 @@ namespace {
 
 double ms_between(std::int64_t from_ns, std::int64_t to_ns) { return static_cast<double>(to_ns - from_ns) * 1e-6; }
 
-StageSummary summarise(const std::deque<double>& window) {
-  const std::vector<double> values(window.begin(), window.end());
+StageSummary summarise(const std::vector<double>& values) {
   return {quantile(values, 0.5), quantile(values, 0.95), quantile(values, 1.0)};
+}
+
+StageSummary summarise(const std::deque<double>& window) {
+  return summarise(std::vector<double>(window.begin(), window.end()));
 }
 
 template <class T>
@@ -82,21 +85,12 @@ std::array<StageSummary, kLatencyStages> LatencyLog::summary() const {
 std::array<StageSummary, kLatencyStages> LatencyLog::summary_locked() const {
   std::array<StageSummary, kLatencyStages> out{};
   for (std::size_t s = 0; s < kLatencyStages; ++s) {
-    std::deque<double> values;
+    std::vector<double> values;
+    values.reserve(frames_.size());
     for (const auto& frame : frames_) values.push_back(frame[s]);
     out[s] = summarise(values);
   }
   return out;
-}
-
-StageSummary LatencyLog::detector_summary() const {
-  const std::lock_guard lock(mutex_);
-  return summarise(detect_ms_);
-}
-
-StageSummary LatencyLog::detection_age_summary() const {
-  const std::lock_guard lock(mutex_);
-  return summarise(detection_age_ms_);
 }
 
 std::string LatencyLog::summary_text() const {

@@ -47,10 +47,8 @@ class LatencyLog {
   void add(const FrameTimeline& frame);
   std::size_t size() const;  // every frame added, the window's and older
   std::array<StageSummary, kLatencyStages> summary() const;
-  // Over the frames a detection labelled; zeros when none was.
-  StageSummary detector_summary() const;
-  StageSummary detection_age_summary() const;
-  // One line per stage, "  encode   4.10  5.00  6.20", then the detector's and the detection age's when any.
+  // One line per stage, "  encode   4.10  5.00  6.20", then the detector's and the detection age's over the
+  // frames a detection labelled, when any.
   std::string summary_text() const;
 
  private:

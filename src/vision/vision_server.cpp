@@ -186,12 +186,11 @@ struct VisionServer::State {
 
   // Refused and counted; said for the first such frame only, since a forger sends them at its own rate.
   bool from_the_future(const ReceivedFrame& f) {
-    const double lead_s = -age_s(reference_ns(f));
-    if (lead_s <= config.max_capture_lead_s) return false;
+    if (!stamped_ahead(reference_ns(f))) return false;
     std::uint64_t n = 0;
     count([&](VisionCounters& c) { n = ++c.frames_from_future; });
     if (n == 1) {
-      log.say("vision: refused frame ", f.frame.sequence, ": stamped ", milliseconds(lead_s),
+      log.say("vision: refused frame ", f.frame.sequence, ": stamped ", milliseconds(-age_s(reference_ns(f))),
               " ms ahead of this clock (more than ", milliseconds(config.max_capture_lead_s),
               " ms); such frames are counted in the summary\n");
     }
@@ -199,11 +198,12 @@ struct VisionServer::State {
   }
 
   double age_s(std::int64_t reference_ns) const { return static_cast<double>(now_ns() - reference_ns) * 1e-9; }
-  // Or stamped ahead of the clock by more than a camera's clock may lead: a frame from before this machine's
-  // clock stepped back, as stale as an old one.
+  // Ahead of this clock by more than a camera's clock may lead: forged, or from before this machine's clock
+  // stepped back.
+  bool stamped_ahead(std::int64_t reference_ns) const { return -age_s(reference_ns) > config.max_capture_lead_s; }
+  // Stamped ahead counts as stale too: a plan or a repeat from before a clock step back.
   bool too_old(std::int64_t reference_ns) const {
-    const double age = age_s(reference_ns);
-    return age > config.max_frame_age_s || age < -config.max_capture_lead_s;
+    return age_s(reference_ns) > config.max_frame_age_s || stamped_ahead(reference_ns);
   }
 
   // Lost links are reopened, and connections over the bounds dropped, by the transport: each said and counted.
