@@ -85,7 +85,6 @@ std::optional<Multipart> PersistentConnection::receive(Milliseconds timeout) {
   read_events();
   if (!lost_.empty() && std::chrono::steady_clock::now() - opened_at_ >= reopen_gap_) {
     reopens_.push_back("lost: " + lost_ + "; reopened");
-    ++reopen_count_;
     if (!handshake_since_open_) reopen_gap_ = std::min(reopen_gap_ * 2, kLongestReopenGap);
     events_ = ZmqSocket(SocketType::pair);  // the old monitor ends with its socket
     socket_ = ZmqSocket(type_, options_);

@@ -4,9 +4,9 @@
 // over the size cap, something that is not ZeroMQ listening on the port, a peer
 // of the wrong socket type): libzmq then forgets the endpoint for good and the
 // link is dead without a word. This socket watches its connection events and,
-// when the peer is lost for any reason, closes and reopens itself, waiting
-// longer between reopens while they keep failing; each reopen is counted and
-// described for the owner's log.
+// when a handshake is refused or an established connection is lost, closes and
+// reopens itself, waiting longer between reopens while they keep failing; each
+// reopen is described for the owner to log and count.
 
 #include <chrono>
 #include <memory>
@@ -31,7 +31,6 @@ class PersistentConnection {
   std::optional<Multipart> receive(Milliseconds timeout);
   void send(const Multipart& parts) { socket_.send(parts); }
 
-  int reopen_count() const { return reopen_count_; }
   // What lost the peer, one line per reopen (and per connection the gate dropped) since the last call.
   std::vector<std::string> take_reopens();
   const std::string& endpoint() const { return endpoint_; }
@@ -50,7 +49,6 @@ class PersistentConnection {
   bool handshake_since_open_ = false;
   Milliseconds reopen_gap_;
   std::chrono::steady_clock::time_point opened_at_;
-  int reopen_count_ = 0;
   std::vector<std::string> reopens_;
 };
 
