@@ -31,7 +31,7 @@ target_include_directories(swoop_wire_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY
 target_link_libraries(swoop_wire_proto PUBLIC protobuf::libprotobuf)
 find_library(ZMQ_LIBRARY zmq REQUIRED)
 swoop_library(transport transport/detection_message.cpp transport/frame_message.cpp transport/imagezmq_message.cpp
-              transport/zmq_socket.cpp transport/persistent_connection.cpp transport/zmtp_inspector.cpp transport/zmtp_gate.cpp transport/curve_certificate.cpp transport/lazy_pirate.cpp transport/bridge_link.cpp transport/frame_link.cpp
+              transport/zmq_socket.cpp transport/persistent_connection.cpp transport/zmtp_inspector.cpp transport/zmtp_gate.cpp transport/curve_certificate.cpp transport/client_allow_list.cpp transport/link_security.cpp transport/lazy_pirate.cpp transport/bridge_link.cpp transport/frame_link.cpp
               transport/frame_recording.cpp)
 target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto ${ZMQ_LIBRARY}
                       nlohmann_json::nlohmann_json)

@@ -25,7 +25,7 @@ swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/clou
            LIBS swoop_io swoop_sim)
 swoop_test(codec_tests SOURCES codec/depth_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs)
 swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transport/frame_message_test.cpp
-           transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/frame_recording_test.cpp
+           transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp
            LIBS swoop_transport swoop_wire_proto swoop_sim zmq)
 swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentation/geometric_segmenter_test.cpp
            segmentation/mask_rcnn_segmenter_test.cpp segmentation/yolo_seg_segmenter_test.cpp

@@ -46,7 +46,9 @@ PersistentConnection::PersistentConnection(SocketType type, std::string endpoint
       socket_(type, options),
       reopen_gap_(kFirstReopenGap) {
   if (gate && endpoint_.starts_with("tcp://")) {
-    gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::connect, endpoint_, *gate);
+    GateConfig config = *gate;
+    config.mechanism = mechanism_of(options.security);
+    gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::connect, endpoint_, config);
   }
   watch_and_connect();
 }

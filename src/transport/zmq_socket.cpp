@@ -46,6 +46,15 @@ void set_int(void* socket, int option, int value) {
 ZmqSocket::ZmqSocket(SocketType type, const SocketOptions& options) : type_(type) {
   socket_ = zmq_socket(context(), zmq_type(type));
   if (!socket_) fail("zmq_socket");
+  try {
+    configure(options);
+  } catch (...) {
+    close();  // a constructor that throws runs no destructor
+    throw;
+  }
+}
+
+void ZmqSocket::configure(const SocketOptions& options) {
   set_int(socket_, ZMQ_LINGER, 0);  // a closed socket drops what it still holds: stale by then
   const auto max_bytes = static_cast<std::int64_t>(options.max_message_bytes);
   if (zmq_setsockopt(socket_, ZMQ_MAXMSGSIZE, &max_bytes, sizeof max_bytes) != 0) fail("zmq_setsockopt");
@@ -55,7 +64,8 @@ ZmqSocket::ZmqSocket(SocketType type, const SocketOptions& options) : type_(type
   set_int(socket_, ZMQ_HEARTBEAT_IVL, static_cast<int>(options.heartbeat_interval.count()));
   set_int(socket_, ZMQ_HEARTBEAT_TIMEOUT, static_cast<int>(options.heartbeat_timeout.count()));
   set_int(socket_, ZMQ_HANDSHAKE_IVL, static_cast<int>(options.handshake_timeout.count()));
-  if (type == SocketType::sub && zmq_setsockopt(socket_, ZMQ_SUBSCRIBE, "", 0) != 0) fail("zmq_setsockopt");
+  apply_security(socket_, options.security);
+  if (type_ == SocketType::sub && zmq_setsockopt(socket_, ZMQ_SUBSCRIBE, "", 0) != 0) fail("zmq_setsockopt");
 }
 
 ZmqSocket::~ZmqSocket() { close(); }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "transport/link_security.h"
+
 namespace swoop {
 
 using Multipart = std::vector<std::string>;
@@ -27,6 +29,7 @@ struct SocketOptions {
   Milliseconds heartbeat_interval{1000};
   Milliseconds heartbeat_timeout{3000};
   Milliseconds handshake_timeout{3000};  // a connection that has not completed the ZMTP handshake by then is dropped
+  LinkSecurity security = PlainText{};
 };
 
 class ZmqSocket {
@@ -58,6 +61,7 @@ class ZmqSocket {
   void publish_events(const std::string& inproc_endpoint, int events);
 
  private:
+  void configure(const SocketOptions& options);
   void close();
   void* socket_ = nullptr;
   SocketType type_;

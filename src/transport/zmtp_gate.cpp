@@ -146,7 +146,7 @@ struct ZmtpGate::Connection {
   std::string peer;
   bool closed = false;
 
-  explicit Connection(const MessageBounds& bounds) : inspector(bounds) {}
+  explicit Connection(const GateConfig& config) : inspector(config.bounds, config.mechanism) {}
   void close() {
     if (outside >= 0) ::close(outside);
     if (inside >= 0) ::close(inside);
@@ -162,7 +162,9 @@ GuardedListener::GuardedListener(SocketType type, const std::string& endpoint, c
     socket_.bind(endpoint);
     return;
   }
-  gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::listen, endpoint, gate);
+  GateConfig config = gate;
+  config.mechanism = mechanism_of(options.security);
+  gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::listen, endpoint, config);
   socket_.bind(gate_->internal_endpoint());
 }
 
@@ -261,7 +263,7 @@ void ZmtpGate::admit() {
     note("connection refused: " + std::to_string(open) + " open, the limit");
     return;
   }
-  Connection c(config_.bounds);
+  Connection c(config_);
   if (side_ == Side::listen) {
     c.outside = fd;
     c.peer = peer_of(fd);

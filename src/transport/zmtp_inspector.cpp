@@ -1,7 +1,7 @@
 #include "transport/zmtp_inspector.h"
 
 #include <algorithm>
-#include <array>
+#include <string>
 
 namespace swoop {
 
@@ -10,7 +10,9 @@ namespace {
 constexpr std::size_t kGreetingBytes = 64;
 constexpr std::size_t kMechanismAt = 12, kMechanismBytes = 20, kAsServerAt = 32;
 constexpr std::uint8_t kMore = 0x01, kLong = 0x02, kCommand = 0x04;
-constexpr std::array<char, 4> kNull{'N', 'U', 'L', 'L'};
+constexpr std::size_t kCurveHandshakeCommands = 2;
+
+std::string mechanism_name(ZmtpMechanism mechanism) { return mechanism == ZmtpMechanism::curve ? "CURVE" : "NULL"; }
 
 }  // namespace
 
@@ -19,7 +21,7 @@ bool ZmtpInspector::refuse(std::string why) {
   return false;
 }
 
-// Signature 0xFF, 8 padding bytes, 0x7F; version 3.x; mechanism "NULL" padded with zeros; as-server 0 or 1;
+// Signature 0xFF, 8 padding bytes, 0x7F; version 3.x; the mechanism's name padded with zeros; as-server 0 or 1;
 // filler. (ZMTP 1.0 and 2.0 peers, from libzmq before 4.0, are refused.)
 bool ZmtpInspector::greeting_byte(std::uint8_t b) {
   const std::size_t at = greeting_at_++;
@@ -28,8 +30,9 @@ bool ZmtpInspector::greeting_byte(std::uint8_t b) {
   if (at == 10 && b < 3) return refuse("ZMTP " + std::to_string(b) + ".x peer: only ZMTP 3 is spoken");
   if (at >= kMechanismAt && at < kMechanismAt + kMechanismBytes) {
     const std::size_t i = at - kMechanismAt;
-    const char want = i < kNull.size() ? kNull[i] : '\0';
-    if (static_cast<char>(b) != want) return refuse("ZMTP mechanism is not NULL");
+    const std::string name = mechanism_name(mechanism_);
+    const char want = i < name.size() ? name[i] : '\0';
+    if (static_cast<char>(b) != want) return refuse("ZMTP mechanism is not " + name);
   }
   if (at == kAsServerAt && b > 1) return refuse("ZMTP greeting's as-server flag is not 0 or 1");
   if (at + 1 == kGreetingBytes) stage_ = Stage::flags;
@@ -61,6 +64,7 @@ bool ZmtpInspector::size_byte(std::uint8_t b) {
 
 // The whole frame header is in: judged before any byte of it is passed on.
 bool ZmtpInspector::frame_declared() {
+  if (mechanism_ == ZmtpMechanism::curve) return curve_frame_declared();
   if (flags_ & kCommand) {
     if (size_ > bounds_.max_command_bytes) {
       return refuse("ZMTP command of " + std::to_string(size_) + " bytes (at most " +
@@ -78,10 +82,29 @@ bool ZmtpInspector::frame_declared() {
   return true;
 }
 
+bool ZmtpInspector::curve_frame_declared() {
+  if (handshake_commands_ < kCurveHandshakeCommands) {
+    ++handshake_commands_;
+    if (!(flags_ & kCommand)) return refuse("CURVE handshake: a message before the handshake's commands");
+    if (size_ > bounds_.max_command_bytes) {
+      return refuse("CURVE handshake command of " + std::to_string(size_) + " bytes (at most " +
+                    std::to_string(bounds_.max_command_bytes) + ")");
+    }
+    return true;
+  }
+  if (flags_ & kMore) return refuse("CURVE frame marked MORE (a MESSAGE box carries its flags inside)");
+  const std::size_t most = bounds_.max_message_bytes + kCurveMessageOverhead;
+  if (size_ > most) {
+    return refuse("CURVE message box of " + std::to_string(size_) + " bytes (at most " + std::to_string(most) + ")");
+  }
+  parts_ = 1;  // one part in flight until its box ends
+  return true;
+}
+
 // A message ends with the body of its last part: until then its parts are held by the receiver.
 void ZmtpInspector::frame_ended() {
   stage_ = Stage::flags;
-  if (!(flags_ & (kMore | kCommand))) parts_ = message_bytes_ = 0;
+  if (mechanism_ == ZmtpMechanism::curve || !(flags_ & (kMore | kCommand))) parts_ = message_bytes_ = 0;
 }
 
 // A frame header's last byte passes only once the frame is judged, so libzmq never holds a whole header it
