@@ -68,7 +68,7 @@ swoop_library(reference reference/open3d_reference.cpp)
 target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE OpenMP::OpenMP_CXX opencv_imgproc)
 
 add_executable(swoop app/main.cpp app/plan_command.cpp app/demo_command.cpp app/bench_command.cpp
-               app/bench_codecs.cpp app/bench_segmenters.cpp app/bench_transport.cpp app/overlay.cpp app/segmenter_options.cpp app/stop_signal.cpp app/camera_command.cpp app/keys_command.cpp
+               app/bench_codecs.cpp app/bench_segmenters.cpp app/bench_transport.cpp app/overlay.cpp app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp app/camera_command.cpp app/keys_command.cpp
                app/vision_command.cpp app/bridge_command.cpp app/record_command.cpp app/eval_command.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)

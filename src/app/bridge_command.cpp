@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/security_options.h"
 #include "app/stop_signal.h"
 #include "bridge/bridge_standin.h"
 #include "core/error.h"
@@ -12,13 +13,14 @@ namespace swoop::app {
 namespace {
 
 struct BridgeOptions {
-  std::string bind = "tcp://*:2222", poses_csv, reply_csv;
+  std::string bind = "tcp://127.0.0.1:2222", poses_csv, reply_csv;
   std::vector<double> pose_values{0.0, 0.0, 0.85, 0.0, 0.0, 0.0}, path_from, path_to;
   double path_duration_s = 10.0, rate_hz = 30.0, duration_s = 0.0;
   std::uint64_t requests = 0;
   int timeout_ms = 1000;
   std::uint64_t print_every = 1;
   bool loop = false, quiet = false;
+  PeerKeyOptions keys;
 };
 
 DronePose pose_of(const std::vector<double>& v) { return {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}}; }
@@ -41,8 +43,13 @@ void run_bridge(const BridgeOptions& o) {
   config.max_requests = o.requests;
   config.reply_csv = o.reply_csv;
   config.print_every = o.quiet ? 0 : o.print_every;
+  config.security = o.keys.security();
   BridgeStandIn bridge(config, std::move(script), std::cout);
-  std::cout << "bridge: REQ bound on " << bridge.endpoint() << ", " << o.rate_hz << " Hz" << std::endl;
+  std::cout << "bridge: REQ bound on " << bridge.endpoint() << " (" << describe(config.security) << "), " << o.rate_hz
+            << " Hz" << std::endl;
+  const std::string warning = plain_text_warning("bridge", bridge.endpoint(), config.security,
+                                                 "anyone who reaches the port can answer with targets, or \"closing\"");
+  if (!warning.empty()) std::cout << "bridge: " << warning << std::endl;
   bridge.run(stop);
 }
 
@@ -51,7 +58,10 @@ void run_bridge(const BridgeOptions& o) {
 void add_bridge_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BridgeOptions>();
   CLI::App* cmd = app.add_subcommand("bridge", "Stand in for the flight-side bridge: send poses, log the replies");
-  cmd->add_option("--bind", o->bind, "the REQ endpoint the vision server connects to")->capture_default_str();
+  cmd->add_option("--bind", o->bind,
+                  "the REQ endpoint the vision server connects to (loopback: the vision server runs on this machine)")
+      ->capture_default_str();
+  add_peer_key_options(cmd, o->keys);
   auto* fixed = cmd->add_option("--pose-values", o->pose_values, "fixed drone pose x y z roll pitch yaw (m, rad)")
                     ->expected(6)
                     ->capture_default_str();

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/security_options.h"
 #include "app/stop_signal.h"
 #include "camera/camera_publisher.h"
 #include "core/error.h"
@@ -17,14 +18,15 @@ struct CameraOptions {
   std::uint64_t frames = 0;
   int jpeg_quality = 95, timeout_ms = 1000;
   bool once = false, recorded_rate = false, verbose = false;
+  PeerKeyOptions keys;
 };
 
 CameraConfig camera_config(const CameraOptions& o) {
   CameraConfig c;
   c.link.protocol = parse_or_fail([&] { return kFrameProtocolNames.parse(o.protocol); });
   c.link.encoding.depth_codec = parse_or_fail([&] { return depth_codec_from_string(o.depth_codec); });
-  const bool binds = c.link.protocol == FrameProtocol::imagezmq_pub;
-  c.link.endpoint = !o.endpoint.empty() ? o.endpoint : binds ? "tcp://*:5555" : kDefaultFrameEndpoint;
+  if (!o.endpoint.empty()) c.link.endpoint = o.endpoint;
+  c.link.security = o.keys.security();
   c.link.encoding.jpeg_quality = o.jpeg_quality;
   c.link.reply_timeout = Milliseconds(o.timeout_ms);
   c.link.sender_name = o.name;
@@ -42,7 +44,11 @@ void run_camera(const CameraOptions& o) {
   const CameraConfig config = camera_config(o);
   CameraPublisher camera(config, std::cerr);
   std::cerr << "camera: " << o.source << " -> " << kFrameProtocolNames.name(config.link.protocol) << " "
-            << config.link.endpoint << " at " << o.fps << " fps" << std::endl;
+            << config.link.endpoint << " (" << describe(config.link.security) << ") at " << o.fps << " fps"
+            << std::endl;
+  const std::string warning = plain_text_warning("frame", config.link.endpoint, config.link.security,
+                                                 "anyone on the way can read the frames, and any listener take them");
+  if (!warning.empty()) std::cerr << "camera: " << warning << std::endl;
   if (o.source.starts_with("recording:")) {
     FrameRecordingReader recording(o.source.substr(10));
     camera.replay(recording, stop);
@@ -66,8 +72,8 @@ void add_camera_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--protocol", o->protocol, "native, imagezmq (the original's REQ/REP) or imagezmq_pub")
       ->capture_default_str();
   cmd->add_option("--endpoint", o->endpoint,
-                  "where to connect (native, imagezmq; default tcp://127.0.0.1:5555) or bind (imagezmq_pub; "
-                  "default tcp://*:5555)");
+                  "where to connect (native, imagezmq) or bind (imagezmq_pub); default tcp://127.0.0.1:5555 "
+                  "(a PUB for a vision server on another machine binds this machine's address, or tcp://*:5555)");
   cmd->add_option("--fps", o->fps, "frame rate; 0: as fast as the receiver answers")->capture_default_str();
   cmd->add_option("--frames", o->frames, "stop after sending this many frames (0: never)");
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: never)");
@@ -82,6 +88,7 @@ void add_camera_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 60000));
   cmd->add_option("--name", o->name, "imagezmq sender name (the original used the host name)")->capture_default_str();
   cmd->add_flag("--verbose", o->verbose, "one line per delivered frame");
+  add_peer_key_options(cmd, o->keys);
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors("camera", [&] { run_camera(*o); }); });
 }
 

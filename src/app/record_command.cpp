@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/security_options.h"
 #include "app/stop_signal.h"
 #include "core/error.h"
 #include "transport/frame_link.h"
@@ -13,7 +14,8 @@ namespace swoop::app {
 namespace {
 
 struct RecordOptions {
-  std::string endpoint = "tcp://*:5555", output;
+  std::string endpoint = kDefaultFrameEndpoint, output;
+  LinkKeys keys;
   std::uint64_t frames = 0;
   double duration_s = 0.0;
 };
@@ -24,6 +26,7 @@ void run_record(const RecordOptions& o) {
   FrameLinkConfig link = receiving_link_config();
   link.endpoint = o.endpoint;
   link.keep_payloads = true;
+  link.security = frame_link_security(merged({}, o.keys));
   auto receiver = make_frame_receiver(link, {});
   FrameRecordingWriter writer(o.output);
   std::cerr << "record: native frames on " << receiver->endpoint() << " -> " << o.output << std::endl;
@@ -43,7 +46,9 @@ void run_record(const RecordOptions& o) {
 void add_record_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RecordOptions>();
   CLI::App* cmd = app.add_subcommand("record", "Record a native camera stream to a file `swoop camera` replays");
-  cmd->add_option("--endpoint", o->endpoint, "where to bind for the camera")->capture_default_str();
+  cmd->add_option("--endpoint", o->endpoint, "where to bind for the camera (loopback unless an address is given)")
+      ->capture_default_str();
+  add_server_key_options(cmd, o->keys);
   cmd->add_option("--output,-o", o->output, "the recording file")->required();
   cmd->add_option("--frames", o->frames, "stop after this many frames (0: at SIGINT/SIGTERM)");
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: never)");

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/security_options.h"
 #include "app/segmenter_options.h"
 #include "app/stop_signal.h"
 #include "core/error.h"
@@ -19,6 +20,7 @@ struct VisionOptions {
   std::string pose_at_capture;
   std::string reply_csv, latency_csv;
   SegmenterOptions seg;
+  LinkKeys keys;
   double max_frame_age_ms = 0.0, summary_every_s = 5.0, duration_s = 0.0, max_detection_age_ms = 0.0;
   bool age_from_receipt = false, verbose = false, detect_then_track = false;
 };
@@ -43,6 +45,9 @@ void apply_settings(const VisionOptions& o, VisionServerConfig& c) {
   c.max_frame_age_s = o.max_frame_age_ms > 0.0 ? o.max_frame_age_ms / 1000.0 : file.max_frame_age_s;
   c.max_capture_lead_s = file.max_capture_lead_s;
   c.workspace = file.workspace;
+  const LinkKeys keys = merged(file.security, o.keys);
+  c.frames.security = frame_link_security(keys);
+  c.bridge_security = bridge_link_security(keys);
   c.pose_at_capture = file.pose_at_capture;
   if (!o.pose_at_capture.empty()) {
     c.pose_at_capture = parse_or_fail([&] { return kPoseAtCaptureNames.parse(o.pose_at_capture); });
@@ -52,8 +57,7 @@ void apply_settings(const VisionOptions& o, VisionServerConfig& c) {
 VisionServerConfig server_config(const VisionOptions& o) {
   VisionServerConfig c;
   c.frames.protocol = parse_or_fail([&] { return kFrameProtocolNames.parse(o.protocol); });
-  const bool subscribes = c.frames.protocol == FrameProtocol::imagezmq_pub;
-  c.frames.endpoint = !o.endpoint.empty() ? o.endpoint : subscribes ? kDefaultFrameEndpoint : "tcp://*:5555";
+  if (!o.endpoint.empty()) c.frames.endpoint = o.endpoint;
   c.bridge_endpoint = o.bridge;
   if (!o.intrinsics.empty()) c.imagezmq_intrinsics = load_intrinsics(o.intrinsics);
   apply_settings(o, c);
@@ -71,7 +75,8 @@ void run_vision(const VisionOptions& o) {
   const VisionServerConfig config = server_config(o);
   VisionServer server(config, std::cout);
   std::cout << "vision: frames " << kFrameProtocolNames.name(config.frames.protocol) << " on "
-            << server.frame_endpoint() << ", bridge " << config.bridge_endpoint << ", segmenter "
+            << server.frame_endpoint() << " (" << describe(config.frames.security) << "), bridge "
+            << config.bridge_endpoint << " (" << describe(config.bridge_security) << "), segmenter "
             << kSegmenterNames.name(config.perception.segmenter.kind)
             << (config.perception.segmenter.detect_then_track ? " (detect-then-track)" : "")
             << (config.perception.target.class_name.empty() ? "" : ", target " + config.perception.target.class_name)
@@ -92,11 +97,13 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("vision", "Serve targets to the bridge from the camera's frames");
   cmd->add_option("--protocol", o->protocol, "frame protocol: native, imagezmq or imagezmq_pub")->capture_default_str();
   cmd->add_option("--endpoint", o->endpoint,
-                  "frames: where to bind (native, imagezmq; default tcp://*:5555) or connect (imagezmq_pub; "
-                  "default tcp://127.0.0.1:5555)");
+                  "frames: where to bind (native, imagezmq) or connect (imagezmq_pub); default "
+                  "tcp://127.0.0.1:5555, loopback only: a camera on another machine needs this machine's address");
   cmd->add_option("--bridge", o->bridge, "the bridge's REQ endpoint, connected to")->capture_default_str();
   cmd->add_option("--config", o->config, "configuration JSON: planner sections and \"vision\" (config/default.json)");
   cmd->add_option("--intrinsics", o->intrinsics, "camera intrinsics for imagezmq frames (default: the D455)");
+  add_server_key_options(cmd, o->keys);
+  add_plain_link_flags(cmd, o->keys);
   add_segmenter_options(cmd, o->seg, "segmenter: geometric, yolox, maskrcnn or yoloseg (default: the config's)");
   cmd->add_flag("--detect-then-track", o->detect_then_track,
                 "yolox: the detector on its own thread, every frame's clusters labelled from its newest detection");

@@ -12,7 +12,10 @@
 namespace swoop {
 
 BridgeStandIn::BridgeStandIn(const BridgeConfig& config, PoseScript script, std::ostream& log)
-    : config_(config), script_(std::move(script)), log_(log), client_(config.endpoint, config.reply_timeout) {
+    : config_(config),
+      script_(std::move(script)),
+      log_(log),
+      client_(config.endpoint, config.reply_timeout, config.security) {
   if (!(config.rate_hz > 0.0)) throw Error(ErrorCode::invalid_argument, "the bridge rate must be positive");
   if (config.reply_csv.empty()) return;
   csv_.open(config.reply_csv);

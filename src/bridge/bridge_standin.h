@@ -15,7 +15,8 @@
 namespace swoop {
 
 struct BridgeConfig {
-  PeerEndpoint endpoint{"tcp://*:2222", EndpointRole::bind};
+  PeerEndpoint endpoint{"tcp://127.0.0.1:2222", EndpointRole::bind};
+  LinkSecurity security = PlainText{};  // CURVE: the vision server's client
   double rate_hz = 30.0;
   Milliseconds reply_timeout{1000};
   std::uint64_t max_requests = 0;  // 0: until "closing" or stopped

@@ -37,6 +37,11 @@ inline std::string text(const json& j, const std::string& key, const std::string
   return j[key].get<std::string>();
 }
 
+inline bool boolean(const json& j, const std::string& key, const std::string& source) {
+  if (!j[key].is_boolean()) fail(source, "'" + key + "' must be true or false");
+  return j[key].get<bool>();
+}
+
 inline std::vector<double> numbers(const json& j, const std::string& key, std::size_t count,
                                    const std::string& source) {
   const json& a = j[key];

@@ -10,16 +10,17 @@ namespace {
 
 constexpr std::size_t kMaxDetectionBytes = 1024;
 
-SocketOptions socket_options(std::size_t max_message_bytes) {
+SocketOptions socket_options(std::size_t max_message_bytes, const LinkSecurity& security) {
   SocketOptions options;
   options.max_message_bytes = max_message_bytes;
+  options.security = security;
   return options;
 }
 
 }  // namespace
 
-BridgeServer::BridgeServer(const std::string& bridge_endpoint)
-    : socket_(SocketType::rep, bridge_endpoint, socket_options(kMaxBridgeRequestBytes),
+BridgeServer::BridgeServer(const std::string& bridge_endpoint, const LinkSecurity& security)
+    : socket_(SocketType::rep, bridge_endpoint, socket_options(kMaxBridgeRequestBytes, security),
               GateConfig{MessageBounds{kMaxBridgeRequestParts + kReqEnvelopeParts, kMaxBridgeRequestBytes}}) {}
 
 std::optional<PoseRequest> BridgeServer::wait_for_pose(Milliseconds timeout) {
@@ -40,8 +41,8 @@ std::optional<PoseRequest> BridgeServer::wait_for_pose(Milliseconds timeout) {
 
 void BridgeServer::reply(const std::string& detection) { socket_.send({detection}); }
 
-BridgeClient::BridgeClient(const PeerEndpoint& endpoint, Milliseconds reply_timeout)
-    : client_(endpoint, reply_timeout, socket_options(kMaxDetectionBytes)) {}
+BridgeClient::BridgeClient(const PeerEndpoint& endpoint, Milliseconds reply_timeout, const LinkSecurity& security)
+    : client_(endpoint, reply_timeout, socket_options(kMaxDetectionBytes, security)) {}
 
 std::optional<BridgeReply> BridgeClient::exchange(const DronePose& pose) {
   const auto reply = client_.request({encode_pose(pose)});

@@ -29,7 +29,7 @@ struct PoseRequest {
 // The vision side.
 class BridgeServer {
  public:
-  explicit BridgeServer(const std::string& bridge_endpoint);
+  explicit BridgeServer(const std::string& bridge_endpoint, const LinkSecurity& security = PlainText{});
 
   // The bridge's next pose, or nothing within `timeout`. A request that is not a valid pose is answered
   // "Nothing" at once (so the bridge is never left waiting) and then thrown as swoop::Error
@@ -51,7 +51,7 @@ class BridgeServer {
 // The bridge's side, for the stand-in `swoop bridge`, the tests and benchmarks.
 class BridgeClient {
  public:
-  BridgeClient(const PeerEndpoint& endpoint, Milliseconds reply_timeout);
+  BridgeClient(const PeerEndpoint& endpoint, Milliseconds reply_timeout, const LinkSecurity& security = PlainText{});
   // The vision side's reply to this pose, or nothing on timeout (the socket is reopened).
   // Throws decode_reply's errors for a reply that is not a Detection.
   std::optional<BridgeReply> exchange(const DronePose& pose);

@@ -13,6 +13,12 @@ namespace {
 
 std::string as_string(const std::vector<std::uint8_t>& bytes) { return {bytes.begin(), bytes.end()}; }
 
+SocketOptions secured(const LinkSecurity& security) {
+  SocketOptions options;
+  options.security = security;
+  return options;
+}
+
 std::string error_reply(const Error& e) { return std::string("ERROR ") + to_string(e.code()) + ": " + e.what(); }
 
 // A refusal from the receiver, or the silence of a receiver that is gone.
@@ -25,7 +31,7 @@ SendOutcome outcome_of(const std::optional<Multipart>& reply) {
 class NativeSender : public FrameSender {
  public:
   explicit NativeSender(const FrameLinkConfig& c)
-      : options_(c.encoding), client_({c.endpoint, EndpointRole::connect}, c.reply_timeout) {}
+      : options_(c.encoding), client_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured(c.security)) {}
 
   SendOutcome send(const FrameMessage& frame) override {
     return outcome_of(client_.request({frame.header, as_string(frame.color), as_string(frame.depth)}));
@@ -51,8 +57,8 @@ class ImagezmqReqSender : public FrameSender {
  public:
   explicit ImagezmqReqSender(const FrameLinkConfig& c)
       : name_(c.sender_name),
-        color_({c.endpoint, EndpointRole::connect}, c.reply_timeout),
-        depth_({c.endpoint, EndpointRole::connect}, c.reply_timeout) {}
+        color_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured(c.security)),
+        depth_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured(c.security)) {}
 
   SendOutcome send(const FrameMessage& frame) override {
     ++frames_;
@@ -75,7 +81,8 @@ class ImagezmqReqSender : public FrameSender {
 
 class ImagezmqPubSender : public FrameSender {
  public:
-  explicit ImagezmqPubSender(const FrameLinkConfig& c) : name_(c.sender_name), socket_(SocketType::pub) {
+  explicit ImagezmqPubSender(const FrameLinkConfig& c)
+      : name_(c.sender_name), socket_(SocketType::pub, secured(c.security)) {
     socket_.bind(c.endpoint);
   }
   SendOutcome send(const FrameMessage& frame) override {
@@ -113,7 +120,7 @@ class NativeReceiver : public FrameReceiver {
   explicit NativeReceiver(const FrameLinkConfig& c)
       : limits_(c.limits),
         keep_payloads_(c.keep_payloads),
-        listener_(SocketType::rep, c.endpoint, native_gate(c.limits)) {}
+        listener_(SocketType::rep, c.endpoint, native_gate(c.limits), secured(c.security)) {}
 
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
     auto message = listener_.socket().receive(timeout);
@@ -154,9 +161,9 @@ class HubSocket {
  public:
   HubSocket(const FrameLinkConfig& c, const CameraIntrinsics& k) {
     if (c.protocol == FrameProtocol::imagezmq) {
-      rep_.emplace(SocketType::rep, c.endpoint, imagezmq_gate(k, kReqEnvelopeParts));
+      rep_.emplace(SocketType::rep, c.endpoint, imagezmq_gate(k, kReqEnvelopeParts), secured(c.security));
     } else {
-      sub_.emplace(SocketType::sub, c.endpoint, SocketOptions{}, imagezmq_gate(k, 0));
+      sub_.emplace(SocketType::sub, c.endpoint, secured(c.security), imagezmq_gate(k, 0));
     }
   }
   std::optional<Multipart> receive(Milliseconds timeout) {

@@ -41,15 +41,13 @@ struct FrameLinkConfig {
   // Native receiver: the largest camera a frame header may declare (imagezmq frames are held to the configured
   // camera); payloads are then held to the declared camera before they are decoded.
   DecodeLimits limits{kLargestReceivedWidthPx, kLargestReceivedHeightPx};
-  bool keep_payloads = false;  // native receiver: also return the message as received (for recording)
+  bool keep_payloads = false;           // native receiver: also return the message as received (for recording)
+  LinkSecurity security = PlainText{};  // every socket of the link (link_security.h)
 };
 
-// The receiving side's default: the REP binds every interface on the original's port.
-inline FrameLinkConfig receiving_link_config() {
-  FrameLinkConfig config;
-  config.endpoint = "tcp://*:5555";
-  return config;
-}
+// The receiving side's default: the REP binds the original's port on loopback only. A camera on another machine
+// needs an explicit address (the Wi-Fi interface's, or tcp://*:5555 for all).
+inline FrameLinkConfig receiving_link_config() { return FrameLinkConfig{}; }
 
 struct SendOutcome {
   bool delivered = false;

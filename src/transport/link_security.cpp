@@ -39,6 +39,13 @@ std::string describe(const LinkSecurity& security) {
   return "plain text";
 }
 
+std::string plain_text_warning(const std::string& link, const std::string& endpoint, const LinkSecurity& security,
+                               const std::string& risk) {
+  if (!std::holds_alternative<PlainText>(security) || !endpoint.starts_with("tcp://")) return {};
+  return "WARNING: the " + link + " link " + endpoint + " is PLAIN TEXT, neither authenticated nor encrypted: " + risk +
+         ". Only the original peers need it; swoop's own speak CURVE (README, \"Keys\").";
+}
+
 CurveServer curve_server_from_files(const std::string& own_certificate, const std::string& clients_dir) {
   return {own_keys(own_certificate), load_client_allow_list(clients_dir)};
 }

@@ -35,6 +35,11 @@ ZmtpMechanism mechanism_of(const LinkSecurity& security);
 // "plain text", "CURVE server (3 allowed clients)", "CURVE client of server key rq:A...".
 std::string describe(const LinkSecurity& security);
 
+// What a process says at start about a link in plain text on TCP ("WARNING: the frame link tcp://... is PLAIN
+// TEXT ...: <risk>. ..."); empty for CURVE and for links that stay on this machine (ipc, inproc).
+std::string plain_text_warning(const std::string& link, const std::string& endpoint, const LinkSecurity& security,
+                               const std::string& risk);
+
 // From certificate files (swoop keys): own_certificate must be NAME.key_secret. Throws swoop::Error:
 // invalid_config for a certificate without its secret key, and the readers' errors.
 CurveServer curve_server_from_files(const std::string& own_certificate, const std::string& clients_dir);

@@ -29,9 +29,9 @@ namespace swoop {
 struct GateConfig {
   MessageBounds bounds;
   ZmtpMechanism mechanism = ZmtpMechanism::null;  // GuardedListener and PersistentConnection take their socket's
-  int max_connections = 4;             // a camera needs one (two for imagezmq REQ); the bridge one
-  Milliseconds stall_timeout{5000};    // a message begun and not finished by then: dropped
-  Milliseconds connect_timeout{3000};  // connect side: a TCP connection not made by then is given up
+  int max_connections = 4;                        // a camera needs one (two for imagezmq REQ); the bridge one
+  Milliseconds stall_timeout{5000};               // a message begun and not finished by then: dropped
+  Milliseconds connect_timeout{3000};             // connect side: a TCP connection not made by then is given up
   // At the limit, a connection without a message for this long is closed to admit a new one.
   Milliseconds idle_before_eviction{1000};
 };

@@ -34,6 +34,15 @@ void read_workspace(const json& j, Workspace& w, const std::string& where) {
   if (!(w.max_tilt_rad > 0.0)) fail(where, "max_tilt_rad must be positive");
 }
 
+void read_security(const json& j, LinkKeys& k, const std::string& where) {
+  reject_unknown(j, {"curve_key", "curve_clients", "plain_frames", "plain_bridge"}, where);
+  if (j.contains("curve_key")) k.curve_key = text(j, "curve_key", where);
+  if (j.contains("curve_clients")) k.curve_clients = text(j, "curve_clients", where);
+  if (j.contains("plain_frames")) k.plain_frames = boolean(j, "plain_frames", where);
+  if (j.contains("plain_bridge")) k.plain_bridge = boolean(j, "plain_bridge", where);
+  if (k.curve_key.empty() != k.curve_clients.empty()) fail(where, "curve_key and curve_clients go together");
+}
+
 void read_yolox(const json& j, YoloxConfig& y, const std::string& where) {
   reject_unknown(j, {"model_path", "input_size_px", "score_threshold", "nms_iou", "threads"}, where);
   if (j.contains("model_path")) y.model_path = text(j, "model_path", where);
@@ -55,17 +64,15 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   if (!file.is_object() || !file.contains("vision")) return v;
   const json& j = file["vision"];
   const std::string where = source + ": vision";
-  reject_unknown(j,
-                 {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy",
-                  "max_frame_age_s", "max_capture_lead_s", "pose_at_capture", "smoothing", "workspace", "yolox"},
-                 where);
+  reject_unknown(
+      j,
+      {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy", "max_frame_age_s",
+       "max_capture_lead_s", "pose_at_capture", "smoothing", "workspace", "security", "yolox"},
+      where);
   if (j.contains("segmenter")) {
     v.segmenter = enum_field(j, "segmenter", where, [](const std::string& t) { return kSegmenterNames.parse(t); });
   }
-  if (j.contains("detect_then_track")) {
-    if (!j["detect_then_track"].is_boolean()) fail(where, "'detect_then_track' must be true or false");
-    v.detect_then_track = j["detect_then_track"].get<bool>();
-  }
+  if (j.contains("detect_then_track")) v.detect_then_track = boolean(j, "detect_then_track", where);
   if (j.contains("max_detection_age_s")) v.max_detection_age_s = number(j, "max_detection_age_s", where);
   if (!(v.max_detection_age_s > 0.0)) fail(where, "max_detection_age_s must be positive");
   if (j.contains("target_class")) v.target.class_name = text(j, "target_class", where);
@@ -80,6 +87,7 @@ VisionSettings vision_settings_from_json(const json& file, const std::string& so
   }
   if (j.contains("smoothing")) read_smoothing(j["smoothing"], v.smoothing, where + ": smoothing");
   if (j.contains("workspace")) read_workspace(j["workspace"], v.workspace, where + ": workspace");
+  if (j.contains("security")) read_security(j["security"], v.security, where + ": security");
   if (j.contains("yolox")) read_yolox(j["yolox"], v.yolox, where + ": yolox");
   return v;
 }
@@ -108,6 +116,11 @@ json to_json(const VisionSettings& v) {
            {{"min_m", {v.workspace.min_m.x(), v.workspace.min_m.y(), v.workspace.min_m.z()}},
             {"max_m", {v.workspace.max_m.x(), v.workspace.max_m.y(), v.workspace.max_m.z()}},
             {"max_tilt_rad", v.workspace.max_tilt_rad}}},
+          {"security",
+           {{"curve_key", v.security.curve_key},
+            {"curve_clients", v.security.curve_clients},
+            {"plain_frames", v.security.plain_frames},
+            {"plain_bridge", v.security.plain_bridge}}},
           {"yolox",
            {{"model_path", v.yolox.model_path},
             {"input_size_px", v.yolox.input_size_px},

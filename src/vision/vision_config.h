@@ -13,6 +13,14 @@
 
 namespace swoop {
 
+// CurveZMQ for the vision server's links (README, "Keys"). Without curve_key every link is plain text.
+struct LinkKeys {
+  std::string curve_key;      // this server's secret certificate (swoop keys: NAME.key_secret)
+  std::string curve_clients;  // a folder of the public certificates (NAME.key) of the camera and the bridge
+  bool plain_frames = false;  // the frame link stays plain text: the original publisher cannot do CURVE
+  bool plain_bridge = false;  // the bridge link stays plain text: the original bridge cannot do CURVE
+};
+
 struct VisionSettings {
   SegmenterKind segmenter = SegmenterKind::geometric;
   YoloxConfig yolox;                 // for the yolox segmenter
@@ -24,12 +32,14 @@ struct VisionSettings {
   PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
   SmoothingConfig smoothing;
   Workspace workspace;
+  LinkKeys security;
 };
 
 // {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy", "max_frame_age_s",
 //  "max_capture_lead_s", "pose_at_capture",
 //  "smoothing": {"mode", "window", "gate_m", "relock_after", "max_age_s"},
 //  "workspace": {"min_m": [x, y, z], "max_m": [x, y, z], "max_tilt_rad"},
+//  "security": {"curve_key", "curve_clients", "plain_frames", "plain_bridge"},
 //  "yolox": {"model_path", "input_size_px", "score_threshold", "nms_iou", "threads"}}, every key optional, unknown keys
 // errors. A file without a "vision" section gives the defaults. Throws swoop::Error(invalid_config) and
 // read_json_file's errors.

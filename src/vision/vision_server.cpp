@@ -167,12 +167,28 @@ struct VisionServer::State {
       : config(c),
         log(l),
         receiver(make_frame_receiver(c.frames, c.imagezmq_intrinsics)),
-        bridge(c.bridge_endpoint),
+        bridge(c.bridge_endpoint, c.bridge_security),
         perception(c.perception),
         smoother(c.smoothing),
         poses(c.max_pose_gap_s, c.pose_at_capture),
         latency(c.latency_csv),
-        replies(c.reply_csv) {}
+        replies(c.reply_csv) {
+    announce_plain_text("frame", receiver->endpoint(), c.frames.security,
+                        "anyone who reaches it can send frames, and so choose the targets");
+    announce_plain_text("bridge", c.bridge_endpoint, c.bridge_security,
+                        "anyone who reaches it can send poses and read the targets, or answer the bridge in our place");
+  }
+
+  void announce_plain_text(const char* link, const std::string& endpoint, const LinkSecurity& security,
+                           const char* risk) {
+    const std::string warning = plain_text_warning(link, endpoint, security, risk);
+    if (!warning.empty()) log.say("vision: ", warning, "\n");
+  }
+
+  static std::vector<std::string> refusals_of(const LinkSecurity& security) {
+    const auto* server = std::get_if<CurveServer>(&security);
+    return server && server->clients ? server->clients->take_refusals() : std::vector<std::string>{};
+  }
 
   template <class Change>
   void count(Change&& change) {
@@ -206,9 +222,10 @@ struct VisionServer::State {
     return age_s(reference_ns) > config.max_frame_age_s || stamped_ahead(reference_ns);
   }
 
-  // Lost links are reopened, and connections over the bounds dropped, by the transport: each said and counted.
-  void note_resets(const char* link, const std::string& endpoint, const std::vector<std::string>& why,
-                   std::uint64_t VisionCounters::*counter) {
+  // Lost links are reopened, connections over the bounds dropped, and clients not on an allow-list refused by the
+  // transport: each said and counted.
+  void note_link_events(const char* link, const std::string& endpoint, const std::vector<std::string>& why,
+                        std::uint64_t VisionCounters::*counter) {
     for (const std::string& w : why) {
       std::uint64_t total = 0;
       count([&](VisionCounters& c) { total = ++(c.*counter); });
@@ -236,7 +253,9 @@ struct VisionServer::State {
 
   void receive_frame() {
     maybe_summarise();  // here, not on the reply thread
-    note_resets("frame", receiver->endpoint(), receiver->take_link_resets(), &VisionCounters::frame_link_resets);
+    note_link_events("frame", receiver->endpoint(), receiver->take_link_resets(), &VisionCounters::frame_link_resets);
+    note_link_events("frame", receiver->endpoint(), refusals_of(config.frames.security),
+                     &VisionCounters::clients_refused);
     try {
       if (auto frame = receiver->receive(config.poll)) {
         if (from_the_future(*frame)) return;
@@ -421,9 +440,9 @@ struct VisionServer::State {
     }();
     std::ostringstream text;
     text << "vision: " << latency.summary_text() << "  links (reopened or connections dropped): bridge "
-         << c.bridge_link_resets << ", frames " << c.frame_link_resets << "; refused " << c.poses_refused
-         << " request(s), " << c.frames_refused << " frame(s), " << c.frames_from_future
-         << " stamped ahead; unexpected errors " << c.unexpected_errors << "\n";
+         << c.bridge_link_resets << ", frames " << c.frame_link_resets << "; CURVE clients refused "
+         << c.clients_refused << "; refused " << c.poses_refused << " request(s), " << c.frames_refused << " frame(s), "
+         << c.frames_from_future << " stamped ahead; unexpected errors " << c.unexpected_errors << "\n";
     return text.str();
   }
 
@@ -432,7 +451,9 @@ struct VisionServer::State {
   }
 
   void serve_next_pose() {
-    note_resets("bridge", config.bridge_endpoint, bridge.take_link_resets(), &VisionCounters::bridge_link_resets);
+    note_link_events("bridge", config.bridge_endpoint, bridge.take_link_resets(), &VisionCounters::bridge_link_resets);
+    note_link_events("bridge", config.bridge_endpoint, refusals_of(config.bridge_security),
+                     &VisionCounters::clients_refused);
     try {
       if (auto pose = bridge.wait_for_pose(config.poll)) serve_pose(*pose);
     } catch (const Error& e) {

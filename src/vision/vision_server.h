@@ -25,8 +25,11 @@
 namespace swoop {
 
 struct VisionServerConfig {
-  FrameLinkConfig frames = receiving_link_config();             // the REP binds (the SUB connects)
-  std::string bridge_endpoint = kDefaultBridgeEndpoint;         // the REP connects to the bridge's REQ
+  FrameLinkConfig frames = receiving_link_config();      // the REP binds (the SUB connects)
+  std::string bridge_endpoint = kDefaultBridgeEndpoint;  // the REP connects to the bridge's REQ
+  // Plain text (the original bridge's) or CURVE; the frame link's is frames.security. A link in plain text on
+  // TCP is announced as such in the log at start.
+  LinkSecurity bridge_security = PlainText{};
   CameraIntrinsics imagezmq_intrinsics = d455_color_640x480();  // imagezmq frames carry none
   PerceptionConfig perception;
   SmoothingConfig smoothing;
@@ -54,6 +57,7 @@ struct VisionCounters {
   std::uint64_t frames_planned = 0, plans_overwritten = 0;
   std::uint64_t poses = 0, poses_refused = 0, targets = 0, repeats = 0, nothings = 0;
   std::uint64_t bridge_link_resets = 0, frame_link_resets = 0;  // lost links reopened
+  std::uint64_t clients_refused = 0;                            // CURVE handshakes from keys not on a link's allow-list
   std::uint64_t unexpected_errors = 0;  // exceptions that escaped a step of a thread: logged, the thread went on
   bool closing_sent = false;
 };

@@ -20,6 +20,7 @@
 #include "transport/frame_link.h"
 #include "transport/frame_message.h"
 #include "transport/frame_recording.h"
+#include "transport/link_security.h"
 #include "vision/perception.h"
 
 namespace swoop {
@@ -32,36 +33,68 @@ using test::Process;
 double cell(const CsvRow& row, const std::string& column) { return std::stod(row.at(column)); }
 std::int64_t cell_ns(const CsvRow& row, const std::string& column) { return std::stoll(row.at(column)); }
 
-// Ports and files of one system run.
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// How the processes of a run talk: CURVE on every link (the vision server admits the camera's and the bridge's
+// keys), or plain text as with the original peers.
+enum class Links { curve, plain };
+
+// Ports, keys and files of one system run.
 struct System {
   fs::path dir;
+  Links links;
   int frame_port = test::free_port();
   int bridge_port = test::free_port();
 
-  explicit System(const std::string& name) : dir(test::temp_dir(name)) {}
+  explicit System(const std::string& name, Links l = Links::curve) : dir(test::temp_dir(name)), links(l) {
+    if (links == Links::plain) return;
+    fs::create_directories(dir / "keys" / "clients");
+    for (const char* owner : {"vision", "camera", "bridge", "stranger", "impostor"}) {
+      write_curve_certificates((dir / "keys").string(), owner, generate_curve_keys());
+    }
+    for (const char* client : {"camera.key", "bridge.key"}) {
+      fs::copy_file(dir / "keys" / client, dir / "keys" / "clients" / client);
+    }
+  }
+
+  std::string key(const std::string& file) const { return (dir / "keys" / file).string(); }
+  // The flags of a CURVE client (camera, bridge) that holds `who`'s secret and trusts the vision server's key.
+  std::vector<std::string> client_keys(const std::string& who = "camera") const {
+    if (links == Links::plain) return {};
+    return {"--curve-key", key(who + ".key_secret"), "--curve-server", key("vision.key")};
+  }
+  std::vector<std::string> server_keys(const std::string& who = "vision") const {
+    if (links == Links::plain) return {};
+    return {"--curve-key", key(who + ".key_secret"), "--curve-clients", key("clients")};
+  }
+  LinkSecurity camera_security() const {
+    if (links == Links::plain) return PlainText{};
+    return curve_client_from_files(key("camera.key_secret"), key("vision.key"));
+  }
 
   std::unique_ptr<Process> start(const std::string& log, std::vector<std::string> args) const {
     return std::make_unique<Process>(SWOOP_EXE, std::move(args), dir / log);
   }
   std::unique_ptr<Process> bridge(const std::string& csv, std::vector<std::string> extra = {}) const {
-    std::vector<std::string> args{"bridge", "--bind", test::loopback(bridge_port), "--rate", "20", "--timeout-ms",
-                                  "500",    "--csv",  (dir / csv).string(),        "--quiet"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    return start(csv + ".log", args);
+    const std::vector<std::string> args{"bridge", "--bind", test::loopback(bridge_port), "--rate", "20", "--timeout-ms",
+                                        "500",    "--csv",  (dir / csv).string(),        "--quiet"};
+    return start(csv + ".log", args + client_keys("bridge") + extra);
   }
-  std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {}) const {
-    std::vector<std::string> args{
+  std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {},
+                                  const std::string& who = "vision") const {
+    const std::vector<std::string> args{
         "vision",      "--endpoint",         test::loopback(frame_port), "--bridge", test::loopback(bridge_port),
         "--reply-csv", (dir / csv).string(), "--summary-every",          "0"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    return start(csv + ".log", args);
+    return start(csv + ".log", args + server_keys(who) + extra);
   }
   std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
-                                  const std::string& fps = "15") const {
-    std::vector<std::string> args{"camera",       "--endpoint", test::loopback(frame_port), "--fps", fps,
-                                  "--timeout-ms", "300"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    return start(log, args);
+                                  const std::string& fps = "15", const std::string& who = "camera") const {
+    const std::vector<std::string> args{"camera",       "--endpoint", test::loopback(frame_port), "--fps", fps,
+                                        "--timeout-ms", "300"};
+    return start(log, args + client_keys(who) + extra);
   }
   std::vector<CsvRow> rows(const std::string& csv) const { return test::read_csv(dir / csv); }
   // Waits until a row of the reply CSV gives a reason that contains `text`.
@@ -137,6 +170,60 @@ TEST(ThreeProcesses, SyntheticStreamRepliesAreTheLibrarysPlansAndEndWithClosing)
   EXPECT_GE(test::count_rows(exchanges, "answer", "target"), 20u);
   EXPECT_GE(sys.rows("latency.csv").size(), 20u);
   EXPECT_NE(vision->log().find("latency over"), std::string::npos) << vision->log();
+  EXPECT_NE(vision->log().find("(CURVE server (2 allowed clients)), bridge"), std::string::npos) << vision->log();
+  EXPECT_EQ(vision->log().find("PLAIN TEXT"), std::string::npos) << vision->log();
+}
+
+// A shared Wi-Fi with CURVE on: a camera whose key is not on the vision server's list, and a camera in plain text,
+// stream beside each other; neither gets a frame in, each is said and counted, and the real camera is then served.
+TEST(ThreeProcesses, CamerasWithoutAnAdmittedKeyGetNoFrameIn) {
+  const System sys("system_curve_strangers");
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv");
+  auto stranger = sys.camera("stranger.log", {}, "15", "stranger");
+  auto plain = sys.start("plain.log", {"camera", "--endpoint", test::loopback(sys.frame_port), "--timeout-ms", "300"});
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        const std::string log = vision->log();
+        return log.find("refused: not among the 2 allowed keys") != std::string::npos &&
+               log.find("ZMTP mechanism is not CURVE") != std::string::npos;
+      },
+      15.0))
+      << vision->log();
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "nothing", 5)) << vision->log();
+  stranger->signal(SIGTERM);
+  plain->signal(SIGTERM);
+  EXPECT_EQ(stranger->wait(10), 0);
+  EXPECT_EQ(plain->wait(10), 0);
+  EXPECT_EQ(sys.count("replies.csv", "kind", "target"), 0u);
+  EXPECT_NE(plain->log().find("camera: WARNING: the frame link"), std::string::npos) << plain->log();
+  EXPECT_NE(stranger->log().find("unanswered"), std::string::npos) << stranger->log();
+
+  auto camera = sys.camera("camera.log");
+  EXPECT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log() << camera->log();
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  EXPECT_EQ(vision->log().find("CURVE clients refused 0;"), std::string::npos) << vision->log();
+}
+
+// An impostor: a vision server with another secret key, on the real ports, admitting the real camera's and
+// bridge's keys. They know the real server's public key, so neither completes a handshake with it: the bridge gets
+// no answer (no fake target, no fake "closing"), the camera delivers no frame; the real server is then served.
+TEST(ThreeProcesses, AnImpostorVisionServerReachesNeitherTheBridgeNorTheCamera) {
+  const System sys("system_curve_impostor");
+  auto bridge = sys.bridge("bridge.csv");
+  auto impostor = sys.vision("impostor.csv", {}, "impostor");
+  auto camera = sys.camera("camera.log");
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "unanswered", 5)) << bridge->log() << impostor->log();
+  impostor->signal(SIGTERM);
+  EXPECT_EQ(impostor->wait(10), 0) << impostor->log();
+  EXPECT_EQ(sys.count("bridge.csv", "answer", "target"), 0u);
+  EXPECT_EQ(sys.count("bridge.csv", "answer", "closing"), 0u);
+  EXPECT_TRUE(bridge->running());
+  EXPECT_NE(impostor->log().find("vision: 0 frames"), std::string::npos) << impostor->log();
+
+  auto vision = sys.vision("replies.csv");
+  EXPECT_TRUE(sys.more("bridge.csv", "answer", "target", 5)) << vision->log() << bridge->log();
 }
 
 // A drone sliding sideways 10 cm/s, the vision server planning at once on extrapolated poses: every target is
@@ -271,6 +358,7 @@ TEST(ThreeProcesses, FramesStampedAheadOfTheClockAreRefusedAndCounted) {
   FrameLinkConfig link;
   link.endpoint = test::loopback(sys.frame_port);
   link.reply_timeout = std::chrono::milliseconds(300);
+  link.security = sys.camera_security();  // the camera's own key, stolen
   const auto forger = make_frame_sender(link);
   const SourceFrame f = load_frame_source("synthetic").front();
   std::atomic<bool> stop{false};
@@ -320,7 +408,7 @@ TEST(ThreeProcesses, AbsurdPosesAreAnsweredNothingAndNeverUsed) {
 // each lose the vision server's connection, which libzmq alone would never make again. Each loss is logged and
 // counted, and the real bridge is then served.
 TEST(ThreeProcesses, BridgeLinkOutlivesOversizedRequestsAndWrongPeersOnItsPort) {
-  const System sys("system_bridge_faults");
+  const System sys("system_bridge_faults", Links::plain);
   auto vision = sys.vision("replies.csv");
   auto camera = sys.camera("camera.log");
   const std::string bridge_endpoint = test::loopback(sys.bridge_port);
@@ -361,7 +449,7 @@ TEST(ThreeProcesses, BridgeLinkOutlivesOversizedRequestsAndWrongPeersOnItsPort) 
 // others (the camera holds the fourth connection) and they end within 5 s; the server's peak grows by tens of
 // MiB, not hundreds, and the camera is served again after.
 TEST(ThreeProcesses, MemoryAttacksOnTheFramePortAreBoundedAndTheCameraIsServed) {
-  const System sys("system_memory_attacks");
+  const System sys("system_memory_attacks", Links::plain);
   auto bridge = sys.bridge("bridge.csv");
   auto vision = sys.vision("replies.csv");
   auto camera = sys.camera("camera.log");
@@ -389,12 +477,14 @@ TEST(ThreeProcesses, MemoryAttacksOnTheFramePortAreBoundedAndTheCameraIsServed) 
   const std::string log = vision->log();
   EXPECT_NE(log.find("dropped: message of more than 5 parts"), std::string::npos) << log;
   EXPECT_NE(log.find("connection refused: 4 open, the limit"), std::string::npos) << log;
+  EXPECT_NE(log.find("vision: WARNING: the frame link tcp://127.0.0.1:"), std::string::npos) << log;
+  EXPECT_NE(log.find(" is PLAIN TEXT, neither authenticated nor encrypted"), std::string::npos) << log;
 }
 
 // imagezmq's PUB/SUB: a part over the 64 MiB cap from the camera's endpoint loses the subscription; it is
 // reopened, and the real publisher that binds the port next is served.
 TEST(ThreeProcesses, ImagezmqSubscriptionOutlivesAPartOverTheCap) {
-  const System sys("system_sub_fault");
+  const System sys("system_sub_fault", Links::plain);
   auto bridge = sys.bridge("bridge.csv");
   auto vision = sys.vision("replies.csv", {"--protocol", "imagezmq_pub", "--age-from-receipt"});
   {
@@ -429,16 +519,19 @@ INSTANTIATE_TEST_SUITE_P(Imagezmq, OriginalFrameProtocols, ::testing::Values("im
 TEST(ThreeProcesses, RecordedStreamReplaysBitExactAndIsServed) {
   const System sys("system_record");
   const std::string first = (sys.dir / "first.swoop").string();
-  auto recorder =
-      sys.start("record.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", first, "--frames", "6"});
+  auto recorder = sys.start(
+      "record.log",
+      std::vector<std::string>{"record", "--endpoint", test::loopback(sys.frame_port), "-o", first, "--frames", "6"} +
+          sys.server_keys());
   auto camera = sys.camera("camera.log");
   ASSERT_EQ(recorder->wait(20), 0) << recorder->log();
   camera->signal(SIGTERM);
   camera->wait(10);
 
   const std::string second = (sys.dir / "second.swoop").string();
-  recorder =
-      sys.start("record2.log", {"record", "--endpoint", test::loopback(sys.frame_port), "-o", second, "--frames", "6"});
+  recorder = sys.start("record2.log", std::vector<std::string>{"record", "--endpoint", test::loopback(sys.frame_port),
+                                                               "-o", second, "--frames", "6"} +
+                                          sys.server_keys());
   // Six frames sent once: the recorder must be listening before the first, or it waits for a sixth forever.
   ASSERT_TRUE(test::eventually([&] { return !test::port_free(sys.frame_port); }, 10.0)) << recorder->log();
   camera = sys.camera("replay.log", {"--source", "recording:" + first, "--once"}, "0");

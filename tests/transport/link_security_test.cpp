@@ -32,9 +32,8 @@ std::size_t passed_curve(const Bytes& stream) {
   return inspector.accept(stream);
 }
 
-const Bytes kCurveHandshake =
-    zmtp_greeting("CURVE") + zmtp_frame(0x04, "\x05HELLO" + std::string(194, 'h')) +
-    zmtp_frame(0x04, "\x08INITIATE" + std::string(250, 'i'));
+const Bytes kCurveHandshake = zmtp_greeting("CURVE") + zmtp_frame(0x04, "\x05HELLO" + std::string(194, 'h')) +
+                              zmtp_frame(0x04, "\x08INITIATE" + std::string(250, 'i'));
 
 TEST(ZmtpInspectorCurve, HandshakeCommandsThenBoxesUpToTheMessageBound) {
   const Bytes boxes = zmtp_frame(0x00, std::string(1000 + kCurveMessageOverhead, 'm')) + zmtp_frame(0x04, "boxed");
@@ -118,8 +117,7 @@ TEST(LinkSecurity, AnAdmittedClientIsServedThroughTheGateAndEveryoneElseIsKeptOu
   EXPECT_FALSE(answered(rep, stranger));
   const auto refusals = rep.server.clients->take_refusals();
   ASSERT_FALSE(refusals.empty());
-  EXPECT_EQ(refusals.front(),
-            "CURVE client " + stranger.keys.public_key + " refused: not among the 2 allowed keys");
+  EXPECT_EQ(refusals.front(), "CURVE client " + stranger.keys.public_key + " refused: not among the 2 allowed keys");
 
   EXPECT_FALSE(answered(rep, PlainText{}));
   const auto drops = rep.listener.take_drops();
