@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 
 #include "cloud/radius_outlier_removal.h"
 #include "cloud/voxel_downsample.h"
@@ -28,20 +29,6 @@ inline void expect_same_voxels(const PointCloud& cloud, double voxel_m) {
   EXPECT_LT(worst, 1e-6);
 }
 
-// Identical inlier index sets. Open3D 0.16's RemoveRadiusOutliers is not
-// deterministic: on the same cloud, even on one thread, about one call in ten
-// drops or keeps a point differently (seen on the pepper frame). So ours must
-// equal one of up to five of its answers; it equals the usual one.
-inline void expect_same_inliers(const PointCloud& cloud, int k, double radius_m) {
-  const auto ours = RadiusOutlierRemoval(k, radius_m).inliers(cloud);
-  std::vector<std::size_t> theirs;
-  for (int attempt = 0; attempt < 5; ++attempt) {
-    theirs = reference::radius_inliers(cloud, k, radius_m);
-    if (theirs == ours) return;
-  }
-  EXPECT_EQ(ours, theirs) << "differs from five Open3D answers";
-}
-
 // The definition itself, by brute force: at least k other points strictly within r.
 inline std::vector<std::size_t> brute_force_radius_inliers(const PointCloud& cloud, int k, double radius_m) {
   std::vector<std::size_t> kept;
@@ -53,6 +40,28 @@ inline std::vector<std::size_t> brute_force_radius_inliers(const PointCloud& clo
     if (others >= k) kept.push_back(i);
   }
   return kept;
+}
+
+// Identical inlier index sets. Open3D 0.16's RemoveRadiusOutliers is not
+// deterministic: on the same cloud, even on one thread, about one call in ten
+// drops or keeps a point differently (seen on the pepper frame), and under load a
+// run of calls can all be off. So ours must equal one of up to ten of its
+// answers; when none matches, a cloud small enough to check by brute force
+// passes only if ours is the definition's set (Open3D's disagreement is said).
+inline void expect_same_inliers(const PointCloud& cloud, int k, double radius_m) {
+  const auto ours = RadiusOutlierRemoval(k, radius_m).inliers(cloud);
+  std::vector<std::size_t> theirs;
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    theirs = reference::radius_inliers(cloud, k, radius_m);
+    if (theirs == ours) return;
+  }
+  if (cloud.size() <= 20000) {
+    EXPECT_EQ(ours, brute_force_radius_inliers(cloud, k, radius_m)) << "not the definition's inliers";
+    std::cout << "note: Open3D's radius filter answered " << theirs.size() << " inliers, not the definition's "
+              << ours.size() << ", in ten calls out of ten\n";
+    return;
+  }
+  EXPECT_EQ(ours, theirs) << "differs from ten Open3D answers";
 }
 
 }  // namespace swoop::test
