@@ -10,7 +10,7 @@ packages=(
   libopen3d-dev
   nlohmann-json3-dev libcli11-dev libzstd-dev libzmq3-dev
   libprotobuf-dev protobuf-compiler libonnx-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev faketime
   clang libclang-rt-14-dev
 )
 

@@ -14,6 +14,7 @@ function(swoop_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+swoop_test(core_tests SOURCES core/clock_test.cpp LIBS swoop_core)
 swoop_test(geometry_tests SOURCES geometry/camera_intrinsics_test.cpp geometry/frames_test.cpp
            LIBS swoop_geometry)
 swoop_test(cloud_tests SOURCES cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp

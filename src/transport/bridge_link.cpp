@@ -26,7 +26,7 @@ BridgeServer::BridgeServer(const std::string& bridge_endpoint, const LinkSecurit
 std::optional<PoseRequest> BridgeServer::wait_for_pose(Milliseconds timeout) {
   auto request = socket_.receive(timeout);
   if (!request) return std::nullopt;
-  const std::int64_t received = now_ns();
+  const Instant received = Instant::now();
   try {
     if (request->size() != 1) {
       throw Error(ErrorCode::malformed_message,

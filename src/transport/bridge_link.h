@@ -23,7 +23,7 @@ constexpr std::size_t kMaxBridgeRequestParts = 8;  // a pose is one; a few more 
 
 struct PoseRequest {
   DronePose pose;
-  std::int64_t received_ns = 0;
+  Instant received;
 };
 
 // The vision side.

@@ -126,7 +126,7 @@ class NativeReceiver : public FrameReceiver {
     auto message = listener_.socket().receive(timeout);
     if (!message) return std::nullopt;
     ReceivedFrame received;
-    received.received_ns = now_ns();
+    received.received = Instant::now();
     try {
       if (message->size() != 3) {
         throw Error(ErrorCode::malformed_message,
@@ -189,7 +189,7 @@ class ImagezmqReceiver : public FrameReceiver {
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
     auto message = socket_.receive(timeout);
     if (!message) return std::nullopt;
-    const std::int64_t received = now_ns();
+    const Instant received = Instant::now();
     try {
       return take(*message, received);
     } catch (const Error& e) {
@@ -202,7 +202,7 @@ class ImagezmqReceiver : public FrameReceiver {
   std::vector<std::string> take_link_resets() override { return socket_.take_resets(); }
 
  private:
-  std::optional<ReceivedFrame> take(const Multipart& m, std::int64_t received) {
+  std::optional<ReceivedFrame> take(const Multipart& m, const Instant& received) {
     if (m.size() != 2) {
       throw Error(ErrorCode::malformed_message,
                   "imagezmq message has " + std::to_string(m.size()) + " parts, expected 2");
@@ -215,7 +215,7 @@ class ImagezmqReceiver : public FrameReceiver {
       pending_color_ = m[1];
       pending_name_ = header.msg;
       pending_frame_ = header.frame;
-      color_received_ns_ = received;
+      color_received_ns_ = received.wall_ns;
       socket_.reply("OK");
       return std::nullopt;
     }
@@ -239,7 +239,7 @@ class ImagezmqReceiver : public FrameReceiver {
     r.frame.depth = decode_depth(as_bytes(m[1]), DepthCodec::png, camera);
     check_size(r.frame);
     r.frame.times = {color_received_ns_, color_received_ns_};
-    r.received_ns = received;
+    r.received = received;
     pending_color_.clear();
     socket_.reply("OK");
     r.decoded_ns = now_ns();

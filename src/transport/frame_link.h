@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/clock.h"
 #include "core/enum_names.h"
 #include "transport/frame_message.h"
 #include "transport/lazy_pirate.h"
@@ -71,7 +72,7 @@ std::unique_ptr<FrameSender> make_frame_sender(const FrameLinkConfig& config);
 struct ReceivedFrame {
   DecodedFrame frame;
   bool has_capture_time = false;  // imagezmq carries none: capture and send times are the receipt time
-  std::int64_t received_ns = 0;
+  Instant received;  // on both clocks: the wall one to compare with the camera's stamps, the steady one for ages
   std::int64_t decoded_ns = 0;
   FrameMessage payloads;  // the message bytes as received, when the link keeps them
 };

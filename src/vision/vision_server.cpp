@@ -35,8 +35,10 @@ std::string milliseconds(double seconds) {
 // One frame, planned with the drone pose at its capture time; sent when the bridge next asks.
 struct PlannedFrame {
   FrameTimeline timeline;
-  std::int64_t reference_ns = 0;  // capture (or receipt) time: the frame's age and its pose are taken here
-  DronePose pose;                 // interpolated at reference_ns
+  // Capture (or receipt) time, on the steady clock: the frame's age and its pose are taken here.
+  std::int64_t reference_steady_ns = 0;
+  std::int64_t reference_wall_ns = 0;  // the same, as stamped (for the reply log)
+  DronePose pose;                      // interpolated at the reference time
   std::optional<Position<WorldFrame>> target_world;
   std::string reason;  // why there is no target
   double yaw_deg = 0.0;
@@ -107,7 +109,7 @@ class SharedPoses {
   void add(const DronePose& pose, std::int64_t time_ns) {
     const std::lock_guard lock(mutex_);
     history_.add(pose, time_ns);
-    newest_ns_ = time_ns;  // the newest to arrive, even after a clock step back
+    newest_ns_ = time_ns;  // the newest to arrive
     arrived_.notify_all();
   }
   // The pose at `time_ns`; to interpolate, waiting up to the tolerance for a pose after it.
@@ -130,7 +132,7 @@ Reply reply_about(const PlannedFrame& p, ReplyKind kind) {
   Reply r;
   r.kind = kind;
   r.frame_sequence = p.timeline.sequence;
-  r.frame_reference_ns = p.reference_ns;
+  r.frame_reference_ns = p.reference_wall_ns;
   r.pose = p.pose;
   r.yaw_deg = p.yaw_deg;
   r.label = p.label;
@@ -155,7 +157,7 @@ struct VisionServer::State {
   mutable std::mutex counters_mutex;
   VisionCounters counters;
   std::optional<PlannedFrame> last;  // the last one sent as a target, for repeats while its frame is young
-  std::int64_t last_summary_ns = 0;
+  std::int64_t last_summary_steady_ns = 0;
   static constexpr std::chrono::seconds kRepeatLineEvery{5};
   struct {
     std::string kind;
@@ -196,30 +198,35 @@ struct VisionServer::State {
     change(counters);
   }
 
-  std::int64_t reference_ns(const ReceivedFrame& f) const {
-    return config.age_from_receipt ? f.received_ns : f.frame.times.capture_ns;
+  std::int64_t reference_wall_ns(const ReceivedFrame& f) const {
+    return config.age_from_receipt ? f.received.wall_ns : f.frame.times.capture_ns;
   }
+  // Put on the steady clock at receipt: a step of the wall clock afterwards ages no frame and drops no pose.
+  std::int64_t reference_steady_ns(const ReceivedFrame& f) const { return f.received.steady_of(reference_wall_ns(f)); }
 
   // Refused and counted; said for the first such frame only, since a forger sends them at its own rate.
   bool from_the_future(const ReceivedFrame& f) {
-    if (!stamped_ahead(reference_ns(f))) return false;
+    if (!stamped_ahead(reference_steady_ns(f))) return false;
     std::uint64_t n = 0;
     count([&](VisionCounters& c) { n = ++c.frames_from_future; });
     if (n == 1) {
-      log.say("vision: refused frame ", f.frame.sequence, ": stamped ", milliseconds(-age_s(reference_ns(f))),
+      log.say("vision: refused frame ", f.frame.sequence, ": stamped ", milliseconds(-age_s(reference_steady_ns(f))),
               " ms ahead of this clock (more than ", milliseconds(config.max_capture_lead_s),
               " ms); such frames are counted in the summary\n");
     }
     return true;
   }
 
-  double age_s(std::int64_t reference_ns) const { return static_cast<double>(now_ns() - reference_ns) * 1e-9; }
-  // Ahead of this clock by more than a camera's clock may lead: forged, or from before this machine's clock
-  // stepped back.
-  bool stamped_ahead(std::int64_t reference_ns) const { return -age_s(reference_ns) > config.max_capture_lead_s; }
-  // Stamped ahead counts as stale too: a plan or a repeat from before a clock step back.
-  bool too_old(std::int64_t reference_ns) const {
-    return age_s(reference_ns) > config.max_frame_age_s || stamped_ahead(reference_ns);
+  double age_s(std::int64_t reference_steady) const {
+    return static_cast<double>(steady_ns() - reference_steady) * 1e-9;
+  }
+  // Stamped ahead of this machine's clock, at receipt, by more than a camera's clock may lead: forged, or a camera
+  // clock gone wrong. Such a frame is refused; one never counts as young.
+  bool stamped_ahead(std::int64_t reference_steady) const {
+    return -age_s(reference_steady) > config.max_capture_lead_s;
+  }
+  bool too_old(std::int64_t reference_steady) const {
+    return age_s(reference_steady) > config.max_frame_age_s || stamped_ahead(reference_steady);
   }
 
   // Lost links are reopened, connections over the bounds dropped, and clients not on an allow-list refused by the
@@ -247,7 +254,7 @@ struct VisionServer::State {
 
   // Thread 1: frames off the wire, decoded, into the frame slot.
   void receive_frames(const std::atomic<bool>& stop) {
-    last_summary_ns = now_ns();
+    last_summary_steady_ns = steady_ns();
     while (!stop) guarded("receiver", [&] { receive_frame(); });
   }
 
@@ -279,7 +286,7 @@ struct VisionServer::State {
   void plan_newest_frame() {
     std::optional<ReceivedFrame> frame = frames.take(config.poll);
     if (!frame) return;
-    const std::int64_t reference = reference_ns(*frame);
+    const std::int64_t reference = reference_steady_ns(*frame);
     if (too_old(reference)) {
       count([](VisionCounters& c) { ++c.frames_stale; });
       return;
@@ -293,8 +300,10 @@ struct VisionServer::State {
 
   PlannedFrame plan(const ReceivedFrame& f, std::int64_t reference) {
     PlannedFrame p;
-    p.reference_ns = reference;
-    p.timeline = {f.frame.sequence, f.frame.times.capture_ns, f.frame.times.send_ns, f.received_ns, f.decoded_ns};
+    p.reference_steady_ns = reference;
+    p.reference_wall_ns = reference_wall_ns(f);
+    // The latency log compares stamps from both machines: wall clock.
+    p.timeline = {f.frame.sequence, f.frame.times.capture_ns, f.frame.times.send_ns, f.received.wall_ns, f.decoded_ns};
     const auto pose = poses.at(reference);  // to interpolate, may wait for the bridge's next pose
     p.timeline.picked_ns = now_ns();
     if (!pose) {
@@ -328,8 +337,8 @@ struct VisionServer::State {
       r.reason = p.reason;
       return r;
     }
-    if (too_old(p.reference_ns)) {
-      r.reason = "stale frame: " + milliseconds(age_s(p.reference_ns)) + " ms old";
+    if (too_old(p.reference_steady_ns)) {
+      r.reason = "stale frame: " + milliseconds(age_s(p.reference_steady_ns)) + " ms old";
       return r;
     }
     if (auto why = config.workspace.refuses(*p.target_world)) {
@@ -338,8 +347,8 @@ struct VisionServer::State {
     }
     r.kind = ReplyKind::target;
     r.raw = *p.target_world;
-    smoother.add({*r.raw, p.reference_ns});
-    r.sent = smoother.current(now_ns());
+    smoother.add({*r.raw, p.reference_steady_ns});
+    r.sent = smoother.current(steady_ns());
     last = p;
     return r;
   }
@@ -348,12 +357,12 @@ struct VisionServer::State {
   Reply repeat_or_nothing(const DronePose& request_pose) {
     Reply nothing;
     nothing.pose = request_pose;
-    if (!last || too_old(last->reference_ns)) {
+    if (!last || too_old(last->reference_steady_ns)) {
       nothing.reason = "no frame younger than " + milliseconds(config.max_frame_age_s) + " ms";
       return nothing;
     }
     Reply r = reply_about(*last, ReplyKind::repeat);
-    r.sent = smoother.current(now_ns());
+    r.sent = smoother.current(steady_ns());
     if (!r.sent) {
       nothing.reason = "no recent estimate";
       return nothing;
@@ -384,7 +393,7 @@ struct VisionServer::State {
       say_nothing(nothing);
       return;
     }
-    poses.add(request.pose, request.received_ns);
+    poses.add(request.pose, request.received.steady_ns);
     std::optional<PlannedFrame> plan = plans.take();
     const Reply r = plan ? place(*plan, request.pose) : repeat_or_nothing(request.pose);
     send(r);
@@ -427,9 +436,9 @@ struct VisionServer::State {
 
   void maybe_summarise() {
     if (config.summary_every_s <= 0.0 || latency.size() == 0) return;
-    const std::int64_t now = now_ns();
-    if (static_cast<double>(now - last_summary_ns) < config.summary_every_s * 1e9) return;
-    last_summary_ns = now;
+    const std::int64_t now = steady_ns();
+    if (static_cast<double>(now - last_summary_steady_ns) < config.summary_every_s * 1e9) return;
+    last_summary_steady_ns = now;
     log.say(summary_text());
   }
 

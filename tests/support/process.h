@@ -78,9 +78,13 @@ inline bool eventually(const std::function<bool()>& condition, double seconds) {
 
 class Process {
  public:
-  Process(const std::string& exe, const std::vector<std::string>& args, const std::filesystem::path& log) : log_(log) {
+  // env: "NAME=value" entries added to the child's environment.
+  Process(const std::string& exe, const std::vector<std::string>& args, const std::filesystem::path& log,
+          const std::vector<std::string>& env = {})
+      : log_(log) {
     pid_ = ::fork();
     if (pid_ == 0) {
+      for (const auto& entry : env) ::putenv(const_cast<char*>(entry.c_str()));
       const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       ::dup2(fd, 1);
       ::dup2(fd, 2);

@@ -75,8 +75,9 @@ struct System {
     return curve_client_from_files(key("camera.key_secret"), key("vision.key"));
   }
 
-  std::unique_ptr<Process> start(const std::string& log, std::vector<std::string> args) const {
-    return std::make_unique<Process>(SWOOP_EXE, std::move(args), dir / log);
+  std::unique_ptr<Process> start(const std::string& log, std::vector<std::string> args,
+                                 const std::vector<std::string>& env = {}) const {
+    return std::make_unique<Process>(SWOOP_EXE, std::move(args), dir / log, env);
   }
   std::unique_ptr<Process> bridge(const std::string& csv, std::vector<std::string> extra = {}) const {
     const std::vector<std::string> args{"bridge", "--bind", test::loopback(bridge_port), "--rate", "20", "--timeout-ms",
@@ -84,11 +85,11 @@ struct System {
     return start(csv + ".log", args + client_keys("bridge") + extra);
   }
   std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {},
-                                  const std::string& who = "vision") const {
+                                  const std::string& who = "vision", const std::vector<std::string>& env = {}) const {
     const std::vector<std::string> args{
         "vision",      "--endpoint",         test::loopback(frame_port), "--bridge", test::loopback(bridge_port),
         "--reply-csv", (dir / csv).string(), "--summary-every",          "0"};
-    return start(csv + ".log", args + server_keys(who) + extra);
+    return start(csv + ".log", args + server_keys(who) + extra, env);
   }
   std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
                                   const std::string& fps = "15", const std::string& who = "camera") const {
@@ -345,6 +346,43 @@ TEST(ThreeProcesses, SegmenterFailingOnEveryFrameGivesNothingAndTheServerServesO
   vision->signal(SIGTERM);
   EXPECT_EQ(vision->wait(10), 0) << vision->log();
   EXPECT_EQ(sys.count("replies.csv", "kind", "target"), 0u);
+}
+
+// The vision machine's wall clock steps 30 s back, then 30 s forward again (NTP, a user's `date -s`), while it
+// serves: libfaketime moves the vision process's wall clock alone, its steady clock untouched. The camera's clock is
+// not the server's here (--age-from-receipt). Intervals inside the server run on the steady clock, so neither step
+// interrupts anything: every reply after the first target is a target or a repeat, none "Nothing".
+TEST(ThreeProcesses, WallClockStepsOnTheVisionMachineInterruptNothing) {
+  const std::string faketime = "/usr/lib/x86_64-linux-gnu/faketime/libfaketimeMT.so.1";
+  ASSERT_TRUE(fs::exists(faketime)) << faketime << ": Debian's faketime package (scripts/setup.sh installs it)";
+  const System sys("system_clock_steps");
+  const fs::path offset = sys.dir / "wall_clock_offset";
+  std::ofstream(offset) << "+0\n";
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--age-from-receipt"}, "vision",
+                           {"LD_PRELOAD=" + faketime, "FAKETIME_TIMESTAMP_FILE=" + offset.string(),
+                            "FAKETIME_NO_CACHE=1", "FAKETIME_DONT_FAKE_MONOTONIC=1"});
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log() << camera->log();
+  for (const char* step : {"-30", "+0"}) {
+    std::ofstream(offset) << step << "\n";
+    ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log();
+  }
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  const auto replies = sys.rows("replies.csv");
+  const auto first =
+      std::find_if(replies.begin(), replies.end(), [](const CsvRow& r) { return r.at("kind") == "target"; });
+  std::vector<std::string> interruptions;
+  for (auto r = first; r != replies.end(); ++r) {
+    if (r->at("kind") == "nothing") interruptions.push_back(r->at("replied_ns") + ": " + r->at("reason"));
+  }
+  EXPECT_TRUE(interruptions.empty()) << interruptions.size() << " Nothing, the first at "
+                                     << (interruptions.empty() ? "" : interruptions.front());
+  const auto stepped = std::adjacent_find(replies.begin(), replies.end(), [](const CsvRow& a, const CsvRow& b) {
+    return cell_ns(a, "replied_ns") - cell_ns(b, "replied_ns") > 20'000'000'000;
+  });
+  EXPECT_NE(stepped, replies.end()) << "the wall clock did not step back";
 }
 
 // A forger beside the real camera sends frames stamped 10 s ahead at twice its rate: they never age, so they

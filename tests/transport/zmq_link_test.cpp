@@ -131,7 +131,8 @@ TEST(BridgeLink, PoseInTargetOutAndTheExactNothingBytes) {
   ASSERT_TRUE(request.has_value());
   EXPECT_NEAR(request->pose.position_m.x(), 1.0, 1e-6);
   EXPECT_NEAR(request->pose.attitude.yaw_rad, 1.5, 1e-6);
-  EXPECT_GT(request->received_ns, 0);
+  EXPECT_GT(request->received.wall_ns, 0);
+  EXPECT_GT(request->received.steady_ns, 0);
   link.vision.reply(encode_target(Position<WorldFrame>{{2.0, 0.1, 0.3}}, 12.5, "bottle", 0.9f));
   bridge.join();
   ASSERT_TRUE(reply.has_value());
@@ -340,7 +341,7 @@ TEST_P(FrameProtocols, FramePairArrivesWithLosslessDepth) {
   if (GetParam() == FrameProtocol::native) {
     EXPECT_EQ(received->frame.sequence, 7u);
   }
-  EXPECT_GE(received->decoded_ns, received->received_ns);
+  EXPECT_GE(received->decoded_ns, received->received.wall_ns);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllProtocols, FrameProtocols,
