@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh
+bash scripts/build.sh swoop
 swoop=./build/src/swoop
 out=swoop_demo_output
 seconds=${SWOOP_DEMO_SECONDS:-5}

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev
-  libopencv-dev libjpeg62-turbo-dev
+  libopencv-dev libjpeg62-turbo-dev libpng-dev libtiff-dev
   libopen3d-dev
   nlohmann-json3-dev libcli11-dev libzstd-dev libzmq3-dev
   libprotobuf-dev protobuf-compiler libonnx-dev

@@ -4,9 +4,10 @@ swoop_library(core core/error.cpp core/memory.cpp)
 swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp geometry/ray_table.cpp)
 target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
-swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/mesh_io.cpp io/real_data.cpp)
+swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
+              io/real_data.cpp)
 target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud swoop_grasp nlohmann_json::nlohmann_json
-                      opencv_core opencv_imgcodecs PRIVATE Open3D::Open3D opencv_imgproc)
+                      opencv_core PRIVATE swoop_codec TIFF::TIFF opencv_imgproc)
 target_compile_definitions(swoop_io PRIVATE SWOOP_DEFAULT_DATA_DIR="${SWOOP_DATA_DIR}")
 
 swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud.cpp cloud/voxel_downsample.cpp cloud/radius_outlier_removal.cpp
@@ -19,8 +20,10 @@ target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_jso
 # Lossy colour and lossless depth codecs for the camera -> vision stream.
 find_library(ZSTD_LIBRARY zstd REQUIRED)
 find_package(JPEG REQUIRED)
-swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/color_codec.cpp codec/jpeg_decoder.cpp)
-target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE opencv_imgcodecs JPEG::JPEG ${ZSTD_LIBRARY})
+find_package(PNG REQUIRED)
+find_package(TIFF REQUIRED)
+swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/color_codec.cpp codec/jpeg_codec.cpp codec/png_codec.cpp)
+target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE PNG::PNG JPEG::JPEG ${ZSTD_LIBRARY})
 
 # The links to the other processes: the bridge's Vision.Detection, byte-compatible with the original.
 find_package(Protobuf REQUIRED)
@@ -61,17 +64,33 @@ target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core PR
 # The paper's experiments, reproduced in simulation with ground truth.
 swoop_library(eval eval/localization_experiment.cpp eval/localization_report.cpp)
 target_link_libraries(swoop_eval PUBLIC swoop_sim swoop_grasp swoop_segmentation nlohmann_json::nlohmann_json
-                      PRIVATE opencv_imgproc opencv_imgcodecs)
+                      PRIVATE swoop_io opencv_imgproc)
 
 # Open3D implementations of the same steps: the yardstick for equivalence tests and benchmarks.
 swoop_library(reference reference/open3d_reference.cpp)
 target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE OpenMP::OpenMP_CXX opencv_imgproc)
 
-add_executable(swoop app/main.cpp app/plan_command.cpp app/demo_command.cpp app/bench_command.cpp
-               app/bench_codecs.cpp app/bench_segmenters.cpp app/bench_transport.cpp app/overlay.cpp app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp app/camera_command.cpp app/keys_command.cpp
-               app/vision_command.cpp app/bridge_command.cpp app/record_command.cpp app/eval_command.cpp)
+add_executable(swoop app/main.cpp app/reporting.cpp app/plan_command.cpp app/demo_command.cpp app/bench_forwarder.cpp
+               app/overlay.cpp app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp
+               app/camera_command.cpp app/keys_command.cpp app/vision_command.cpp app/bridge_command.cpp
+               app/record_command.cpp app/eval_command.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim swoop_reference
+target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
                       swoop_camera swoop_vision swoop_bridge swoop_eval CLI11::CLI11
-                      opencv_imgproc opencv_imgcodecs)
+                      opencv_imgproc)
+
+# The camera side alone, for the drone's companion computer: no segmentation, no DNN runtime.
+add_executable(swoop-camera app/camera_main.cpp app/reporting.cpp app/camera_command.cpp app/security_options.cpp
+               app/stop_signal.cpp)
+swoop_warnings(swoop-camera)
+target_include_directories(swoop-camera PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop-camera PRIVATE swoop_camera CLI11::CLI11)
+
+# The benchmarks time swoop against Open3D: apart, so that no other command loads Open3D.
+add_executable(swoop-bench app/bench_main.cpp app/reporting.cpp app/bench_command.cpp app/bench_codecs.cpp
+               app/bench_segmenters.cpp app/bench_transport.cpp app/segmenter_options.cpp)
+swoop_warnings(swoop-bench)
+target_include_directories(swoop-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop-bench PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
+                      swoop_reference swoop_camera swoop_vision CLI11::CLI11 opencv_imgproc)

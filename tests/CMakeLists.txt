@@ -23,8 +23,8 @@ swoop_test(cloud_tests SOURCES cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsamp
 swoop_test(grasp_tests SOURCES grasp/centre_estimate_test.cpp grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp
            LIBS swoop_grasp swoop_io swoop_sim swoop_reference)
 swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
-           LIBS swoop_io swoop_sim)
-swoop_test(codec_tests SOURCES codec/depth_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs)
+           LIBS swoop_io swoop_sim opencv_imgcodecs Open3D::Open3D)
+swoop_test(codec_tests SOURCES codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
 swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transport/frame_message_test.cpp
            transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp
            LIBS swoop_transport swoop_wire_proto swoop_sim zmq)
@@ -38,15 +38,17 @@ target_compile_definitions(segmentation_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=o
 swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp sim/shapes_test.cpp sim/scene_render_test.cpp
            LIBS swoop_sim swoop_cloud swoop_segmentation opencv_imgproc)
 swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim swoop_segmentation nlohmann_json::nlohmann_json)
-target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
-add_dependencies(app_tests swoop)
+target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
+                           SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>" SWOOP_BENCH_EXE="$<TARGET_FILE:swoop-bench>")
+add_dependencies(app_tests swoop swoop-camera swoop-bench)
 
 # The three processes (camera, vision, bridge) started for real and talking over loopback.
 swoop_test(system_tests SOURCES system/three_process_test.cpp
            LIBS swoop_camera swoop_vision swoop_transport swoop_wire_proto onnx_proto protobuf::libprotobuf)
 target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
-target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>")
-add_dependencies(system_tests swoop)
+target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
+                           SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>")
+add_dependencies(system_tests swoop swoop-camera)
 swoop_test(vision_tests SOURCES vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
            vision/support_up_test.cpp vision/workspace_test.cpp
            LIBS swoop_vision swoop_sim)

@@ -1,26 +1,7 @@
 // swoop: marker-less object localisation and grasp planning for a swooping drone.
 
-#include <iostream>
-
 #include "app/commands.h"
-#include "core/error.h"
 #include "core/memory.h"
-
-namespace swoop::app {
-
-int run_reporting_errors(const char* name, const std::function<void()>& body) {
-  try {
-    body();
-    return 0;
-  } catch (const Error& e) {
-    std::cerr << "swoop " << name << ": error (" << to_string(e.code()) << "): " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "swoop " << name << ": error: " << e.what() << "\n";
-  }
-  return 2;
-}
-
-}  // namespace swoop::app
 
 int main(int argc, char** argv) {
   swoop::keep_freed_memory_for_reuse();

@@ -8,7 +8,6 @@
 #include <string>
 
 #include "transport/link_security.h"
-#include "vision/vision_config.h"
 
 namespace swoop::app {
 

@@ -39,11 +39,13 @@ void check_frame_sizes(const CameraIntrinsics& k, const cv::Mat& depth, const cv
 }
 
 MaskedCloudBuilder::MaskedCloudBuilder(const CameraIntrinsics& intrinsics, DepthRange range)
-    : rays_(intrinsics), range_(range) {}
+    : intrinsics_(intrinsics), range_(range) {
+  validate(intrinsics_);
+}
 
 template <class DepthT>
-void MaskedCloudBuilder::collect(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color, const cv::Rect& box,
-                                 PointCloud& out) const {
+void MaskedCloudBuilder::collect(const RayTable& rays, const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color,
+                                 const cv::Rect& box, PointCloud& out) const {
   const double scale = std::is_floating_point_v<DepthT> ? 1.0 : intrinsics().depth_scale_m_per_unit;
   const int width = intrinsics().width_px;
   for (int v = box.y; v < box.y + box.height; ++v) {
@@ -56,7 +58,7 @@ void MaskedCloudBuilder::collect(const cv::Mat& depth, const cv::Mat& mask, cons
       // Written so that NaN fails the test.
       if (!(z >= range_.min_m && z <= range_.max_m)) continue;
       const int index = v * width + u;
-      out.points_m.push_back(rays_.point_m(index, z));
+      out.points_m.push_back(rays.point_m(index, z));
       out.pixel_index.push_back(index);
       if (color_row) {
         const cv::Vec3b& bgr = color_row[u];
@@ -72,10 +74,11 @@ PointCloud MaskedCloudBuilder::build(const cv::Mat& depth, const cv::Mat& mask, 
   if (box.area() == 0) throw Error(ErrorCode::empty_mask, "mask has no object pixels");
   PointCloud cloud;
   cloud.reserve(static_cast<std::size_t>(box.area()));
+  const std::shared_ptr<const RayTable> rays = shared_ray_table(intrinsics_);
   if (depth.type() == CV_16UC1) {
-    collect<std::uint16_t>(depth, mask, color_bgr, box, cloud);
+    collect<std::uint16_t>(*rays, depth, mask, color_bgr, box, cloud);
   } else {
-    collect<float>(depth, mask, color_bgr, box, cloud);
+    collect<float>(*rays, depth, mask, color_bgr, box, cloud);
   }
   if (cloud.empty()) {
     throw Error(ErrorCode::no_valid_depth, "no pixel of the mask has a valid depth in [" +

@@ -15,7 +15,8 @@ struct DepthRange {
 };
 
 // Builds object clouds for one camera. The per-pixel rays (which undo the lens
-// distortion) are computed once here, not per frame.
+// distortion) are computed once per process, at the first frame, not per frame
+// (shared_ray_table): a planner that only ever plans on clouds never pays them.
 class MaskedCloudBuilder {
  public:
   explicit MaskedCloudBuilder(const CameraIntrinsics& intrinsics, DepthRange range = {});
@@ -26,15 +27,15 @@ class MaskedCloudBuilder {
   // invalid_argument (pixel types), empty_mask, no_valid_depth.
   PointCloud build(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr = cv::Mat()) const;
 
-  const CameraIntrinsics& intrinsics() const { return rays_.intrinsics(); }
+  const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   const DepthRange& range() const { return range_; }
 
  private:
   template <class DepthT>
-  void collect(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color, const cv::Rect& box,
-               PointCloud& out) const;
+  void collect(const RayTable& rays, const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color,
+               const cv::Rect& box, PointCloud& out) const;
 
-  RayTable rays_;
+  CameraIntrinsics intrinsics_;
   DepthRange range_;
 };
 

@@ -9,10 +9,10 @@
 #include <array>
 #include <climits>
 #include <cstring>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
 #include "codec/image_header.h"
+#include "codec/png_codec.h"
 #include "core/enum_names.h"
 #include "core/error.h"
 
@@ -56,7 +56,6 @@ void require_depth(const cv::Mat& depth) {
     throw Error(ErrorCode::invalid_argument, "depth codecs take a non-empty 16-bit single-channel image");
   }
 }
-
 
 // A fast 32-bit checksum of the pixels: four independent multiply-xor lanes over
 // 64-bit words (CRC-32 through zlib cost more than the whole RVL encoding).
@@ -353,16 +352,7 @@ cv::Mat decode_png_depth(std::span<const std::uint8_t> payload, const DecodeLimi
   if (header.bits_per_channel != 16 || header.channels != 1) {
     throw Error(ErrorCode::corrupt_payload, "PNG depth must be 16-bit greyscale");
   }
-  cv::Mat depth;
-  try {
-    depth =
-        cv::imdecode(cv::Mat(1, static_cast<int>(payload.size()), CV_8UC1, const_cast<std::uint8_t*>(payload.data())),
-                     cv::IMREAD_ANYDEPTH);
-  } catch (const cv::Exception&) {
-    depth.release();
-  }
-  if (depth.empty()) throw Error(ErrorCode::corrupt_payload, "PNG payload does not decode (truncated or corrupt)");
-  return depth;
+  return decode_png(payload, PngPixels::grey_any_depth);
 }
 
 }  // namespace
@@ -370,11 +360,8 @@ cv::Mat decode_png_depth(std::span<const std::uint8_t> payload, const DecodeLimi
 std::vector<std::uint8_t> encode_depth(const cv::Mat& depth, DepthCodec codec, const DepthCodecOptions& options) {
   require_depth(depth);
   switch (codec) {
-    case DepthCodec::png: {
-      std::vector<std::uint8_t> out;
-      cv::imencode(".png", depth, out, {cv::IMWRITE_PNG_COMPRESSION, options.png_level});
-      return out;
-    }
+    case DepthCodec::png:
+      return encode_png(depth, options.png_level);
     case DepthCodec::rvl:
       return encode_rvl(depth);
     case DepthCodec::rvl_zstd:

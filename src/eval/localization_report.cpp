@@ -4,12 +4,12 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/statistics.h"
+#include "io/image_io.h"
 
 namespace swoop {
 
@@ -316,10 +316,6 @@ void grid_panel(cv::Mat& image, cv::Point origin, const LocalizationRun& run, bo
   }
 }
 
-void write_png(const std::string& path, const cv::Mat& image) {
-  if (!cv::imwrite(path, image)) throw Error(ErrorCode::unreadable_file, path + ": cannot write");
-}
-
 }  // namespace
 
 void draw_localization_figures(const LocalizationRun& run, const std::string& dir) {
@@ -333,7 +329,7 @@ void draw_localization_figures(const LocalizationRun& run, const std::string& di
        {40, 25}, 0.55);
   text(histograms, "visible centroid (paper's)", {700, 25}, 0.5, kPaperColour);
   text(histograms, "round section (ours)", {960, 25}, 0.5, kOursColour);
-  write_png(dir + "/error_distribution.png", histograms);
+  write_image(dir + "/error_distribution.png", histograms);
 
   const LocalizationGrid& g = run.config.grid;
   const int width = static_cast<int>(g.laterals_m.size()) * 56, height = static_cast<int>(g.distances_m.size()) * 56;
@@ -342,7 +338,7 @@ void draw_localization_figures(const LocalizationRun& run, const std::string& di
   grid_panel(grid, {width + 140, 70}, run, true);
   text(grid, "mean 3-D error (cm) per drone position: rows distance ahead (m), columns lateral offset (m)", {20, 20},
        0.5);
-  write_png(dir + "/error_grid.png", grid);
+  write_image(dir + "/error_grid.png", grid);
 }
 
 }  // namespace swoop

@@ -2,6 +2,7 @@
 // The normalised ray (x/z, y/z) of every pixel of a camera, lens distortion
 // undone once, so per-frame code deprojects with two multiplications.
 
+#include <memory>
 #include <vector>
 
 #include "geometry/camera_intrinsics.h"
@@ -23,5 +24,9 @@ class RayTable {
   CameraIntrinsics intrinsics_;
   std::vector<Eigen::Vector2d> rays_;  // row-major
 };
+
+// The table of a camera, computed once per process (about 80 ms for a distorted 640x480 camera) and shared by
+// every user of that camera; the tables of the last few cameras are kept. Thread-safe. Throws as RayTable.
+std::shared_ptr<const RayTable> shared_ray_table(const CameraIntrinsics& intrinsics);
 
 }  // namespace swoop

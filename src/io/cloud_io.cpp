@@ -1,57 +1,62 @@
 #include "io/cloud_io.h"
 
-#include <open3d/geometry/PointCloud.h>
-#include <open3d/io/PointCloudIO.h>
-#include <open3d/utility/Logging.h>
-
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/error.h"
+#include "io/file_names.h"
+#include "io/pcd_file.h"
+#include "io/ply_file.h"
 
 namespace swoop {
 
 namespace {
 
-// Open3D reports failures on stdout, where `swoop plan` writes its JSON.
-void quiet_open3d() { open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Error); }
+// "x y z" per line, as Open3D's .xyz.
+PointCloud read_xyz(const std::string& path) {
+  std::ifstream in(path);
+  PointCloud cloud;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    Eigen::Vector3d p;
+    if (fields >> p.x() >> p.y() >> p.z()) cloud.points_m.push_back(p);
+  }
+  return cloud;
+}
+
+PointCloud read_by_extension(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".pcd") return read_pcd(path);
+  if (ext == ".ply") return read_ply(path).vertices;
+  if (ext == ".xyz") return read_xyz(path);
+  throw Error(ErrorCode::unreadable_file, path + ": not a point cloud file swoop reads (PCD, PLY, XYZ)");
+}
 
 }  // namespace
 
 PointCloud read_point_cloud(const std::string& path, bool flip_axes) {
   if (!std::filesystem::exists(path)) throw Error(ErrorCode::file_not_found, path + ": no such file");
-  quiet_open3d();
-  open3d::geometry::PointCloud o3d;
-  bool ok = false;
-  try {
-    ok = open3d::io::ReadPointCloud(path, o3d, {"auto", true, true, false});
-  } catch (const std::exception&) {
-    ok = false;
-  }
-  if (!ok) throw Error(ErrorCode::unreadable_file, path + ": not a readable point cloud (PCD, PLY, XYZ, PTS)");
-  if (o3d.points_.empty()) throw Error(ErrorCode::unreadable_file, path + ": holds no finite points");
+  const PointCloud all = read_by_extension(path);
   PointCloud cloud;
+  cloud.reserve(all.size());
   const double sign = flip_axes ? -1.0 : 1.0;
-  cloud.points_m.reserve(o3d.points_.size());
-  for (const auto& p : o3d.points_) cloud.points_m.push_back(sign * p);
-  cloud.colors_rgb.reserve(o3d.colors_.size());
-  for (const auto& c : o3d.colors_) cloud.colors_rgb.push_back(c.cast<float>());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!all.points_m[i].allFinite()) continue;
+    cloud.points_m.push_back(sign * all.points_m[i]);
+    if (all.has_colors()) cloud.colors_rgb.push_back(all.colors_rgb[i]);
+  }
+  if (cloud.empty()) throw Error(ErrorCode::unreadable_file, path + ": holds no finite points");
   return cloud;
 }
 
 void write_point_cloud(const std::string& path, const PointCloud& cloud) {
-  quiet_open3d();
-  open3d::geometry::PointCloud o3d;
-  o3d.points_ = cloud.points_m;
-  o3d.colors_.reserve(cloud.colors_rgb.size());
-  for (const auto& c : cloud.colors_rgb) o3d.colors_.push_back(c.cast<double>());
-  bool ok = false;
-  try {
-    ok = open3d::io::WritePointCloud(path, o3d);
-  } catch (const std::exception&) {
-    ok = false;
-  }
-  if (!ok)
-    throw Error(ErrorCode::unreadable_file, path + ": cannot write point cloud (check the folder and extension)");
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".ply") return write_ply(path, cloud);
+  if (ext == ".pcd") return write_pcd(path, cloud);
+  throw Error(ErrorCode::unreadable_file, path + ": cannot write point cloud (the extension must be .ply or .pcd)");
 }
 
 }  // namespace swoop

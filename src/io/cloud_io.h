@@ -1,5 +1,5 @@
 #pragma once
-// Point cloud files (PCD, PLY, anything Open3D 0.16 reads), each failure a
+// Point cloud files (PCD, PLY, XYZ: pcd_file.h, ply_file.h), each failure a
 // swoop::Error naming the file.
 
 #include <string>

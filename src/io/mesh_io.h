@@ -1,5 +1,5 @@
 #pragma once
-// Triangle meshes from PLY or OBJ files (through Open3D), for the simulator.
+// Triangle meshes from PLY or OBJ files, for the simulator.
 
 #include <Eigen/Core>
 #include <string>
@@ -12,7 +12,7 @@ struct MeshData {
   std::vector<Eigen::Vector3i> triangles;
 };
 
-// Throws swoop::Error: file_not_found, unsupported_format (not a mesh Open3D reads, or no triangles).
+// Throws swoop::Error: file_not_found, unsupported_format (not a PLY or OBJ mesh, or no triangles).
 MeshData read_triangle_mesh(const std::string& path);
 
 }  // namespace swoop

@@ -35,6 +35,15 @@ ZmtpMechanism mechanism_of(const LinkSecurity& security);
 // "plain text", "CURVE server (3 allowed clients)", "CURVE client of server key rq:A...".
 std::string describe(const LinkSecurity& security);
 
+// Where a CURVE server's keys are, as a configuration names them (the vision server's "security" section, README
+// "Keys"). Without curve_key every link is plain text.
+struct LinkKeys {
+  std::string curve_key;      // this server's secret certificate (swoop keys: NAME.key_secret)
+  std::string curve_clients;  // a folder of the public certificates (NAME.key) of the camera and the bridge
+  bool plain_frames = false;  // the frame link stays plain text: the original publisher cannot do CURVE
+  bool plain_bridge = false;  // the bridge link stays plain text: the original bridge cannot do CURVE
+};
+
 // What a process says at start about a link in plain text on TCP ("WARNING: the frame link tcp://... is PLAIN
 // TEXT ...: <risk>. ..."); empty for CURVE and for links that stay on this machine (ipc, inproc).
 std::string plain_text_warning(const std::string& link, const std::string& endpoint, const LinkSecurity& security,

@@ -6,20 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "transport/link_security.h"
 #include "vision/perception.h"
 #include "vision/pose_history.h"
 #include "vision/target_smoother.h"
 #include "vision/workspace.h"
 
 namespace swoop {
-
-// CurveZMQ for the vision server's links (README, "Keys"). Without curve_key every link is plain text.
-struct LinkKeys {
-  std::string curve_key;      // this server's secret certificate (swoop keys: NAME.key_secret)
-  std::string curve_clients;  // a folder of the public certificates (NAME.key) of the camera and the bridge
-  bool plain_frames = false;  // the frame link stays plain text: the original publisher cannot do CURVE
-  bool plain_bridge = false;  // the bridge link stays plain text: the original bridge cannot do CURVE
-};
 
 struct VisionSettings {
   SegmenterKind segmenter = SegmenterKind::geometric;

@@ -32,14 +32,16 @@ std::string slurp(const fs::path& path) {
   return s.str();
 }
 
-CliRun swoop(const std::string& args) {
+CliRun run_exe(const std::string& exe, const std::string& args) {
   static int counter = 0;
   const fs::path dir = test::temp_dir("cli_run" + std::to_string(counter++));
-  const std::string command = std::string(SWOOP_EXE) + " " + args + " > " + (dir / "out").string() + " 2> " +
-                              (dir / "err").string() + " < /dev/null";
+  const std::string command =
+      exe + " " + args + " > " + (dir / "out").string() + " 2> " + (dir / "err").string() + " < /dev/null";
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
 }
+
+CliRun swoop(const std::string& args) { return run_exe(SWOOP_EXE, args); }
 
 std::size_t lines(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -330,6 +332,28 @@ TEST(SwoopEval, SeveralSeedsEndWithATableOfTheWorstErrors) {
   const CliRun both = swoop("eval localization --seed 1 --seeds 2 3");
   EXPECT_NE(both.exit_code, 0);
   EXPECT_NE(both.err.find("--seed excludes --seeds"), std::string::npos) << both.err;
+}
+
+// The shared libraries each executable loads: Open3D (the benchmarks' yardstick) only in swoop-bench, no OpenCV
+// imgcodecs (and its GDAL) anywhere, no DNN runtime in the drone's swoop-camera.
+TEST(SwoopExecutables, LoadOnlyWhatTheirCommandsUse) {
+  const auto libraries = [](const std::string& exe) { return run_exe("ldd", exe).out; };
+  const std::string swoop_libs = libraries(SWOOP_EXE), camera_libs = libraries(SWOOP_CAMERA_EXE);
+  const std::string bench_libs = libraries(SWOOP_BENCH_EXE);
+  EXPECT_NE(bench_libs.find("libOpen3D"), std::string::npos) << bench_libs;
+  for (const std::string* libs : {&swoop_libs, &camera_libs, &bench_libs}) {
+    EXPECT_EQ(libs->find("libopencv_imgcodecs"), std::string::npos) << *libs;
+    EXPECT_EQ(libs->find("libgdal"), std::string::npos) << *libs;
+  }
+  EXPECT_EQ(swoop_libs.find("libOpen3D"), std::string::npos) << swoop_libs;
+  EXPECT_EQ(camera_libs.find("libOpen3D"), std::string::npos) << camera_libs;
+  EXPECT_EQ(camera_libs.find("libopencv_dnn"), std::string::npos) << camera_libs;
+  const CliRun camera = run_exe(SWOOP_CAMERA_EXE, "--help");
+  EXPECT_EQ(camera.exit_code, 0) << camera.err;
+  EXPECT_NE(camera.out.find("--curve-server"), std::string::npos) << camera.out;
+  const CliRun bench = swoop("bench --help");  // swoop-bench's own help, through swoop
+  EXPECT_EQ(bench.exit_code, 0) << bench.err;
+  EXPECT_NE(bench.out.find("--segmenters"), std::string::npos) << bench.out;
 }
 
 TEST(SwoopBench, PrintsRatiosAndWritesJson) {

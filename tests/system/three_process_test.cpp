@@ -93,9 +93,9 @@ struct System {
   }
   std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
                                   const std::string& fps = "15", const std::string& who = "camera") const {
-    const std::vector<std::string> args{"camera",       "--endpoint", test::loopback(frame_port), "--fps", fps,
-                                        "--timeout-ms", "300"};
-    return start(log, args + client_keys(who) + extra);
+    // The drone's own executable; `swoop camera` is the same command (CamerasWithoutAnAdmittedKeyGetNoFrameIn).
+    const std::vector<std::string> args{"--endpoint", test::loopback(frame_port), "--fps", fps, "--timeout-ms", "300"};
+    return std::make_unique<Process>(SWOOP_CAMERA_EXE, args + client_keys(who) + extra, dir / log);
   }
   std::vector<CsvRow> rows(const std::string& csv) const { return test::read_csv(dir / csv); }
   // Waits until a row of the reply CSV gives a reason that contains `text`.

@@ -1,4 +1,4 @@
-#include "codec/jpeg_decoder.h"
+#include "codec/jpeg_codec.h"
 
 // clang-format off
 #include <cstdio>  // jpeglib.h needs FILE and size_t first
@@ -7,6 +7,7 @@
 // clang-format on
 
 #include <csetjmp>
+#include <cstdlib>
 #include <string>
 
 #include "core/error.h"
@@ -83,7 +84,53 @@ bool read_rows(Decompressor& d, std::uint8_t* out, std::size_t stride) {
   throw Error(trap.ended_early ? ErrorCode::truncated_payload : ErrorCode::corrupt_payload, why);
 }
 
+struct Compressor {
+  jpeg_compress_struct info{};
+  ErrorTrap trap;
+  bool created = false;
+  unsigned char* buffer = nullptr;  // libjpeg's, grown as it writes
+  unsigned long size = 0;
+  ~Compressor() {
+    if (created) jpeg_destroy_compress(&info);
+    std::free(buffer);
+  }
+};
+
+bool compress(Compressor& c, const cv::Mat& bgr, int quality) {
+  c.info.err = jpeg_std_error(&c.trap.manager);
+  c.trap.manager.error_exit = on_error;
+  if (setjmp(c.trap.jump)) return false;
+  jpeg_create_compress(&c.info);
+  c.created = true;
+  jpeg_mem_dest(&c.info, &c.buffer, &c.size);
+  c.info.image_width = static_cast<JDIMENSION>(bgr.cols);
+  c.info.image_height = static_cast<JDIMENSION>(bgr.rows);
+  c.info.input_components = 3;
+  c.info.in_color_space = JCS_EXT_BGR;
+  jpeg_set_defaults(&c.info);
+  jpeg_set_quality(&c.info, quality, TRUE);  // baseline tables, as OpenCV
+  jpeg_start_compress(&c.info, TRUE);
+  while (c.info.next_scanline < c.info.image_height) {
+    auto* row = const_cast<JSAMPROW>(bgr.ptr(static_cast<int>(c.info.next_scanline)));
+    jpeg_write_scanlines(&c.info, &row, 1);
+  }
+  jpeg_finish_compress(&c.info);
+  return true;
+}
+
 }  // namespace
+
+std::vector<std::uint8_t> encode_jpeg_bgr(const cv::Mat& bgr, int quality) {
+  if (bgr.type() != CV_8UC3 || bgr.empty()) {
+    throw Error(ErrorCode::invalid_argument, "JPEG encoder takes a non-empty 8-bit 3-channel image");
+  }
+  if (quality < 1 || quality > 100) throw Error(ErrorCode::invalid_argument, "JPEG quality must be 1..100");
+  Compressor c;
+  if (!compress(c, bgr, quality)) {
+    throw Error(ErrorCode::invalid_argument, std::string("JPEG encoder: ") + c.trap.first_message);
+  }
+  return {c.buffer, c.buffer + c.size};
+}
 
 cv::Mat decode_jpeg_bgr(std::span<const std::uint8_t> payload) {
   Decompressor d;
