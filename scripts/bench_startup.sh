@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # What a user waits for before swoop does anything: whole processes, many runs, medians. `swoop --help`, `swoop
 # plan --cloud` on a 195-point cloud of the recordings (or a made-up 300-point one without them), and the
-# camera's start (`swoop camera --help`). With BASELINE (another build's swoop, e.g. one of the commit before),
+# camera's start (`swoop camera --help`, and swoop-camera's, which has no baseline). With BASELINE (another build's swoop, e.g. one of the commit before),
 # the same commands on it, in the same run, and the ratios.
 # Usage: bash scripts/bench_startup.sh [BASELINE_SWOOP] [RUNS]
 set -euo pipefail
@@ -43,6 +43,7 @@ for label in "swoop --help" "swoop plan --cloud (195 points)" "swoop camera --he
   fi
   printf '\n'
 done
-printf 'shared libraries loaded: %s' "$(ldd "$swoop" | wc -l)"
+printf '%-34s %10s\n' "swoop-camera --help (the drone's)" "$(median_ms ./build/src/swoop-camera --help)"
+printf 'shared libraries loaded: %s (swoop-camera %s)' "$(ldd "$swoop" | wc -l)" "$(ldd ./build/src/swoop-camera | wc -l)"
 [ -n "$baseline" ] && printf ' (baseline %s)' "$(ldd "$baseline" | wc -l)"
 printf '\n'

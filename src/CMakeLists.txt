@@ -93,4 +93,4 @@ add_executable(swoop-bench app/bench_main.cpp app/reporting.cpp app/bench_comman
 swoop_warnings(swoop-bench)
 target_include_directories(swoop-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-bench PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
-                      swoop_reference swoop_camera swoop_vision CLI11::CLI11 opencv_imgproc)
+                      swoop_reference swoop_camera swoop_vision CLI11::CLI11 opencv_imgproc opencv_imgcodecs)

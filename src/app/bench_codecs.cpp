@@ -1,10 +1,12 @@
 // `swoop bench --codecs`: size and speed of each depth codec (and of JPEG
-// colour) on the real frames, in one run; picks the default depth codec.
+// colour) on the real frames, in one run, against what the original system
+// ran (OpenCV's imencode, PNG level 2); picks the default depth codec.
 
 #include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "app/bench_support.h"
 #include "codec/color_codec.h"
@@ -69,17 +71,24 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
     DepthCodec codec;
     int zstd_level;  // rvl_zstd only
   };
-  const DepthVariant variants[] = {{"png level 2", DepthCodec::png, kZstdFastestLevel},
+  const DepthVariant variants[] = {{"png level 2 (libpng)", DepthCodec::png, kZstdFastestLevel},
                                    {"rvl", DepthCodec::rvl, kZstdFastestLevel},
                                    {"rvl_zstd", DepthCodec::rvl_zstd, kZstdFastestLevel},
                                    {"rvl_zstd level 1", DepthCodec::rvl_zstd, 1},
                                    {"rvl_zstd level -5", DepthCodec::rvl_zstd, -5}};
   std::vector<CodecRow> depth_rows;
   for (const DepthVariant& v : variants) depth_rows.emplace_back(v.label);
+  CodecRow original("png 2, OpenCV (original)");
   CodecRow jpeg("jpeg q95 (colour)");
   for (const RealFrameFiles& files : frames) {
     const RealFrame frame = load_real_frame(files);
-    std::vector<Trial> trials;
+    std::vector<Trial> trials{{&original, frame.depth.total() * 2,
+                               [&frame] {
+                                 std::vector<std::uint8_t> out;
+                                 cv::imencode(".png", frame.depth, out, {cv::IMWRITE_PNG_COMPRESSION, 2});
+                                 return out;
+                               },
+                               [](const auto& p) { return cv::imdecode(p, cv::IMREAD_ANYDEPTH).total(); }}};
     for (std::size_t c = 0; c < depth_rows.size(); ++c) {
       DepthCodecOptions options;
       options.zstd_level = variants[c].zstd_level;
@@ -94,17 +103,18 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
     }
     measure_in_turns(trials, repeat);
   }
-  std::vector<CodecRow> rows = depth_rows;
+  std::vector<CodecRow> rows{original};
+  rows.insert(rows.end(), depth_rows.begin(), depth_rows.end());
   rows.push_back(jpeg);
   std::cout << "swoop bench --codecs: " << frames.size() << " real frame(s) from " << data_dir << ", " << repeat
             << " runs each, medians\n"
-            << std::left << std::setw(20) << "codec" << std::right << std::setw(8) << "ratio" << std::setw(13)
-            << "encode ms" << std::setw(13) << "decode ms" << std::setw(24) << "encode vs png level 2\n";
-  const double png_encode = median(depth_rows[0].encode_ms);
+            << std::left << std::setw(26) << "codec" << std::right << std::setw(8) << "ratio" << std::setw(13)
+            << "encode ms" << std::setw(13) << "decode ms" << std::setw(24) << "encode vs the original\n";
+  const double png_encode = median(original.encode_ms);
   nlohmann::json table = nlohmann::json::array();
   for (const CodecRow& r : rows) {
     const double speedup = png_encode / std::max(median(r.encode_ms), 1e-9);
-    std::cout << std::left << std::setw(20) << r.name << std::right << std::fixed << std::setprecision(2)
+    std::cout << std::left << std::setw(26) << r.name << std::right << std::fixed << std::setprecision(2)
               << std::setw(8) << r.ratio() << std::setprecision(3) << std::setw(13) << median(r.encode_ms)
               << std::setw(13) << median(r.decode_ms) << std::setprecision(1) << std::setw(20) << speedup << "x\n";
     table.push_back({{"codec", r.name},
@@ -113,17 +123,17 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
                      {"decode_median_ms", median(r.decode_ms)},
                      {"encode_speedup_vs_png2", speedup}});
   }
-  // The default must compress at least as well as PNG level 2 and encode at least 10x faster.
+  // The default must compress at least as well as the original's PNG level 2 and encode at least 10x faster.
   const CodecRow& candidate = depth_rows[2];
-  const bool qualifies = candidate.ratio() >= depth_rows[0].ratio() && png_encode >= 10 * median(candidate.encode_ms);
+  const bool qualifies = candidate.ratio() >= original.ratio() && png_encode >= 10 * median(candidate.encode_ms);
   std::vector<double> frame_speedups;
   for (std::size_t f = 0; f < candidate.frame_encode_ms.size(); ++f) {
-    frame_speedups.push_back(depth_rows[0].frame_encode_ms[f] / std::max(candidate.frame_encode_ms[f], 1e-9));
+    frame_speedups.push_back(original.frame_encode_ms[f] / std::max(candidate.frame_encode_ms[f], 1e-9));
   }
   const auto [slowest, fastest] = std::minmax_element(frame_speedups.begin(), frame_speedups.end());
   std::cout << "default depth codec rvl_zstd " << (qualifies ? "meets" : "MISSES")
-            << " the rule (ratio >= png level 2, encode >= 10x faster); frame by frame it encodes "
-            << std::setprecision(1) << *slowest << "x to " << *fastest << "x faster than png level 2\n";
+            << " the rule (ratio >= the original's png level 2, encode >= 10x faster); frame by frame it encodes "
+            << std::setprecision(1) << *slowest << "x to " << *fastest << "x faster than the original\n";
   if (!json_path.empty()) {
     std::ofstream out(json_path);
     out << nlohmann::json{{"data_dir", data_dir},
