@@ -334,14 +334,14 @@ TEST(SwoopEval, SeveralSeedsEndWithATableOfTheWorstErrors) {
   EXPECT_NE(both.err.find("--seed excludes --seeds"), std::string::npos) << both.err;
 }
 
-// The shared libraries each executable loads: Open3D (the benchmarks' yardstick) only in swoop-bench, no OpenCV
-// imgcodecs (and its GDAL) anywhere, no DNN runtime in the drone's swoop-camera.
+// The shared libraries each executable loads: Open3D and OpenCV's imgcodecs (the benchmarks' yardsticks, GDAL
+// with it) only in swoop-bench, no DNN runtime in the drone's swoop-camera.
 TEST(SwoopExecutables, LoadOnlyWhatTheirCommandsUse) {
   const auto libraries = [](const std::string& exe) { return run_exe("ldd", exe).out; };
   const std::string swoop_libs = libraries(SWOOP_EXE), camera_libs = libraries(SWOOP_CAMERA_EXE);
   const std::string bench_libs = libraries(SWOOP_BENCH_EXE);
   EXPECT_NE(bench_libs.find("libOpen3D"), std::string::npos) << bench_libs;
-  for (const std::string* libs : {&swoop_libs, &camera_libs, &bench_libs}) {
+  for (const std::string* libs : {&swoop_libs, &camera_libs}) {
     EXPECT_EQ(libs->find("libopencv_imgcodecs"), std::string::npos) << *libs;
     EXPECT_EQ(libs->find("libgdal"), std::string::npos) << *libs;
   }
