@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 
 include(cmake/warnings.cmake)
+include(cmake/layers.cmake)
 
 # Real data lives beside the repository; tests and benchmarks read it from there.
 set(SWOOP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Directory of the real RGB-D recordings")
@@ -33,6 +34,7 @@ if(SWOOP_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
 endif()
 add_subdirectory(src)
+swoop_check_layers()
 if(SWOOP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

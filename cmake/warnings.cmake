@@ -13,4 +13,5 @@ function(swoop_library name)
   add_library(swoop::${name} ALIAS swoop_${name})
   target_include_directories(swoop_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   swoop_warnings(swoop_${name})
+  set_property(GLOBAL APPEND PROPERTY SWOOP_LIBRARIES ${name})  # checked by swoop_check_layers
 endfunction()

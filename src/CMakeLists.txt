@@ -6,7 +6,7 @@ target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
 swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
               io/real_data.cpp)
-target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud swoop_grasp nlohmann_json::nlohmann_json
+target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud nlohmann_json::nlohmann_json
                       opencv_core PRIVATE swoop_codec TIFF::TIFF opencv_imgproc)
 target_compile_definitions(swoop_io PRIVATE SWOOP_DEFAULT_DATA_DIR="${SWOOP_DATA_DIR}")
 
@@ -14,8 +14,8 @@ swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud
               cloud/principal_axes.cpp cloud/euclidean_clusters.cpp cloud/cloud_pipeline.cpp)
 target_link_libraries(swoop_cloud PUBLIC swoop_geometry opencv_core PRIVATE opencv_imgproc)
 
-swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
-target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
+swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/planner_config_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
+target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json PRIVATE swoop_io)
 
 # Lossy colour and lossless depth codecs for the camera -> vision stream.
 find_library(ZSTD_LIBRARY zstd REQUIRED)

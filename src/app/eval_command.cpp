@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "core/stopwatch.h"
 #include "eval/localization_report.h"
+#include "grasp/planner_config_json.h"
 #include "io/json_config.h"
 
 namespace swoop::app {

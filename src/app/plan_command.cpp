@@ -10,6 +10,7 @@
 #include "app/overlay.h"
 #include "app/segmenter_options.h"
 #include "core/error.h"
+#include "grasp/planner_config_json.h"
 #include "grasp/grasp_json.h"
 #include "io/cloud_io.h"
 #include "io/image_io.h"

@@ -7,6 +7,7 @@
 #include "app/segmenter_options.h"
 #include "app/stop_signal.h"
 #include "core/error.h"
+#include "grasp/planner_config_json.h"
 #include "io/json_config.h"
 #include "vision/vision_config.h"
 #include "vision/vision_server.h"

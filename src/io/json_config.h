@@ -1,7 +1,7 @@
 #pragma once
 // JSON files: camera intrinsics (Open3D's PinholeCameraIntrinsic layout or
-// named fields), the planner configuration, and drone poses. Every failure is
-// a swoop::Error naming the file and the problem.
+// named fields) and drone poses. Every failure is a swoop::Error naming the
+// file and the problem. (The planner's configuration: grasp/planner_config_json.h.)
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -9,7 +9,6 @@
 
 #include "geometry/camera_intrinsics.h"
 #include "geometry/mounting.h"
-#include "grasp/grasp_planner.h"
 
 namespace swoop {
 
@@ -23,13 +22,6 @@ nlohmann::json read_json_file(const std::string& path);
 CameraIntrinsics intrinsics_from_json(const nlohmann::json& j, const std::string& source);
 CameraIntrinsics load_intrinsics(const std::string& path);
 nlohmann::json to_json(const CameraIntrinsics& intrinsics);
-
-// Sections "cloud", "grasp", "mounting", "pose_convention", each optional and
-// each field optional (defaults are the original system's); unknown keys are
-// errors, so a misspelt parameter never silently keeps its default.
-PlannerConfig planner_config_from_json(const nlohmann::json& j, const std::string& source);
-PlannerConfig load_planner_config(const std::string& path);
-nlohmann::json to_json(const PlannerConfig& config);
 
 // {"x", "y", "z" (metres), "roll", "pitch", "yaw" (radians)}, as the bridge sends it.
 DronePose pose_from_json(const nlohmann::json& j, const std::string& source);

@@ -1,7 +1,7 @@
 #pragma once
 // The "vision" section of the configuration file: which segmenter, which
 // target, how old a frame may be, how the output is smoothed. The planner
-// sections of the same file are read by load_planner_config.
+// sections of the same file are read by load_planner_config (grasp/planner_config_json.h).
 
 #include <nlohmann/json.hpp>
 #include <string>
