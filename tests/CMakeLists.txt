@@ -14,7 +14,7 @@ function(swoop_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-swoop_test(core_tests SOURCES core/clock_test.cpp LIBS swoop_core)
+swoop_test(core_tests SOURCES core/clock_test.cpp core/latest_slot_test.cpp LIBS swoop_core)
 swoop_test(geometry_tests SOURCES geometry/camera_intrinsics_test.cpp geometry/frames_test.cpp
            LIBS swoop_geometry)
 swoop_test(cloud_tests SOURCES cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
@@ -49,7 +49,7 @@ target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>")
 add_dependencies(system_tests swoop swoop-camera)
-swoop_test(vision_tests SOURCES vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
+swoop_test(vision_tests SOURCES vision/reply_policy_test.cpp vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
            vision/support_up_test.cpp vision/workspace_test.cpp
            LIBS swoop_vision swoop_sim)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)

@@ -1,8 +1,6 @@
 #include "vision/vision_server.h"
 
-#include <cctype>
 #include <condition_variable>
-#include <fstream>
 #include <iomanip>
 #include <mutex>
 #include <optional>
@@ -14,89 +12,12 @@
 #include "core/latest_slot.h"
 #include "core/shared_log.h"
 #include "vision/pose_history.h"
-#include "vision/workspace.h"
+#include "vision/reply_log.h"
+#include "vision/reply_policy.h"
 
 namespace swoop {
 
 namespace {
-
-enum class ReplyKind { target, repeat, nothing, closing };
-const char* to_string(ReplyKind kind) {
-  static constexpr std::array<const char*, 4> names{"target", "repeat", "nothing", "closing"};
-  return names[static_cast<std::size_t>(kind)];
-}
-
-std::string milliseconds(double seconds) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(0) << seconds * 1000.0;
-  return text.str();
-}
-
-// One frame, planned with the drone pose at its capture time; sent when the bridge next asks.
-struct PlannedFrame {
-  FrameTimeline timeline;
-  // Capture (or receipt) time, on the steady clock: the frame's age and its pose are taken here.
-  std::int64_t reference_steady_ns = 0;
-  std::int64_t reference_wall_ns = 0;  // the same, as stamped (for the reply log)
-  DronePose pose;                      // interpolated at the reference time
-  std::optional<Position<WorldFrame>> target_world;
-  std::string reason;  // why there is no target
-  double yaw_deg = 0.0;
-  std::string label;
-  float confidence = 0.0f;
-};
-
-struct Reply {
-  ReplyKind kind = ReplyKind::nothing;
-  std::string reason;
-  std::uint64_t frame_sequence = 0;
-  std::int64_t frame_reference_ns = 0;
-  DronePose pose;  // the pose the target was placed with (the request's otherwise)
-  std::optional<Position<WorldFrame>> raw, sent;
-  double yaw_deg = 0.0;
-  std::string label;
-  float confidence = 0.0f;
-};
-
-std::string encode(const Reply& r) {
-  if (r.kind == ReplyKind::closing) return encode_closing();
-  if (!r.sent) return encode_nothing();
-  return encode_target(*r.sent, r.yaw_deg, r.label, r.confidence);
-}
-
-// One CSV row per reply: what was answered, from which frame and pose, and why.
-class ReplyLog {
- public:
-  explicit ReplyLog(const std::string& path) {
-    if (path.empty()) return;
-    out_.open(path);
-    if (!out_) throw Error(ErrorCode::unreadable_file, path + ": cannot write");
-    out_ << "replied_ns,kind,frame_sequence,frame_captured_ns,pose_x_m,pose_y_m,pose_z_m,pose_roll_rad,"
-            "pose_pitch_rad,pose_yaw_rad,raw_x_m,raw_y_m,raw_z_m,sent_x_m,sent_y_m,sent_z_m,yaw_deg,label,"
-            "confidence,reason\n";
-  }
-  void add(const Reply& r, std::int64_t replied_ns) {
-    if (!out_.is_open()) return;
-    const DronePose& p = r.pose;
-    out_ << replied_ns << "," << to_string(r.kind) << "," << r.frame_sequence << "," << r.frame_reference_ns
-         << std::setprecision(17);
-    for (int i = 0; i < 3; ++i) out_ << "," << p.position_m[i];
-    out_ << "," << p.attitude.roll_rad << "," << p.attitude.pitch_rad << "," << p.attitude.yaw_rad;
-    put(r.raw);
-    put(r.sent);
-    out_ << "," << r.yaw_deg << "," << r.label << "," << r.confidence << ",\"" << r.reason << "\"\n";
-    out_.flush();
-  }
-
- private:
-  void put(const std::optional<Position<WorldFrame>>& p) {
-    for (int i = 0; i < 3; ++i) {
-      out_ << ",";
-      if (p) out_ << p->metres[i];
-    }
-  }
-  std::ofstream out_;
-};
 
 // The bridge thread adds poses, the planner reads them.
 class SharedPoses {
@@ -127,19 +48,6 @@ class SharedPoses {
   std::int64_t newest_ns_ = 0;
 };
 
-// A reply about one planned frame: which frame, its pose and, when it has a target, what the target is.
-Reply reply_about(const PlannedFrame& p, ReplyKind kind) {
-  Reply r;
-  r.kind = kind;
-  r.frame_sequence = p.timeline.sequence;
-  r.frame_reference_ns = p.reference_wall_ns;
-  r.pose = p.pose;
-  r.yaw_deg = p.yaw_deg;
-  r.label = p.label;
-  r.confidence = p.confidence;
-  return r;
-}
-
 }  // namespace
 
 struct VisionServer::State {
@@ -148,7 +56,8 @@ struct VisionServer::State {
   std::unique_ptr<FrameReceiver> receiver;
   BridgeServer bridge;
   Perception perception;
-  TargetSmoother smoother;
+  Freshness freshness;
+  ReplyPolicy policy;
   SharedPoses poses;
   LatencyLog latency;
   ReplyLog replies;
@@ -156,7 +65,6 @@ struct VisionServer::State {
   LatestSlot<PlannedFrame> plans;
   mutable std::mutex counters_mutex;
   VisionCounters counters;
-  std::optional<PlannedFrame> last;  // the last one sent as a target, for repeats while its frame is young
   std::int64_t last_summary_steady_ns = 0;
   static constexpr std::chrono::seconds kRepeatLineEvery{5};
   struct {
@@ -171,7 +79,8 @@ struct VisionServer::State {
         receiver(make_frame_receiver(c.frames, c.imagezmq_intrinsics)),
         bridge(c.bridge_endpoint, c.bridge_security),
         perception(c.perception),
-        smoother(c.smoothing),
+        freshness{c.max_frame_age_s, c.max_capture_lead_s},
+        policy(freshness, c.workspace, c.smoothing),
         poses(c.max_pose_gap_s, c.pose_at_capture),
         latency(c.latency_csv),
         replies(c.reply_csv) {
@@ -206,27 +115,16 @@ struct VisionServer::State {
 
   // Refused and counted; said for the first such frame only, since a forger sends them at its own rate.
   bool from_the_future(const ReceivedFrame& f) {
-    if (!stamped_ahead(reference_steady_ns(f))) return false;
+    const std::int64_t reference = reference_steady_ns(f), now = steady_ns();
+    if (!freshness.stamped_ahead(reference, now)) return false;
     std::uint64_t n = 0;
     count([&](VisionCounters& c) { n = ++c.frames_from_future; });
     if (n == 1) {
-      log.say("vision: refused frame ", f.frame.sequence, ": stamped ", milliseconds(-age_s(reference_steady_ns(f))),
+      log.say("vision: refused frame ", f.frame.sequence, ": stamped ", milliseconds(-freshness.age_s(reference, now)),
               " ms ahead of this clock (more than ", milliseconds(config.max_capture_lead_s),
               " ms); such frames are counted in the summary\n");
     }
     return true;
-  }
-
-  double age_s(std::int64_t reference_steady) const {
-    return static_cast<double>(steady_ns() - reference_steady) * 1e-9;
-  }
-  // Stamped ahead of this machine's clock, at receipt, by more than a camera's clock may lead: forged, or a camera
-  // clock gone wrong. Such a frame is refused; one never counts as young.
-  bool stamped_ahead(std::int64_t reference_steady) const {
-    return -age_s(reference_steady) > config.max_capture_lead_s;
-  }
-  bool too_old(std::int64_t reference_steady) const {
-    return age_s(reference_steady) > config.max_frame_age_s || stamped_ahead(reference_steady);
   }
 
   // Lost links are reopened, connections over the bounds dropped, and clients not on an allow-list refused by the
@@ -287,7 +185,7 @@ struct VisionServer::State {
     std::optional<ReceivedFrame> frame = frames.take(config.poll);
     if (!frame) return;
     const std::int64_t reference = reference_steady_ns(*frame);
-    if (too_old(reference)) {
+    if (freshness.too_old(reference, steady_ns())) {
       count([](VisionCounters& c) { ++c.frames_stale; });
       return;
     }
@@ -329,47 +227,6 @@ struct VisionServer::State {
     return p;
   }
 
-  // A new plan, answered unless its frame has grown too old while waiting for the bridge.
-  Reply place(const PlannedFrame& p, const DronePose& request_pose) {
-    Reply r = reply_about(p, ReplyKind::nothing);
-    if (!p.target_world) {
-      r.pose = request_pose;
-      r.reason = p.reason;
-      return r;
-    }
-    if (too_old(p.reference_steady_ns)) {
-      r.reason = "stale frame: " + milliseconds(age_s(p.reference_steady_ns)) + " ms old";
-      return r;
-    }
-    if (auto why = config.workspace.refuses(*p.target_world)) {
-      r.reason = *why;
-      return r;
-    }
-    r.kind = ReplyKind::target;
-    r.raw = *p.target_world;
-    smoother.add({*r.raw, p.reference_steady_ns});
-    r.sent = smoother.current(steady_ns());
-    last = p;
-    return r;
-  }
-
-  // No new plan: the smoothed target again while the frame behind it is young enough, else Nothing.
-  Reply repeat_or_nothing(const DronePose& request_pose) {
-    Reply nothing;
-    nothing.pose = request_pose;
-    if (!last || too_old(last->reference_steady_ns)) {
-      nothing.reason = "no frame younger than " + milliseconds(config.max_frame_age_s) + " ms";
-      return nothing;
-    }
-    Reply r = reply_about(*last, ReplyKind::repeat);
-    r.sent = smoother.current(steady_ns());
-    if (!r.sent) {
-      nothing.reason = "no recent estimate";
-      return nothing;
-    }
-    return r;
-  }
-
   void send(const Reply& r) {
     bridge.reply(encode(r));
     replies.add(r, now_ns());
@@ -395,7 +252,7 @@ struct VisionServer::State {
     }
     poses.add(request.pose, request.received.steady_ns);
     std::optional<PlannedFrame> plan = plans.take();
-    const Reply r = plan ? place(*plan, request.pose) : repeat_or_nothing(request.pose);
+    const Reply r = policy.answer(plan, request.pose, steady_ns());
     send(r);
     if (plan) {
       plan->timeline.replied_ns = now_ns();
@@ -425,7 +282,7 @@ struct VisionServer::State {
 
   void print(const Reply& r) const {
     std::ostringstream line;
-    line << "vision: frame " << r.frame_sequence << " " << to_string(r.kind);
+    line << "vision: frame " << r.frame_sequence << " " << kReplyKindNames.name(r.kind);
     if (r.sent) {
       line << std::fixed << std::setprecision(3) << " world (" << r.sent->metres.x() << ", " << r.sent->metres.y()
            << ", " << r.sent->metres.z() << ") m, yaw " << std::setprecision(1) << r.yaw_deg << " deg, " << r.label;
