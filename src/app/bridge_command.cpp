@@ -13,7 +13,7 @@ namespace swoop::app {
 namespace {
 
 struct BridgeOptions {
-  std::string bind = "tcp://127.0.0.1:2222", poses_csv, reply_csv;
+  std::string bind = kDefaultBridgeEndpoint, poses_csv, reply_csv;
   std::vector<double> pose_values{0.0, 0.0, 0.85, 0.0, 0.0, 0.0}, path_from, path_to;
   double path_duration_s = 10.0, rate_hz = 30.0, duration_s = 0.0;
   std::uint64_t requests = 0;

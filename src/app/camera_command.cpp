@@ -80,7 +80,7 @@ void add_camera_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--once", o->once, "send the source once instead of looping over it");
   cmd->add_flag("--recorded-rate", o->recorded_rate, "replay a recording at its recorded rate instead of --fps");
   cmd->add_option("--depth-codec", o->depth_codec, "native depth codec: rvl_zstd, rvl or png")->capture_default_str();
-  cmd->add_option("--jpeg-quality", o->jpeg_quality, "native colour JPEG quality")
+  cmd->add_option("--jpeg-quality", o->jpeg_quality, "colour JPEG quality (every protocol; the original's is 95)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
   cmd->add_option("--timeout-ms", o->timeout_ms, "how long a frame waits for the receiver's answer")

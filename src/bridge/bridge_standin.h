@@ -15,7 +15,7 @@
 namespace swoop {
 
 struct BridgeConfig {
-  PeerEndpoint endpoint{"tcp://127.0.0.1:2222", EndpointRole::bind};
+  PeerEndpoint endpoint{kDefaultBridgeEndpoint, EndpointRole::bind};
   LinkSecurity security = PlainText{};  // CURVE: the vision server's client
   double rate_hz = 30.0;
   Milliseconds reply_timeout{1000};

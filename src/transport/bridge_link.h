@@ -10,12 +10,12 @@
 #include "core/clock.h"
 #include "geometry/mounting.h"
 #include "transport/detection_message.h"
+#include "transport/endpoints.h"
 #include "transport/lazy_pirate.h"
 #include "transport/persistent_connection.h"
 
 namespace swoop {
 
-constexpr const char* kDefaultBridgeEndpoint = "tcp://127.0.0.1:2222";
 // Requests up to this size reach the decoder and are answered (a Detection is at most 1024 bytes: "Nothing"
 // to anything larger); ZeroMQ drops a connection that sends more, before buffering it.
 constexpr std::size_t kMaxBridgeRequestBytes = 64u << 10;

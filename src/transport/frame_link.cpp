@@ -48,15 +48,17 @@ class NativeSender : public FrameSender {
   LazyPirateClient client_;
 };
 
-// The original publisher's messages: JPEG quality 95 colour, PNG level 2 depth, no header of ours.
-FrameMessage encode_imagezmq(const cv::Mat& color, const cv::Mat& depth) {
-  return {{}, encode_color_jpeg(color, 95), encode_depth(depth, DepthCodec::png)};
+// The original publisher's messages: JPEG colour (quality 95 there; the camera's setting here), PNG level 2
+// depth (what the original hub decodes), no header of ours.
+FrameMessage encode_imagezmq(const cv::Mat& color, const cv::Mat& depth, int jpeg_quality) {
+  return {{}, encode_color_jpeg(color, jpeg_quality), encode_depth(depth, DepthCodec::png)};
 }
 
 class ImagezmqReqSender : public FrameSender {
  public:
   explicit ImagezmqReqSender(const FrameLinkConfig& c)
       : name_(c.sender_name),
+        jpeg_quality_(c.encoding.jpeg_quality),
         color_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured(c.security)),
         depth_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured(c.security)) {}
 
@@ -68,13 +70,14 @@ class ImagezmqReqSender : public FrameSender {
   }
   FrameMessage encode_for_link(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics&, std::uint64_t,
                                const FrameTimes&) const override {
-    return encode_imagezmq(color, depth);
+    return encode_imagezmq(color, depth, jpeg_quality_);
   }
   int reopen_count() const override { return color_.reopen_count() + depth_.reopen_count(); }
   std::string endpoint() const override { return color_.endpoint(); }
 
  private:
   std::string name_;
+  int jpeg_quality_;
   std::uint64_t frames_ = 0;  // tags both halves of a frame
   LazyPirateClient color_, depth_;
 };
@@ -82,7 +85,7 @@ class ImagezmqReqSender : public FrameSender {
 class ImagezmqPubSender : public FrameSender {
  public:
   explicit ImagezmqPubSender(const FrameLinkConfig& c)
-      : name_(c.sender_name), socket_(SocketType::pub, secured(c.security)) {
+      : name_(c.sender_name), jpeg_quality_(c.encoding.jpeg_quality), socket_(SocketType::pub, secured(c.security)) {
     socket_.bind(c.endpoint);
   }
   SendOutcome send(const FrameMessage& frame) override {
@@ -93,13 +96,14 @@ class ImagezmqPubSender : public FrameSender {
   }
   FrameMessage encode_for_link(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics&, std::uint64_t,
                                const FrameTimes&) const override {
-    return encode_imagezmq(color, depth);
+    return encode_imagezmq(color, depth, jpeg_quality_);
   }
   int reopen_count() const override { return 0; }
   std::string endpoint() const override { return socket_.last_endpoint(); }
 
  private:
   std::string name_;
+  int jpeg_quality_;
   std::uint64_t frames_ = 0;  // tags both halves of a frame
   ZmqSocket socket_;
 };

@@ -15,6 +15,7 @@
 
 #include "core/clock.h"
 #include "core/enum_names.h"
+#include "transport/endpoints.h"
 #include "transport/frame_message.h"
 #include "transport/lazy_pirate.h"
 
@@ -26,7 +27,6 @@ inline constexpr EnumNames<FrameProtocol, 3> kFrameProtocolNames{{{{FrameProtoco
                                                                    {FrameProtocol::imagezmq_pub, "imagezmq_pub"}}},
                                                                  "frame protocol"};
 
-constexpr const char* kDefaultFrameEndpoint = "tcp://127.0.0.1:5555";
 // 1920 x 1200 covers the colour streams of the D400 series (1920 x 1080) and Kinect-class cameras; a frame of the
 // codecs' 4096 x 4096 would cost seconds of segmentation.
 constexpr int kLargestReceivedWidthPx = 1920;
@@ -37,7 +37,7 @@ struct FrameLinkConfig {
   // Where the REQ sender connects (REP receiver binds), or where the PUB binds (SUB connects).
   std::string endpoint = kDefaultFrameEndpoint;
   Milliseconds reply_timeout{1000};
-  FrameOptions encoding;    // native only; imagezmq is JPEG + PNG level 2 as the original
+  FrameOptions encoding;    // native: both; imagezmq: the JPEG quality (its depth is PNG level 2, as the original's)
   std::string sender_name;  // imagezmq's msg: the host name for colour, name + "_depth" for depth
   // Native receiver: the largest camera a frame header may declare (imagezmq frames are held to the configured
   // camera); payloads are then held to the declared camera before they are decoded.

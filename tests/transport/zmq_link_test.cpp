@@ -533,6 +533,20 @@ TEST(ZmtpGate, IdlePeersAtTheConnectionLimitMakeRoomForANewOne) {
   EXPECT_NE(drops.front().find("closed to admit a new connection"), std::string::npos) << drops.front();
 }
 
+// The camera chooses the colour quality for every protocol (imagezmq's depth stays the original's PNG).
+TEST(FrameLink, ImagezmqSendersUseTheCamerasJpegQuality) {
+  for (const FrameProtocol protocol : {FrameProtocol::imagezmq, FrameProtocol::imagezmq_pub}) {
+    FrameLinkConfig config;
+    config.protocol = protocol;
+    config.endpoint = protocol == FrameProtocol::imagezmq ? "tcp://127.0.0.1:1" : "tcp://127.0.0.1:*";
+    config.encoding.jpeg_quality = 50;
+    const auto sender = make_frame_sender(config);
+    const FrameMessage m = sender->encode_for_link(scene().color_bgr, scene().depth, scene().intrinsics, 1, {});
+    EXPECT_EQ(m.color, encode_color_jpeg(scene().color_bgr, 50)) << kFrameProtocolNames.name(protocol);
+    EXPECT_EQ(m.depth, encode_depth(scene().depth, DepthCodec::png)) << kFrameProtocolNames.name(protocol);
+  }
+}
+
 TEST(FrameLink, SenderWithoutReceiverDropsTheFrameAndReopens) {
   FrameLinkConfig config;
   config.endpoint = "tcp://127.0.0.1:1";
