@@ -1,5 +1,6 @@
 #include "io/mesh_io.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -28,8 +29,9 @@ MeshData read_obj(const std::string& path) {
     } else if (tag == "f") {
       std::vector<int> corners;
       for (std::string corner; fields >> corner;) {
-        const int n = std::atoi(corner.c_str());
-        corners.push_back(n < 0 ? static_cast<int>(mesh.vertices.size()) + n : n - 1);
+        const long n = std::strtol(corner.c_str(), nullptr, 10);  // "a/t/n": the vertex index comes first
+        const long index = n < 0 ? static_cast<long>(mesh.vertices.size()) + n : n - 1;
+        corners.push_back(index >= 0 && index < 2147483647L ? static_cast<int>(index) : -1);  // -1: refused below
       }
       for (std::size_t k = 2; k < corners.size(); ++k)
         mesh.triangles.emplace_back(corners[0], corners[k - 1], corners[k]);

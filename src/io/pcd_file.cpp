@@ -86,6 +86,9 @@ Header read_header(std::istream& in, const std::string& path) {
   for (Field& f : h.fields) {
     if (std::string("FIU").find(f.type) == std::string::npos)
       refuse(path, "field type '" + std::string(1, f.type) + "'");
+    const bool sized =
+        f.type == 'F' ? f.size == 4 || f.size == 8 : f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8;
+    if (!sized) refuse(path, "field " + f.name + " of " + std::to_string(f.size) + " bytes");
     f.offset = h.record_bytes;
     h.record_bytes += static_cast<std::size_t>(f.size * f.count);
   }

@@ -181,7 +181,10 @@ void read_rows(const Element& e, ValueReader& values, const std::string& path, O
 void read_faces(const Element& e, ValueReader& values, PlyContents& out, const std::string& path) {
   read_rows(e, values, path, [&](const Property& p, const std::vector<double>& corners) {
     if (p.name != "vertex_indices" && p.name != "vertex_index") return;
-    const auto corner = [&](std::size_t k) { return static_cast<int>(corners[k]); };
+    const auto corner = [&](std::size_t k) {
+      // An index no int holds names no vertex either; -1 makes the mesh reader refuse the face.
+      return corners[k] >= 0.0 && corners[k] < 2147483647.0 ? static_cast<int>(corners[k]) : -1;
+    };
     for (std::size_t k = 2; k < corners.size(); ++k) out.triangles.emplace_back(corner(0), corner(k - 1), corner(k));
   });
 }

@@ -42,6 +42,10 @@ TEST(CloudIo, BadFilesGiveNamedErrors) {
     EXPECT_EQ(e.code(), ErrorCode::unreadable_file);
     EXPECT_NE(std::string(e.what()).find("junk.pcd"), std::string::npos);
   }
+  std::ofstream(dir / "odd_size.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 3\nTYPE F F U\nCOUNT 1 1 1\n"
+                                         "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n0123456789ab";
+  EXPECT_EQ(test::error_code_of([&] { read_point_cloud((dir / "odd_size.pcd").string()); }),
+            ErrorCode::unreadable_file);
   std::ofstream(dir / "header_only.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
                                             "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\n";
   EXPECT_THROW(read_point_cloud((dir / "header_only.pcd").string()), Error);
@@ -151,6 +155,9 @@ TEST(CloudIo, MeshesReadAsOpen3DReadsThem) {
     EXPECT_EQ(ours.triangles, mesh.triangles_) << path;
   }
   std::ofstream(dir / "bad_face.obj") << "v 0 0 0\nf 1 2 3\n";
+  std::ofstream(dir / "huge_index.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n";
+  EXPECT_EQ(test::error_code_of([&] { read_triangle_mesh((dir / "huge_index.obj").string()); }),
+            ErrorCode::unsupported_format);
   EXPECT_EQ(test::error_code_of([&] { read_triangle_mesh((dir / "bad_face.obj").string()); }),
             ErrorCode::unsupported_format);
 }
