@@ -23,7 +23,7 @@ struct RecordOptions {
 void run_record(const RecordOptions& o) {
   std::atomic<bool>& stop = stop_flag();
   stop_after(o.duration_s);
-  FrameLinkConfig link = receiving_link_config();
+  FrameLinkConfig link;
   link.endpoint = o.endpoint;
   link.keep_payloads = true;
   link.security = frame_link_security(merged({}, o.keys));

@@ -49,7 +49,10 @@ LinkKeys merged(const LinkKeys& file, const LinkKeys& flags) {
   k.plain_frames = file.plain_frames || flags.plain_frames;
   k.plain_bridge = file.plain_bridge || flags.plain_bridge;
   if (k.curve_key.empty() != k.curve_clients.empty()) {
-    throw Error(ErrorCode::invalid_argument, "--curve-key and --curve-clients go together");
+    // Checked here, once merged: the file may name one and the command line the other.
+    throw Error(ErrorCode::invalid_argument,
+                "a CURVE server needs both its key and its clients (--curve-key and --curve-clients, or the "
+                "config's vision.security curve_key and curve_clients)");
   }
   return k;
 }

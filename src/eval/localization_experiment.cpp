@@ -108,7 +108,7 @@ class Experiment {
       : config_(c),
         scene_(localization_scene(c)),
         intrinsics_(d455_color_640x480()),
-        rays_(intrinsics_),
+        rays_(shared_ray_table(intrinsics_)),
         planner_(c.planner, intrinsics_) {
     if (c.masks != MaskSource::ideal && c.masks != MaskSource::degraded) {
       SegmenterConfig s = c.segmenter;
@@ -142,7 +142,7 @@ class Experiment {
     const Eigen::Vector3d to_object = m.truth_m - camera.translation_m();
     m.view_direction = Eigen::Vector3d(to_object.x(), to_object.y(), 0.0).normalized();
 
-    const RenderedFrame frame = render(scene_, rays_, camera);
+    const RenderedFrame frame = render(scene_, *rays_, camera);
     const SensedFrame sensed = sense(frame.color_bgr, frame.depth_m, intrinsics_, config_.sensor,
                                      seed_of(config_.seed, position, repetition, 1));
     const cv::Mat truth_mask = frame.instance_mask(0);
@@ -201,7 +201,7 @@ class Experiment {
   LocalizationConfig config_;
   Scene scene_;
   CameraIntrinsics intrinsics_;
-  RayTable rays_;
+  std::shared_ptr<const RayTable> rays_;  // shared with the segmenter and the planner of the same camera
   GraspPlanner planner_;
   std::unique_ptr<Segmenter> segmenter_;
 };

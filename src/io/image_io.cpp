@@ -19,25 +19,29 @@ namespace swoop {
 
 namespace {
 
-// Which pixels a reader wants: OpenCV's imread flags, by name.
-enum class Pixels { bgr8, grey_any_depth };
-
-std::vector<std::uint8_t> file_bytes(const std::string& path) {
+void require_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(ErrorCode::file_not_found, path + ": no such file");
   if (std::filesystem::is_directory(path)) throw Error(ErrorCode::unreadable_file, path + ": is a directory");
+}
+
+std::vector<std::uint8_t> file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in.eof() && in.fail()) throw Error(ErrorCode::unreadable_file, path + ": cannot be read");
   return bytes;
 }
 
-bool is_tiff(const std::vector<std::uint8_t>& b) {
-  return b.size() >= 4 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
-                           (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42));
+// TIFF's byte-order mark and magic number, read from the file's first four bytes: libtiff reads the rest itself.
+bool is_tiff(const std::string& path) {
+  char b[4] = {};
+  std::ifstream(path, std::ios::binary).read(b, sizeof b);
+  return (b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
+         (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42);
 }
 
-cv::Mat to_pixels(cv::Mat image, Pixels pixels) {
-  if (pixels == Pixels::bgr8) {
+// What libtiff or libjpeg gave, turned into the pixels wanted, as PNGs are decoded.
+cv::Mat to_pixels(cv::Mat image, PngPixels pixels) {
+  if (pixels == PngPixels::bgr8) {
     if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 256.0);
     if (image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
     return image;
@@ -92,14 +96,15 @@ cv::Mat read_tiff(const std::string& path) {
   return image;
 }
 
-cv::Mat read_any(const std::string& path, Pixels pixels) {
+cv::Mat read_any(const std::string& path, PngPixels pixels) {
+  require_file(path);
+  if (is_tiff(path)) return to_pixels(read_tiff(path), pixels);
   const std::vector<std::uint8_t> bytes = file_bytes(path);
-  if (is_tiff(bytes)) return to_pixels(read_tiff(path), pixels);
   try {
     const ImageHeader header = read_image_header(bytes);
     require_within(header.width_px, header.height_px, DecodeLimits{}, "image");
     if (header.format == ImageFormat::jpeg) return to_pixels(decode_jpeg_bgr(bytes), pixels);
-    return decode_png(bytes, pixels == Pixels::bgr8 ? PngPixels::bgr8 : PngPixels::grey_any_depth);
+    return decode_png(bytes, pixels);
   } catch (const Error& e) {
     throw Error(ErrorCode::unreadable_file, path + ": not a decodable PNG, JPEG or TIFF image (" + e.what() + ")");
   }
@@ -107,10 +112,10 @@ cv::Mat read_any(const std::string& path, Pixels pixels) {
 
 }  // namespace
 
-cv::Mat read_color_image(const std::string& path) { return read_any(path, Pixels::bgr8); }
+cv::Mat read_color_image(const std::string& path) { return read_any(path, PngPixels::bgr8); }
 
 cv::Mat read_depth_image(const std::string& path) {
-  cv::Mat depth = read_any(path, Pixels::grey_any_depth);
+  cv::Mat depth = read_any(path, PngPixels::grey_any_depth);
   if (depth.type() == CV_16UC1 || depth.type() == CV_32FC1) return depth;
   throw Error(ErrorCode::unsupported_format,
               path + ": depth must be a 16-bit single-channel image (or 32-bit float metres), this one is " +
@@ -119,7 +124,7 @@ cv::Mat read_depth_image(const std::string& path) {
 }
 
 cv::Mat read_mask_image(const std::string& path) {
-  const cv::Mat mask = read_any(path, Pixels::grey_any_depth);
+  const cv::Mat mask = read_any(path, PngPixels::grey_any_depth);
   cv::Mat binary;
   cv::compare(mask, 0, binary, cv::CMP_GT);
   return binary;

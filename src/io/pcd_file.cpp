@@ -54,6 +54,17 @@ int positive(const std::string& text, const std::string& path) {
   refuse(path, "'" + text + "' is not a positive number");
 }
 
+bool is_packed_colour(const Field& f) { return f.name == "rgb" || f.name == "rgba"; }
+
+// Each field's offset in a point's record, and the record's size.
+void lay_out(Header& h) {
+  h.record_bytes = 0;
+  for (Field& f : h.fields) {
+    f.offset = h.record_bytes;
+    h.record_bytes += static_cast<std::size_t>(f.size * f.count);
+  }
+}
+
 Header read_header(std::istream& in, const std::string& path) {
   Header h;
   std::size_t width = 0, height = 1;
@@ -89,9 +100,8 @@ Header read_header(std::istream& in, const std::string& path) {
     const bool sized =
         f.type == 'F' ? f.size == 4 || f.size == 8 : f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8;
     if (!sized) refuse(path, "field " + f.name + " of " + std::to_string(f.size) + " bytes");
-    f.offset = h.record_bytes;
-    h.record_bytes += static_cast<std::size_t>(f.size * f.count);
   }
+  lay_out(h);
   return h;
 }
 
@@ -159,8 +169,8 @@ const Field* find(const Header& h, const std::string& name) {
 PointCloud unpack(const Header& h, const std::vector<std::uint8_t>& bytes, bool by_column, const std::string& path) {
   const Field *x = find(h, "x"), *y = find(h, "y"), *z = find(h, "z");
   if (!x || !y || !z) refuse(path, "no x, y and z fields");
-  const Field* rgb = find(h, "rgb") ? find(h, "rgb") : find(h, "rgba");
-  if (rgb && rgb->size != 4) rgb = nullptr;
+  const auto colour_field = std::find_if(h.fields.begin(), h.fields.end(), is_packed_colour);
+  const Field* rgb = colour_field != h.fields.end() && colour_field->size == 4 ? &*colour_field : nullptr;
   if (bytes.size() < h.points * h.record_bytes) refuse(path, "data shorter than its header says");
   const auto at = [&](const Field& f, std::size_t i) {
     return bytes.data() + (by_column ? f.offset * h.points + i * static_cast<std::size_t>(f.size * f.count)
@@ -178,15 +188,13 @@ PointCloud unpack(const Header& h, const std::vector<std::uint8_t>& bytes, bool 
 // Numbers kept as parsed (Open3D reads ascii coordinates as doubles, whatever SIZE says): every field but a
 // packed colour becomes 8 bytes wide, then unpacked as binary.
 PointCloud read_ascii(Header h, std::istream& in, const std::string& path) {
-  h.record_bytes = 0;
   for (Field& f : h.fields) {
-    const bool packed_colour = f.name == "rgb" || f.name == "rgba";
-    if (!packed_colour) f = {f.name, 8, f.type == 'F' ? 'F' : 'I', f.count, 0};
-    f.offset = h.record_bytes;
-    h.record_bytes += static_cast<std::size_t>(f.size * f.count);
+    if (!is_packed_colour(f)) f = {f.name, 8, f.type == 'F' ? 'F' : 'I', f.count, 0};
   }
-  std::vector<std::uint8_t> bytes(h.points * h.record_bytes);
+  lay_out(h);
+  std::vector<std::uint8_t> bytes;  // grown point by point: a POINTS line cannot make it allocate what is not there
   for (std::size_t i = 0; i < h.points; ++i) {
+    bytes.resize((i + 1) * h.record_bytes);
     for (const Field& f : h.fields) {
       for (int c = 0; c < f.count; ++c) {
         std::string token;
@@ -230,6 +238,9 @@ PointCloud read_pcd(const std::string& path) {
   std::memcpy(&uncompressed, rest.data() + 4, 4);
   if (compressed > rest.size() - 8) refuse(path, "compressed data shorter than declared");
   if (uncompressed != h.points * h.record_bytes) refuse(path, "compressed data of another size than the header's");
+  // LZF gives at most 264 bytes for 3 (its longest back reference): a larger claim is forged, refused before it
+  // is allocated.
+  if (uncompressed > static_cast<std::uint64_t>(compressed) * 88) refuse(path, "more data declared than LZF can hold");
   return unpack(h, lzf_decompress(rest.data() + 8, compressed, uncompressed, path), true, path);
 }
 

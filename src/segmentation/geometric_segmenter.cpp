@@ -260,10 +260,10 @@ struct GeometricSegmenter::Sample {
 };
 
 GeometricSegmenter::GeometricSegmenter(const CameraIntrinsics& intrinsics, GeometricSegmenterConfig config)
-    : rays_(intrinsics), config_(config) {}
+    : rays_(shared_ray_table(intrinsics)), config_(config) {}
 
 cv::Mat GeometricSegmenter::depth_in_metres(const cv::Mat& depth) const {
-  const CameraIntrinsics& k = rays_.intrinsics();
+  const CameraIntrinsics& k = rays_->intrinsics();
   if (depth.cols != k.width_px || depth.rows != k.height_px) {
     throw Error(ErrorCode::size_mismatch, "depth image is " + std::to_string(depth.cols) + "x" +
                                               std::to_string(depth.rows) + " but the intrinsics say " +
@@ -294,7 +294,7 @@ std::vector<Plane> GeometricSegmenter::find_planes(const cv::Mat& depth_m) const
   for (int v = 0; v < depth_m.rows; v += config_.sample_stride_px) {
     for (int u = 0; u < width; u += config_.sample_stride_px) {
       const float z = depth_m.at<float>(v, u);
-      if (z > 0.0f) samples.push_back({rays_.point_m(v * width + u, z), u, v});
+      if (z > 0.0f) samples.push_back({rays_->point_m(v * width + u, z), u, v});
     }
   }
   std::vector<Plane> planes;
@@ -349,7 +349,7 @@ std::optional<Eigen::Vector3d> GeometricSegmenter::normal_at(const cv::Mat& dept
   const auto point = [&](int du, int dv) -> std::optional<Eigen::Vector3d> {
     const float z = depth_m.at<float>(v + dv, u + du);
     if (z <= 0.0f) return std::nullopt;
-    return rays_.point_m((v + dv) * depth_m.cols + u + du, z);
+    return rays_->point_m((v + dv) * depth_m.cols + u + du, z);
   };
   const auto left = point(-step, 0), right = point(step, 0), up = point(0, -step), down = point(0, step);
   if (!left || !right || !up || !down) return std::nullopt;
@@ -414,7 +414,7 @@ FrameGeometry GeometricSegmenter::analyse(const cv::Mat& depth) const {
     auto* free = frame.off_support.ptr<std::uint8_t>(v);
     for (int u = 0; u < z.cols; ++u) {
       if (row[u] <= 0.0f) continue;
-      const Eigen::Vector3d p = rays_.point_m(v * z.cols + u, row[u]);
+      const Eigen::Vector3d p = rays_->point_m(v * z.cols + u, row[u]);
       const auto plane = std::find_if(frame.planes.begin(), frame.planes.end(),
                                       [&](const Plane& s) { return s.supports(p, config_.plane_threshold_m); });
       if (plane == frame.planes.end()) {
@@ -481,7 +481,7 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
       ++cl.pixels;
       cl.min_u = std::min(cl.min_u, u), cl.max_u = std::max(cl.max_u, u);
       cl.min_v = std::min(cl.min_v, v), cl.max_v = std::max(cl.max_v, v);
-      const Eigen::Vector3d p = floor_from_camera * rays_.point_m(v * width + u, row[u]);
+      const Eigen::Vector3d p = floor_from_camera * rays_->point_m(v * width + u, row[u]);
       cl.lo = cl.lo.cwiseMin(p), cl.hi = cl.hi.cwiseMax(p);
       if ((u + v) % 4 == 0) {
         cl.depth_samples.push_back(row[u]);

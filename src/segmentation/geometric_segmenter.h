@@ -87,7 +87,7 @@ class GeometricSegmenter {
   // The support planes of a frame, most populous first, then raised surfaces parallel to the first.
   std::vector<Plane> find_planes(const cv::Mat& depth_m) const;
 
-  const RayTable& rays() const { return rays_; }
+  const RayTable& rays() const { return *rays_; }
   const GeometricSegmenterConfig& config() const { return config_; }
   DepthContinuity continuity() const;
 
@@ -99,7 +99,7 @@ class GeometricSegmenter {
                            std::vector<Plane>& planes) const;
   std::optional<Eigen::Vector3d> normal_at(const cv::Mat& depth_m, int u, int v) const;
 
-  RayTable rays_;
+  std::shared_ptr<const RayTable> rays_;  // the camera's, shared with the planner's cloud builder
   GeometricSegmenterConfig config_;
 };
 

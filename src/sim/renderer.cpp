@@ -48,7 +48,7 @@ cv::Mat RenderedFrame::instance_mask(std::size_t object_index) const {
 }
 
 RenderedFrame render(const Scene& scene, const CameraIntrinsics& k, const T_world_camera& world_from_camera) {
-  return render(scene, RayTable(k), world_from_camera);
+  return render(scene, *shared_ray_table(k), world_from_camera);
 }
 
 RenderedFrame render(const Scene& scene, const RayTable& rays, const T_world_camera& world_from_camera) {

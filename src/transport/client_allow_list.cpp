@@ -22,11 +22,9 @@ constexpr std::size_t kKeyBytes = 32;
 constexpr Milliseconds kStopCheck{100};
 
 std::string key_bytes(const std::string& z85) {
-  std::array<std::uint8_t, kKeyBytes> bytes{};
-  if (z85.size() != 40 || zmq_z85_decode(bytes.data(), z85.c_str()) == nullptr) {
-    throw Error(ErrorCode::invalid_config, "not a Z85 CURVE public key: '" + z85 + "'");
-  }
-  return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+  std::optional<std::string> bytes = curve_key_bytes(z85);
+  if (!bytes) throw Error(ErrorCode::invalid_config, "not a Z85 CURVE public key: '" + z85 + "'");
+  return *std::move(bytes);
 }
 
 std::string z85_of(const std::string& key) {

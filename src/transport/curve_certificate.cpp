@@ -17,10 +17,7 @@ namespace {
 
 constexpr std::size_t kZ85KeyChars = 40;
 
-bool valid_key(const std::string& z85) {
-  std::array<std::uint8_t, 32> bytes{};
-  return z85.size() == kZ85KeyChars && zmq_z85_decode(bytes.data(), z85.c_str()) != nullptr;
-}
+bool valid_key(const std::string& z85) { return curve_key_bytes(z85).has_value(); }
 
 std::string generated_line() {
   const std::time_t now = std::time(nullptr);
@@ -38,6 +35,12 @@ void write_file(const std::string& path, const std::string& text, std::filesyste
 }
 
 }  // namespace
+
+std::optional<std::string> curve_key_bytes(const std::string& z85) {
+  std::array<std::uint8_t, 32> bytes{};
+  if (z85.size() != kZ85KeyChars || zmq_z85_decode(bytes.data(), z85.c_str()) == nullptr) return std::nullopt;
+  return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
 
 CurveKeys generate_curve_keys() {
   char public_key[kZ85KeyChars + 1] = {}, secret_key[kZ85KeyChars + 1] = {};

@@ -4,6 +4,7 @@
 // to peers; NAME.key_secret holds both keys, readable by its owner only. Keys
 // are Z85 text, 40 characters for 32 bytes.
 
+#include <optional>
 #include <string>
 
 namespace swoop {
@@ -12,6 +13,9 @@ struct CurveKeys {
   std::string public_key;  // Z85
   std::string secret_key;  // Z85; empty in a public certificate
 };
+
+// The 32 bytes of a Z85 CURVE key (40 characters); nothing for text that is not one.
+std::optional<std::string> curve_key_bytes(const std::string& z85);
 
 // A fresh key pair from libzmq (libsodium). Throws swoop::Error(socket_error) when libzmq has no CURVE.
 CurveKeys generate_curve_keys();

@@ -46,10 +46,6 @@ struct FrameLinkConfig {
   LinkSecurity security = PlainText{};  // every socket of the link (link_security.h)
 };
 
-// The receiving side's default: the REP binds the original's port on loopback only. A camera on another machine
-// needs an explicit address (the Wi-Fi interface's, or tcp://*:5555 for all).
-inline FrameLinkConfig receiving_link_config() { return FrameLinkConfig{}; }
-
 struct SendOutcome {
   bool delivered = false;
   std::string rejection;  // the receiver's "ERROR ..." reply, when it refused the frame

@@ -46,9 +46,7 @@ PersistentConnection::PersistentConnection(SocketType type, std::string endpoint
       socket_(type, options),
       reopen_gap_(kFirstReopenGap) {
   if (gate && endpoint_.starts_with("tcp://")) {
-    GateConfig config = *gate;
-    config.mechanism = mechanism_of(options.security);
-    gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::connect, endpoint_, config);
+    gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::connect, endpoint_, gate_for(*gate, options));
   }
   watch_and_connect();
 }

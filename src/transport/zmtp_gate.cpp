@@ -162,10 +162,14 @@ GuardedListener::GuardedListener(SocketType type, const std::string& endpoint, c
     socket_.bind(endpoint);
     return;
   }
+  gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::listen, endpoint, gate_for(gate, options));
+  socket_.bind(gate_->internal_endpoint());
+}
+
+GateConfig gate_for(const GateConfig& gate, const SocketOptions& options) {
   GateConfig config = gate;
   config.mechanism = mechanism_of(options.security);
-  gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::listen, endpoint, config);
-  socket_.bind(gate_->internal_endpoint());
+  return config;
 }
 
 MessageBounds frame_message_bounds(std::size_t parts, int max_width_px, int max_height_px) {

@@ -78,6 +78,9 @@ class ZmtpGate {
   std::thread thread_;
 };
 
+// The gate's configuration for a socket with these options: its bounds, and the ZMTP mechanism its security speaks.
+GateConfig gate_for(const GateConfig& gate, const SocketOptions& options);
+
 // A ZeroMQ socket bound behind a gate when its endpoint is TCP; bound directly otherwise (ipc and inproc
 // peers are this machine's own).
 class GuardedListener {

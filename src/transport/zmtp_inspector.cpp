@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <string_view>
 
 namespace swoop {
 
@@ -12,7 +13,9 @@ constexpr std::size_t kMechanismAt = 12, kMechanismBytes = 20, kAsServerAt = 32;
 constexpr std::uint8_t kMore = 0x01, kLong = 0x02, kCommand = 0x04;
 constexpr std::size_t kCurveHandshakeCommands = 2;
 
-std::string mechanism_name(ZmtpMechanism mechanism) { return mechanism == ZmtpMechanism::curve ? "CURVE" : "NULL"; }
+std::string_view mechanism_name(ZmtpMechanism mechanism) {
+  return mechanism == ZmtpMechanism::curve ? "CURVE" : "NULL";
+}
 
 }  // namespace
 
@@ -30,9 +33,9 @@ bool ZmtpInspector::greeting_byte(std::uint8_t b) {
   if (at == 10 && b < 3) return refuse("ZMTP " + std::to_string(b) + ".x peer: only ZMTP 3 is spoken");
   if (at >= kMechanismAt && at < kMechanismAt + kMechanismBytes) {
     const std::size_t i = at - kMechanismAt;
-    const std::string name = mechanism_name(mechanism_);
+    const std::string_view name = mechanism_name(mechanism_);
     const char want = i < name.size() ? name[i] : '\0';
-    if (static_cast<char>(b) != want) return refuse("ZMTP mechanism is not " + name);
+    if (static_cast<char>(b) != want) return refuse("ZMTP mechanism is not " + std::string(name));
   }
   if (at == kAsServerAt && b > 1) return refuse("ZMTP greeting's as-server flag is not 0 or 1");
   if (at + 1 == kGreetingBytes) stage_ = Stage::flags;

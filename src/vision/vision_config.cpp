@@ -40,7 +40,6 @@ void read_security(const json& j, LinkKeys& k, const std::string& where) {
   if (j.contains("curve_clients")) k.curve_clients = text(j, "curve_clients", where);
   if (j.contains("plain_frames")) k.plain_frames = boolean(j, "plain_frames", where);
   if (j.contains("plain_bridge")) k.plain_bridge = boolean(j, "plain_bridge", where);
-  if (k.curve_key.empty() != k.curve_clients.empty()) fail(where, "curve_key and curve_clients go together");
 }
 
 void read_yolox(const json& j, YoloxConfig& y, const std::string& where) {

@@ -25,7 +25,7 @@
 namespace swoop {
 
 struct VisionServerConfig {
-  FrameLinkConfig frames = receiving_link_config();      // the REP binds (the SUB connects)
+  FrameLinkConfig frames;                                // the REP binds (the SUB connects)
   std::string bridge_endpoint = kDefaultBridgeEndpoint;  // the REP connects to the bridge's REQ
   // Plain text (the original bridge's) or CURVE; the frame link's is frames.security. A link in plain text on
   // TCP is announced as such in the log at start.

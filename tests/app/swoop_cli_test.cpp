@@ -234,6 +234,23 @@ TEST(SwoopKeys, WritesAPairAndKeepsAnExistingOne) {
   EXPECT_NE(slurp(dir / "vision.key_secret"), first);
 }
 
+// The vision server's CURVE key and its clients' folder may come one from the file, one from the command line;
+// one of the two alone is a one-line error naming both.
+TEST(SwoopVision, CurveKeyFromTheFileAndClientsFromTheCommandLine) {
+  const fs::path dir = test::temp_dir("cli_vision_keys");
+  ASSERT_EQ(swoop("keys vision --dir " + dir.string()).exit_code, 0);
+  ASSERT_EQ(swoop("keys camera --dir " + (dir / "clients").string()).exit_code, 0);
+  const std::string config = (dir / "vision.json").string();
+  std::ofstream(config) << R"({"vision": {"security": {"curve_key": ")" << (dir / "vision.key_secret").string()
+                        << R"("}}})";
+  const std::string vision =
+      "vision --endpoint tcp://127.0.0.1:* --bridge tcp://127.0.0.1:1 --duration 0.2 --config " + config;
+  expect_one_line_error(swoop(vision), "--curve-clients");
+  const CliRun run = swoop(vision + " --curve-clients " + (dir / "clients").string());
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("(CURVE server (1 allowed clients)), bridge"), std::string::npos) << run.out;
+}
+
 TEST(SwoopPlanErrors, MissingFile) {
   const FrameFiles files = write_synthetic_frame("cli_missing");
   expect_one_line_error(

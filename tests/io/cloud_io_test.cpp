@@ -46,6 +46,23 @@ TEST(CloudIo, BadFilesGiveNamedErrors) {
                                          "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n0123456789ab";
   EXPECT_EQ(test::error_code_of([&] { read_point_cloud((dir / "odd_size.pcd").string()); }),
             ErrorCode::unreadable_file);
+  // Headers that claim more than the data holds are refused before anything that size is allocated.
+  std::ofstream(dir / "many_ascii.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                                           "WIDTH 2000000000\nHEIGHT 1\nPOINTS 2000000000\nDATA ascii\n1 2 3\n";
+  EXPECT_EQ(test::error_code_of([&] { read_point_cloud((dir / "many_ascii.pcd").string()); }),
+            ErrorCode::unreadable_file);
+  {
+    std::ofstream forged(dir / "forged_lzf.pcd", std::ios::binary);
+    forged << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100000000\nHEIGHT 1\n"
+              "POINTS 100000000\nDATA binary_compressed\n";
+    const std::uint32_t sizes[2] = {4, 1200000000};  // 4 compressed bytes said to hold 1.2 GB
+    forged.write(reinterpret_cast<const char*>(sizes), sizeof sizes);
+    forged.write("\0abc", 4);
+  }
+  std::string why;
+  EXPECT_EQ(test::error_code_of([&] { read_point_cloud((dir / "forged_lzf.pcd").string()); }, &why),
+            ErrorCode::unreadable_file);
+  EXPECT_NE(why.find("more data declared than LZF can hold"), std::string::npos) << why;
   std::ofstream(dir / "header_only.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
                                             "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\n";
   EXPECT_THROW(read_point_cloud((dir / "header_only.pcd").string()), Error);
