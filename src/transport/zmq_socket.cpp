@@ -116,7 +116,10 @@ std::string ZmqSocket::last_endpoint() const {
 void ZmqSocket::send(const Multipart& parts) {
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const int flags = i + 1 < parts.size() ? ZMQ_SNDMORE : 0;
-    if (zmq_send(socket_, parts[i].data(), parts[i].size(), flags) < 0) {
+    while (zmq_send(socket_, parts[i].data(), parts[i].size(), flags) < 0) {
+      // A signal (the stop of SIGTERM) interrupts a send blocked on an absent peer before the part is queued: the
+      // part is sent again, and the send timeout still bounds the wait, so the caller sees its stop flag after.
+      if (zmq_errno() == EINTR) continue;
       if (zmq_errno() == EAGAIN) throw Error(ErrorCode::peer_timeout, "no peer took the message in time");
       fail("zmq_send");
     }

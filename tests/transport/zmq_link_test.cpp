@@ -2,7 +2,9 @@
 // bridge link's bytes and the three frame protocols, good and bad messages.
 
 #include <gtest/gtest.h>
+#include <pthread.h>
 
+#include <csignal>
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
@@ -68,6 +70,28 @@ TEST(ZmqSocket, OversizedMessageIsDroppedNotDelivered) {
   req.connect(rep.last_endpoint());
   req.send({std::string(1000, 'x')});
   EXPECT_FALSE(rep.receive(200ms).has_value());
+}
+
+// SIGTERM reaching a camera blocked in a send to a server that never completes a handshake: the send goes on to its
+// timeout (a named peer_timeout the camera counts), never a socket_error that ends the process with an error.
+TEST(ZmqSocket, ASignalDuringABlockedSendIsNotAnError) {
+  struct sigaction interrupt {};
+  interrupt.sa_handler = [](int) {};  // no SA_RESTART: the blocked call returns EINTR
+  struct sigaction before {};
+  ASSERT_EQ(sigaction(SIGUSR1, &interrupt, &before), 0);
+  SocketOptions options;
+  options.send_timeout = 600ms;
+  ZmqSocket req(SocketType::req, options);
+  req.bind("tcp://127.0.0.1:*");  // a bound REQ without a peer blocks in send
+  const pthread_t sender = pthread_self();
+  std::thread signaller([sender] {
+    std::this_thread::sleep_for(100ms);
+    pthread_kill(sender, SIGUSR1);
+  });
+  const auto code = test::error_code_of([&] { req.send({"to nobody"}); });
+  signaller.join();
+  sigaction(SIGUSR1, &before, nullptr);
+  EXPECT_EQ(code, ErrorCode::peer_timeout);
 }
 
 TEST(ZmqSocket, LocalEndpointOfAWildcardBind) {
