@@ -1,5 +1,6 @@
 # One library per pipeline stage; a frame flows geometry -> io -> cloud -> grasp.
-swoop_library(core core/error.cpp core/memory.cpp)
+swoop_library(core core/error.cpp core/memory.cpp core/config_table.cpp)
+target_link_libraries(swoop_core PUBLIC nlohmann_json::nlohmann_json)
 
 swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp geometry/ray_table.cpp)
 target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
@@ -14,8 +15,8 @@ swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud
               cloud/principal_axes.cpp cloud/euclidean_clusters.cpp cloud/cloud_pipeline.cpp)
 target_link_libraries(swoop_cloud PUBLIC swoop_geometry opencv_core PRIVATE opencv_imgproc)
 
-swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/planner_config_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
-target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json PRIVATE swoop_io)
+swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
+target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
 
 # Lossy colour and lossless depth codecs for the camera -> vision stream.
 find_library(ZSTD_LIBRARY zstd REQUIRED)
@@ -73,7 +74,7 @@ target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE 
 add_executable(swoop app/main.cpp app/reporting.cpp app/plan_command.cpp app/demo_command.cpp app/bench_forwarder.cpp
                app/overlay.cpp app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp
                app/camera_command.cpp app/keys_command.cpp app/vision_command.cpp app/bridge_command.cpp
-               app/record_command.cpp app/eval_command.cpp)
+               app/record_command.cpp app/eval_command.cpp app/config_options.cpp app/config_command.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
@@ -89,7 +90,7 @@ target_link_libraries(swoop-camera PRIVATE swoop_camera CLI11::CLI11)
 
 # The benchmarks time swoop against Open3D: apart, so that no other command loads Open3D.
 add_executable(swoop-bench app/bench_main.cpp app/reporting.cpp app/bench_command.cpp app/bench_codecs.cpp
-               app/bench_segmenters.cpp app/bench_transport.cpp app/segmenter_options.cpp)
+               app/bench_segmenters.cpp app/bench_transport.cpp)
 swoop_warnings(swoop-bench)
 target_include_directories(swoop-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-bench PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim

@@ -14,13 +14,13 @@ function(swoop_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-swoop_test(core_tests SOURCES core/clock_test.cpp core/latest_slot_test.cpp LIBS swoop_core)
+swoop_test(core_tests SOURCES core/clock_test.cpp core/latest_slot_test.cpp core/config_table_test.cpp LIBS swoop_core)
 swoop_test(geometry_tests SOURCES geometry/camera_intrinsics_test.cpp geometry/frames_test.cpp
            LIBS swoop_geometry)
 swoop_test(cloud_tests SOURCES cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
            cloud/radius_outlier_removal_test.cpp cloud/principal_axes_test.cpp cloud/euclidean_clusters_test.cpp cloud/real_data_equivalence_test.cpp
            LIBS swoop_cloud swoop_io swoop_reference)
-swoop_test(grasp_tests SOURCES grasp/planner_config_json_test.cpp grasp/centre_estimate_test.cpp grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp
+swoop_test(grasp_tests SOURCES grasp/centre_estimate_test.cpp grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp
            LIBS swoop_grasp swoop_io swoop_sim swoop_reference)
 swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
            LIBS swoop_io swoop_sim opencv_imgcodecs Open3D::Open3D)

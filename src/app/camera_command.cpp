@@ -24,7 +24,7 @@ struct CameraOptions {
 CameraConfig camera_config(const CameraOptions& o) {
   CameraConfig c;
   c.link.protocol = parse_or_fail([&] { return kFrameProtocolNames.parse(o.protocol); });
-  c.link.encoding.depth_codec = parse_or_fail([&] { return depth_codec_from_string(o.depth_codec); });
+  c.link.encoding.depth_codec = parse_or_fail([&] { return kDepthCodecNames.parse(o.depth_codec); });
   if (!o.endpoint.empty()) c.link.endpoint = o.endpoint;
   c.link.security = o.keys.security();
   c.link.encoding.jpeg_quality = o.jpeg_quality;

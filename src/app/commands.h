@@ -17,6 +17,7 @@ void add_bridge_command(CLI::App& app, int& exit_code);
 void add_record_command(CLI::App& app, int& exit_code);
 void add_eval_command(CLI::App& app, int& exit_code);
 void add_keys_command(CLI::App& app, int& exit_code);
+void add_config_command(CLI::App& app, int& exit_code);
 
 // Runs `parse` (a name-to-enum parser), turning its std::invalid_argument into swoop::Error(invalid_argument).
 template <class Parse>

@@ -8,18 +8,18 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/config_options.h"
 #include "core/stopwatch.h"
 #include "eval/localization_report.h"
-#include "grasp/planner_config_json.h"
-#include "io/json_config.h"
 
 namespace swoop::app {
 
 namespace {
 
 struct EvalOptions {
-  std::string object = "bottle", masks = "degraded", mesh, mesh_class = "bottle", config, out_dir = "swoop_eval_output";
-  std::string maskrcnn_graph, maskrcnn_weights, yoloseg_model, yolox_model, json_path;
+  std::string object = "bottle", masks = "degraded", mesh, mesh_class = "bottle", out_dir = "swoop_eval_output";
+  std::string json_path;
+  ConfigOptions config;
   std::vector<double> distances, laterals;
   double mesh_scale = 1.0, height_m = 0.85, stand_m = 0.0, noise_scale = 1.0;
   std::vector<double> hover_jitter{0.01, 0.01}, mocap_noise{0.001, 0.002};
@@ -55,11 +55,9 @@ LocalizationConfig experiment_config(const EvalOptions& o) {
   c.hover_jitter_rad = o.hover_jitter[1];
   c.mocap_noise_m = o.mocap_noise[0];
   c.mocap_noise_rad = o.mocap_noise[1];
-  c.segmenter.maskrcnn.graph_path = o.maskrcnn_graph;
-  c.segmenter.maskrcnn.weights_path = o.maskrcnn_weights;
-  c.segmenter.yoloseg.model_path = o.yoloseg_model;
-  c.segmenter.yolox.model_path = o.yolox_model;
-  if (!o.config.empty()) c.planner = load_planner_config(o.config);
+  const SwoopConfig settings = o.config.load();
+  c.planner = settings.planner;
+  c.segmenter = segmenter_config(settings);
   c.seed = o.seed;
   return c;
 }
@@ -171,11 +169,11 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mocap-noise", o->mocap_noise, "sigma of the reported pose around the true one: m rad")
       ->expected(2)
       ->capture_default_str();
-  cmd->add_option("--config", o->config, "planner configuration JSON");
-  cmd->add_option("--maskrcnn-graph", o->maskrcnn_graph, "OpenCV text graph of the TF Mask R-CNN (--masks maskrcnn)");
-  cmd->add_option("--maskrcnn-weights", o->maskrcnn_weights, "its frozen graph");
-  cmd->add_option("--yoloseg-model", o->yoloseg_model, "YOLOv5-seg ONNX export, 640 px input (--masks yoloseg)");
-  cmd->add_option("--yolox-model", o->yolox_model, "YOLOX ONNX export (--masks yolox; default: YOLOX-Nano's path)");
+  add_config_options(cmd, o->config, "configuration JSON: the planner's and the segmenters' sections");
+  add_setting_option(cmd, o->config, "--maskrcnn-graph", "segmentation.maskrcnn.graph_path");
+  add_setting_option(cmd, o->config, "--maskrcnn-weights", "segmentation.maskrcnn.weights_path");
+  add_setting_option(cmd, o->config, "--yoloseg-model", "segmentation.yoloseg.model_path");
+  add_setting_option(cmd, o->config, "--yolox-model", "segmentation.yolox.model_path");
   auto* seed = cmd->add_option("--seed", o->seed, "seed of every random draw")->capture_default_str();
   cmd->add_option("--seeds", o->seeds,
                   "run once per seed (each run's files in OUT_DIR/seed_N, the JSON an array) and end with a table "

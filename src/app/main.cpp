@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   swoop::app::add_record_command(app, exit_code);
   swoop::app::add_eval_command(app, exit_code);
   swoop::app::add_keys_command(app, exit_code);
+  swoop::app::add_config_command(app, exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

@@ -10,7 +10,6 @@
 #include "app/overlay.h"
 #include "app/segmenter_options.h"
 #include "core/error.h"
-#include "grasp/planner_config_json.h"
 #include "grasp/grasp_json.h"
 #include "io/cloud_io.h"
 #include "io/image_io.h"
@@ -23,8 +22,8 @@ namespace swoop::app {
 namespace {
 
 struct PlanOptions {
-  std::string color, depth, mask, intrinsics, cloud, pose, config, output, save_cloud, save_overlay, save_masks;
-  SegmenterOptions seg;
+  std::string color, depth, mask, intrinsics, cloud, pose, output, save_cloud, save_overlay, save_masks;
+  ConfigOptions config;
   std::vector<double> pose_values;
   bool flipped = false;
 };
@@ -76,40 +75,42 @@ nlohmann::json to_json(const std::vector<Instance>& instances, std::size_t targe
   return {{"instances", list}, {"target_index", target}, {"target_reason", why}};
 }
 
-std::vector<Instance> run_segmenter(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
+std::vector<Instance> run_segmenter(const SwoopConfig& config, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
                                     const cv::Mat& color) {
-  const SegmenterConfig config = o.seg.config(o.config.empty() ? YoloxConfig{} : load_vision_settings(o.config).yolox);
-  if (config.kind != SegmenterKind::geometric && color.empty()) {
-    throw Error(ErrorCode::invalid_argument, "--segment " + o.seg.segmenter + " needs --color");
+  const SegmenterConfig segmenter = segmenter_config(config);
+  if (segmenter.kind != SegmenterKind::geometric && color.empty()) {
+    throw Error(ErrorCode::invalid_argument, "--segment " + kSegmenterNames.name(segmenter.kind) + " needs --color");
   }
-  return make_segmenter(config)->segment(color, depth, intrinsics);
+  return make_segmenter(segmenter)->segment(color, depth, intrinsics);
 }
 
 // The target among the chosen segmenter's instances, and a report of every instance it found.
-const Instance& segment_target(const PlanOptions& o, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
-                               const cv::Mat& color, std::vector<Instance>& instances, nlohmann::json& report) {
-  instances = run_segmenter(o, intrinsics, depth, color);
-  const std::string policy = o.seg.target_policy.empty() ? "highest_score" : o.seg.target_policy;
-  const auto target = select_target(instances, o.seg.target_class, target_policy_from_string(policy));
+const Instance& segment_target(const PlanOptions& o, const SwoopConfig& config, const CameraIntrinsics& intrinsics,
+                               const cv::Mat& depth, const cv::Mat& color, std::vector<Instance>& instances,
+                               nlohmann::json& report) {
+  instances = run_segmenter(config, intrinsics, depth, color);
+  const std::string& target_class = config.target.class_name;
+  const std::string backend = kSegmenterNames.name(config.segmentation.kind);
+  const auto target = select_target(instances, target_class, config.target.policy);
   const std::vector<std::string> mask_files =
       o.save_masks.empty() ? std::vector<std::string>{} : save_masks(o.save_masks, instances);
   if (!target) {
-    throw Error(ErrorCode::empty_mask, o.depth + ": the " + o.seg.segmenter + " segmenter found no " +
-                                           (o.seg.target_class.empty() ? "object" : o.seg.target_class) +
-                                           unplannable_note(instances, o.seg.target_class));
+    throw Error(ErrorCode::empty_mask, o.depth + ": the " + backend + " segmenter found no " +
+                                           (target_class.empty() ? "object" : target_class) +
+                                           unplannable_note(instances, target_class));
   }
-  const std::string why = policy + " among the plannable instances" +
-                          (o.seg.target_class.empty() ? "" : " of class '" + o.seg.target_class + "'");
+  const std::string why = kTargetPolicyNames.name(config.target.policy) + " among the plannable instances" +
+                          (target_class.empty() ? "" : " of class '" + target_class + "'");
   report = to_json(instances, *target, why, mask_files);
-  report["backend"] = o.seg.segmenter;
+  report["backend"] = backend;
   return instances[*target];
 }
 
 void run_plan(const PlanOptions& o) {
-  const PlannerConfig config = o.config.empty() ? PlannerConfig{} : load_planner_config(o.config);
+  const SwoopConfig config = o.config.load();
   const DronePose pose = pose_from(o);
   const CameraIntrinsics intrinsics = o.intrinsics.empty() ? d455_color_640x480() : load_intrinsics(o.intrinsics);
-  const GraspPlanner planner(config, intrinsics);
+  const GraspPlanner planner(config.planner, intrinsics);
 
   GraspPlan plan;
   cv::Mat color, depth, mask;
@@ -121,7 +122,7 @@ void run_plan(const PlanOptions& o) {
     }
     plan = planner.plan(read_point_cloud(o.cloud, o.flipped), pose);
   } else {
-    if (o.depth.empty() || (o.mask.empty() == o.seg.segmenter.empty()) || o.intrinsics.empty()) {
+    if (o.depth.empty() || (o.mask.empty() == !o.config.gives("segmentation.segmenter")) || o.intrinsics.empty()) {
       throw Error(ErrorCode::invalid_argument,
                   "give --cloud FILE, or --depth, --intrinsics and one of --mask or --segment (and --color)");
     }
@@ -129,7 +130,7 @@ void run_plan(const PlanOptions& o) {
     if (!o.color.empty()) color = read_color_image(o.color);
     std::optional<Eigen::Vector3d> support_up;
     if (o.mask.empty()) {
-      const Instance& target = segment_target(o, intrinsics, depth, color, instances, segmentation);
+      const Instance& target = segment_target(o, config, intrinsics, depth, color, instances, segmentation);
       mask = target.mask;
       support_up = target.support_up_camera;
     } else {
@@ -161,7 +162,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mask", options->mask, "object mask (non-zero on the object)");
   cmd->add_option("--intrinsics", options->intrinsics,
                   "camera intrinsics JSON (Open3D layout or named fields); default: the D455 of the original");
-  add_segmenter_options(cmd, options->seg,
+  add_segmenter_options(cmd, options->config,
                         "find the object instead of reading --mask: geometric, yolox, maskrcnn or yoloseg");
   cmd->add_option("--cloud", options->cloud, "object cloud (PCD/PLY) in the camera frame instead of an RGB-D frame");
   cmd->add_flag("--flipped", options->flipped, "the cloud was saved by the original code with every axis negated");
@@ -169,8 +170,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--pose-values", options->pose_values, "drone pose as x y z roll pitch yaw (m, rad)")
       ->expected(6)
       ->excludes(pose_file);
-  cmd->add_option("--config", options->config,
-                  "configuration JSON: the planner's sections and vision.yolox (see config/default.json)");
+  add_config_options(cmd, options->config, "configuration JSON (swoop config --defaults; config/default.json)");
   cmd->add_option("--output,-o", options->output, "write the plan JSON here instead of stdout");
   cmd->add_option("--save-cloud", options->save_cloud,
                   "write the fused cloud with candidates and contacts coloured (PLY)");

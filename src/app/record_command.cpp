@@ -26,7 +26,7 @@ void run_record(const RecordOptions& o) {
   FrameLinkConfig link;
   link.endpoint = o.endpoint;
   link.keep_payloads = true;
-  link.security = frame_link_security(merged({}, o.keys));
+  link.security = frame_link_security(checked(o.keys));
   auto receiver = make_frame_receiver(link, {});
   FrameRecordingWriter writer(o.output);
   std::cerr << "record: native frames on " << receiver->endpoint() << " -> " << o.output << std::endl;

@@ -31,30 +31,13 @@ void add_peer_key_options(CLI::App* cmd, PeerKeyOptions& o) {
 
 void add_server_key_options(CLI::App* cmd, LinkKeys& k) {
   cmd->add_option("--curve-key", k.curve_key,
-                  "CurveZMQ: this server's secret certificate (swoop keys NAME: NAME.key_secret; default: the "
-                  "config's; none: every link in plain text)");
+                  "CurveZMQ: this server's secret certificate (swoop keys NAME: NAME.key_secret; none: plain text)");
   cmd->add_option("--curve-clients", k.curve_clients,
                   "CurveZMQ: the folder of the public certificates (NAME.key) of the clients admitted");
 }
 
-void add_plain_link_flags(CLI::App* cmd, LinkKeys& k) {
-  cmd->add_flag("--plain-frames", k.plain_frames, "the frame link in plain text (for the original publisher)");
-  cmd->add_flag("--plain-bridge", k.plain_bridge, "the bridge link in plain text (for the original bridge)");
-}
-
-LinkKeys merged(const LinkKeys& file, const LinkKeys& flags) {
-  LinkKeys k = file;
-  if (!flags.curve_key.empty()) k.curve_key = flags.curve_key;
-  if (!flags.curve_clients.empty()) k.curve_clients = flags.curve_clients;
-  k.plain_frames = file.plain_frames || flags.plain_frames;
-  k.plain_bridge = file.plain_bridge || flags.plain_bridge;
-  if (k.curve_key.empty() != k.curve_clients.empty()) {
-    // Checked here, once merged: the file may name one and the command line the other.
-    throw Error(ErrorCode::invalid_argument,
-                "a CURVE server needs both its key and its clients (--curve-key and --curve-clients, or the "
-                "config's vision.security curve_key and curve_clients)");
-  }
-  return k;
+LinkKeys checked(const LinkKeys& given) {
+  return link_keys_fields().from_json(link_keys_fields().to_json(given), "--curve-key and --curve-clients");
 }
 
 LinkSecurity frame_link_security(const LinkKeys& keys) { return server_security(keys, keys.plain_frames); }

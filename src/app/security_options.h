@@ -19,11 +19,10 @@ struct PeerKeyOptions {
 };
 void add_peer_key_options(CLI::App* cmd, PeerKeyOptions& options);
 
-// `swoop vision`, `swoop record`: --curve-key, --curve-clients; `swoop vision`: --plain-frames, --plain-bridge.
-// They go over the file's "security" (merged).
+// `swoop record`: --curve-key, --curve-clients, both or neither (`swoop vision` has them as settings of
+// vision.security). `checked` throws swoop::Error(invalid_config) for one alone.
 void add_server_key_options(CLI::App* cmd, LinkKeys& given);
-void add_plain_link_flags(CLI::App* cmd, LinkKeys& given);
-LinkKeys merged(const LinkKeys& file, const LinkKeys& flags);
+LinkKeys checked(const LinkKeys& given);
 // One allow-list per link, so each refusal is said on its own link. Throws the certificate readers' errors.
 LinkSecurity frame_link_security(const LinkKeys& keys);
 LinkSecurity bridge_link_security(const LinkKeys& keys);

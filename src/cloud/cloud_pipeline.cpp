@@ -9,14 +9,30 @@
 
 namespace swoop {
 
-namespace {
-constexpr EnumNames<FilterOrder, 2> kOrderNames{
-    {{{FilterOrder::voxel_then_radius, "voxel_then_radius"}, {FilterOrder::radius_then_voxel, "radius_then_voxel"}}},
-    "filter order"};
-}  // namespace
-
-std::string to_string(FilterOrder order) { return kOrderNames.name(order); }
-FilterOrder filter_order_from_string(const std::string& name) { return kOrderNames.parse(name); }
+const ConfigTable<CloudStageConfig>& cloud_stage_fields() {
+  static const ConfigTable<CloudStageConfig> table = [] {
+    ConfigTable<CloudStageConfig> t;
+    t.value(
+         "min_depth_m", "m", "nearer depth readings are dropped, for the cloud and the segmenters",
+         [](auto& c) -> auto& { return c.depth_range.min_m; }, Bound::non_negative)
+        .value(
+            "max_depth_m", "m", "farther depth readings are dropped likewise",
+            [](auto& c) -> auto& { return c.depth_range.max_m; }, Bound::positive)
+        .value("voxel_size_m", "m", "voxel down-sampling's cell (the original's 1 cm)", &CloudStageConfig::voxel_size_m,
+               Bound::positive)
+        .value("radius_m", "m", "radius outlier removal: neighbours are counted within this (the original's 5 cm)",
+               &CloudStageConfig::radius_m, Bound::positive)
+        .value("radius_min_neighbours", "", "radius outlier removal: points with fewer are dropped (the original's 16)",
+               &CloudStageConfig::radius_min_neighbours, Bound::at_least_one)
+        .choice("filter_order", kFilterOrderNames, "which filter runs first", &CloudStageConfig::order)
+        .check([](const CloudStageConfig& c) {
+          if (!(c.depth_range.min_m < c.depth_range.max_m))
+            throw std::invalid_argument("need min_depth_m < max_depth_m");
+        });
+    return t;
+  }();
+  return table;
+}
 
 CloudStageResult filter_cloud(PointCloud cloud, const CloudStageConfig& config) {
   const VoxelDownsample voxel(config.voxel_size_m);

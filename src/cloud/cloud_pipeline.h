@@ -7,13 +7,15 @@
 
 #include "cloud/principal_axes.h"
 #include "cloud/rgbd_to_cloud.h"
+#include "core/config_table.h"
+#include "core/enum_names.h"
 
 namespace swoop {
 
 enum class FilterOrder { voxel_then_radius, radius_then_voxel };
-
-std::string to_string(FilterOrder order);
-FilterOrder filter_order_from_string(const std::string& name);  // throws std::invalid_argument
+inline constexpr EnumNames<FilterOrder, 2> kFilterOrderNames{
+    {{{FilterOrder::voxel_then_radius, "voxel_then_radius"}, {FilterOrder::radius_then_voxel, "radius_then_voxel"}}},
+    "filter order"};
 
 struct CloudStageConfig {
   DepthRange depth_range;
@@ -22,6 +24,9 @@ struct CloudStageConfig {
   double radius_m = 0.05;          // ... within 5 cm
   FilterOrder order = FilterOrder::voxel_then_radius;
 };
+
+// The "cloud" section of the configuration (its depth range also bounds what the segmenters see).
+const ConfigTable<CloudStageConfig>& cloud_stage_fields();
 
 struct CloudStageResult {
   PointCloud cloud;  // filtered, camera frame

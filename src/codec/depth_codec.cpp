@@ -18,14 +18,6 @@
 
 namespace swoop {
 
-namespace {
-constexpr EnumNames<DepthCodec, 3> kCodecNames{
-    {{{DepthCodec::png, "png"}, {DepthCodec::rvl, "rvl"}, {DepthCodec::rvl_zstd, "rvl_zstd"}}}, "depth codec"};
-}  // namespace
-
-std::string to_string(DepthCodec codec) { return kCodecNames.name(codec); }
-DepthCodec depth_codec_from_string(const std::string& name) { return kCodecNames.parse(name); }
-
 void require_within(int width, int height, const DecodeLimits& limits, const char* what) {
   if (width <= 0 || height <= 0) {
     throw Error(ErrorCode::corrupt_payload, std::string(what) + " declares an empty image");

@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
 enum class DepthCodec { png, rvl, rvl_zstd };
 
-std::string to_string(DepthCodec codec);
-DepthCodec depth_codec_from_string(const std::string& name);  // throws std::invalid_argument
+inline constexpr EnumNames<DepthCodec, 3> kDepthCodecNames{
+    {{{DepthCodec::png, "png"}, {DepthCodec::rvl, "rvl"}, {DepthCodec::rvl_zstd, "rvl_zstd"}}}, "depth codec"};
 
 struct DecodeLimits {
   int max_width_px = 4096;

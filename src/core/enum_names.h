@@ -21,14 +21,21 @@ struct EnumNames {
     return "unknown";
   }
 
+  // "a, b or c"
+  std::string list() const {
+    std::string names;
+    for (std::size_t i = 0; i < N; ++i) {
+      names += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(entries[i].second);
+    }
+    return names;
+  }
+
   // Throws std::invalid_argument listing the accepted names.
   Enum parse(const std::string& text) const {
-    std::string accepted;
     for (const auto& [v, n] : entries) {
       if (n == text) return v;
-      accepted += (accepted.empty() ? "" : ", ") + std::string(n);
     }
-    throw std::invalid_argument("unknown " + std::string(what) + " '" + text + "' (expected " + accepted + ")");
+    throw std::invalid_argument("unknown " + std::string(what) + " '" + text + "' (expected " + list() + ")");
   }
 };
 

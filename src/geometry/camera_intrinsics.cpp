@@ -7,16 +7,6 @@
 
 namespace swoop {
 
-namespace {
-constexpr EnumNames<Distortion, 3> kDistortionNames{{{{Distortion::none, "none"},
-                                                      {Distortion::brown_conrady, "brown_conrady"},
-                                                      {Distortion::inverse_brown_conrady, "inverse_brown_conrady"}}},
-                                                    "distortion model"};
-}  // namespace
-
-std::string to_string(Distortion distortion) { return kDistortionNames.name(distortion); }
-Distortion distortion_from_string(const std::string& name) { return kDistortionNames.parse(name); }
-
 void validate(const CameraIntrinsics& k) {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("invalid intrinsics: ") + what);

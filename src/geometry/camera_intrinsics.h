@@ -6,6 +6,8 @@
 #include <array>
 #include <string>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
 enum class Distortion {
@@ -13,9 +15,11 @@ enum class Distortion {
   brown_conrady,          // coefficients map undistorted -> distorted (projection is closed form)
   inverse_brown_conrady,  // RealSense color stream; deprojection is closed form in old SDKs, iterative now
 };
-
-std::string to_string(Distortion distortion);
-Distortion distortion_from_string(const std::string& name);  // throws std::invalid_argument
+inline constexpr EnumNames<Distortion, 3> kDistortionNames{
+    {{{Distortion::none, "none"},
+      {Distortion::brown_conrady, "brown_conrady"},
+      {Distortion::inverse_brown_conrady, "inverse_brown_conrady"}}},
+    "distortion model"};
 
 struct CameraIntrinsics {
   int width_px = 0;

@@ -8,15 +8,6 @@
 
 namespace swoop {
 
-namespace {
-constexpr EnumNames<RotationConvention, 2> kConventionNames{
-    {{{RotationConvention::active, "active"}, {RotationConvention::original_passive, "original_passive"}}},
-    "rotation convention"};
-}  // namespace
-
-std::string to_string(RotationConvention convention) { return kConventionNames.name(convention); }
-RotationConvention rotation_convention_from_string(const std::string& name) { return kConventionNames.parse(name); }
-
 double degrees_to_radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 double radians_to_degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
 enum class RotationConvention {
@@ -13,9 +15,9 @@ enum class RotationConvention {
   // (Rx(a) = [[1,0,0],[0,c,s],[0,-s,c]]), still multiplied as Rz * Ry * Rx.
   original_passive,
 };
-
-std::string to_string(RotationConvention convention);
-RotationConvention rotation_convention_from_string(const std::string& name);  // throws std::invalid_argument
+inline constexpr EnumNames<RotationConvention, 2> kRotationConventionNames{
+    {{{RotationConvention::active, "active"}, {RotationConvention::original_passive, "original_passive"}}},
+    "rotation convention"};
 
 struct EulerXYZ {
   double roll_rad = 0.0;

@@ -12,6 +12,7 @@
 // world frames are left-handed (x forward, y right, z up); a right-handed set-up
 // configures its own axis map and the active convention.
 
+#include "core/config_table.h"
 #include "geometry/euler.h"
 #include "geometry/frames.h"
 
@@ -31,6 +32,10 @@ struct PoseConvention {
   bool negate_pitch = true;  // the original used (roll, -pitch, yaw)
   RotationConvention convention = RotationConvention::original_passive;
 };
+
+// The "mounting" and "pose_convention" sections of the configuration.
+const ConfigTable<CameraMounting>& mounting_fields();
+const ConfigTable<PoseConvention>& pose_convention_fields();
 
 // Drone pose in the world frame, as the bridge sends it.
 struct DronePose {

@@ -9,17 +9,6 @@
 namespace swoop {
 
 namespace {
-constexpr EnumNames<ContactMethod, 3> kMethodNames{
-    {{{ContactMethod::across_line_of_sight, "across_line_of_sight"},
-      {ContactMethod::along_line_of_sight, "along_line_of_sight"},
-      {ContactMethod::original_farthest_pair, "original_farthest_pair"}}},
-    "contact method"};
-}  // namespace
-
-std::string to_string(ContactMethod method) { return kMethodNames.name(method); }
-ContactMethod contact_method_from_string(const std::string& name) { return kMethodNames.parse(name); }
-
-namespace {
 
 ContactPair make_pair(const PointCloud& cloud, std::size_t first, std::size_t second) {
   ContactPair pair;

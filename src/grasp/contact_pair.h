@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cloud/principal_axes.h"
+#include "core/enum_names.h"
 
 namespace swoop {
 
@@ -21,9 +22,11 @@ enum class ContactMethod {
   // maximises distance + (depth difference)^2, searched over all pairs. O(N^2).
   original_farthest_pair,
 };
-
-std::string to_string(ContactMethod method);
-ContactMethod contact_method_from_string(const std::string& name);  // throws std::invalid_argument
+inline constexpr EnumNames<ContactMethod, 3> kContactMethodNames{
+    {{{ContactMethod::across_line_of_sight, "across_line_of_sight"},
+      {ContactMethod::along_line_of_sight, "along_line_of_sight"},
+      {ContactMethod::original_farthest_pair, "original_farthest_pair"}}},
+    "contact method"};
 
 struct ContactPair {
   std::size_t first = 0;  // index into the cloud searched

@@ -22,6 +22,33 @@ std::string to_string(PlanStatus status) {
   return kStatusNames.name(status);
 }
 
+const ConfigTable<GraspConfig>& grasp_fields() {
+  static const ConfigTable<GraspConfig> table = [] {
+    ConfigTable<GraspConfig> t;
+    t.value("slab_thickness_m", "m", "the cutting plane's slab, where the contacts are sought (the paper's)",
+            &GraspConfig::slab_thickness_m, Bound::positive)
+        .value("gripper_max_opening_m", "m", "wider plans are refused", &GraspConfig::gripper_max_opening_m,
+               Bound::positive)
+        .value("min_points", "", "fewer filtered points: no plan", &GraspConfig::min_points, Bound::at_least_one)
+        .value("min_minor_extent_m", "m", "thinner than this across the largest axis: degenerate, no plan",
+               &GraspConfig::min_minor_extent_m, Bound::non_negative)
+        .choice("contact_method", kContactMethodNames, "how the contact pair is chosen in the slab",
+                &GraspConfig::contact_method)
+        .choice("target_estimator", kTargetEstimatorNames, "which centre goes to the bridge",
+                &GraspConfig::target_estimator)
+        .value("max_up_disagreement_deg", "deg",
+               "the round-section fit takes the support plane's up over the pose's when they disagree by more",
+               &GraspConfig::max_up_disagreement_deg, Bound::non_negative)
+        .value("body_link_m", "m", "the object's main body: points closer than this are joined",
+               &GraspConfig::body_link_m, Bound::positive)
+        .value("max_centre_beyond_radius_m", "m",
+               "a round-section axis further than its radius plus this from the body's centroid is not trusted",
+               &GraspConfig::max_centre_beyond_radius_m, Bound::non_negative);
+    return t;
+  }();
+  return table;
+}
+
 double original_grasp_yaw_deg(const Eigen::Vector2d& first_px, const Eigen::Vector2d& second_px) {
   const double du = first_px.x() - second_px.x();
   const double dv = std::abs(first_px.y() - second_px.y());

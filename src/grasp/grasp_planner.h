@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "cloud/cloud_pipeline.h"
+#include "core/config_table.h"
 #include "geometry/camera_intrinsics.h"
 #include "geometry/mounting.h"
 #include "grasp/grasp_plan.h"
@@ -27,6 +28,9 @@ struct GraspConfig {
   // not trusted.
   double max_centre_beyond_radius_m = 0.02;
 };
+
+// The "grasp" section of the configuration.
+const ConfigTable<GraspConfig>& grasp_fields();
 
 struct PlannerConfig {
   CloudStageConfig cloud;

@@ -18,7 +18,7 @@ json read_json_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(ErrorCode::unreadable_file, path + ": cannot be opened for reading");
   try {
-    return json::parse(in);
+    return json::parse(in, nullptr, true, /*ignore_comments=*/true);  // config/default.json has comments
   } catch (const json::parse_error& e) {
     throw Error(ErrorCode::malformed_json, path + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const json::exception& e) {  // out_of_range: a number beyond double, such as 1e999
@@ -80,7 +80,7 @@ CameraIntrinsics intrinsics_from_json(const json& j, const std::string& source) 
     k.depth_scale_m_per_unit = number(j, key, source);
   }
   if (const char* key = first_of(j, {"distortion", "model"})) {
-    k.distortion = enum_field(j, key, source, distortion_from_string);
+    k.distortion = enum_field(j, key, source, [](const std::string& t) { return kDistortionNames.parse(t); });
   }
   if (j.contains("K_row_major")) check_row_major_k(j, k, source);
   if (j.contains("coeffs")) {
@@ -105,7 +105,7 @@ json to_json(const CameraIntrinsics& k) {
           {"cx", k.cx_px},
           {"cy", k.cy_px},
           {"depth_scale_m_per_unit", k.depth_scale_m_per_unit},
-          {"distortion", to_string(k.distortion)},
+          {"distortion", kDistortionNames.name(k.distortion)},
           {"coeffs", k.coeffs}};
 }
 

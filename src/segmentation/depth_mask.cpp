@@ -130,4 +130,21 @@ Instance mask_from_depth(const Detection& detection, const FrameGeometry& frame,
   return inst;
 }
 
+const ConfigTable<DepthMaskConfig>& depth_mask_fields() {
+  static const ConfigTable<DepthMaskConfig> table = [] {
+    ConfigTable<DepthMaskConfig> t;
+    t.value("box_margin", "", "share of the box's width and height added on each side (boxes clip edges)",
+            &DepthMaskConfig::box_margin, Bound::non_negative)
+        .value("min_framed_fraction", "", "a depth part is the box's when this share of it lies inside",
+               &DepthMaskConfig::min_framed_fraction, Bound::fraction)
+        .value("min_part_pixels", "px", "smaller depth parts are noise", &DepthMaskConfig::min_part_pixels,
+               Bound::non_negative)
+        .value("min_mask_pixels", "px", "fewer: no mask", &DepthMaskConfig::min_mask_pixels, Bound::at_least_one)
+        .value("min_box_fill", "", "a mask filling less of its box is not the detection's object",
+               &DepthMaskConfig::min_box_fill, Bound::fraction);
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace swoop

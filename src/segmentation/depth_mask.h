@@ -7,6 +7,7 @@
 // and those within the object's own size of it in depth (a mug's inside and its
 // wall, a handle), not the background behind it.
 
+#include "core/config_table.h"
 #include "segmentation/detection.h"
 #include "segmentation/geometric_segmenter.h"
 
@@ -21,6 +22,9 @@ struct DepthMaskConfig {
   // "dining table") and what the mask found merely stands on it.
   double min_box_fill = 0.2;
 };
+
+// The "segmentation.fusion.depth_mask" section of the configuration.
+const ConfigTable<DepthMaskConfig>& depth_mask_fields();
 
 // The detection as an instance (class, score, box of the mask, median depth). When the box holds no object in
 // depth, the mask is empty and mask_problem says why. `frame` comes from `geometry.analyse`.

@@ -130,4 +130,21 @@ std::vector<Instance> fuse_detections(const std::vector<Detection>& detections_i
   return out;
 }
 
+const ConfigTable<FusionConfig>& fusion_fields() {
+  static const ConfigTable<FusionConfig> table = [] {
+    ConfigTable<FusionConfig> t;
+    t.value("min_box_share", "", "a cluster holds a detection when this share of the box's pixels are the cluster's",
+            &FusionConfig::min_box_share, Bound::fraction)
+        .value("max_cluster_to_box_area", "",
+               "a cluster larger than this many times an earlier detection's box is cut at the box",
+               &FusionConfig::max_cluster_to_box_area, Bound::positive)
+        .value("same_object_box_iou", "", "two detections in one cluster overlapping more are one object",
+               &FusionConfig::same_object_box_iou, Bound::fraction)
+        .section("depth_mask", depth_mask_fields(), "masks from depth inside a detection's box",
+                 &FusionConfig::depth_mask);
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace swoop

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "core/config_table.h"
 #include "segmentation/depth_mask.h"
 #include "segmentation/detection.h"
 #include "segmentation/geometric_segmenter.h"
@@ -29,6 +30,9 @@ struct FusionConfig {
   double same_object_box_iou = 0.5;
   DepthMaskConfig depth_mask;
 };
+
+// The "segmentation.fusion" section of the configuration.
+const ConfigTable<FusionConfig>& fusion_fields();
 
 // clusters: geometry.segment(frame). Detection instances first (highest score first), then the unexplained
 // clusters.

@@ -560,4 +560,52 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
   return instances;
 }
 
+const ConfigTable<GeometricSegmenterConfig>& geometric_segmenter_fields() {
+  using C = GeometricSegmenterConfig;
+  static const ConfigTable<C> table = [] {
+    ConfigTable<C> t;
+    t.value("max_planes", "", "support planes (floor, table) sought", &C::max_planes, Bound::non_negative)
+        .value("plane_threshold_m", "m", "closer to a plane than this, or behind it: support, not object",
+               &C::plane_threshold_m, Bound::positive)
+        .value("min_plane_fraction", "", "a plane holds at least this share of the sampled depth",
+               &C::min_plane_fraction, Bound::fraction)
+        .value("min_raised_samples", "", "a raised surface (a table top): at least this many upward-facing samples",
+               &C::min_raised_samples, Bound::at_least_one)
+        .value("max_raised_tilt_rad", "rad", "a raised surface's normals within this of the floor's",
+               &C::max_raised_tilt_rad, Bound::positive)
+        .value("min_raised_span_m", "m", "a raised surface is at least this wide (wider than what is grasped)",
+               &C::min_raised_span_m, Bound::positive)
+        .value("ransac_iterations", "", "plane hypotheses tried", &C::ransac_iterations, Bound::at_least_one)
+        .value("ransac_subset", "", "points each hypothesis is scored on", &C::ransac_subset, Bound::at_least_one)
+        .value("sample_stride_px", "px", "depth sampling for plane fitting", &C::sample_stride_px, Bound::at_least_one)
+        .value("continuity_ratio", "", "neighbours join when |dz| < max(continuity_min_step_m, ratio * z)",
+               &C::continuity_ratio, Bound::non_negative)
+        .value("continuity_min_step_m", "m", "see continuity_ratio", &C::continuity_min_step_m, Bound::non_negative)
+        .value("crease_step_px", "px", "a crease between touching objects: depth compared this far to either side",
+               &C::crease_step_px, Bound::at_least_one)
+        .value("crease_min_length_px", "px", "a crease line at least this tall, and three times taller than wide",
+               &C::crease_min_length_px, Bound::at_least_one)
+        .value("crease_min_depth_m", "m", "a crease lies this far behind its neighbours' mean, at least",
+               &C::crease_min_depth_m, Bound::non_negative)
+        .value("crease_per_z2", "1/m", "... or crease_per_z2 * z^2 when more (4 sigma of a D455's noise)",
+               &C::crease_per_z2, Bound::non_negative)
+        .value("min_pixels", "px", "smaller clusters are dropped", &C::min_pixels, Bound::at_least_one)
+        .value("min_extent_m", "m", "a kept cluster's largest 3-D extent, at least", &C::min_extent_m,
+               Bound::non_negative)
+        .value("max_extent_m", "m", "... and at most", &C::max_extent_m, Bound::positive)
+        .value("drop_border_clusters", "", "clusters touching the image border are cut off: dropped",
+               &C::drop_border_clusters)
+        .value("expected_length_m", "m", "size prior: the target's expected largest extent (0: none)",
+               &C::expected_length_m, Bound::non_negative)
+        .value("expected_width_m", "m", "size prior: the target's expected smallest extent (0: none)",
+               &C::expected_width_m, Bound::non_negative)
+        .value("seed", "", "RANSAC's random seed (the same frame gives the same planes)", &C::seed)
+        .check([](const C& c) {
+          if (!(c.min_extent_m < c.max_extent_m)) throw std::invalid_argument("need min_extent_m < max_extent_m");
+        });
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace swoop

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cloud/rgbd_to_cloud.h"
+#include "core/config_table.h"
 #include "geometry/ray_table.h"
 #include "segmentation/depth_components.h"
 #include "segmentation/instance.h"
@@ -63,6 +64,9 @@ struct GeometricSegmenterConfig {
   double expected_width_m = 0.0;
   std::uint32_t seed = 1;
 };
+
+// The "segmentation.geometric" section of the configuration. Its depth range is the cloud's (cloud_stage_fields).
+const ConfigTable<GeometricSegmenterConfig>& geometric_segmenter_fields();
 
 // One frame as the segmenters see it, computed once and shared by them.
 struct FrameGeometry {

@@ -10,17 +10,6 @@
 namespace swoop {
 
 namespace {
-constexpr EnumNames<TargetPolicy, 4> kPolicyNames{{{{TargetPolicy::first, "first"},
-                                                    {TargetPolicy::highest_score, "highest_score"},
-                                                    {TargetPolicy::nearest, "nearest"},
-                                                    {TargetPolicy::largest, "largest"}}},
-                                                  "target policy"};
-}  // namespace
-
-std::string to_string(TargetPolicy policy) { return kPolicyNames.name(policy); }
-TargetPolicy target_policy_from_string(const std::string& name) { return kPolicyNames.parse(name); }
-
-namespace {
 
 // True when `a` beats `b` under the policy.
 bool better(const Instance& a, const Instance& b, TargetPolicy policy) {

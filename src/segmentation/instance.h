@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "segmentation/detection.h"
 
 namespace swoop {
@@ -32,9 +33,11 @@ enum class TargetPolicy {
   nearest,        // smallest median depth
   largest,        // most mask pixels
 };
-
-std::string to_string(TargetPolicy policy);
-TargetPolicy target_policy_from_string(const std::string& name);  // throws std::invalid_argument
+inline constexpr EnumNames<TargetPolicy, 4> kTargetPolicyNames{{{{TargetPolicy::first, "first"},
+                                                                 {TargetPolicy::highest_score, "highest_score"},
+                                                                 {TargetPolicy::nearest, "nearest"},
+                                                                 {TargetPolicy::largest, "largest"}}},
+                                                               "target policy"};
 
 // A detection's class, id and score on an instance whose mask is still to be found: empty, at `frame`'s size,
 // its box the detection's.

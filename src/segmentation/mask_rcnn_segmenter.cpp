@@ -190,4 +190,20 @@ void assign_median_depth(std::vector<Instance>& instances, const cv::Mat& depth,
   for (Instance& inst : instances) inst.median_depth_m = mask_median_depth_m(inst.mask, depth, depth_scale_m_per_unit);
 }
 
+const ConfigTable<MaskRcnnConfig>& mask_rcnn_fields() {
+  static const ConfigTable<MaskRcnnConfig> table = [] {
+    ConfigTable<MaskRcnnConfig> t;
+    t.value("graph_path", "", "OpenCV text graph of the TF Mask R-CNN (.pbtxt)", &MaskRcnnConfig::graph_path)
+        .value("weights_path", "", "its frozen graph (frozen_inference_graph.pb)", &MaskRcnnConfig::weights_path)
+        .value("score_threshold", "", "least detection score", &MaskRcnnConfig::score_threshold, Bound::fraction)
+        .value("mask_threshold", "", "a mask pixel's least probability", &MaskRcnnConfig::mask_threshold,
+               Bound::fraction)
+        .value("input_width_px", "px", "the network's input (0: the frame's own size)", &MaskRcnnConfig::input_width_px,
+               Bound::non_negative)
+        .value("input_height_px", "px", "likewise", &MaskRcnnConfig::input_height_px, Bound::non_negative);
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace swoop

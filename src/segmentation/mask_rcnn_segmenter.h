@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_table.h"
 #include "segmentation/instance.h"
 
 namespace swoop {
@@ -26,6 +27,9 @@ struct MaskRcnnConfig {
   std::string compute = "cpu";  // cpu, opencl or cuda (when the OpenCV build has them)
   std::vector<std::string> labels = coco90_labels();
 };
+
+// The "segmentation.maskrcnn" section of the configuration.
+const ConfigTable<MaskRcnnConfig>& mask_rcnn_fields();
 
 class MaskRcnnSegmenter {
  public:

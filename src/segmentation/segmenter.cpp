@@ -101,4 +101,39 @@ std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
   return std::make_unique<ColourBackend<MaskRcnnSegmenter, MaskRcnnConfig>>(config.maskrcnn, "maskrcnn");
 }
 
+namespace {
+
+// Where every network runs: the three backends' own settings, set together.
+void read_compute(SegmenterConfig& c, const nlohmann::json& j) {
+  const std::string compute = ConfigValue<std::string>::read(j);
+  if (compute != "cpu" && compute != "opencl" && compute != "cuda") {
+    throw std::invalid_argument("must be cpu, opencl or cuda");
+  }
+  c.yolox.compute = c.maskrcnn.compute = c.yoloseg.compute = compute;
+}
+
+}  // namespace
+
+const ConfigTable<SegmenterConfig>& segmenter_fields() {
+  static const ConfigTable<SegmenterConfig> table = [] {
+    ConfigTable<SegmenterConfig> t;
+    t.choice("segmenter", kSegmenterNames, "which segmenter finds the instances", &SegmenterConfig::kind)
+        .custom(
+            "compute", "", "where the networks run: cpu, opencl or cuda (as this OpenCV build has them)",
+            [](const SegmenterConfig& c) { return nlohmann::json(c.yolox.compute); }, read_compute)
+        .value("detect_then_track", "", "yolox: the detector on its own thread, each frame labelled from the newest",
+               &SegmenterConfig::detect_then_track)
+        .value("max_detection_age_s", "s", "detect-then-track: older detections label nothing",
+               &SegmenterConfig::max_detection_age_s, Bound::positive)
+        .section("geometric", geometric_segmenter_fields(), "the weight-free segmenter (and yolox's clusters)",
+                 &SegmenterConfig::geometric)
+        .section("fusion", fusion_fields(), "yolox: its detections joined with the clusters", &SegmenterConfig::fusion)
+        .section("yolox", yolox_fields(), "the YOLOX detector", &SegmenterConfig::yolox)
+        .section("maskrcnn", mask_rcnn_fields(), "the TF Mask R-CNN, through OpenCV", &SegmenterConfig::maskrcnn)
+        .section("yoloseg", yolo_seg_fields(), "a YOLOv5-seg ONNX export", &SegmenterConfig::yoloseg);
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace swoop

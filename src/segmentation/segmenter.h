@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "core/config_table.h"
 #include "core/enum_names.h"
 #include "segmentation/detection_fusion.h"
 #include "segmentation/geometric_segmenter.h"
@@ -33,6 +34,9 @@ struct SegmenterConfig {
   bool detect_then_track = false;
   double max_detection_age_s = 0.5;
 };
+
+// The "segmentation" section of the configuration.
+const ConfigTable<SegmenterConfig>& segmenter_fields();
 
 // Which detection labelled the last frame, for backends that detect on other frames than they segment.
 struct DetectionUse {

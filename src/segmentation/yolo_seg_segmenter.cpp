@@ -74,4 +74,19 @@ std::vector<Instance> YoloSegSegmenter::segment(const cv::Mat& color_bgr) const 
   return instances;
 }
 
+const ConfigTable<YoloSegConfig>& yolo_seg_fields() {
+  static const ConfigTable<YoloSegConfig> table = [] {
+    ConfigTable<YoloSegConfig> t;
+    t.value("model_path", "", "YOLOv5-seg ONNX export with a static input (.onnx)", &YoloSegConfig::model_path)
+        .value("input_size_px", "px", "its square input", &YoloSegConfig::input_size_px, Bound::positive)
+        .value("score_threshold", "", "least objectness x class score", &YoloSegConfig::score_threshold,
+               Bound::fraction)
+        .value("nms_iou", "", "non-maximum suppression's overlap", &YoloSegConfig::nms_iou, Bound::fraction)
+        .value("mask_threshold", "", "a mask pixel's least probability", &YoloSegConfig::mask_threshold,
+               Bound::fraction);
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace swoop

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_table.h"
 #include "segmentation/instance.h"
 
 namespace swoop {
@@ -26,6 +27,9 @@ struct YoloSegConfig {
   std::string compute = "cpu";
   std::vector<std::string> labels = coco80_labels();
 };
+
+// The "segmentation.yoloseg" section of the configuration.
+const ConfigTable<YoloSegConfig>& yolo_seg_fields();
 
 class YoloSegSegmenter {
  public:

@@ -92,4 +92,23 @@ std::vector<Detection> YoloxDetector::detect(const cv::Mat& color_bgr) const {
   return detections;
 }
 
+const ConfigTable<YoloxConfig>& yolox_fields() {
+  static const ConfigTable<YoloxConfig> table = [] {
+    ConfigTable<YoloxConfig> t;
+    t.value("model_path", "", "YOLOX ONNX export (empty: yolox_nano/yolox_nano.onnx in the model folder)",
+            &YoloxConfig::model_path)
+        .value("input_size_px", "px", "its square input, a multiple of 32 (Nano and Tiny: 416, S and up: 640)",
+               &YoloxConfig::input_size_px, Bound::positive)
+        .value("score_threshold", "", "least objectness x class score", &YoloxConfig::score_threshold, Bound::fraction)
+        .value("nms_iou", "", "per-class non-maximum suppression's overlap", &YoloxConfig::nms_iou, Bound::fraction)
+        .value("threads", "", "OpenCV's worker threads, process-wide (0: OpenCV's choice)", &YoloxConfig::threads,
+               Bound::non_negative)
+        .check([](const YoloxConfig& c) {
+          if (c.input_size_px % 32 != 0) throw std::invalid_argument("input_size_px must be a multiple of 32");
+        });
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace swoop

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_table.h"
 #include "segmentation/detection.h"
 
 namespace swoop {
@@ -23,6 +24,9 @@ struct YoloxConfig {
   std::string compute = "cpu";
   std::vector<std::string> labels;  // empty: COCO's 80
 };
+
+// The "segmentation.yolox" section of the configuration.
+const ConfigTable<YoloxConfig>& yolox_fields();
 
 // Throws swoop::Error(invalid_config) naming the first setting out of range.
 void validate(const YoloxConfig& config);

@@ -43,7 +43,7 @@ void to_wire(const CameraIntrinsics& k, wire::Intrinsics& w) {
   w.set_cx_px(k.cx_px);
   w.set_cy_px(k.cy_px);
   w.set_depth_scale_m_per_unit(k.depth_scale_m_per_unit);
-  w.set_distortion(to_string(k.distortion));
+  w.set_distortion(kDistortionNames.name(k.distortion));
   for (double c : k.coeffs) w.add_coeffs(c);
 }
 
@@ -63,7 +63,7 @@ CameraIntrinsics from_wire(const wire::Intrinsics& w, const DecodeLimits& limits
   k.depth_scale_m_per_unit = w.depth_scale_m_per_unit();
   for (int i = 0; i < 5; ++i) k.coeffs[static_cast<std::size_t>(i)] = w.coeffs(i);
   try {
-    k.distortion = distortion_from_string(w.distortion());
+    k.distortion = kDistortionNames.parse(w.distortion());
     validate(k);
   } catch (const std::invalid_argument& e) {
     throw Error(ErrorCode::corrupt_payload, std::string("frame header: ") + e.what());

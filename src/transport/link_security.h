@@ -11,6 +11,7 @@
 #include <string>
 #include <variant>
 
+#include "core/config_table.h"
 #include "transport/client_allow_list.h"
 #include "transport/curve_certificate.h"
 #include "transport/zmtp_inspector.h"
@@ -43,6 +44,9 @@ struct LinkKeys {
   bool plain_frames = false;  // the frame link stays plain text: the original publisher cannot do CURVE
   bool plain_bridge = false;  // the bridge link stays plain text: the original bridge cannot do CURVE
 };
+
+// The "vision.security" section of the configuration.
+const ConfigTable<LinkKeys>& link_keys_fields();
 
 // What a process says at start about a link in plain text on TCP ("WARNING: the frame link tcp://... is PLAIN
 // TEXT ...: <risk>. ..."); empty for CURVE and for links that stay on this machine (ipc, inproc).

@@ -84,4 +84,24 @@ std::optional<Position<WorldFrame>> TargetSmoother::current(std::int64_t now_ns)
   return Position<WorldFrame>{mean(window_)};
 }
 
+const ConfigTable<SmoothingConfig>& smoothing_fields() {
+  static const ConfigTable<SmoothingConfig> table = [] {
+    ConfigTable<SmoothingConfig> t;
+    t.choice("mode", kSmoothingNames,
+             "what is sent: the window's robust mean, its plain mean (the original's) or "
+             "the latest",
+             &SmoothingConfig::mode)
+        .value("window", "", "estimates in the window (the original's 10)", &SmoothingConfig::window,
+               Bound::at_least_one)
+        .value("gate_m", "m", "robust: farther from the window's median is an outlier", &SmoothingConfig::gate_m,
+               Bound::positive)
+        .value("relock_after", "", "robust: this many agreeing outliers in a row restart the window",
+               &SmoothingConfig::relock_after, Bound::at_least_one)
+        .value("max_age_s", "s", "estimates older than this are forgotten", &SmoothingConfig::max_age_s,
+               Bound::positive);
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace swoop

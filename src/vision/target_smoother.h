@@ -12,6 +12,7 @@
 #include <deque>
 #include <optional>
 
+#include "core/config_table.h"
 #include "core/enum_names.h"
 #include "geometry/frames.h"
 
@@ -29,6 +30,9 @@ struct SmoothingConfig {
   std::size_t relock_after = 3;  // robust: this many agreeing outliers in a row restart the window
   double max_age_s = 2.0;        // estimates older than this are forgotten
 };
+
+// The "vision.smoothing" section of the configuration.
+const ConfigTable<SmoothingConfig>& smoothing_fields();
 
 struct TimedTarget {
   Position<WorldFrame> target;

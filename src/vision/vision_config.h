@@ -1,11 +1,16 @@
 #pragma once
-// The "vision" section of the configuration file: which segmenter, which
-// target, how old a frame may be, how the output is smoothed. The planner
-// sections of the same file are read by load_planner_config (grasp/planner_config_json.h).
+// The whole configuration of swoop, a section per library: "cloud", "grasp", "mounting", "pose_convention",
+// "segmentation" and "vision". Each section is read by its library's table (core/config_table.h), so every
+// setting has one key, one default and one description. A file gives any subset; the command line's overrides
+// (`--set section.key=value` and the flags that stand for settings) are read over it. `swoop config --defaults`
+// prints the whole configuration with its descriptions: config/default.json is that print.
 
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/config_table.h"
+#include "grasp/grasp_planner.h"
+#include "segmentation/segmenter.h"
 #include "transport/link_security.h"
 #include "vision/perception.h"
 #include "vision/pose_history.h"
@@ -14,30 +19,40 @@
 
 namespace swoop {
 
-struct VisionSettings {
-  SegmenterKind segmenter = SegmenterKind::geometric;
-  YoloxConfig yolox;                 // for the yolox segmenter
-  bool detect_then_track = false;    // yolox: the detector on its own thread (see detect_then_track.h)
-  double max_detection_age_s = 0.5;  // detect-then-track: older detections label nothing
-  TargetSelection target;
-  double max_frame_age_s = 0.5;
-  double max_capture_lead_s = 0.2;  // frames stamped further ahead of this machine's clock are refused
+// When the vision server answers with a plan, and with which one.
+struct ServingConfig {
+  double max_frame_age_s = 0.5;  // a frame older than this (since capture) is never used
+  // A frame stamped further ahead of this machine's clock is refused: a camera clock gone wrong, or a forger
+  // whose frames would never age and so crowd out the real ones.
+  double max_capture_lead_s = 0.2;
+  double max_pose_gap_s = 0.1;  // no bridge pose this close to a frame's capture time: no target
+  // interpolate: wait for the bridge's first pose after the capture (exact, one bridge period later);
+  // extrapolate: plan at once, moving the newest pose on at the velocity between the newest two.
   PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
+  bool age_from_receipt = false;  // for camera clocks not synchronised with this machine's
   SmoothingConfig smoothing;
-  Workspace workspace;
-  LinkKeys security;
+  Workspace workspace;  // poses and targets outside it are refused with the reason
 };
 
-// {"segmenter", "detect_then_track", "max_detection_age_s", "target_class", "target_policy", "max_frame_age_s",
-//  "max_capture_lead_s", "pose_at_capture",
-//  "smoothing": {"mode", "window", "gate_m", "relock_after", "max_age_s"},
-//  "workspace": {"min_m": [x, y, z], "max_m": [x, y, z], "max_tilt_rad"},
-//  "security": {"curve_key", "curve_clients", "plain_frames", "plain_bridge"},
-//  "yolox": {"model_path", "input_size_px", "score_threshold", "nms_iou", "threads"}}, every key optional, unknown keys
-// errors. A file without a "vision" section gives the defaults. Throws swoop::Error(invalid_config) and
-// read_json_file's errors.
-VisionSettings vision_settings_from_json(const nlohmann::json& file, const std::string& source);
-VisionSettings load_vision_settings(const std::string& path);
-nlohmann::json to_json(const VisionSettings& settings);
+struct SwoopConfig {
+  PlannerConfig planner;         // "cloud", "grasp", "mounting", "pose_convention"
+  SegmenterConfig segmentation;  // "segmentation"; the geometric depth range is the cloud's (segmenter_config)
+  TargetSelection target;        // "vision": target_class, target_policy
+  ServingConfig serving;         // "vision": the rest
+  LinkKeys security;             // "vision.security"
+};
+
+const ConfigTable<SwoopConfig>& swoop_config_fields();
+
+// Reads `file` over `base`. Throws swoop::Error(invalid_config) naming `source`, the section and the key.
+SwoopConfig swoop_config_from_json(const nlohmann::json& file, const std::string& source, SwoopConfig base = {});
+SwoopConfig load_swoop_config(const std::string& path);  // read_json_file's errors too
+nlohmann::json to_json(const SwoopConfig& config);
+// The whole configuration as config/default.json holds it: commented JSON, one description per key.
+std::string described_config(const SwoopConfig& config);
+
+// The segmenters keep the depth the cloud stage keeps.
+SegmenterConfig segmenter_config(const SwoopConfig& config);
+PerceptionConfig perception_config(const SwoopConfig& config);
 
 }  // namespace swoop

@@ -79,9 +79,9 @@ struct VisionServer::State {
         receiver(make_frame_receiver(c.frames, c.imagezmq_intrinsics)),
         bridge(c.bridge_endpoint, c.bridge_security),
         perception(c.perception),
-        freshness{c.max_frame_age_s, c.max_capture_lead_s},
-        policy(freshness, c.workspace, c.smoothing),
-        poses(c.max_pose_gap_s, c.pose_at_capture),
+        freshness{c.serving.max_frame_age_s, c.serving.max_capture_lead_s},
+        policy(freshness, c.serving.workspace, c.serving.smoothing),
+        poses(c.serving.max_pose_gap_s, c.serving.pose_at_capture),
         latency(c.latency_csv),
         replies(c.reply_csv) {
     announce_plain_text("frame", receiver->endpoint(), c.frames.security,
@@ -108,7 +108,7 @@ struct VisionServer::State {
   }
 
   std::int64_t reference_wall_ns(const ReceivedFrame& f) const {
-    return config.age_from_receipt ? f.received.wall_ns : f.frame.times.capture_ns;
+    return config.serving.age_from_receipt ? f.received.wall_ns : f.frame.times.capture_ns;
   }
   // Put on the steady clock at receipt: a step of the wall clock afterwards ages no frame and drops no pose.
   std::int64_t reference_steady_ns(const ReceivedFrame& f) const { return f.received.steady_of(reference_wall_ns(f)); }
@@ -121,7 +121,7 @@ struct VisionServer::State {
     count([&](VisionCounters& c) { n = ++c.frames_from_future; });
     if (n == 1) {
       log.say("vision: refused frame ", f.frame.sequence, ": stamped ", milliseconds(-freshness.age_s(reference, now)),
-              " ms ahead of this clock (more than ", milliseconds(config.max_capture_lead_s),
+              " ms ahead of this clock (more than ", milliseconds(config.serving.max_capture_lead_s),
               " ms); such frames are counted in the summary\n");
     }
     return true;
@@ -205,7 +205,7 @@ struct VisionServer::State {
     const auto pose = poses.at(reference);  // to interpolate, may wait for the bridge's next pose
     p.timeline.picked_ns = now_ns();
     if (!pose) {
-      p.reason = "no drone pose within " + milliseconds(config.max_pose_gap_s) + " ms of the frame's capture";
+      p.reason = "no drone pose within " + milliseconds(config.serving.max_pose_gap_s) + " ms of the frame's capture";
       p.timeline.segmented_ns = p.timeline.planned_ns = p.timeline.picked_ns;
       return p;
     }
@@ -241,7 +241,7 @@ struct VisionServer::State {
   // Thread 3 (the caller's): every pose answered at once.
   void serve_pose(const PoseRequest& request) {
     count([](VisionCounters& c) { ++c.poses; });
-    if (auto why = config.workspace.refuses(request.pose)) {
+    if (auto why = config.serving.workspace.refuses(request.pose)) {
       count([](VisionCounters& c) { ++c.poses_refused; });
       Reply nothing;
       nothing.pose = request.pose;

@@ -19,8 +19,7 @@
 #include "vision/latency.h"
 #include "vision/perception.h"
 #include "vision/pose_history.h"
-#include "vision/target_smoother.h"
-#include "vision/workspace.h"
+#include "vision/vision_config.h"
 
 namespace swoop {
 
@@ -32,17 +31,7 @@ struct VisionServerConfig {
   LinkSecurity bridge_security = PlainText{};
   CameraIntrinsics imagezmq_intrinsics = d455_color_640x480();  // imagezmq frames carry none
   PerceptionConfig perception;
-  SmoothingConfig smoothing;
-  double max_frame_age_s = 0.5;  // a frame older than this (since capture) is never used
-  // A frame stamped further ahead of this machine's clock is refused: a camera clock gone wrong, or a forger
-  // whose frames would never age and so crowd out the real ones.
-  double max_capture_lead_s = 0.2;
-  Workspace workspace;          // poses and targets outside it are refused with the reason
-  double max_pose_gap_s = 0.1;  // no bridge pose this close to a frame's capture time: no target
-  // interpolate: wait for the bridge's first pose after the capture (exact, one bridge period later);
-  // extrapolate: plan at once, moving the newest pose on at the velocity between the newest two.
-  PoseAtCapture pose_at_capture = PoseAtCapture::interpolate;
-  bool age_from_receipt = false;    // for camera clocks not synchronised with this machine's
+  ServingConfig serving;
   Milliseconds poll{50};            // how often waits look at the stop flag
   Milliseconds closing_wait{2000};  // at stop, how long to wait for the bridge to ask, to answer "closing"
   std::string reply_csv;            // one row per reply (frame, pose, raw and sent target, kind, reason)

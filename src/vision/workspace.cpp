@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "geometry/config_values.h"
+
 namespace swoop {
 
 namespace {
@@ -30,6 +32,23 @@ std::optional<std::string> Workspace::refuses(const DronePose& pose) const {
 
 std::optional<std::string> Workspace::refuses(const Position<WorldFrame>& target) const {
   return outside_box(*this, target.metres, "target");
+}
+
+const ConfigTable<Workspace>& workspace_fields() {
+  static const ConfigTable<Workspace> table = [] {
+    ConfigTable<Workspace> t;
+    t.value("min_m", "m", "world-frame corner of the box poses and targets must lie in", &Workspace::min_m)
+        .value("max_m", "m", "its opposite corner", &Workspace::max_m)
+        .value("max_tilt_rad", "rad", "poses rolled or pitched further are refused", &Workspace::max_tilt_rad,
+               Bound::positive)
+        .check([](const Workspace& w) {
+          if (!(w.min_m.array() < w.max_m.array()).all()) {
+            throw std::invalid_argument("min_m must lie below max_m on every axis");
+          }
+        });
+    return t;
+  }();
+  return table;
 }
 
 }  // namespace swoop

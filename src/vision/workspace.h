@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "core/config_table.h"
 #include "geometry/frames.h"
 #include "geometry/mounting.h"
 
@@ -20,5 +21,8 @@ struct Workspace {
   std::optional<std::string> refuses(const DronePose& pose) const;
   std::optional<std::string> refuses(const Position<WorldFrame>& target) const;
 };
+
+// The "vision.workspace" section of the configuration.
+const ConfigTable<Workspace>& workspace_fields();
 
 }  // namespace swoop

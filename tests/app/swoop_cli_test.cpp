@@ -197,7 +197,7 @@ TEST(SwoopPlanErrors, YoloxWithoutItsModelOrWithABadSetting) {
   expect_one_line_error(swoop("plan " + files.args_without_mask() + " --segment yolox --yolox-model /no/model.onnx"),
                         "/no/model.onnx: no such file");
   const std::string config = (files.dir / "bad_yolox.json").string();
-  std::ofstream(config) << R"({"vision": {"yolox": {"input_size_px": 400}}})";
+  std::ofstream(config) << R"({"segmentation": {"yolox": {"input_size_px": 400}}})";
   expect_one_line_error(swoop("plan " + files.args_without_mask() + " --segment yolox --config " + config),
                         "multiple of 32");
 }
@@ -404,6 +404,49 @@ TEST(SwoopBench, SegmentersSideBySideOnTheRealFrames) {
   if (fs::exists(model)) {
     EXPECT_EQ(backends.size(), 3u) << run.out;  // geometric, yolox 320, yolox 416
   }
+}
+
+// `swoop config`: the defaults are config/default.json byte for byte; a file with --set over it, read as one
+// document (two settings with a rule between them may be moved together); every mistake a one-line error.
+TEST(SwoopConfigCommand, DefaultsAreTheShippedFileAndSetsGoOverAFile) {
+  const CliRun defaults = swoop("config --defaults");
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
+  EXPECT_EQ(defaults.out, slurp(fs::path(SWOOP_SOURCE_DIR) / "config" / "default.json"));
+
+  const fs::path dir = test::temp_dir("cli_config");
+  const std::string config = (dir / "swoop.json").string();
+  std::ofstream(config) << R"({"vision": {"max_pose_gap_s": 0.05}, "segmentation": {"geometric": {"max_planes": 1}}})";
+  const CliRun set = swoop("config --config " + config +
+                           " --set cloud.min_depth_m=4 --set cloud.max_depth_m=5 --set vision.smoothing.mode=none"
+                           " --set segmentation.geometric.expected_length_m=0.2");
+  ASSERT_EQ(set.exit_code, 0) << set.err;
+  const nlohmann::json read = nlohmann::json::parse(set.out, nullptr, true, /*ignore_comments=*/true);
+  EXPECT_EQ(read["vision"]["max_pose_gap_s"], 0.05);
+  EXPECT_EQ(read["segmentation"]["geometric"]["max_planes"], 1);
+  EXPECT_EQ(read["segmentation"]["geometric"]["expected_length_m"], 0.2);
+  EXPECT_EQ(read["cloud"]["min_depth_m"], 4.0);
+  EXPECT_EQ(read["vision"]["smoothing"]["mode"], "none");
+
+  expect_one_line_error(swoop("config --set vision.smoothing.mod=none"), "no setting 'vision.smoothing.mod'");
+  expect_one_line_error(swoop("config --set vision.smoothing=none"), "no setting 'vision.smoothing'");
+  expect_one_line_error(swoop("config --set cloud.voxel_size_m"), "expected section.key=value");
+  expect_one_line_error(swoop("config --set cloud.voxel_size_m=-1"), "'voxel_size_m' must be > 0");
+  expect_one_line_error(swoop("config --config " + config + " --set cloud.min_depth_m=4"),
+                        "with the command line's settings: cloud: need min_depth_m < max_depth_m");
+  expect_one_line_error(swoop("config --defaults --config " + config), "--defaults takes neither");
+}
+
+// A flag that stands for a setting is that setting: the server says what it runs with, and a value the setting
+// refuses is refused with the setting's words.
+TEST(SwoopVision, FlagsAreSettingsOverTheFile) {
+  const std::string vision = "vision --endpoint tcp://127.0.0.1:* --bridge tcp://127.0.0.1:1 --duration 0.2";
+  const CliRun run =
+      swoop(vision + " --max-frame-age-ms 300 --smoothing none --set vision.pose_at_capture=extrapolate");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("smoothing none, pose at capture extrapolate, max frame age 300 ms"), std::string::npos)
+      << run.out;
+  expect_one_line_error(swoop(vision + " --max-frame-age-ms soon"), "'soon' is not a number of milliseconds");
+  expect_one_line_error(swoop(vision + " --smoothing kalman"), "unknown smoothing mode 'kalman'");
 }
 
 }  // namespace

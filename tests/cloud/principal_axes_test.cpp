@@ -60,8 +60,9 @@ TEST(CloudStage, EitherFilterOrderRunsAndCountsEachStep) {
   EXPECT_EQ(rv.points_after_voxel, rv.cloud.size());
   EXPECT_LE(rv.points_after_voxel, rv.points_after_radius);
   EXPECT_LT(rv.points_after_radius, 4000u);  // the far outliers go
-  EXPECT_EQ(filter_order_from_string(to_string(FilterOrder::radius_then_voxel)), FilterOrder::radius_then_voxel);
-  EXPECT_THROW(filter_order_from_string("sideways"), std::invalid_argument);
+  EXPECT_EQ(kFilterOrderNames.parse(kFilterOrderNames.name(FilterOrder::radius_then_voxel)),
+            FilterOrder::radius_then_voxel);
+  EXPECT_THROW(kFilterOrderNames.parse("sideways"), std::invalid_argument);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ bool identical(const cv::Mat& a, const cv::Mat& b) {
 void expect_round_trip(const cv::Mat& depth) {
   for (DepthCodec codec : kCodecs) {
     const auto payload = encode_depth(depth, codec);
-    EXPECT_TRUE(identical(decode_depth(payload, codec), depth)) << to_string(codec);
+    EXPECT_TRUE(identical(decode_depth(payload, codec), depth)) << kDepthCodecNames.name(codec);
   }
 }
 
@@ -113,7 +113,7 @@ TEST(DepthCodecs, EveryTruncationIsANamedError) {
     const auto payload = encode_depth(depth, codec);
     for (std::size_t n = 0; n < payload.size(); ++n) {
       const std::span<const std::uint8_t> prefix(payload.data(), n);
-      EXPECT_THROW(decode_depth(prefix, codec), Error) << to_string(codec) << " prefix " << n;
+      EXPECT_THROW(decode_depth(prefix, codec), Error) << kDepthCodecNames.name(codec) << " prefix " << n;
     }
   }
 }
@@ -128,12 +128,13 @@ TEST(DepthCodecs, FlippedBytesAreCaughtOrHarmless) {
       auto damaged = payload;
       damaged[rng() % damaged.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
       try {
-        EXPECT_TRUE(identical(decode_depth(damaged, codec), depth)) << to_string(codec) << ": silent corruption";
+        EXPECT_TRUE(identical(decode_depth(damaged, codec), depth))
+            << kDepthCodecNames.name(codec) << ": silent corruption";
       } catch (const Error&) {
         ++caught;
       }
     }
-    EXPECT_GT(caught, 250) << to_string(codec);
+    EXPECT_GT(caught, 250) << kDepthCodecNames.name(codec);
   }
 }
 
@@ -159,8 +160,8 @@ TEST(DepthCodecs, WrongTypesAreNamedErrors) {
   EXPECT_EQ(test::error_code_of([&] { decode_depth(jpeg, DepthCodec::png); }), ErrorCode::corrupt_payload);
   EXPECT_EQ(test::error_code_of([&] { decode_depth(jpeg, DepthCodec::rvl); }), ErrorCode::corrupt_payload);
   EXPECT_EQ(test::error_code_of([&] { decode_depth(jpeg, DepthCodec::rvl_zstd); }), ErrorCode::corrupt_payload);
-  EXPECT_EQ(depth_codec_from_string("rvl_zstd"), DepthCodec::rvl_zstd);
-  EXPECT_THROW(depth_codec_from_string("lz4"), std::invalid_argument);
+  EXPECT_EQ(kDepthCodecNames.parse("rvl_zstd"), DepthCodec::rvl_zstd);
+  EXPECT_THROW(kDepthCodecNames.parse("lz4"), std::invalid_argument);
 }
 
 TEST(ColorCodec, JpegQuality95KeepsTheImage) {

@@ -52,7 +52,7 @@ TEST_P(DistortionRoundTrip, DeprojectInvertsProjectAcrossTheImage) {
 INSTANTIATE_TEST_SUITE_P(AllModels, DistortionRoundTrip,
                          ::testing::Values(Distortion::none, Distortion::brown_conrady,
                                            Distortion::inverse_brown_conrady),
-                         [](const auto& param_info) { return to_string(param_info.param); });
+                         [](const auto& param_info) { return kDistortionNames.name(param_info.param); });
 
 TEST(CameraIntrinsics, DistortionChangesOffCentreRays) {
   CameraIntrinsics plain = d455_color_640x480();
@@ -63,9 +63,9 @@ TEST(CameraIntrinsics, DistortionChangesOffCentreRays) {
 
 TEST(CameraIntrinsics, DistortionNamesRoundTripAndUnknownNamesAreRejected) {
   for (Distortion d : {Distortion::none, Distortion::brown_conrady, Distortion::inverse_brown_conrady}) {
-    EXPECT_EQ(distortion_from_string(to_string(d)), d);
+    EXPECT_EQ(kDistortionNames.parse(kDistortionNames.name(d)), d);
   }
-  EXPECT_THROW(distortion_from_string("fisheye"), std::invalid_argument);
+  EXPECT_THROW(kDistortionNames.parse("fisheye"), std::invalid_argument);
 }
 
 TEST(CameraIntrinsics, ValidateRejectsImpossibleCameras) {

@@ -88,9 +88,9 @@ TEST(GraspYaw, OriginalFormulaOnHandComputedPixels) {
 TEST(ContactMethod, NamesRoundTrip) {
   for (ContactMethod m : {ContactMethod::across_line_of_sight, ContactMethod::along_line_of_sight,
                           ContactMethod::original_farthest_pair}) {
-    EXPECT_EQ(contact_method_from_string(to_string(m)), m);
+    EXPECT_EQ(kContactMethodNames.parse(kContactMethodNames.name(m)), m);
   }
-  EXPECT_THROW(contact_method_from_string("closest"), std::invalid_argument);
+  EXPECT_THROW(kContactMethodNames.parse("closest"), std::invalid_argument);
 }
 
 }  // namespace

@@ -42,9 +42,9 @@ TEST(TargetSelection, InstancesWithoutAMaskAreNeverChosenAndSaySo) {
 TEST(TargetSelection, NamesRoundTrip) {
   for (TargetPolicy p :
        {TargetPolicy::first, TargetPolicy::highest_score, TargetPolicy::nearest, TargetPolicy::largest}) {
-    EXPECT_EQ(target_policy_from_string(to_string(p)), p);
+    EXPECT_EQ(kTargetPolicyNames.parse(kTargetPolicyNames.name(p)), p);
   }
-  EXPECT_THROW(target_policy_from_string("random"), std::invalid_argument);
+  EXPECT_THROW(kTargetPolicyNames.parse("random"), std::invalid_argument);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ TEST(FrameMessage, RoundTripKeepsEverythingTheHeaderCarries) {
     EXPECT_EQ(f.intrinsics.distortion, Distortion::inverse_brown_conrady);
     EXPECT_EQ(f.intrinsics.coeffs, scene().intrinsics.coeffs);
     EXPECT_DOUBLE_EQ(f.intrinsics.fx_px, scene().intrinsics.fx_px);
-    EXPECT_EQ(cv::countNonZero(f.depth != scene().depth), 0) << to_string(codec);  // lossless
+    EXPECT_EQ(cv::countNonZero(f.depth != scene().depth), 0) << kDepthCodecNames.name(codec);  // lossless
     EXPECT_GT(cv::PSNR(f.color_bgr, scene().color_bgr), 35.0);
   }
 }

@@ -30,14 +30,14 @@ TEST(Workspace, PosesAndTargetsOutsideTheBoxOrTiltedPastTheLimitAreRefused) {
 }
 
 TEST(Workspace, ReadFromTheVisionSectionAndChecked) {
-  const auto settings = vision_settings_from_json(
+  const auto settings = swoop_config_from_json(
       nlohmann::json::parse(R"({"vision": {"workspace": {"min_m": [-2, -2, 0], "max_m": [2, 2, 2.5]}}})"), "test");
-  EXPECT_DOUBLE_EQ(settings.workspace.max_m.z(), 2.5);
-  EXPECT_DOUBLE_EQ(settings.workspace.max_tilt_rad, Workspace{}.max_tilt_rad);
+  EXPECT_DOUBLE_EQ(settings.serving.workspace.max_m.z(), 2.5);
+  EXPECT_DOUBLE_EQ(settings.serving.workspace.max_tilt_rad, Workspace{}.max_tilt_rad);
   std::string message;
   EXPECT_EQ(test::error_code_of(
                 [] {
-                  vision_settings_from_json(
+                  swoop_config_from_json(
                       nlohmann::json::parse(R"({"vision": {"workspace": {"min_m": [0, 0, 0], "max_m": [1, 1, 0]}}})"),
                       "test");
                 },
