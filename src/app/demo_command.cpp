@@ -42,7 +42,7 @@ void print_segmented_plan(const SyntheticFrame& frame, const GraspPlanner& plann
   const double iou = mask_iou(mask, frame.mask);
   const GraspPlan plan = planner.plan(frame.depth, mask, frame.color_bgr, frame.pose);
   std::cout << "  geometric segmenter       " << instances.size() << " instance(s), IoU with the truth "
-            << std::setprecision(3) << iou << ", plan " << to_string(plan.status) << "\n";
+            << std::setprecision(3) << iou << ", plan " << kPlanStatusNames.name(plan.status) << "\n";
   print_vector("  error on its mask", plan.target_world.metres - frame.bottle_center_world.metres);
 }
 
@@ -67,7 +67,7 @@ void run_demo(const DemoOptions& o) {
   std::cout << "swoop demo: synthetic D455 frame, bottle (r " << scene.bottle_radius_m * 100 << " cm, h "
             << scene.bottle_height_m * 100 << " cm) " << o.distance_m << " m ahead, drone at "
             << frame.pose.position_m.z() << " m\n";
-  std::cout << "  status                    " << to_string(plan.status) << (plan.reason.empty() ? "" : ": ")
+  std::cout << "  status                    " << kPlanStatusNames.name(plan.status) << (plan.reason.empty() ? "" : ": ")
             << plan.reason << "\n";
   print_vector("target (world)", plan.target_world.metres);
   print_vector("bottle centre (truth)", frame.bottle_center_world.metres);

@@ -53,7 +53,7 @@ cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const cv::M
     draw_point(image, k, c.first_m, cv::Scalar(0, 255, 0), cv::MARKER_DIAMOND);
     draw_point(image, k, c.second_m, cv::Scalar(0, 255, 0), cv::MARKER_DIAMOND);
   }
-  const std::string label = to_string(plan.status) + "  width " +
+  const std::string label = kPlanStatusNames.name(plan.status) + "  width " +
                             std::to_string(plan.grasp_width_m * 100).substr(0, 4) + " cm  yaw " +
                             std::to_string(plan.grasp_yaw_deg).substr(0, 5) + " deg";
   cv::putText(image, label, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 3);

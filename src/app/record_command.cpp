@@ -35,7 +35,7 @@ void run_record(const RecordOptions& o) {
       if (auto frame = receiver->receive(Milliseconds(50))) writer.write(frame->payloads);
     } catch (const Error& e) {
       if (e.code() == ErrorCode::unreadable_file) throw;
-      std::cerr << "record: refused a frame (" << to_string(e.code()) << "): " << e.what() << std::endl;
+      std::cerr << "record: refused a frame (" << kErrorCodeNames.name(e.code()) << "): " << e.what() << std::endl;
     }
   }
   std::cerr << "record: " << writer.frames_written() << " frames written" << std::endl;

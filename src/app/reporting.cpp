@@ -9,7 +9,7 @@ int run_reporting_errors(const char* name, const std::function<void()>& body) {
     body();
     return 0;
   } catch (const Error& e) {
-    std::cerr << "swoop " << name << ": error (" << to_string(e.code()) << "): " << e.what() << "\n";
+    std::cerr << "swoop " << name << ": error (" << kErrorCodeNames.name(e.code()) << "): " << e.what() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "swoop " << name << ": error: " << e.what() << "\n";
   }

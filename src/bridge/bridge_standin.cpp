@@ -29,7 +29,7 @@ struct Exchange {
   double time_s = 0.0;
   DronePose pose;
   std::optional<BridgeReply> reply;
-  std::string answer = "unanswered";  // target, nothing, closing, unanswered or malformed
+  BridgeAnswer answer = BridgeAnswer::unanswered;
   double round_trip_ms = 0.0;
 };
 
@@ -42,30 +42,35 @@ void BridgeStandIn::exchange(double time_s) {
   try {
     x.reply = client_.exchange(x.pose);
   } catch (const Error& e) {
-    x.answer = "malformed";
-    log_ << "bridge: malformed reply (" << to_string(e.code()) << "): " << e.what() << std::endl;
+    x.answer = BridgeAnswer::malformed;
+    log_ << "bridge: malformed reply (" << kErrorCodeNames.name(e.code()) << "): " << e.what() << std::endl;
   }
   x.round_trip_ms = watch.elapsed_ms();
-  if (x.reply) x.answer = x.reply->is_closing() ? "closing" : x.reply->is_nothing() ? "nothing" : "target";
+  if (x.reply) {
+    x.answer = x.reply->is_closing()   ? BridgeAnswer::closing
+               : x.reply->is_nothing() ? BridgeAnswer::nothing
+                                       : BridgeAnswer::target;
+  }
   count(x);
   if (config_.print_every != 0 && counters_.requests % config_.print_every == 0) print(x);
   if (csv_.is_open()) write_row(x);
 }
 
 void BridgeStandIn::count(const Exchange& x) {
-  counters_.malformed += x.answer == "malformed";
-  counters_.unanswered += x.answer == "unanswered";
-  counters_.nothings += x.answer == "nothing";
-  counters_.closed = counters_.closed || x.answer == "closing";
-  if (x.answer == "target") {
+  counters_.malformed += x.answer == BridgeAnswer::malformed;
+  counters_.unanswered += x.answer == BridgeAnswer::unanswered;
+  counters_.nothings += x.answer == BridgeAnswer::nothing;
+  counters_.closed = counters_.closed || x.answer == BridgeAnswer::closing;
+  if (x.answer == BridgeAnswer::target) {
     ++counters_.targets;
     counters_.last_target = x.reply;
   }
 }
 
 void BridgeStandIn::print(const Exchange& x) const {
-  log_ << "bridge: #" << counters_.requests << " " << x.answer << std::fixed << std::setprecision(3);
-  if (x.answer == "target") {
+  log_ << "bridge: #" << counters_.requests << " " << kBridgeAnswerNames.name(x.answer) << std::fixed
+       << std::setprecision(3);
+  if (x.answer == BridgeAnswer::target) {
     const Eigen::Vector3d& t = x.reply->target.metres;
     log_ << " (" << t.x() << ", " << t.y() << ", " << t.z() << ") m yaw " << std::setprecision(1) << x.reply->yaw_deg
          << " deg " << x.reply->label;
@@ -77,7 +82,7 @@ void BridgeStandIn::write_row(const Exchange& x) {
   const DronePose& p = x.pose;
   csv_ << counters_.requests << "," << std::setprecision(9) << x.time_s << "," << p.position_m.x() << ","
        << p.position_m.y() << "," << p.position_m.z() << "," << p.attitude.roll_rad << "," << p.attitude.pitch_rad
-       << "," << p.attitude.yaw_rad << "," << x.round_trip_ms << "," << x.answer;
+       << "," << p.attitude.yaw_rad << "," << x.round_trip_ms << "," << kBridgeAnswerNames.name(x.answer);
   if (x.reply) {
     const Eigen::Vector3d& t = x.reply->target.metres;
     csv_ << "," << t.x() << "," << t.y() << "," << t.z() << "," << x.reply->yaw_deg << "," << x.reply->label << ","

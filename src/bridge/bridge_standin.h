@@ -10,9 +10,19 @@
 #include <optional>
 
 #include "bridge/pose_script.h"
+#include "core/enum_names.h"
 #include "transport/bridge_link.h"
 
 namespace swoop {
+
+// What one exchange got: the names are the reply log's "answer" column.
+enum class BridgeAnswer { target, nothing, closing, unanswered, malformed };
+inline constexpr EnumNames<BridgeAnswer, 5> kBridgeAnswerNames{{{{BridgeAnswer::target, "target"},
+                                                                 {BridgeAnswer::nothing, "nothing"},
+                                                                 {BridgeAnswer::closing, "closing"},
+                                                                 {BridgeAnswer::unanswered, "unanswered"},
+                                                                 {BridgeAnswer::malformed, "malformed"}}},
+                                                               "bridge answer"};
 
 struct BridgeConfig {
   PeerEndpoint endpoint{kDefaultBridgeEndpoint, EndpointRole::bind};

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
 enum class ErrorCode {
@@ -26,7 +28,23 @@ enum class ErrorCode {
   malformed_message,  // a message with the wrong number of parts, or parts that disagree
 };
 
-const char* to_string(ErrorCode code);
+inline constexpr EnumNames<ErrorCode, 16> kErrorCodeNames{{{{ErrorCode::file_not_found, "file_not_found"},
+                                                            {ErrorCode::unreadable_file, "unreadable_file"},
+                                                            {ErrorCode::unsupported_format, "unsupported_format"},
+                                                            {ErrorCode::malformed_json, "malformed_json"},
+                                                            {ErrorCode::invalid_config, "invalid_config"},
+                                                            {ErrorCode::size_mismatch, "size_mismatch"},
+                                                            {ErrorCode::empty_mask, "empty_mask"},
+                                                            {ErrorCode::no_valid_depth, "no_valid_depth"},
+                                                            {ErrorCode::invalid_argument, "invalid_argument"},
+                                                            {ErrorCode::truncated_payload, "truncated_payload"},
+                                                            {ErrorCode::corrupt_payload, "corrupt_payload"},
+                                                            {ErrorCode::oversized_payload, "oversized_payload"},
+                                                            {ErrorCode::socket_error, "socket_error"},
+                                                            {ErrorCode::peer_timeout, "peer_timeout"},
+                                                            {ErrorCode::stale_data, "stale_data"},
+                                                            {ErrorCode::malformed_message, "malformed_message"}}},
+                                                          "error code"};
 
 class Error : public std::runtime_error {
  public:

@@ -185,7 +185,7 @@ class Experiment {
       m.centre_note = plan.centre_note;
       m.localized = plan.status != PlanStatus::too_few_points && plan.status != PlanStatus::degenerate_axes;
       m.planned = plan.usable();
-      m.status = to_string(plan.status);
+      m.status = kPlanStatusNames.name(plan.status);
       m.reason = plan.reason;
       if (plan.contacts_world) {
         const double tol = config_.grasp_contact_tolerance_m;
@@ -193,7 +193,7 @@ class Experiment {
                                on_object(target(), plan.contacts_world->second.metres, tol);
       }
     } catch (const Error& e) {
-      m.status = to_string(e.code());
+      m.status = kErrorCodeNames.name(e.code());
       m.reason = e.what();
     }
   }

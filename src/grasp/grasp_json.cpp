@@ -32,7 +32,7 @@ nlohmann::json to_json(const GraspPlan& plan) {
   const StageTimings& t = plan.timings;
   const PointCounts& n = plan.counts;
   return {
-      {"status", to_string(plan.status)},
+      {"status", kPlanStatusNames.name(plan.status)},
       {"reason", plan.reason},
       {"target",
        {{"camera_m", json_vector(plan.target_camera.metres)},

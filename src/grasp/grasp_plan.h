@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cloud/principal_axes.h"
+#include "core/enum_names.h"
 #include "geometry/frames.h"
 #include "grasp/centre_estimate.h"
 #include "grasp/contact_pair.h"
@@ -19,7 +20,12 @@ enum class PlanStatus {
   too_wide,         // the contacts are further apart than the gripper opens
 };
 
-std::string to_string(PlanStatus status);
+inline constexpr EnumNames<PlanStatus, 5> kPlanStatusNames{{{{PlanStatus::ok, "ok"},
+                                                             {PlanStatus::too_few_points, "too_few_points"},
+                                                             {PlanStatus::degenerate_axes, "degenerate_axes"},
+                                                             {PlanStatus::no_contacts, "no_contacts"},
+                                                             {PlanStatus::too_wide, "too_wide"}}},
+                                                           "plan status"};
 
 // Where the round-section fit took "up" from.
 enum class UpSource { pose, support_plane };

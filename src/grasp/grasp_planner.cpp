@@ -12,16 +12,6 @@
 
 namespace swoop {
 
-std::string to_string(PlanStatus status) {
-  static constexpr EnumNames<PlanStatus, 5> kStatusNames{{{{PlanStatus::ok, "ok"},
-                                                           {PlanStatus::too_few_points, "too_few_points"},
-                                                           {PlanStatus::degenerate_axes, "degenerate_axes"},
-                                                           {PlanStatus::no_contacts, "no_contacts"},
-                                                           {PlanStatus::too_wide, "too_wide"}}},
-                                                         "plan status"};
-  return kStatusNames.name(status);
-}
-
 const ConfigTable<GraspConfig>& grasp_fields() {
   static const ConfigTable<GraspConfig> table = [] {
     ConfigTable<GraspConfig> t;

@@ -19,7 +19,9 @@ SocketOptions secured(const LinkSecurity& security) {
   return options;
 }
 
-std::string error_reply(const Error& e) { return std::string("ERROR ") + to_string(e.code()) + ": " + e.what(); }
+std::string error_reply(const Error& e) {
+  return std::string("ERROR ") + kErrorCodeNames.name(e.code()) + ": " + e.what();
+}
 
 // A refusal from the receiver, or the silence of a receiver that is gone.
 SendOutcome outcome_of(const std::optional<Multipart>& reply) {

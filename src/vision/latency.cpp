@@ -25,18 +25,12 @@ void keep_window(std::deque<T>& values) {
   if (values.size() > LatencyLog::kWindow) values.pop_front();
 }
 
-void print_row(std::ostream& text, const char* name, const StageSummary& s) {
+void print_row(std::ostream& text, const std::string& name, const StageSummary& s) {
   text << "  " << std::left << std::setw(8) << name << std::right << std::setw(9) << s.p50_ms << std::setw(9)
        << s.p95_ms << std::setw(9) << s.max_ms << "\n";
 }
 
 }  // namespace
-
-const char* to_string(LatencyStage stage) {
-  static constexpr std::array<const char*, kLatencyStages> names{"encode",  "transit", "decode", "wait",
-                                                                 "segment", "plan",    "reply",  "total"};
-  return names[static_cast<std::size_t>(stage)];
-}
 
 std::array<double, kLatencyStages> FrameTimeline::stage_ms() const {
   return {ms_between(captured_ns, sent_ns),   ms_between(sent_ns, received_ns),    ms_between(received_ns, decoded_ns),
@@ -49,7 +43,8 @@ LatencyLog::LatencyLog(const std::string& csv_path) {
   csv_.open(csv_path);
   if (!csv_) throw Error(ErrorCode::unreadable_file, csv_path + ": cannot write");
   csv_ << "sequence,captured_ns,sent_ns,received_ns,decoded_ns,picked_ns,segmented_ns,planned_ns,replied_ns";
-  for (std::size_t s = 0; s < kLatencyStages; ++s) csv_ << "," << to_string(static_cast<LatencyStage>(s)) << "_ms";
+  for (std::size_t s = 0; s < kLatencyStages; ++s)
+    csv_ << "," << kLatencyStageNames.name(static_cast<LatencyStage>(s)) << "_ms";
   csv_ << ",detect_ms,detection_age_ms\n";
 }
 
@@ -104,7 +99,8 @@ std::string LatencyLog::summary_text_locked() const {
   if (added_ > frames_.size()) text << "the newest " << frames_.size() << " of ";
   text << added_ << " planned frame(s), ms (p50 / p95 / max):\n" << std::fixed << std::setprecision(2);
   const auto stages = summary_locked();
-  for (std::size_t s = 0; s < kLatencyStages; ++s) print_row(text, to_string(static_cast<LatencyStage>(s)), stages[s]);
+  for (std::size_t s = 0; s < kLatencyStages; ++s)
+    print_row(text, kLatencyStageNames.name(static_cast<LatencyStage>(s)), stages[s]);
   if (!detect_ms_.empty()) {
     text << "  the detection each frame used, over " << detect_ms_.size() << " frame(s):\n";
     print_row(text, "detector", summarise(detect_ms_));

@@ -14,11 +14,21 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace swoop {
 
 enum class LatencyStage { encode, transit, decode, wait, segment, plan, reply, total };
 inline constexpr std::size_t kLatencyStages = 8;
-const char* to_string(LatencyStage stage);
+inline constexpr EnumNames<LatencyStage, kLatencyStages> kLatencyStageNames{{{{LatencyStage::encode, "encode"},
+                                                                              {LatencyStage::transit, "transit"},
+                                                                              {LatencyStage::decode, "decode"},
+                                                                              {LatencyStage::wait, "wait"},
+                                                                              {LatencyStage::segment, "segment"},
+                                                                              {LatencyStage::plan, "plan"},
+                                                                              {LatencyStage::reply, "reply"},
+                                                                              {LatencyStage::total, "total"}}},
+                                                                            "latency stage"};
 
 // Timestamps of one frame on the system clock, in nanoseconds since the epoch.
 struct FrameTimeline {

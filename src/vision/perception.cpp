@@ -20,7 +20,7 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
   try {
     result.instances = segmenter_->segment(color, depth, intrinsics);
   } catch (const Error& e) {  // a failed forward pass, a depth image of another camera
-    result.reason = std::string("segmenter failed (") + to_string(e.code()) + "): " + e.what();
+    result.reason = std::string("segmenter failed (") + kErrorCodeNames.name(e.code()) + "): " + e.what();
   } catch (const std::exception& e) {
     result.reason = std::string("segmenter failed: ") + e.what();
   }
@@ -39,9 +39,9 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
   try {
     const Instance& target = result.instances[*result.target];
     result.plan = planner_for(intrinsics).plan(depth, target.mask, color, pose, target.support_up_camera);
-    if (!result.plan.usable()) result.reason = to_string(result.plan.status) + ": " + result.plan.reason;
+    if (!result.plan.usable()) result.reason = kPlanStatusNames.name(result.plan.status) + ": " + result.plan.reason;
   } catch (const Error& e) {
-    result.reason = std::string(to_string(e.code())) + ": " + e.what();
+    result.reason = std::string(kErrorCodeNames.name(e.code())) + ": " + e.what();
   }
   result.plan_ms = plan_time.elapsed_ms();
   return result;

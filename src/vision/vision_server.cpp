@@ -172,7 +172,7 @@ struct VisionServer::State {
       }
     } catch (const Error& e) {
       count([](VisionCounters& c) { ++c.frames_refused; });
-      log.say("vision: refused a frame (", swoop::to_string(e.code()), "): ", e.what(), "\n");
+      log.say("vision: refused a frame (", kErrorCodeNames.name(e.code()), "): ", e.what(), "\n");
     }
   }
 
@@ -324,7 +324,7 @@ struct VisionServer::State {
       if (auto pose = bridge.wait_for_pose(config.poll)) serve_pose(*pose);
     } catch (const Error& e) {
       count([](VisionCounters& c) { ++c.poses_refused; });
-      log.say("vision: refused a bridge request (", swoop::to_string(e.code()), "): ", e.what(), "\n");
+      log.say("vision: refused a bridge request (", kErrorCodeNames.name(e.code()), "): ", e.what(), "\n");
     }
   }
 

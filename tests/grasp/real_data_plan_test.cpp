@@ -36,7 +36,7 @@ void expect_sane_plan(const GraspPlan& plan, const PlannerConfig& config) {
     EXPECT_FALSE(plan.reason.empty());
     return;
   }
-  ASSERT_TRUE(plan.contacts) << to_string(plan.status) << ": " << plan.reason;
+  ASSERT_TRUE(plan.contacts) << kPlanStatusNames.name(plan.status) << ": " << plan.reason;
   const ContactPair& pair = *plan.contacts;
   // Contacts are seen points of the object (the default method closes across the line of sight).
   EXPECT_LT(pair.first, plan.object_cloud.size());

@@ -176,7 +176,8 @@ TEST(BridgeLink, MalformedPoseIsAnsweredNothingAndReportedAsError) {
     std::thread sender([&] { reply = bridge.request(bad); });
     const ErrorCode code = test::error_code_of([&] { vision.wait_for_pose(2000ms); });
     sender.join();
-    EXPECT_TRUE(code == ErrorCode::corrupt_payload || code == ErrorCode::malformed_message) << to_string(code);
+    EXPECT_TRUE(code == ErrorCode::corrupt_payload || code == ErrorCode::malformed_message)
+        << kErrorCodeNames.name(code);
     ASSERT_TRUE(reply.has_value());
     EXPECT_EQ(reply->front(), encode_nothing());  // the bridge is answered, never left waiting
   }
