@@ -7,7 +7,8 @@ set(SWOOP_LAYERS
     cloud=2 transport=2
     io=3 segmentation=3 bridge=3 reference=3
     grasp=4 sim=4
-    camera=5 vision=5 eval=5)
+    camera=5 vision=5 eval=5
+    sources=6)
 
 function(swoop_check_layers)
   foreach(entry ${SWOOP_LAYERS})

@@ -47,8 +47,12 @@ target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry openc
 target_compile_definitions(swoop_segmentation PRIVATE SWOOP_DEFAULT_MODEL_DIR="${SWOOP_MODEL_DIR}")
 
 # The onboard publisher: frame sources, encoding, sending.
-swoop_library(camera camera/frame_source.cpp camera/camera_publisher.cpp)
-target_link_libraries(swoop_camera PUBLIC swoop_transport swoop_io swoop_sim)
+swoop_library(camera camera/camera_publisher.cpp)
+target_link_libraries(swoop_camera PUBLIC swoop_transport)
+
+# What the camera sends when no RealSense is attached: built by the executables, handed to the publisher.
+swoop_library(sources sources/frame_source.cpp)
+target_link_libraries(swoop_sources PUBLIC swoop_camera PRIVATE swoop_io swoop_sim)
 
 # A stand-in for the flight-side bridge: scripted poses out, replies logged.
 swoop_library(bridge bridge/pose_script.cpp bridge/bridge_standin.cpp)
@@ -78,7 +82,7 @@ add_executable(swoop app/main.cpp app/reporting.cpp app/plan_command.cpp app/dem
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
-                      swoop_camera swoop_vision swoop_bridge swoop_eval CLI11::CLI11
+                      swoop_camera swoop_sources swoop_vision swoop_bridge swoop_eval CLI11::CLI11
                       opencv_imgproc)
 
 # The camera side alone, for the drone's companion computer: no segmentation, no DNN runtime.
@@ -86,7 +90,7 @@ add_executable(swoop-camera app/camera_main.cpp app/reporting.cpp app/camera_com
                app/stop_signal.cpp)
 swoop_warnings(swoop-camera)
 target_include_directories(swoop-camera PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swoop-camera PRIVATE swoop_camera CLI11::CLI11)
+target_link_libraries(swoop-camera PRIVATE swoop_camera swoop_sources CLI11::CLI11)
 
 # The benchmarks time swoop against Open3D: apart, so that no other command loads Open3D.
 add_executable(swoop-bench app/bench_main.cpp app/reporting.cpp app/bench_command.cpp app/bench_codecs.cpp
@@ -94,4 +98,4 @@ add_executable(swoop-bench app/bench_main.cpp app/reporting.cpp app/bench_comman
 swoop_warnings(swoop-bench)
 target_include_directories(swoop-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-bench PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
-                      swoop_reference swoop_camera swoop_vision CLI11::CLI11 opencv_imgproc opencv_imgcodecs)
+                      swoop_reference swoop_camera swoop_sources swoop_vision CLI11::CLI11 opencv_imgproc opencv_imgcodecs)

@@ -44,7 +44,7 @@ add_dependencies(app_tests swoop swoop-camera swoop-bench)
 
 # The three processes (camera, vision, bridge) started for real and talking over loopback.
 swoop_test(system_tests SOURCES system/three_process_test.cpp
-           LIBS swoop_camera swoop_vision swoop_transport swoop_wire_proto onnx_proto protobuf::libprotobuf)
+           LIBS swoop_camera swoop_sources swoop_vision swoop_transport swoop_wire_proto onnx_proto protobuf::libprotobuf)
 target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>")
@@ -53,5 +53,5 @@ swoop_test(vision_tests SOURCES vision/reply_policy_test.cpp vision/target_smoot
            vision/support_up_test.cpp vision/workspace_test.cpp
            LIBS swoop_vision swoop_sim)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
-swoop_test(camera_tests SOURCES camera/frame_source_test.cpp LIBS swoop_camera swoop_io swoop_sim)
+swoop_test(sources_tests SOURCES sources/frame_source_test.cpp LIBS swoop_sources swoop_io swoop_sim)
 swoop_test(eval_tests SOURCES eval/localization_test.cpp LIBS swoop_eval)

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "app/bench_support.h"
-#include "camera/frame_source.h"
+#include "sources/frame_source.h"
 #include "core/clock.h"
 #include "core/error.h"
 #include "transport/frame_link.h"

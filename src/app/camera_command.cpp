@@ -7,6 +7,7 @@
 #include "app/stop_signal.h"
 #include "camera/camera_publisher.h"
 #include "core/error.h"
+#include "sources/frame_source.h"
 
 namespace swoop::app {
 

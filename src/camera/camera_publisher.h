@@ -11,7 +11,7 @@
 #include <iosfwd>
 #include <vector>
 
-#include "camera/frame_source.h"
+#include "camera/source_frame.h"
 #include "transport/frame_link.h"
 #include "transport/frame_recording.h"
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <thread>
 
-#include "camera/frame_source.h"
+#include "sources/frame_source.h"
 #include "support/csv.h"
 #include "support/not_zeromq.h"
 #include "support/process.h"

@@ -1,4 +1,4 @@
-#include "camera/frame_source.h"
+#include "sources/frame_source.h"
 
 #include <gtest/gtest.h>
 

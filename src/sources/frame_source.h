@@ -1,22 +1,16 @@
 #pragma once
 // Where the camera process gets its RGB-D frames when no RealSense is attached
 // (librealsense is not in Debian 12): the built-in synthetic scene, a folder of
-// colour/depth PNG pairs, or the real recordings of ../shared/data.
+// colour/depth PNG pairs, or the real recordings of ../shared/data. Apart from the
+// camera library, so that the publisher links neither the simulator nor the file readers:
+// the executables build the source and hand the publisher its frames.
 
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
-#include "geometry/camera_intrinsics.h"
+#include "camera/source_frame.h"
 
 namespace swoop {
-
-struct SourceFrame {
-  std::string name;
-  cv::Mat color_bgr;  // CV_8UC3
-  cv::Mat depth;      // CV_16UC1
-  CameraIntrinsics intrinsics;
-};
 
 // "synthetic"     the built-in bottle scene (several depth-noise draws, cycled)
 // "folder:DIR"    every NAME_color.png with its NAME_depth.png, in name order; DIR/intrinsics.json when
