@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "codec/depth_codec.h"
+#include "codec/decode_limits.h"
 
 namespace swoop {
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/decode_limits.h"
 #include "core/enum_names.h"
 
 namespace swoop {
@@ -18,15 +19,6 @@ enum class DepthCodec { png, rvl, rvl_zstd };
 
 inline constexpr EnumNames<DepthCodec, 3> kDepthCodecNames{
     {{{DepthCodec::png, "png"}, {DepthCodec::rvl, "rvl"}, {DepthCodec::rvl_zstd, "rvl_zstd"}}}, "depth codec"};
-
-struct DecodeLimits {
-  int max_width_px = 4096;
-  int max_height_px = 4096;
-};
-
-// Throws swoop::Error: corrupt_payload for an empty declared size, oversized_payload beyond the limits; `what`
-// names the payload in the message.
-void require_within(int width_px, int height_px, const DecodeLimits& limits, const char* what);
 
 // zstd's fastest level (ZSTD_minCLevel() in zstd 1.5): no match search to speak of,
 // Huffman-coded literals. RVL leaves few repeats for zstd to find; the gain is in the

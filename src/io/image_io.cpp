@@ -8,7 +8,7 @@
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
-#include "codec/depth_codec.h"
+#include "codec/decode_limits.h"
 #include "codec/image_header.h"
 #include "codec/jpeg_codec.h"
 #include "codec/png_codec.h"
