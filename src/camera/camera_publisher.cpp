@@ -73,9 +73,7 @@ void CameraPublisher::run(const std::vector<SourceFrame>& frames, const std::ato
     if (done(stop)) break;
     const SourceFrame& f = frames[index];
     const std::int64_t captured = now_ns();
-    FrameMessage message = sender_->encode_for_link(f.color_bgr, f.depth, f.intrinsics, sequence, {captured, 0});
-    if (!message.header.empty()) message.header = restamp_frame_header(message.header, {captured, now_ns()});
-    deliver(message, sequence);
+    deliver(sender_->encode_for_link(f.color_bgr, f.depth, f.intrinsics, sequence, {captured, 0}), sequence);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "transport/frame_message.h"
 
 #include "codec/color_codec.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "frame_header.pb.h"
 
@@ -92,7 +93,7 @@ wire::FrameHeader parse_header(const std::string& bytes) {
 std::string restamp_frame_header(const std::string& bytes, const FrameTimes& times) {
   wire::FrameHeader header = parse_header(bytes);
   header.set_capture_time_ns(times.capture_ns);
-  header.set_send_time_ns(times.send_ns);
+  header.set_send_time_ns(times.send_ns != 0 ? times.send_ns : now_ns());  // after the codecs: they are "encode"
   return header.SerializeAsString();
 }
 
@@ -110,7 +111,7 @@ FrameMessage encode_frame(const cv::Mat& color_bgr, const cv::Mat& depth, const 
   header.set_protocol_version(kFrameProtocolVersion);
   header.set_sequence(sequence);
   header.set_capture_time_ns(times.capture_ns);
-  header.set_send_time_ns(times.send_ns);
+  header.set_send_time_ns(times.send_ns != 0 ? times.send_ns : now_ns());  // after the codecs: they are "encode"
   to_wire(intrinsics, *header.mutable_intrinsics());
   header.set_color_codec(wire::COLOR_JPEG);
   header.set_depth_codec(to_wire(options.depth_codec));

@@ -19,7 +19,7 @@ constexpr std::uint32_t kFrameProtocolVersion = 1;
 
 struct FrameTimes {
   std::int64_t capture_ns = 0;  // system clock, nanoseconds since the epoch
-  std::int64_t send_ns = 0;
+  std::int64_t send_ns = 0;     // to encode_frame, 0: the moment the encoding ends (the message goes out at once)
 };
 
 struct FrameMessage {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/clock.h"
 #include "frame_header.pb.h"
 #include "sim/synthetic_scene.h"
 #include "support/test_data.h"
@@ -33,6 +34,18 @@ TEST(FrameMessage, RoundTripKeepsEverythingTheHeaderCarries) {
     EXPECT_EQ(cv::countNonZero(f.depth != scene().depth), 0) << kDepthCodecNames.name(codec);  // lossless
     EXPECT_GT(cv::PSNR(f.color_bgr, scene().color_bgr), 35.0);
   }
+}
+
+// The camera's header is built once: without a send time given, the frame is stamped as its encoding ends, after
+// the codecs (whose time is the "encode" stage), before it goes to the socket.
+TEST(FrameMessage, WithoutASendTimeTheFrameIsStampedAsItsEncodingEnds) {
+  const std::int64_t before = now_ns();
+  const FrameMessage m = encode_frame(scene().color_bgr, scene().depth, scene().intrinsics, 1, {before, 0});
+  const std::int64_t after = now_ns();
+  const FrameTimes times = frame_times_of(m.header);
+  EXPECT_EQ(times.capture_ns, before);
+  EXPECT_GE(times.send_ns, before);
+  EXPECT_LE(times.send_ns, after);
 }
 
 TEST(FrameMessage, HeaderMustAgreeWithThePayloads) {

@@ -13,7 +13,7 @@ namespace {
 FrameMessage frame(std::uint64_t sequence) {
   static const SyntheticFrame scene = render_bottle_scene();
   return encode_frame(scene.color_bgr, scene.depth, scene.intrinsics, sequence,
-                      {static_cast<std::int64_t>(sequence) * 1000, 0});
+                      {static_cast<std::int64_t>(sequence) * 1000, static_cast<std::int64_t>(sequence) * 1000 + 1});
 }
 
 TEST(FrameRecording, FramesComeBackBitExactInOrder) {
