@@ -75,13 +75,19 @@ target_link_libraries(swoop_eval PUBLIC swoop_sim swoop_grasp swoop_segmentation
 swoop_library(reference reference/open3d_reference.cpp)
 target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE OpenMP::OpenMP_CXX opencv_imgproc)
 
-add_executable(swoop app/main.cpp app/reporting.cpp app/plan_command.cpp app/demo_command.cpp app/bench_forwarder.cpp
+# `swoop` is a front that loads only the C++ runtime: it lists the commands and runs their executables.
+add_executable(swoop app/front_main.cpp)
+swoop_warnings(swoop)
+target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_dependencies(swoop swoop-full)
+
+add_executable(swoop-full app/main.cpp app/reporting.cpp app/plan_command.cpp app/demo_command.cpp
                app/overlay.cpp app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp
                app/camera_command.cpp app/keys_command.cpp app/vision_command.cpp app/bridge_command.cpp
                app/record_command.cpp app/eval_command.cpp app/config_options.cpp app/config_command.cpp)
-swoop_warnings(swoop)
-target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swoop PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
+swoop_warnings(swoop-full)
+target_include_directories(swoop-full PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop-full PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
                       swoop_camera swoop_sources swoop_vision swoop_bridge swoop_eval CLI11::CLI11
                       opencv_imgproc)
 

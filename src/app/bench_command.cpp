@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/bench_support.h"
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "cloud/radius_outlier_removal.h"
 #include "cloud/voxel_downsample.h"
@@ -217,7 +218,7 @@ void run_bench(const BenchOptions& o) {
 
 void add_bench_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Time the perception core against Open3D on the real frames");
+  CLI::App* cmd = app.add_subcommand("bench", std::string(summary_of("bench")));
   cmd->add_option("--data", options->data_dir, "data folder (default: $SWOOP_DATA_DIR or ../shared/data)");
   cmd->add_option("--json", options->json_path, "also write the numbers as JSON to this file");
   cmd->add_option("--repeat", options->repeat, "runs per frame")->capture_default_str()->check(CLI::Range(1, 10000));

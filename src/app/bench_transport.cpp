@@ -10,9 +10,9 @@
 #include <thread>
 
 #include "app/bench_support.h"
-#include "sources/frame_source.h"
 #include "core/clock.h"
 #include "core/error.h"
+#include "sources/frame_source.h"
 #include "transport/frame_link.h"
 #include "transport/link_security.h"
 

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "app/security_options.h"
 #include "app/stop_signal.h"
@@ -57,7 +58,7 @@ void run_bridge(const BridgeOptions& o) {
 
 void add_bridge_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BridgeOptions>();
-  CLI::App* cmd = app.add_subcommand("bridge", "Stand in for the flight-side bridge: send poses, log the replies");
+  CLI::App* cmd = app.add_subcommand("bridge", std::string(summary_of("bridge")));
   cmd->add_option("--bind", o->bind,
                   "the REQ endpoint the vision server connects to (loopback: the vision server runs on this machine)")
       ->capture_default_str();

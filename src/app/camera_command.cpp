@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "app/security_options.h"
 #include "app/stop_signal.h"
@@ -65,7 +66,7 @@ void run_camera(const CameraOptions& o) {
 
 void add_camera_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CameraOptions>();
-  CLI::App* cmd = app.add_subcommand("camera", "Stream RGB-D frames to the vision server (the onboard publisher)");
+  CLI::App* cmd = app.add_subcommand("camera", std::string(summary_of("camera")));
   cmd->add_option("--source", o->source,
                   "synthetic, folder:DIR (NAME_color.png + NAME_depth.png [+ intrinsics.json]), data[:DIR] "
                   "(../shared/data), or recording:FILE (from swoop record)")

@@ -10,7 +10,7 @@ namespace swoop::app {
 
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_demo_command(CLI::App& app, int& exit_code);
-void add_bench_command(CLI::App& app, int& exit_code);  // swoop-bench's; swoop's runs swoop-bench
+void add_bench_command(CLI::App& app, int& exit_code);  // swoop-bench's: `swoop bench` runs it
 void add_camera_command(CLI::App& app, int& exit_code);
 void add_vision_command(CLI::App& app, int& exit_code);
 void add_bridge_command(CLI::App& app, int& exit_code);

@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "app/config_options.h"
 
@@ -11,8 +12,7 @@ namespace swoop::app {
 void add_config_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ConfigOptions>();
   auto defaults = std::make_shared<bool>(false);
-  CLI::App* cmd = app.add_subcommand(
-      "config", "Print the configuration (the defaults, or a file with --set over it), each setting described");
+  CLI::App* cmd = app.add_subcommand("config", std::string(summary_of("config")));
   cmd->add_flag("--defaults", *defaults, "the built-in defaults alone (what config/default.json holds)");
   add_config_options(cmd, *o, "the configuration file to read (JSON, comments allowed)");
   cmd->callback([o, defaults, &exit_code] {

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "app/overlay.h"
 #include "grasp/grasp_json.h"
@@ -87,7 +88,7 @@ void run_demo(const DemoOptions& o) {
 
 void add_demo_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<DemoOptions>();
-  CLI::App* cmd = app.add_subcommand("demo", "Plan a grasp on a built-in synthetic D455 frame (no files needed)");
+  CLI::App* cmd = app.add_subcommand("demo", std::string(summary_of("demo")));
   cmd->add_option("--out-dir", options->out_dir, "folder for the images, cloud and plan")->capture_default_str();
   cmd->add_option("--distance", options->distance_m, "horizontal distance to the bottle (m)")
       ->capture_default_str()

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "app/config_options.h"
 #include "core/stopwatch.h"
@@ -136,7 +137,7 @@ void run_eval(const EvalOptions& o) {
 
 void add_eval_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<EvalOptions>();
-  CLI::App* eval = app.add_subcommand("eval", "Reproduce the paper's experiments in simulation");
+  CLI::App* eval = app.add_subcommand("eval", std::string(summary_of("eval")));
   eval->require_subcommand(1);
   CLI::App* cmd = eval->add_subcommand("localization", "Localization error over the paper's grid of drone positions");
   cmd->add_option("--object", o->object, "bottle, teddy, cup, box, or mesh (with --mesh)")->capture_default_str();

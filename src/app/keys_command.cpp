@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "transport/curve_certificate.h"
 
@@ -32,7 +33,7 @@ void run_keys(const KeysOptions& o) {
 
 void add_keys_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<KeysOptions>();
-  CLI::App* cmd = app.add_subcommand("keys", "Make a CurveZMQ key pair as ZeroMQ certificate files");
+  CLI::App* cmd = app.add_subcommand("keys", std::string(summary_of("keys")));
   cmd->add_option("name", o->name, "the certificates' name: NAME.key and NAME.key_secret")->required();
   cmd->add_option("--dir", o->dir, "where to write them")->capture_default_str();
   cmd->add_flag("--force", o->force, "replace an existing pair");

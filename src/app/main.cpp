@@ -1,4 +1,4 @@
-// swoop: marker-less object localisation and grasp planning for a swooping drone.
+// swoop-full: every command of swoop but the benchmarks (swoop-bench); `swoop` runs it (front_main.cpp).
 
 #include "app/commands.h"
 #include "core/memory.h"
@@ -10,7 +10,6 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   swoop::app::add_plan_command(app, exit_code);
   swoop::app::add_demo_command(app, exit_code);
-  swoop::app::add_bench_command(app, exit_code);
   swoop::app::add_camera_command(app, exit_code);
   swoop::app::add_vision_command(app, exit_code);
   swoop::app::add_bridge_command(app, exit_code);

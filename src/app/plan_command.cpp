@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "app/overlay.h"
 #include "app/segmenter_options.h"
@@ -156,7 +157,7 @@ void run_plan(const PlanOptions& o) {
 
 void add_plan_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan a grasp on one masked RGB-D frame or one object cloud");
+  CLI::App* cmd = app.add_subcommand("plan", std::string(summary_of("plan")));
   cmd->add_option("--color", options->color, "colour image (8-bit, BGR/RGB PNG or JPEG)");
   cmd->add_option("--depth", options->depth, "depth image (16-bit PNG, units of the depth scale)");
   cmd->add_option("--mask", options->mask, "object mask (non-zero on the object)");

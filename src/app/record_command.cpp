@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "app/security_options.h"
 #include "app/stop_signal.h"
@@ -45,7 +46,7 @@ void run_record(const RecordOptions& o) {
 
 void add_record_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RecordOptions>();
-  CLI::App* cmd = app.add_subcommand("record", "Record a native camera stream to a file `swoop camera` replays");
+  CLI::App* cmd = app.add_subcommand("record", std::string(summary_of("record")));
   cmd->add_option("--endpoint", o->endpoint, "where to bind for the camera (loopback unless an address is given)")
       ->capture_default_str();
   add_server_key_options(cmd, o->keys);

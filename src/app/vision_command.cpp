@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "app/command_list.h"
 #include "app/commands.h"
 #include "app/security_options.h"
 #include "app/segmenter_options.h"
@@ -65,7 +66,7 @@ void run_vision(const VisionOptions& o) {
 
 void add_vision_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<VisionOptions>();
-  CLI::App* cmd = app.add_subcommand("vision", "Serve targets to the bridge from the camera's frames");
+  CLI::App* cmd = app.add_subcommand("vision", std::string(summary_of("vision")));
   cmd->add_option("--protocol", o->protocol, "frame protocol: native, imagezmq or imagezmq_pub")->capture_default_str();
   cmd->add_option("--endpoint", o->endpoint,
                   "frames: where to bind (native, imagezmq) or connect (imagezmq_pub); default "

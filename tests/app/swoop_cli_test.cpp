@@ -355,8 +355,11 @@ TEST(SwoopEval, SeveralSeedsEndWithATableOfTheWorstErrors) {
 // with it) only in swoop-bench, no DNN runtime in the drone's swoop-camera.
 TEST(SwoopExecutables, LoadOnlyWhatTheirCommandsUse) {
   const auto libraries = [](const std::string& exe) { return run_exe("ldd", exe).out; };
-  const std::string swoop_libs = libraries(SWOOP_EXE), camera_libs = libraries(SWOOP_CAMERA_EXE);
-  const std::string bench_libs = libraries(SWOOP_BENCH_EXE);
+  const std::string front_libs = libraries(SWOOP_EXE);
+  const std::string swoop_libs = libraries((fs::path(SWOOP_EXE).parent_path() / "swoop-full").string());
+  const std::string camera_libs = libraries(SWOOP_CAMERA_EXE), bench_libs = libraries(SWOOP_BENCH_EXE);
+  for (const char* heavy : {"libopencv", "libzmq", "libprotobuf"}) EXPECT_EQ(front_libs.find(heavy), std::string::npos);
+  EXPECT_NE(swoop_libs.find("libopencv_core"), std::string::npos) << swoop_libs;
   EXPECT_NE(bench_libs.find("libOpen3D"), std::string::npos) << bench_libs;
   for (const std::string* libs : {&swoop_libs, &camera_libs}) {
     EXPECT_EQ(libs->find("libopencv_imgcodecs"), std::string::npos) << *libs;
@@ -371,6 +374,22 @@ TEST(SwoopExecutables, LoadOnlyWhatTheirCommandsUse) {
   const CliRun bench = swoop("bench --help");  // swoop-bench's own help, through swoop
   EXPECT_EQ(bench.exit_code, 0) << bench.err;
   EXPECT_NE(bench.out.find("--segmenters"), std::string::npos) << bench.out;
+}
+
+// `swoop` lists its commands and runs each in its executable, in the same process (a signal to it reaches the
+// command); a name that is no command is a one-line error.
+TEST(SwoopExecutables, TheFrontListsEveryCommandAndRunsIt) {
+  const CliRun help = swoop("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* command :
+       {"plan", "demo", "camera", "vision", "bridge", "record", "eval", "keys", "config", "bench"}) {
+    EXPECT_NE(help.out.find("\n  " + std::string(command) + " "), std::string::npos) << command << help.out;
+  }
+  const CliRun plan_help = swoop("plan --help");
+  EXPECT_EQ(plan_help.exit_code, 0);
+  EXPECT_NE(plan_help.out.find("--save-overlay"), std::string::npos) << plan_help.out;
+  expect_one_line_error(swoop("frobnicate --now"), "no command 'frobnicate'");
+  EXPECT_EQ(swoop("").exit_code, 2);
 }
 
 TEST(SwoopBench, PrintsRatiosAndWritesJson) {
