@@ -1,5 +1,6 @@
 #include "app/security_options.h"
 
+#include "app/commands.h"
 #include "core/error.h"
 
 namespace swoop::app {
@@ -37,7 +38,10 @@ void add_server_key_options(CLI::App* cmd, LinkKeys& k) {
 }
 
 LinkKeys checked(const LinkKeys& given) {
-  return link_keys_fields().from_json(link_keys_fields().to_json(given), "--curve-key and --curve-clients");
+  return parse_or_fail([&] {
+    require_key_and_clients(given);
+    return given;
+  });
 }
 
 LinkSecurity frame_link_security(const LinkKeys& keys) { return server_security(keys, keys.plain_frames); }

@@ -20,7 +20,7 @@ struct PeerKeyOptions {
 void add_peer_key_options(CLI::App* cmd, PeerKeyOptions& options);
 
 // `swoop record`: --curve-key, --curve-clients, both or neither (`swoop vision` has them as settings of
-// vision.security). `checked` throws swoop::Error(invalid_config) for one alone.
+// vision.security). `checked` throws swoop::Error(invalid_argument) for one alone.
 void add_server_key_options(CLI::App* cmd, LinkKeys& given);
 LinkKeys checked(const LinkKeys& given);
 // One allow-list per link, so each refusal is said on its own link. Throws the certificate readers' errors.

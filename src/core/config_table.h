@@ -4,8 +4,10 @@
 // and describes every field for `swoop config --defaults` and the help text; a nested section is a table of its
 // own. Each library owns its config struct and its table, so a setting is spelt, and its default given, once.
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -31,12 +33,20 @@ bool satisfies(double value, Bound bound);  // NaN satisfies none but `any`
 template <class T, class = void>
 struct ConfigValue;
 
+// A float written as the shortest decimal that reads back to it (0.3, not 0.30000001192092896).
+double shortest_double(float value);
+
 template <class T>
 struct ConfigValue<T, std::enable_if_t<std::is_floating_point_v<T>>> {
-  static nlohmann::json write(T v);
+  static nlohmann::json write(T v) {
+    if constexpr (std::is_same_v<T, float>) return shortest_double(v);
+    return static_cast<double>(v);
+  }
   static T read(const nlohmann::json& j) {
     if (!j.is_number()) throw std::invalid_argument("must be a number");
-    return static_cast<T>(j.get<double>());
+    const auto v = static_cast<T>(j.get<double>());
+    if (!std::isfinite(v)) throw std::invalid_argument("is out of range");  // 1e300 as a float
+    return v;
   }
 };
 
@@ -45,7 +55,12 @@ struct ConfigValue<T, std::enable_if_t<std::is_integral_v<T> && !std::is_same_v<
   static nlohmann::json write(T v) { return v; }
   static T read(const nlohmann::json& j) {
     if (!j.is_number_integer()) throw std::invalid_argument("must be an integer");
-    if (std::is_unsigned_v<T> && j.get<std::int64_t>() < 0) throw std::invalid_argument("must not be negative");
+    // nlohmann would wrap a number the type cannot hold (2^32 + 1 as an int is 1): refused instead.
+    if (j.is_number_unsigned() ? j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                               : j.get<std::int64_t>() < static_cast<std::int64_t>(std::numeric_limits<T>::min())) {
+      throw std::invalid_argument(j.is_number_unsigned() || !std::is_unsigned_v<T> ? "is out of range"
+                                                                                   : "must not be negative");
+    }
     return j.get<T>();
   }
 };
@@ -68,18 +83,6 @@ struct ConfigValue<std::string> {
   }
 };
 
-// A float written as the shortest decimal that reads back to it (0.3, not 0.30000001192092896).
-double shortest_double(float value);
-
-template <class T>
-nlohmann::json ConfigValue<T, std::enable_if_t<std::is_floating_point_v<T>>>::write(T v) {
-  if constexpr (std::is_same_v<T, float>) {
-    return shortest_double(v);
-  } else {
-    return static_cast<double>(v);
-  }
-}
-
 template <class Config>
 struct ConfigField {
   std::string key;
@@ -98,35 +101,26 @@ class ConfigTable {
                      Bound bound = Bound::any) {
     using T = std::remove_cv_t<std::remove_reference_t<std::invoke_result_t<Access&, Config&>>>;
     if (!bound_text(bound).empty()) description += " (" + bound_text(bound) + ")";
-    const auto get = [access](const Config& c) { return ConfigValue<T>::write(std::invoke(access, c)); };
-    return add({key, get, described(unit, description, get),
-                [access, key, bound](Config& c, const nlohmann::json& j, const std::string& where) {
-                  try {
-                    const T v = ConfigValue<T>::read(j);
-                    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-                      if (!satisfies(static_cast<double>(v), bound)) {
-                        throw std::invalid_argument("must be " + bound_text(bound));
-                      }
-                    }
-                    std::invoke(access, c) = v;
-                  } catch (const std::invalid_argument& e) {
-                    config_error(where, "'" + key + "' " + e.what());
-                  }
-                }});
+    return custom(
+        std::move(key), std::move(unit), std::move(description),
+        [access](const Config& c) { return ConfigValue<T>::write(std::invoke(access, c)); },
+        [access, bound](Config& c, const nlohmann::json& j) {
+          const T v = ConfigValue<T>::read(j);
+          if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+            if (!satisfies(static_cast<double>(v), bound)) throw std::invalid_argument("must be " + bound_text(bound));
+          }
+          std::invoke(access, c) = v;
+        });
   }
 
   template <class Access, class Enum, std::size_t N>
   ConfigTable& choice(std::string key, const EnumNames<Enum, N>& names, std::string description, Access access) {
-    description += " (" + names.list() + ")";
-    const auto get = [access, &names](const Config& c) { return nlohmann::json(names.name(std::invoke(access, c))); };
-    return add({key, get, described("", description, get),
-                [access, key, &names](Config& c, const nlohmann::json& j, const std::string& where) {
-                  try {
-                    std::invoke(access, c) = names.parse(ConfigValue<std::string>::read(j));
-                  } catch (const std::invalid_argument& e) {
-                    config_error(where, "'" + key + "' " + e.what());
-                  }
-                }});
+    return custom(
+        std::move(key), "", description + " (" + names.list() + ")",
+        [access, &names](const Config& c) { return nlohmann::json(names.name(std::invoke(access, c))); },
+        [access, &names](Config& c, const nlohmann::json& j) {
+          std::invoke(access, c) = names.parse(ConfigValue<std::string>::read(j));
+        });
   }
 
   // A value of a type with no ConfigValue (an angle shown in degrees, a matrix): `read` throws
@@ -134,14 +128,17 @@ class ConfigTable {
   ConfigTable& custom(std::string key, std::string unit, std::string description,
                       std::function<nlohmann::json(const Config&)> write,
                       std::function<void(Config&, const nlohmann::json&)> read) {
-    return add({key, write, described(unit, description, write),
-                [read, key](Config& c, const nlohmann::json& j, const std::string& where) {
-                  try {
-                    read(c, j);
-                  } catch (const std::invalid_argument& e) {
-                    config_error(where, "'" + key + "' " + e.what());
-                  }
-                }});
+    auto describe = [write, unit = std::move(unit), description = std::move(description)](const Config& c) {
+      return nlohmann::json{{"value", write(c)}, {"unit", unit}, {"description", description}};
+    };
+    auto set = [read = std::move(read), key](Config& c, const nlohmann::json& j, const std::string& where) {
+      try {
+        read(c, j);
+      } catch (const std::invalid_argument& e) {
+        config_error(where, "'" + key + "' " + e.what());
+      }
+    };
+    return add({std::move(key), std::move(write), std::move(describe), std::move(set)});
   }
 
   template <class Access, class Sub>
@@ -201,13 +198,6 @@ class ConfigTable {
   ConfigTable& add(ConfigField<Config> field) {
     fields_.push_back(std::move(field));
     return *this;
-  }
-
-  template <class Get>
-  static std::function<nlohmann::json(const Config&)> described(std::string unit, std::string description, Get get) {
-    return [unit, description, get](const Config& c) {
-      return nlohmann::json{{"value", get(c)}, {"unit", unit}, {"description", description}};
-    };
   }
 
   const ConfigField<Config>& field(const std::string& key, const std::string& where) const {

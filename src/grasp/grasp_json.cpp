@@ -1,10 +1,13 @@
 #include "grasp/grasp_json.h"
 
+#include "geometry/config_values.h"
+
 namespace swoop {
 
-nlohmann::json json_vector(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-
 namespace {
+
+// [x, y, z], as the configuration writes its vectors.
+nlohmann::json json_vector(const Eigen::Vector3d& v) { return ConfigValue<Eigen::Vector3d>::write(v); }
 
 nlohmann::json contacts_json(const GraspPlan& plan) {
   if (!plan.contacts) return nullptr;

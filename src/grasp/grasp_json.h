@@ -8,7 +8,6 @@
 namespace swoop {
 
 nlohmann::json to_json(const GraspPlan& plan);
-nlohmann::json json_vector(const Eigen::Vector3d& v);  // [x, y, z]
 nlohmann::json to_json(const PrincipalAxes& axes);
 
 }  // namespace swoop

@@ -1,8 +1,8 @@
 #pragma once
-// Typed reads of JSON configuration fields; every failure is a
-// swoop::Error(invalid_config) naming the file, the section and the key.
+// Typed reads of the fields of JSON files that are not configuration tables (intrinsics, poses: alternative
+// keys, layouts that depend on which keys are present); every failure is a swoop::Error(invalid_config) naming
+// the file and the key.
 
-#include <Eigen/Core>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_table.h"
 #include "core/error.h"
 
 namespace swoop::json_fields {
@@ -20,26 +21,25 @@ using nlohmann::json;
   throw Error(ErrorCode::invalid_config, source + ": " + problem);
 }
 
+// The value at `key`, read as ConfigValue<T> reads a configuration's values (the same types, ranges and words).
+template <class T>
+T value_at(const json& j, const std::string& key, const std::string& source) {
+  if (!j.contains(key)) fail(source, "missing '" + key + "'");
+  try {
+    return ConfigValue<T>::read(j[key]);
+  } catch (const std::invalid_argument& e) {
+    fail(source, "'" + key + "' " + e.what());
+  }
+}
+
 inline double number(const json& j, const std::string& key, const std::string& source) {
-  if (!j.contains(key)) fail(source, "missing '" + key + "'");
-  if (!j[key].is_number()) fail(source, "'" + key + "' must be a number");
-  return j[key].get<double>();
+  return value_at<double>(j, key, source);
 }
-
 inline int integer(const json& j, const std::string& key, const std::string& source) {
-  if (!j.contains(key)) fail(source, "missing '" + key + "'");
-  if (!j[key].is_number_integer()) fail(source, "'" + key + "' must be an integer");
-  return j[key].get<int>();
+  return value_at<int>(j, key, source);
 }
-
 inline std::string text(const json& j, const std::string& key, const std::string& source) {
-  if (!j[key].is_string()) fail(source, "'" + key + "' must be a string");
-  return j[key].get<std::string>();
-}
-
-inline bool boolean(const json& j, const std::string& key, const std::string& source) {
-  if (!j[key].is_boolean()) fail(source, "'" + key + "' must be true or false");
-  return j[key].get<bool>();
+  return value_at<std::string>(j, key, source);
 }
 
 inline std::vector<double> numbers(const json& j, const std::string& key, std::size_t count,
@@ -48,15 +48,13 @@ inline std::vector<double> numbers(const json& j, const std::string& key, std::s
   if (!a.is_array() || a.size() != count) fail(source, "'" + key + "' must be an array of " + std::to_string(count));
   std::vector<double> out;
   for (const json& v : a) {
-    if (!v.is_number()) fail(source, "'" + key + "' must hold numbers only");
-    out.push_back(v.get<double>());
+    try {
+      out.push_back(ConfigValue<double>::read(v));
+    } catch (const std::invalid_argument&) {
+      fail(source, "'" + key + "' must hold numbers only");
+    }
   }
   return out;
-}
-
-inline Eigen::Vector3d vector3(const json& j, const std::string& key, const std::string& source) {
-  const auto v = numbers(j, key, 3, source);
-  return {v[0], v[1], v[2]};
 }
 
 inline const char* first_of(const json& j, std::initializer_list<const char*> keys) {

@@ -71,6 +71,14 @@ void apply_security(void* zmq_socket, const LinkSecurity& security) {
   }
 }
 
+void require_key_and_clients(const LinkKeys& k) {
+  if (k.curve_key.empty() != k.curve_clients.empty()) {
+    throw std::invalid_argument(
+        "a CURVE server needs both its key and its clients (curve_key and curve_clients, or --curve-key and "
+        "--curve-clients)");
+  }
+}
+
 const ConfigTable<LinkKeys>& link_keys_fields() {
   static const ConfigTable<LinkKeys> table = [] {
     ConfigTable<LinkKeys> t;
@@ -84,13 +92,7 @@ const ConfigTable<LinkKeys>& link_keys_fields() {
                &LinkKeys::plain_frames)
         .value("plain_bridge", "", "the bridge link in plain text (the original bridge cannot do CURVE)",
                &LinkKeys::plain_bridge)
-        .check([](const LinkKeys& k) {
-          if (k.curve_key.empty() != k.curve_clients.empty()) {
-            throw std::invalid_argument(
-                "a CURVE server needs both its key and its clients (curve_key and curve_clients, or --curve-key "
-                "and --curve-clients)");
-          }
-        });
+        .check(require_key_and_clients);
     return t;
   }();
   return table;

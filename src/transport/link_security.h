@@ -47,6 +47,8 @@ struct LinkKeys {
 
 // The "vision.security" section of the configuration.
 const ConfigTable<LinkKeys>& link_keys_fields();
+// Throws std::invalid_argument for a key without its clients' folder, or the folder without a key.
+void require_key_and_clients(const LinkKeys& keys);
 
 // What a process says at start about a link in plain text on TCP ("WARNING: the frame link tcp://... is PLAIN
 // TEXT ...: <risk>. ..."); empty for CURVE and for links that stay on this machine (ipc, inproc).

@@ -118,7 +118,7 @@ void ZmqSocket::send(const Multipart& parts) {
     const int flags = i + 1 < parts.size() ? ZMQ_SNDMORE : 0;
     while (zmq_send(socket_, parts[i].data(), parts[i].size(), flags) < 0) {
       // A signal (the stop of SIGTERM) interrupts a send blocked on an absent peer before the part is queued: the
-      // part is sent again, and the send timeout still bounds the wait, so the caller sees its stop flag after.
+      // part is sent again, each try bounded by the send timeout, so the caller sees its stop flag after.
       if (zmq_errno() == EINTR) continue;
       if (zmq_errno() == EAGAIN) throw Error(ErrorCode::peer_timeout, "no peer took the message in time");
       fail("zmq_send");

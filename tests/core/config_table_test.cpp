@@ -80,6 +80,9 @@ TEST(ConfigTable, EveryMistakeNamesTheFileTheSectionAndTheKey) {
   EXPECT_EQ(error_of(R"({"share": 1.5})"), "f.json: 'share' must be 0..1");
   EXPECT_EQ(error_of(R"({"window": -1})"), "f.json: 'window' must not be negative");
   EXPECT_EQ(error_of(R"({"window": 1.5})"), "f.json: 'window' must be an integer");
+  EXPECT_EQ(error_of(R"({"inner": {"count": 4294967297}})"), "f.json: inner: 'count' is out of range");
+  EXPECT_EQ(error_of(R"({"inner": {"count": -4294967297}})"), "f.json: inner: 'count' is out of range");
+  EXPECT_EQ(error_of(R"({"share": 1e300})"), "f.json: 'share' is out of range");
   EXPECT_EQ(error_of(R"({"on": 1})"), "f.json: 'on' must be true or false");
   EXPECT_EQ(error_of(R"({"colour": "green"})"), "f.json: 'colour' unknown colour 'green' (expected red or blue)");
   EXPECT_EQ(error_of(R"({"inner": {"count": 0}})"), "f.json: inner: 'count' must be >= 1");
