@@ -17,7 +17,7 @@ endfunction()
 swoop_test(core_tests SOURCES core/clock_test.cpp core/latest_slot_test.cpp core/config_table_test.cpp LIBS swoop_core)
 swoop_test(geometry_tests SOURCES geometry/camera_intrinsics_test.cpp geometry/frames_test.cpp
            LIBS swoop_geometry)
-swoop_test(cloud_tests SOURCES cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
+swoop_test(cloud_tests SOURCES cloud/point_cloud_test.cpp cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
            cloud/radius_outlier_removal_test.cpp cloud/principal_axes_test.cpp cloud/euclidean_clusters_test.cpp cloud/real_data_equivalence_test.cpp
            LIBS swoop_cloud swoop_io swoop_reference)
 swoop_test(grasp_tests SOURCES grasp/centre_estimate_test.cpp grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp

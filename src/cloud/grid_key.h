@@ -39,6 +39,12 @@ inline std::uint64_t pack(const Eigen::Vector3i& cell) {
          static_cast<std::uint64_t>(cell.y()) << kBitsPerAxis | static_cast<std::uint64_t>(cell.z());
 }
 
+inline Eigen::Vector3i unpack(std::uint64_t key) {
+  constexpr std::uint64_t kAxis = kCellsPerAxis - 1;
+  return {static_cast<int>(key >> (2 * kBitsPerAxis)), static_cast<int>((key >> kBitsPerAxis) & kAxis),
+          static_cast<int>(key & kAxis)};
+}
+
 class KeySlotTable {
  public:
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
@@ -108,8 +114,11 @@ class CellIndex {
   }
 
   std::uint32_t find_or_insert(const Eigen::Vector3i& cell, std::uint32_t next_slot, bool& inserted) {
-    if (dense_.empty()) return table_.find_or_insert(pack(cell), next_slot, inserted);
-    std::uint32_t& slot = dense_[linear(cell)];
+    return find_or_insert(pack(cell), next_slot, inserted);
+  }
+  std::uint32_t find_or_insert(std::uint64_t key, std::uint32_t next_slot, bool& inserted) {
+    if (dense_.empty()) return table_.find_or_insert(key, next_slot, inserted);
+    std::uint32_t& slot = dense_[linear(unpack(key))];
     inserted = slot == kNone;
     if (inserted) slot = next_slot;
     return slot;

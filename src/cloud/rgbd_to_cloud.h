@@ -23,17 +23,24 @@ class MaskedCloudBuilder {
 
   // depth: CV_16UC1 in units of the depth scale, or CV_32FC1 in metres.
   // mask: CV_8UC1, non-zero on the object. color_bgr: CV_8UC3 or empty (no colours).
-  // Visits only the mask's bounding box. Throws swoop::Error: size_mismatch,
-  // invalid_argument (pixel types), empty_mask, no_valid_depth.
+  // Reads only the mask's 8-pixel words that hold an object pixel. Throws
+  // swoop::Error: size_mismatch, invalid_argument (pixel types), empty_mask, no_valid_depth.
   PointCloud build(const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color_bgr = cv::Mat()) const;
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
   const DepthRange& range() const { return range_; }
 
+  // Pixels [u_begin, u_end) of row v.
+  struct MaskSpan {
+    int v;
+    int u_begin;
+    int u_end;
+  };
+
  private:
   template <class DepthT>
   void collect(const RayTable& rays, const cv::Mat& depth, const cv::Mat& mask, const cv::Mat& color,
-               const cv::Rect& box, PointCloud& out) const;
+               const std::vector<MaskSpan>& spans, PointCloud& out) const;
 
   CameraIntrinsics intrinsics_;
   DepthRange range_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
 #include "support/test_data.h"
@@ -84,6 +85,69 @@ TEST(MaskedCloudBuilder, DistortedCameraUsesUndistortedRays) {
   ASSERT_EQ(cloud.size(), 1u);
   const Eigen::Vector3d expected = deproject(k, {30, 20}, 1.5);
   EXPECT_NEAR((cloud.points_m[0] - expected).norm(), 0.0, 1e-12);
+}
+
+// What build() must give, written the plain way: every pixel in image order.
+PointCloud every_pixel(const CameraIntrinsics& k, const DepthRange& range, const cv::Mat& depth, const cv::Mat& mask,
+                       const cv::Mat& color) {
+  PointCloud cloud;
+  const RayTable rays(k);
+  for (int v = 0; v < k.height_px; ++v) {
+    for (int u = 0; u < k.width_px; ++u) {
+      const double z = depth.at<std::uint16_t>(v, u) * k.depth_scale_m_per_unit;
+      if (mask.at<std::uint8_t>(v, u) == 0 || depth.at<std::uint16_t>(v, u) == 0 || z < range.min_m || z > range.max_m)
+        continue;
+      cloud.points_m.push_back(rays.point_m(v * k.width_px + u, z));
+      cloud.pixel_index.push_back(v * k.width_px + u);
+      const cv::Vec3b bgr = color.at<cv::Vec3b>(v, u);
+      cloud.colors_rgb.emplace_back(bgr[2] / 255.0f, bgr[1] / 255.0f, bgr[0] / 255.0f);
+    }
+  }
+  return cloud;
+}
+
+// Widths that are and are not multiples of the scan's 8- and 32-pixel blocks,
+// sparse and dense masks (object pixels in the last columns, lone pixels, whole
+// runs), depth holes, and depths on both sides of the range's ends.
+TEST(MaskedCloudBuilder, GivesEveryKeptPixelInImageOrderForAnyWidthAndMask) {
+  std::mt19937 rng(7);
+  for (const int width : {1, 5, 8, 31, 32, 37, 70, 640}) {
+    for (const double object_share : {0.002, 0.3, 1.0}) {
+      SCOPED_TRACE(std::to_string(width) + " px wide, object share " + std::to_string(object_share));
+      CameraIntrinsics k = tiny_camera();
+      k.width_px = width;
+      k.height_px = 9;
+      k.cx_px = width / 2.0;
+      cv::Mat depth(k.height_px, width, CV_16UC1), mask(k.height_px, width, CV_8UC1),
+          color(k.height_px, width, CV_8UC3);
+      cv::randu(color, 0, 256);
+      std::uniform_int_distribution<int> mm(595, 3005);
+      std::bernoulli_distribution object(object_share), hole(0.1);
+      for (int v = 0; v < k.height_px; ++v) {
+        for (int u = 0; u < width; ++u) {
+          mask.at<std::uint8_t>(v, u) = object(rng) ? static_cast<std::uint8_t>(1 + rng() % 255) : 0;
+          depth.at<std::uint16_t>(v, u) = hole(rng) ? 0 : static_cast<std::uint16_t>(mm(rng));
+        }
+      }
+      mask.at<std::uint8_t>(k.height_px - 1, width - 1) = 255;  // the very last pixel
+      depth.at<std::uint16_t>(k.height_px - 1, width - 1) = 1000;
+      const DepthRange range{0.6, 3.0};
+      const PointCloud ours = MaskedCloudBuilder(k, range).build(depth, mask, color);
+      const PointCloud expected = every_pixel(k, range, depth, mask, color);
+      EXPECT_EQ(ours.pixel_index, expected.pixel_index);
+      EXPECT_EQ(ours.points_m, expected.points_m);
+      EXPECT_EQ(ours.colors_rgb, expected.colors_rgb);
+    }
+  }
+}
+
+TEST(MaskedCloudBuilder, ReadsAMaskThatIsAViewIntoALargerImage) {
+  const CameraIntrinsics k = tiny_camera();
+  cv::Mat big_mask = cv::Mat::zeros(5, 40, CV_8UC1), big_depth(5, 40, CV_16UC1, cv::Scalar(1000));
+  big_mask.at<std::uint8_t>(2, 13) = 255;  // (u, v) = (3, 1) of the 4x3 view at (10, 1)
+  const cv::Rect view(10, 1, k.width_px, k.height_px);
+  const PointCloud cloud = MaskedCloudBuilder(k).build(big_depth(view), big_mask(view));
+  EXPECT_EQ(cloud.pixel_index, (std::vector<std::int32_t>{1 * k.width_px + 3}));
 }
 
 }  // namespace

@@ -41,6 +41,20 @@ TEST(VoxelDownsample, RejectsBadSizes) {
   EXPECT_TRUE(VoxelDownsample(0.01).apply(PointCloud{}).empty());
 }
 
+// A cloud in scan order, as a masked frame gives it: long runs of points in one
+// voxel, and voxels entered again on later rows. The sums are Open3D's, in its
+// order, so the centroids are its own to the last bit.
+TEST(VoxelDownsample, CentroidsOfRunsInScanOrderAreOpen3DsBitForBit) {
+  PointCloud cloud;
+  for (int row = 0; row < 40; ++row) {
+    for (int col = 0; col < 200; ++col)
+      cloud.points_m.emplace_back(col * 0.0007, row * 0.0011, 0.5 + 0.0001 * (col % 7));
+  }
+  const auto ours = test::sorted_points(VoxelDownsample(0.01).apply(cloud).points_m);
+  const auto theirs = test::sorted_points(reference::voxel_downsample(cloud, 0.01).points_m);
+  EXPECT_EQ(ours, theirs);
+}
+
 class VoxelMatchesOpen3D : public ::testing::TestWithParam<std::tuple<int, double>> {};
 
 TEST_P(VoxelMatchesOpen3D, OnRandomClouds) {
