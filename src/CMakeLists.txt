@@ -51,7 +51,7 @@ swoop_library(camera camera/camera_publisher.cpp)
 target_link_libraries(swoop_camera PUBLIC swoop_transport)
 
 # What the camera sends when no RealSense is attached: built by the executables, handed to the publisher.
-swoop_library(sources sources/frame_source.cpp)
+swoop_library(sources sources/open_frame_source.cpp)
 target_link_libraries(swoop_sources PUBLIC swoop_camera PRIVATE swoop_io swoop_sim)
 
 # A stand-in for the flight-side bridge: scripted poses out, replies logged.

@@ -55,5 +55,6 @@ swoop_test(vision_tests SOURCES vision/reply_policy_test.cpp vision/target_smoot
            vision/support_up_test.cpp vision/workspace_test.cpp
            LIBS swoop_vision swoop_sim)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
-swoop_test(sources_tests SOURCES sources/frame_source_test.cpp LIBS swoop_sources swoop_io swoop_sim)
+swoop_test(camera_tests SOURCES camera/camera_publisher_test.cpp LIBS swoop_camera swoop_transport)
+swoop_test(sources_tests SOURCES sources/open_frame_source_test.cpp LIBS swoop_sources swoop_io swoop_sim)
 swoop_test(eval_tests SOURCES eval/localization_test.cpp LIBS swoop_eval)

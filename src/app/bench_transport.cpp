@@ -12,7 +12,7 @@
 #include "app/bench_support.h"
 #include "core/clock.h"
 #include "core/error.h"
-#include "sources/frame_source.h"
+#include "sources/open_frame_source.h"
 #include "transport/frame_link.h"
 #include "transport/link_security.h"
 

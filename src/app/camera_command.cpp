@@ -8,7 +8,7 @@
 #include "app/stop_signal.h"
 #include "camera/camera_publisher.h"
 #include "core/error.h"
-#include "sources/frame_source.h"
+#include "sources/open_frame_source.h"
 
 namespace swoop::app {
 
@@ -51,12 +51,7 @@ void run_camera(const CameraOptions& o) {
   const std::string warning = plain_text_warning("frame", config.link.endpoint, config.link.security,
                                                  "anyone on the way can read the frames, and any listener take them");
   if (!warning.empty()) std::cerr << "camera: " << warning << std::endl;
-  if (o.source.starts_with("recording:")) {
-    FrameRecordingReader recording(o.source.substr(10));
-    camera.replay(recording, stop);
-  } else {
-    camera.run(load_frame_source(o.source), stop);
-  }
+  camera.run(*open_frame_source(o.source), stop);
   const CameraCounters& c = camera.counters();
   std::cerr << "camera: " << c.sent << " sent, " << c.delivered << " delivered, " << c.refused << " refused, "
             << c.unanswered << " unanswered, " << c.skipped_ticks << " ticks skipped" << std::endl;

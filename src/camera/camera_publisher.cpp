@@ -19,23 +19,53 @@ void sleep_until_or_stopped(Clock::time_point when, const std::atomic<bool>& sto
   while (!stop && Clock::now() < when) std::this_thread::sleep_until(std::min(when, Clock::now() + kSlice));
 }
 
-// Waits for the next tick of `period` after `start`; returns how many ticks were missed.
-std::uint64_t wait_for_tick(Clock::time_point& next, Clock::duration period, const std::atomic<bool>& stop) {
-  std::uint64_t missed = 0;
-  const auto now = Clock::now();
-  while (next + period <= now) {
-    next += period;
-    ++missed;
-  }
-  sleep_until_or_stopped(next, stop);
-  next += period;
-  return missed;
-}
+// When each frame goes out: on the ticks of the frame rate (a tick already
+// past is skipped and counted, so a slow link drops frames instead of queueing
+// them), or, for recorded frames at their recorded rate, after the gap between
+// their capture times.
+class Pacer {
+ public:
+  Pacer(double fps, bool recorded_rate) : period_(period_of(fps)), recorded_rate_(recorded_rate) {}
 
-Clock::duration period_of(double fps) {
-  if (fps <= 0.0) return Clock::duration::zero();
-  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fps));
-}
+  // Waits for the turn of a frame (recorded at `recorded_ns`, if it was); returns the ticks skipped.
+  std::uint64_t wait(std::optional<std::int64_t> recorded_ns, const std::atomic<bool>& stop) {
+    if (recorded_rate_ && recorded_ns) {
+      if (has_previous_) {
+        sleep_until_or_stopped(
+            Clock::now() + std::chrono::nanoseconds(std::max<std::int64_t>(0, *recorded_ns - previous_ns_)), stop);
+      }
+      previous_ns_ = *recorded_ns;
+      has_previous_ = true;
+      return 0;
+    }
+    return period_ == Clock::duration::zero() ? 0 : wait_for_tick(stop);
+  }
+  // The source started over: its first frame has no gap to the one before.
+  void restart() { has_previous_ = false; }
+
+ private:
+  static Clock::duration period_of(double fps) {
+    if (fps <= 0.0) return Clock::duration::zero();
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fps));
+  }
+  std::uint64_t wait_for_tick(const std::atomic<bool>& stop) {
+    std::uint64_t missed = 0;
+    const auto now = Clock::now();
+    while (next_ + period_ <= now) {
+      next_ += period_;
+      ++missed;
+    }
+    sleep_until_or_stopped(next_, stop);
+    next_ += period_;
+    return missed;
+  }
+
+  Clock::duration period_;
+  bool recorded_rate_;
+  Clock::time_point next_ = Clock::now();
+  std::int64_t previous_ns_ = 0;
+  bool has_previous_ = false;
+};
 
 }  // namespace
 
@@ -62,48 +92,38 @@ void CameraPublisher::deliver(const FrameMessage& message, std::uint64_t sequenc
   if (config_.print_frames && outcome.delivered) log_ << "camera: frame " << sequence << " delivered" << std::endl;
 }
 
-void CameraPublisher::run(const std::vector<SourceFrame>& frames, const std::atomic<bool>& stop) {
-  if (frames.empty()) throw Error(ErrorCode::invalid_argument, "the frame source is empty");
-  const Clock::duration period = period_of(config_.fps);
-  auto next = Clock::now();
-  for (std::uint64_t sequence = 1; !done(stop); ++sequence) {
-    const std::size_t index = (sequence - 1) % frames.size();
-    if (!config_.loop && sequence > frames.size()) break;
-    if (period != Clock::duration::zero()) counters_.skipped_ticks += wait_for_tick(next, period, stop);
-    if (done(stop)) break;
-    const SourceFrame& f = frames[index];
-    const std::int64_t captured = now_ns();
-    deliver(sender_->encode_for_link(f.color_bgr, f.depth, f.intrinsics, sequence, {captured, 0}), sequence);
+FrameMessage CameraPublisher::stamped(SourcedFrame frame, std::uint64_t sequence) const {
+  const std::int64_t captured = now_ns();
+  if (const auto* f = std::get_if<SourceFrame>(&frame)) {
+    return sender_->encode_for_link(f->color_bgr, f->depth, f->intrinsics, sequence, {captured, 0});
   }
+  if (config_.link.protocol != FrameProtocol::native) {
+    throw Error(ErrorCode::invalid_argument, "recorded frames replay over the native protocol only");
+  }
+  FrameMessage message = std::move(std::get<FrameMessage>(frame));
+  message.header = restamp_frame_header(message.header, {captured, captured});
+  return message;
 }
 
-void CameraPublisher::replay(FrameRecordingReader& recording, const std::atomic<bool>& stop) {
-  if (config_.link.protocol != FrameProtocol::native) {
-    throw Error(ErrorCode::invalid_argument, "a recording replays over the native protocol only");
-  }
-  const Clock::duration period = period_of(config_.fps);
-  auto next = Clock::now();
-  std::optional<std::int64_t> previous_capture;
+void CameraPublisher::run(FrameSource& source, const std::atomic<bool>& stop) {
+  Pacer pacer(config_.fps, config_.recorded_rate);
+  std::uint64_t since_start = 0;  // frames taken since the source last started
   for (std::uint64_t sequence = 1; !done(stop); ++sequence) {
-    std::optional<FrameMessage> message = recording.next();
-    if (!message && config_.loop && sequence > 1) {
-      recording.rewind();
-      previous_capture.reset();
-      message = recording.next();
+    std::optional<SourcedFrame> frame = source.next();
+    if (!frame && config_.loop && since_start > 0) {
+      source.rewind();
+      pacer.restart();
+      since_start = 0;
+      frame = source.next();
     }
-    if (!message) break;
-    const std::int64_t recorded = frame_times_of(message->header).capture_ns;
-    if (config_.recorded_rate && previous_capture) {
-      const auto gap = std::chrono::nanoseconds(std::max<std::int64_t>(0, recorded - *previous_capture));
-      sleep_until_or_stopped(Clock::now() + gap, stop);
-    } else if (!config_.recorded_rate && period != Clock::duration::zero()) {
-      counters_.skipped_ticks += wait_for_tick(next, period, stop);
-    }
+    if (!frame && sequence == 1) throw Error(ErrorCode::invalid_argument, "the frame source is empty");
+    if (!frame) break;
+    ++since_start;
+    const auto* recorded = std::get_if<FrameMessage>(&*frame);
+    counters_.skipped_ticks +=
+        pacer.wait(recorded ? std::optional(frame_times_of(recorded->header).capture_ns) : std::nullopt, stop);
     if (done(stop)) break;
-    previous_capture = recorded;
-    const std::int64_t captured = now_ns();
-    message->header = restamp_frame_header(message->header, {captured, captured});
-    deliver(*message, sequence);
+    deliver(stamped(std::move(*frame), sequence), sequence);
   }
 }
 

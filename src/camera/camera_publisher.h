@@ -11,9 +11,8 @@
 #include <iosfwd>
 #include <vector>
 
-#include "camera/source_frame.h"
+#include "camera/frame_source.h"
 #include "transport/frame_link.h"
-#include "transport/frame_recording.h"
 
 namespace swoop {
 
@@ -22,7 +21,7 @@ struct CameraConfig {
   double fps = 15.0;             // 0: as fast as the link allows
   std::uint64_t max_frames = 0;  // stop after this many sent; 0: until stopped
   bool loop = true;              // start the source over at its end
-  bool recorded_rate = false;    // replay: pace as recorded (else by fps)
+  bool recorded_rate = false;    // frames as recorded: paced by their recorded capture times instead of fps
   bool print_frames = false;
 };
 
@@ -34,15 +33,17 @@ class CameraPublisher {
  public:
   CameraPublisher(const CameraConfig& config, std::ostream& log);  // throws socket_error
 
-  // Live frames: stamped, encoded and sent one per tick.
-  void run(const std::vector<SourceFrame>& frames, const std::atomic<bool>& stop);
-  // A recording: the same payload bytes, restamped as captured now (native protocol only).
-  void replay(FrameRecordingReader& recording, const std::atomic<bool>& stop);
+  // Sends the source's frames until it ends (or, looping, until stopped or max_frames): frames to encode are
+  // stamped as captured now and encoded; recorded ones keep their payload bytes and are restamped (native
+  // protocol only). Throws swoop::Error(invalid_argument) for an empty source, and for a recorded frame on
+  // another protocol.
+  void run(FrameSource& source, const std::atomic<bool>& stop);
 
   const CameraCounters& counters() const { return counters_; }
 
  private:
   void deliver(const FrameMessage& message, std::uint64_t sequence);
+  FrameMessage stamped(SourcedFrame frame, std::uint64_t sequence) const;
   bool done(const std::atomic<bool>& stop) const;
 
   CameraConfig config_;

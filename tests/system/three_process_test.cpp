@@ -9,7 +9,7 @@
 #include <fstream>
 #include <thread>
 
-#include "sources/frame_source.h"
+#include "sources/open_frame_source.h"
 #include "support/csv.h"
 #include "support/not_zeromq.h"
 #include "support/process.h"

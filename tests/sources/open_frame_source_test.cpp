@@ -1,4 +1,4 @@
-#include "sources/frame_source.h"
+#include "sources/open_frame_source.h"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include "io/json_config.h"
 #include "sim/synthetic_scene.h"
 #include "support/test_data.h"
+#include "transport/frame_recording.h"
 
 namespace swoop {
 namespace {
@@ -52,6 +53,42 @@ TEST(FrameSource, UnknownSpecsAndEmptyFoldersAreNamedErrors) {
   EXPECT_EQ(test::error_code_of([] { load_frame_source("folder:/nonexistent"); }), ErrorCode::file_not_found);
   const auto empty = test::temp_dir("folder_empty");
   EXPECT_EQ(test::error_code_of([&] { load_frame_source("folder:" + empty.string()); }), ErrorCode::file_not_found);
+}
+
+TEST(OpenFrameSource, HandsOutTheFramesInOrderThenNothingAndStartsOver) {
+  const auto frames = load_frame_source("synthetic");
+  const auto source = open_frame_source("synthetic");
+  for (const SourceFrame& expected : frames) {
+    const auto f = source->next();
+    ASSERT_TRUE(f.has_value());
+    EXPECT_EQ(std::get<SourceFrame>(*f).name, expected.name);
+  }
+  EXPECT_FALSE(source->next().has_value());
+  source->rewind();
+  EXPECT_EQ(std::get<SourceFrame>(*source->next()).name, frames.front().name);
+}
+
+TEST(OpenFrameSource, ARecordingGivesItsMessagesAsRecorded) {
+  const std::string path = (test::temp_dir("recording_source") / "two.rec").string();
+  const SourceFrame f = load_frame_source("synthetic").front();
+  std::vector<FrameMessage> written;
+  {
+    FrameRecordingWriter writer(path);
+    for (std::uint64_t n = 1; n <= 2; ++n) {
+      written.push_back(encode_frame(f.color_bgr, f.depth, f.intrinsics, n, {1000, 1000}));
+      writer.write(written.back());
+    }
+  }
+  const auto source = open_frame_source("recording:" + path);
+  for (const FrameMessage& expected : written) {
+    const auto got = source->next();
+    ASSERT_TRUE(got.has_value());
+    const auto& message = std::get<FrameMessage>(*got);
+    EXPECT_EQ(message.header, expected.header);
+    EXPECT_EQ(message.depth, expected.depth);
+  }
+  EXPECT_FALSE(source->next().has_value());
+  EXPECT_EQ(test::error_code_of([] { open_frame_source("recording:/nonexistent.rec"); }), ErrorCode::file_not_found);
 }
 
 }  // namespace

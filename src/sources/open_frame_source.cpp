@@ -1,8 +1,9 @@
-#include "sources/frame_source.h"
+#include "sources/open_frame_source.h"
 
 #include <algorithm>
 #include <filesystem>
 
+#include "camera/recording_source.h"
 #include "core/error.h"
 #include "io/image_io.h"
 #include "io/json_config.h"
@@ -64,7 +65,14 @@ std::vector<SourceFrame> data_frames(const std::string& data_dir) {
   return frames;
 }
 
+constexpr std::string_view kRecording = "recording:";
+
 }  // namespace
+
+std::unique_ptr<FrameSource> open_frame_source(const std::string& spec) {
+  if (spec.starts_with(kRecording)) return std::make_unique<RecordingSource>(spec.substr(kRecording.size()));
+  return std::make_unique<FrameList>(load_frame_source(spec));
+}
 
 std::vector<SourceFrame> load_frame_source(const std::string& spec) {
   if (spec == "synthetic") return synthetic_frames();
@@ -72,7 +80,7 @@ std::vector<SourceFrame> load_frame_source(const std::string& spec) {
   if (spec == "data") return data_frames(default_data_dir());
   if (spec.starts_with("data:")) return data_frames(spec.substr(5));
   throw Error(ErrorCode::invalid_argument,
-              "unknown frame source '" + spec + "' (expected synthetic, folder:DIR, data or data:DIR)");
+              "unknown frame source '" + spec + "' (expected synthetic, folder:DIR, data, data:DIR or recording:FILE)");
 }
 
 }  // namespace swoop
