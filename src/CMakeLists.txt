@@ -23,7 +23,7 @@ find_library(ZSTD_LIBRARY zstd REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(TIFF REQUIRED)
-swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/color_codec.cpp codec/jpeg_codec.cpp codec/png_codec.cpp codec/decode_limits.cpp)
+swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/compressed_depth.cpp codec/color_codec.cpp codec/jpeg_codec.cpp codec/png_codec.cpp codec/decode_limits.cpp)
 target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE PNG::PNG JPEG::JPEG ${ZSTD_LIBRARY})
 
 # The links to the other processes: the bridge's Vision.Detection, byte-compatible with the original.

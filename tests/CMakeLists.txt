@@ -24,7 +24,7 @@ swoop_test(grasp_tests SOURCES grasp/centre_estimate_test.cpp grasp/grasp_steps_
            LIBS swoop_grasp swoop_io swoop_sim swoop_reference)
 swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
            LIBS swoop_io swoop_sim opencv_imgcodecs Open3D::Open3D)
-swoop_test(codec_tests SOURCES codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
+swoop_test(codec_tests SOURCES codec/compressed_depth_test.cpp codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
 swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transport/frame_message_test.cpp
            transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp
            LIBS swoop_transport swoop_wire_proto swoop_sim zmq)

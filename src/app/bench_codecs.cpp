@@ -10,6 +10,7 @@
 
 #include "app/bench_support.h"
 #include "codec/color_codec.h"
+#include "codec/compressed_depth.h"
 #include "codec/depth_codec.h"
 #include "core/error.h"
 #include "io/real_data.h"
@@ -79,6 +80,13 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
   std::vector<CodecRow> depth_rows;
   for (const DepthVariant& v : variants) depth_rows.emplace_back(v.label);
   CodecRow original("png 2, OpenCV (original)");
+  // What realsense-ros users stream today: image_transport's compressedDepth at its publisher's defaults.
+  struct RosVariant {
+    CodecRow row;
+    CompressedDepthCodec codec;
+  };
+  std::vector<RosVariant> ros{{CodecRow("compressedDepth png 9 (ROS)"), CompressedDepthCodec::png},
+                              {CodecRow("compressedDepth rvl (ROS)"), CompressedDepthCodec::rvl}};
   CodecRow jpeg("jpeg q95 (colour)");
   for (const RealFrameFiles& files : frames) {
     const RealFrame frame = load_real_frame(files);
@@ -97,6 +105,13 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
                         [&frame, codec, options] { return encode_depth(frame.depth, codec, options); },
                         [codec](const auto& p) { return decode_depth(p, codec).total(); }});
     }
+    for (RosVariant& r : ros) {
+      const CompressedDepthOptions options{.codec = r.codec};
+      const std::string format = encode_compressed_depth(frame.depth, options).format;
+      trials.push_back({&r.row, frame.depth.total() * 2,
+                        [&frame, options] { return encode_compressed_depth(frame.depth, options).data; },
+                        [format](const auto& p) { return decode_compressed_depth(format, p).total(); }});
+    }
     if (!frame.color_bgr.empty()) {
       trials.push_back({&jpeg, frame.color_bgr.total() * 3, [&frame] { return encode_color_jpeg(frame.color_bgr); },
                         [](const auto& p) { return decode_color(p).total(); }});
@@ -105,6 +120,7 @@ void run_codec_bench(const std::string& data_dir, int repeat, const std::string&
   }
   std::vector<CodecRow> rows{original};
   rows.insert(rows.end(), depth_rows.begin(), depth_rows.end());
+  for (const RosVariant& r : ros) rows.push_back(r.row);
   rows.push_back(jpeg);
   std::cout << "swoop bench --codecs: " << frames.size() << " real frame(s) from " << data_dir << ", " << repeat
             << " runs each, medians\n"

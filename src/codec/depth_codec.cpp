@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "codec/image_header.h"
+#include "codec/little_endian.h"
 #include "codec/png_codec.h"
 #include "core/enum_names.h"
 #include "core/error.h"
@@ -22,14 +23,6 @@ namespace {
 
 constexpr char kMagic[4] = {'R', 'V', 'L', '1'};
 constexpr std::size_t kHeaderBytes = 16;
-
-void put_u32(std::uint8_t* out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-
-std::uint32_t get_u32(const std::uint8_t* p) {
-  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
-}
 
 void require_depth(const cv::Mat& depth) {
   if (depth.type() != CV_16UC1 || depth.empty()) {
@@ -231,26 +224,10 @@ std::span<const std::uint8_t> encode_rvl_into_scratch(const cv::Mat& depth) {
   return {scratch.data(), static_cast<std::size_t>(writer.finish() - scratch.data())};
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> encode_rvl(const cv::Mat& depth) {
-  const std::span<const std::uint8_t> rvl = encode_rvl_into_scratch(depth);
-  return {rvl.begin(), rvl.end()};
-}
-
-cv::Mat decode_rvl(std::span<const std::uint8_t> payload, const DecodeLimits& limits) {
-  if (payload.size() < kHeaderBytes) throw Error(ErrorCode::truncated_payload, "RVL payload shorter than its header");
-  if (std::memcmp(payload.data(), kMagic, 4) != 0) throw Error(ErrorCode::corrupt_payload, "not an RVL payload");
-  // Sizes beyond int are clamped, not wrapped, so that the one size check sees them as too large.
-  const auto declared = [&](std::size_t offset) {
-    return static_cast<int>(std::min<std::uint32_t>(get_u32(payload.data() + offset), INT_MAX));
-  };
-  const int width = declared(4), height = declared(8);
-  require_within(width, height, limits, "RVL payload");
-  cv::Mat depth(height, width, CV_16UC1);
+void read_runs(std::span<const std::uint8_t> words, cv::Mat& depth) {
   auto* p = depth.ptr<std::uint16_t>();
   const std::size_t n = depth.total();
-  NibbleReader reader(payload.data() + kHeaderBytes, payload.data() + payload.size());
+  NibbleReader reader(words.data(), words.data() + words.size());
   int previous = 0;
   for (std::size_t i = 0; i < n;) {
     const std::uint32_t zeros = reader.get();
@@ -265,6 +242,36 @@ cv::Mat decode_rvl(std::span<const std::uint8_t> payload, const DecodeLimits& li
       p[i] = static_cast<std::uint16_t>(previous);
     }
   }
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_rvl_words(const cv::Mat& depth) {
+  const std::span<const std::uint8_t> rvl = encode_rvl_into_scratch(depth);
+  return {rvl.begin() + kHeaderBytes, rvl.end()};
+}
+
+cv::Mat decode_rvl_words(std::span<const std::uint8_t> words, int width_px, int height_px,
+                         const DecodeLimits& limits) {
+  require_within(width_px, height_px, limits, "RVL payload");
+  cv::Mat depth(height_px, width_px, CV_16UC1);
+  read_runs(words, depth);
+  return depth;
+}
+
+std::vector<std::uint8_t> encode_rvl(const cv::Mat& depth) {
+  const std::span<const std::uint8_t> rvl = encode_rvl_into_scratch(depth);
+  return {rvl.begin(), rvl.end()};
+}
+
+cv::Mat decode_rvl(std::span<const std::uint8_t> payload, const DecodeLimits& limits) {
+  if (payload.size() < kHeaderBytes) throw Error(ErrorCode::truncated_payload, "RVL payload shorter than its header");
+  if (std::memcmp(payload.data(), kMagic, 4) != 0) throw Error(ErrorCode::corrupt_payload, "not an RVL payload");
+  // Sizes beyond int are clamped, not wrapped, so that the one size check sees them as too large.
+  const auto declared = [&](std::size_t offset) {
+    return static_cast<int>(std::min<std::uint32_t>(get_u32(payload.data() + offset), INT_MAX));
+  };
+  const cv::Mat depth = decode_rvl_words(payload.subspan(kHeaderBytes), declared(4), declared(8), limits);
   if (checksum_of(depth) != get_u32(payload.data() + 12)) {
     throw Error(ErrorCode::corrupt_payload, "RVL payload fails its checksum");
   }

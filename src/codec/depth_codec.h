@@ -41,4 +41,10 @@ cv::Mat decode_depth(std::span<const std::uint8_t> payload, DepthCodec codec, co
 std::vector<std::uint8_t> encode_rvl(const cv::Mat& depth);
 cv::Mat decode_rvl(std::span<const std::uint8_t> payload, const DecodeLimits& limits = {});
 
+// The RVL words alone (no header, no checksum), as image_transport's compressedDepth carries them:
+// byte for byte what its RvlCodec writes. The decoder is told the size; it throws like decode_rvl.
+std::vector<std::uint8_t> encode_rvl_words(const cv::Mat& depth);
+cv::Mat decode_rvl_words(std::span<const std::uint8_t> words, int width_px, int height_px,
+                         const DecodeLimits& limits = {});
+
 }  // namespace swoop

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 
+#include "codec/compressed_depth.h"
 #include "codec/depth_codec.h"
 #include "core/error.h"
 
@@ -15,6 +16,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       const cv::Mat depth = swoop::decode_depth(payload, codec, limits);
       if (depth.type() != CV_16UC1 || depth.cols > limits.max_width_px || depth.rows > limits.max_height_px) {
+        __builtin_trap();
+      }
+    } catch (const swoop::Error&) {
+    }
+  }
+  // image_transport's compressedDepth, every encoding and compression it names.
+  for (const char* format : {"16UC1; compressedDepth png", "16UC1; compressedDepth rvl", "32FC1; compressedDepth png",
+                             "32FC1; compressedDepth rvl"}) {
+    try {
+      const cv::Mat depth = swoop::decode_compressed_depth(format, payload, limits);
+      if ((depth.type() != CV_16UC1 && depth.type() != CV_32FC1) || depth.cols > limits.max_width_px ||
+          depth.rows > limits.max_height_px) {
         __builtin_trap();
       }
     } catch (const swoop::Error&) {
