@@ -5,6 +5,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
+# Test-time tools from npm (tests/npm): the official libraries our formats are checked against. Never
+# needed to run swoop. Debian's Node.js when the machine has none.
+if ! command -v npm >/dev/null; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get install -y -qq nodejs npm
+fi
+(cd tests/npm && npm ci --no-audit --no-fund --loglevel=error)
 data_dir="$(realpath -m "${SWOOP_DATA_DIR:-../shared/data}")"
 [ -d "$data_dir" ] || echo "swoop tests: real data not found at $data_dir; the tests on it report themselves skipped"
 cd build

@@ -2,13 +2,16 @@
 swoop_library(core core/error.cpp core/memory.cpp core/config_table.cpp)
 target_link_libraries(swoop_core PUBLIC nlohmann_json::nlohmann_json)
 
+find_library(ZSTD_LIBRARY zstd REQUIRED)  # the depth codec and MCAP chunks
+find_package(ZLIB REQUIRED)               # MCAP's CRC-32
+
 swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp geometry/ray_table.cpp)
 target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
-swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
+swoop_library(io io/mcap_writer.cpp io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
               io/real_data.cpp)
 target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud nlohmann_json::nlohmann_json
-                      opencv_core PRIVATE swoop_codec TIFF::TIFF opencv_imgproc)
+                      opencv_core PRIVATE swoop_codec TIFF::TIFF opencv_imgproc ${ZSTD_LIBRARY} ZLIB::ZLIB)
 target_compile_definitions(swoop_io PRIVATE SWOOP_DEFAULT_DATA_DIR="${SWOOP_DATA_DIR}")
 
 swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud.cpp cloud/voxel_downsample.cpp cloud/radius_outlier_removal.cpp
@@ -19,7 +22,6 @@ swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.
 target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
 
 # Lossy colour and lossless depth codecs for the camera -> vision stream.
-find_library(ZSTD_LIBRARY zstd REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(TIFF REQUIRED)
