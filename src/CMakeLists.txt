@@ -4,14 +4,23 @@ target_link_libraries(swoop_core PUBLIC nlohmann_json::nlohmann_json)
 
 find_library(ZSTD_LIBRARY zstd REQUIRED)  # the depth codec and MCAP chunks
 find_package(ZLIB REQUIRED)               # MCAP's CRC-32
+find_package(Protobuf REQUIRED)
 
 swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp geometry/ray_table.cpp)
 target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
-swoop_library(io io/mcap_writer.cpp io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
+# The Foxglove and swoop message types of MCAP recordings.
+protobuf_generate_cpp(RECORDING_PROTO_SRCS RECORDING_PROTO_HDRS io/proto/CompressedImage.proto io/proto/RawImage.proto
+                      io/proto/NativeFrame.proto)
+add_library(swoop_recording_proto STATIC ${RECORDING_PROTO_SRCS})
+target_include_directories(swoop_recording_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(swoop_recording_proto PUBLIC protobuf::libprotobuf)
+
+swoop_library(io io/frame_mcap.cpp io/mcap_writer.cpp io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
               io/real_data.cpp)
 target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud nlohmann_json::nlohmann_json
-                      opencv_core PRIVATE swoop_codec TIFF::TIFF opencv_imgproc ${ZSTD_LIBRARY} ZLIB::ZLIB)
+                      opencv_core swoop_transport PRIVATE swoop_codec swoop_recording_proto TIFF::TIFF opencv_imgproc
+                      ${ZSTD_LIBRARY} ZLIB::ZLIB)
 target_compile_definitions(swoop_io PRIVATE SWOOP_DEFAULT_DATA_DIR="${SWOOP_DATA_DIR}")
 
 swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud.cpp cloud/voxel_downsample.cpp cloud/radius_outlier_removal.cpp
@@ -29,7 +38,6 @@ swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/compresse
 target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE PNG::PNG JPEG::JPEG ${ZSTD_LIBRARY})
 
 # The links to the other processes: the bridge's Vision.Detection, byte-compatible with the original.
-find_package(Protobuf REQUIRED)
 protobuf_generate_cpp(WIRE_PROTO_SRCS WIRE_PROTO_HDRS transport/proto/vision_detection.proto
                       transport/proto/frame_header.proto)
 add_library(swoop_wire_proto STATIC ${WIRE_PROTO_SRCS})

@@ -22,7 +22,7 @@ swoop_test(cloud_tests SOURCES cloud/point_cloud_test.cpp cloud/rgbd_to_cloud_te
            LIBS swoop_cloud swoop_io swoop_reference)
 swoop_test(grasp_tests SOURCES grasp/centre_estimate_test.cpp grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp
            LIBS swoop_grasp swoop_io swoop_sim swoop_reference)
-swoop_test(io_tests SOURCES io/mcap_writer_test.cpp io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
+swoop_test(io_tests SOURCES io/frame_mcap_test.cpp io/mcap_writer_test.cpp io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
            LIBS swoop_io swoop_sim opencv_imgcodecs Open3D::Open3D)
 swoop_test(codec_tests SOURCES codec/compressed_depth_test.cpp codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
 swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transport/frame_message_test.cpp

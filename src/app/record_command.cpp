@@ -1,12 +1,14 @@
 // `swoop record`: receive a native stream as the vision server would and keep it in one file.
 
 #include <iostream>
+#include <optional>
 
 #include "app/command_list.h"
 #include "app/commands.h"
 #include "app/security_options.h"
 #include "app/stop_signal.h"
 #include "core/error.h"
+#include "io/frame_mcap.h"
 #include "transport/frame_link.h"
 #include "transport/frame_recording.h"
 
@@ -15,10 +17,34 @@ namespace swoop::app {
 namespace {
 
 struct RecordOptions {
-  std::string endpoint = kDefaultFrameEndpoint, output;
+  std::string endpoint = kDefaultFrameEndpoint, output, mcap;
   LinkKeys keys;
   std::uint64_t frames = 0;
   double duration_s = 0.0;
+};
+
+// The files a frame goes to: the native recording, the MCAP one, or both.
+class Recorders {
+ public:
+  explicit Recorders(const RecordOptions& o) {
+    if (o.output.empty() && o.mcap.empty()) throw Error(ErrorCode::invalid_argument, "record: give --output or --mcap");
+    if (!o.output.empty()) native_.emplace(o.output);
+    if (!o.mcap.empty()) mcap_.emplace(o.mcap);
+  }
+  void write(const ReceivedFrame& f) {
+    if (native_) native_->write(f.payloads);
+    if (mcap_) mcap_->write(f.payloads, f.frame, f.received.wall_ns);
+    ++frames_;
+  }
+  void close() {
+    if (mcap_) mcap_->close();
+  }
+  std::size_t frames_written() const { return frames_; }
+
+ private:
+  std::optional<FrameRecordingWriter> native_;
+  std::optional<FrameMcapWriter> mcap_;
+  std::size_t frames_ = 0;
 };
 
 void run_record(const RecordOptions& o) {
@@ -29,16 +55,18 @@ void run_record(const RecordOptions& o) {
   link.keep_payloads = true;
   link.security = frame_link_security(checked(o.keys));
   auto receiver = make_frame_receiver(link, {});
-  FrameRecordingWriter writer(o.output);
-  std::cerr << "record: native frames on " << receiver->endpoint() << " -> " << o.output << std::endl;
+  Recorders writer(o);
+  std::cerr << "record: native frames on " << receiver->endpoint() << " ->" << (o.output.empty() ? "" : " " + o.output)
+            << (o.mcap.empty() ? "" : " " + o.mcap + " (MCAP)") << std::endl;
   while (!stop && (o.frames == 0 || writer.frames_written() < o.frames)) {
     try {
-      if (auto frame = receiver->receive(Milliseconds(50))) writer.write(frame->payloads);
+      if (auto frame = receiver->receive(Milliseconds(50))) writer.write(*frame);
     } catch (const Error& e) {
       if (e.code() == ErrorCode::unreadable_file) throw;
       std::cerr << "record: refused a frame (" << kErrorCodeNames.name(e.code()) << "): " << e.what() << std::endl;
     }
   }
+  writer.close();
   std::cerr << "record: " << writer.frames_written() << " frames written" << std::endl;
 }
 
@@ -50,7 +78,10 @@ void add_record_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--endpoint", o->endpoint, "where to bind for the camera (loopback unless an address is given)")
       ->capture_default_str();
   add_server_key_options(cmd, o->keys);
-  cmd->add_option("--output,-o", o->output, "the recording file")->required();
+  cmd->add_option("--output,-o", o->output, "the recording file (swoop's own format)");
+  cmd->add_option("--mcap", o->mcap,
+                  "also or instead an MCAP file: colour as foxglove.CompressedImage, depth as foxglove.RawImage, "
+                  "and the native frames for replay (opens in Foxglove, Lichtblick, Rerun)");
   cmd->add_option("--frames", o->frames, "stop after this many frames (0: at SIGINT/SIGTERM)");
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: never)");
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors("record", [&] { run_record(*o); }); });

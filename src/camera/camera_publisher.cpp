@@ -110,6 +110,7 @@ void CameraPublisher::run(FrameSource& source, const std::atomic<bool>& stop) {
   std::uint64_t since_start = 0;  // frames taken since the source last started
   for (std::uint64_t sequence = 1; !done(stop); ++sequence) {
     std::optional<SourcedFrame> frame = source.next();
+    if (!frame && !source.end_note().empty()) log_ << "camera: " << source.end_note() << std::endl;
     if (!frame && config_.loop && since_start > 0) {
       source.rewind();
       pacer.restart();

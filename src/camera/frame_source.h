@@ -34,6 +34,8 @@ class FrameSource {
   virtual std::optional<SourcedFrame> next() = 0;
   // Starts the source over, for a camera that loops.
   virtual void rewind() = 0;
+  // Once next() has said the end: what the user should know about it (a recording cut short), or nothing.
+  virtual std::string end_note() const { return {}; }
 };
 
 // Frames held in memory, in order.

@@ -176,12 +176,14 @@ void McapWriter::flush_chunk() {
                  .take());
   const std::uint64_t chunk_start = offset_, chunk_length = records.size();
   std::map<std::uint16_t, std::uint64_t> index_offsets;
-  for (const auto& [channel, entries] : chunk_index_entries_) {
+  for (const auto& channel_entries : chunk_index_entries_) {
+    const std::uint16_t channel = channel_entries.first;
+    const auto& entries = channel_entries.second;
     index_offsets[channel] = offset_ + records.size();
     put_record(records, kMessageIndex,
                Bytes()
                    .u16(channel)
-                   .prefixed([&](Bytes& array) {
+                   .prefixed([&entries](Bytes& array) {
                      for (const auto& [time, offset] : entries) array.u64(time).u64(offset);
                    })
                    .take());

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "camera/recording_source.h"
 #include "core/error.h"
+#include "io/frame_mcap.h"
 #include "io/image_io.h"
 #include "io/json_config.h"
 #include "io/real_data.h"
@@ -65,12 +67,45 @@ std::vector<SourceFrame> data_frames(const std::string& data_dir) {
   return frames;
 }
 
+// A recording in MCAP (swoop record --mcap): its native frames, as recorded.
+class McapRecordingSource : public FrameSource {
+ public:
+  explicit McapRecordingSource(const std::string& path) : path_(path), reader_(path) {}
+  std::optional<SourcedFrame> next() override {
+    std::optional<FrameMessage> message = reader_.next();
+    if (!message) return std::nullopt;
+    return std::move(*message);
+  }
+  void rewind() override { reader_.rewind(); }
+  std::string end_note() const override {
+    if (reader_.bytes_lost() == 0) return {};
+    return path_ +
+           " ends inside a record (its recorder stopped before closing it): " + std::to_string(reader_.bytes_lost()) +
+           " bytes after the last whole chunk were not replayed";
+  }
+
+ private:
+  std::string path_;
+  FrameMcapReader reader_;
+};
+
+bool is_mcap(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[5] = {};
+  in.read(magic, 5);
+  return in && std::string_view(magic, 5) == "\x89MCAP";
+}
+
 constexpr std::string_view kRecording = "recording:";
 
 }  // namespace
 
 std::unique_ptr<FrameSource> open_frame_source(const std::string& spec) {
-  if (spec.starts_with(kRecording)) return std::make_unique<RecordingSource>(spec.substr(kRecording.size()));
+  if (spec.starts_with(kRecording)) {
+    const std::string path = spec.substr(kRecording.size());
+    if (is_mcap(path)) return std::make_unique<McapRecordingSource>(path);
+    return std::make_unique<RecordingSource>(path);
+  }
   return std::make_unique<FrameList>(load_frame_source(spec));
 }
 

@@ -6,23 +6,16 @@
 
 import { readFile } from "node:fs/promises";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
-import { decompress } from "fzstd";
-
-const decompressHandlers = { zstd: (data, size) => decompress(data, new Uint8Array(Number(size))) };
+import { checksum, decompressHandlers, readableOf } from "./mcap_support.mjs";
 
 function describe(message) {
-  const d = message.data;
-  let sum = 0;
-  for (const byte of d) sum = (sum + byte) % 65521;
-  return [message.channelId, message.sequence, message.logTime.toString(), message.publishTime.toString(), d.length, sum];
+  return [message.channelId, message.sequence, message.logTime.toString(), message.publishTime.toString(),
+    ...checksum(message.data)];
 }
 
 async function main() {
   const bytes = new Uint8Array(await readFile(process.argv[2]));
-  const readable = {
-    size: async () => BigInt(bytes.length),
-    read: async (offset, size) => bytes.subarray(Number(offset), Number(offset + size)),
-  };
+  const readable = readableOf(bytes);
   const indexed = await McapIndexedReader.Initialize({ readable, decompressHandlers });
   const indexedMessages = [];
   for await (const m of indexed.readMessages({ validateCrcs: true })) indexedMessages.push(describe(m));

@@ -590,6 +590,36 @@ TEST(ThreeProcesses, RecordedStreamReplaysBitExactAndIsServed) {
   EXPECT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log() << camera->log();
 }
 
+// swoop record --mcap beside the native recording, and the MCAP replayed: the same bytes reach the receiver.
+TEST(ThreeProcesses, AnMcapRecordingReplaysTheBytesItRecorded) {
+  const System sys("system_record_mcap");
+  const std::string native = (sys.dir / "first.swoop").string(), mcap = (sys.dir / "first.mcap").string();
+  auto recorder = sys.start("record.log",
+                            std::vector<std::string>{"record", "--endpoint", test::loopback(sys.frame_port), "-o",
+                                                     native, "--mcap", mcap, "--frames", "4"} +
+                                sys.server_keys());
+  auto camera = sys.camera("camera.log");
+  ASSERT_EQ(recorder->wait(20), 0) << recorder->log();
+  camera->signal(SIGTERM);
+  camera->wait(10);
+
+  const std::string replayed = (sys.dir / "replayed.swoop").string();
+  recorder = sys.start("record2.log", std::vector<std::string>{"record", "--endpoint", test::loopback(sys.frame_port),
+                                                               "-o", replayed, "--frames", "4"} +
+                                          sys.server_keys());
+  ASSERT_TRUE(test::eventually([&] { return !test::port_free(sys.frame_port); }, 10.0)) << recorder->log();
+  camera = sys.camera("replay.log", {"--source", "recording:" + mcap, "--once"}, "0");
+  ASSERT_EQ(recorder->wait(20), 0) << recorder->log() << camera->log();
+  EXPECT_EQ(camera->wait(10), 0) << camera->log();
+  FrameRecordingReader a(native), b(replayed);
+  for (int i = 0; i < 4; ++i) {
+    const auto fa = a.next(), fb = b.next();
+    ASSERT_TRUE(fa && fb);
+    EXPECT_EQ(fa->color, fb->color);
+    EXPECT_EQ(fa->depth, fb->depth);
+  }
+}
+
 // A recording with a minute's gap between its frames, replayed at its recorded rate: a stop ends the wait at once.
 TEST(ThreeProcesses, StopEndsAReplayWaitingThroughARecordedGap) {
   const System sys("system_recorded_gap");

@@ -1,0 +1,252 @@
+#include "io/frame_mcap.h"
+
+#include <google/protobuf/descriptor.pb.h>
+#include <zlib.h>
+#include <zstd.h>
+
+#include <cstring>
+#include <functional>
+#include <set>
+
+#include "CompressedImage.pb.h"
+#include "NativeFrame.pb.h"
+#include "RawImage.pb.h"
+#include "core/error.h"
+#include "io/mcap_writer.h"
+
+namespace swoop {
+
+namespace {
+
+constexpr char kColorTopic[] = "/camera/color/compressed";
+constexpr char kDepthTopic[] = "/camera/depth/image";
+constexpr char kNativeTopic[] = "/swoop/frame";
+constexpr char kCameraFrame[] = "camera";
+constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
+constexpr std::uint64_t kMostRecordBytes = 256ull << 20;
+constexpr std::uint8_t kChannelOpcode = 0x04, kMessageOpcode = 0x05, kChunkOpcode = 0x06, kDataEndOpcode = 0x0F;
+
+// The schema of a message type as MCAP's protobuf profile wants it: a FileDescriptorSet of its file and
+// everything that file imports.
+std::vector<std::uint8_t> descriptor_set_of(const google::protobuf::Descriptor* type) {
+  google::protobuf::FileDescriptorSet set;
+  std::set<std::string> added;
+  std::function<void(const google::protobuf::FileDescriptor*)> add = [&](const google::protobuf::FileDescriptor* f) {
+    if (!added.insert(std::string(f->name())).second) return;
+    for (int i = 0; i < f->dependency_count(); ++i) add(f->dependency(i));
+    f->CopyTo(set.add_file());
+  };
+  add(type->file());
+  std::vector<std::uint8_t> bytes(set.ByteSizeLong());
+  set.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+template <class Message>
+std::uint16_t add_channel(McapWriter& mcap, const std::string& topic) {
+  const google::protobuf::Descriptor* type = Message::descriptor();
+  const std::uint16_t schema = mcap.add_schema(std::string(type->full_name()), "protobuf", descriptor_set_of(type));
+  return mcap.add_channel({schema, topic, "protobuf", {}});
+}
+
+void set_time(google::protobuf::Timestamp& t, std::int64_t ns) {
+  t.set_seconds(ns / 1'000'000'000);
+  t.set_nanos(static_cast<std::int32_t>(ns % 1'000'000'000));
+}
+
+std::vector<std::uint8_t> serialised(const google::protobuf::MessageLite& m) {
+  std::vector<std::uint8_t> bytes(m.ByteSizeLong());
+  m.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+std::string as_string(const std::vector<std::uint8_t>& v) { return {v.begin(), v.end()}; }
+
+// Bounds-checked reading of MCAP's little-endian fields.
+class Cursor {
+ public:
+  Cursor(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+  std::uint64_t uint(int bytes) {
+    need(static_cast<std::size_t>(bytes));
+    std::uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i) v |= std::uint64_t{data_[pos_ + static_cast<std::size_t>(i)]} << (8 * i);
+    pos_ += static_cast<std::size_t>(bytes);
+    return v;
+  }
+  std::string string() {
+    const std::uint64_t n = uint(4);
+    return {reinterpret_cast<const char*>(take(n)), static_cast<std::size_t>(n)};
+  }
+  const std::uint8_t* take(std::uint64_t n) {
+    need(n);
+    const std::uint8_t* p = data_ + pos_;
+    pos_ += static_cast<std::size_t>(n);
+    return p;
+  }
+  std::size_t remaining() const { return size_ - pos_; }
+
+ private:
+  void need(std::uint64_t n) const {
+    if (n > size_ - pos_) throw Error(ErrorCode::corrupt_payload, "MCAP record ends inside a field");
+  }
+  const std::uint8_t* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+};
+
+std::vector<std::uint8_t> chunk_records(Cursor& chunk) {
+  chunk.uint(8);  // message start time
+  chunk.uint(8);  // message end time
+  const std::uint64_t size = chunk.uint(8);
+  const auto crc = static_cast<std::uint32_t>(chunk.uint(4));
+  const std::string compression = chunk.string();
+  const std::uint64_t stored = chunk.uint(8);
+  const std::uint8_t* bytes = chunk.take(stored);
+  if (size > kMostRecordBytes) throw Error(ErrorCode::oversized_payload, "MCAP chunk beyond 256 MiB");
+  std::vector<std::uint8_t> records(static_cast<std::size_t>(size));
+  if (compression == "zstd") {
+    const std::size_t n = ZSTD_decompress(records.data(), records.size(), bytes, static_cast<std::size_t>(stored));
+    if (ZSTD_isError(n) || n != size) throw Error(ErrorCode::corrupt_payload, "MCAP chunk does not decompress");
+  } else if (compression.empty() && stored == size) {
+    std::memcpy(records.data(), bytes, records.size());
+  } else {
+    throw Error(ErrorCode::unsupported_format, "MCAP chunk compressed with '" + compression + "'");
+  }
+  if (crc != 0 && crc != static_cast<std::uint32_t>(crc32(0L, records.data(), static_cast<uInt>(records.size())))) {
+    throw Error(ErrorCode::corrupt_payload, "MCAP chunk fails its CRC");
+  }
+  return records;
+}
+
+}  // namespace
+
+FrameMcapWriter::FrameMcapWriter(const std::string& path) : mcap_(std::make_unique<McapWriter>(path)) {
+  color_ = add_channel<foxglove::CompressedImage>(*mcap_, kColorTopic);
+  depth_ = add_channel<foxglove::RawImage>(*mcap_, kDepthTopic);
+  native_ = add_channel<recording::NativeFrame>(*mcap_, kNativeTopic);
+}
+
+FrameMcapWriter::~FrameMcapWriter() = default;
+
+void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& frame, std::int64_t received_ns) {
+  const auto sequence = static_cast<std::uint32_t>(frame.sequence);
+  const auto log_ns = static_cast<std::uint64_t>(received_ns);
+  const auto capture_ns = static_cast<std::uint64_t>(frame.times.capture_ns);
+
+  foxglove::CompressedImage color;
+  set_time(*color.mutable_timestamp(), frame.times.capture_ns);
+  color.set_frame_id(kCameraFrame);
+  color.set_data(as_string(payloads.color));
+  color.set_format("jpeg");
+  mcap_->write(color_, sequence, log_ns, capture_ns, serialised(color));
+
+  foxglove::RawImage depth;
+  set_time(*depth.mutable_timestamp(), frame.times.capture_ns);
+  depth.set_frame_id(kCameraFrame);
+  depth.set_width(static_cast<std::uint32_t>(frame.depth.cols));
+  depth.set_height(static_cast<std::uint32_t>(frame.depth.rows));
+  depth.set_encoding("16UC1");
+  depth.set_step(static_cast<std::uint32_t>(frame.depth.cols * 2));
+  const cv::Mat pixels = frame.depth.isContinuous() ? frame.depth : frame.depth.clone();
+  depth.set_data(pixels.data, pixels.total() * pixels.elemSize());  // little-endian hosts: as stored
+  mcap_->write(depth_, sequence, log_ns, capture_ns, serialised(depth));
+
+  recording::NativeFrame native;
+  native.set_header(payloads.header);
+  native.set_color(as_string(payloads.color));
+  native.set_depth(as_string(payloads.depth));
+  mcap_->write(native_, sequence, log_ns, capture_ns, serialised(native));
+  ++frames_;
+}
+
+void FrameMcapWriter::close() { mcap_->close(); }
+
+FrameMcapReader::FrameMcapReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+  if (!in_) throw Error(ErrorCode::file_not_found, path + ": no such MCAP file");
+  in_.seekg(0, std::ios::end);
+  size_ = static_cast<std::uint64_t>(in_.tellg());
+  rewind();
+}
+
+FrameMcapReader::~FrameMcapReader() = default;
+
+void FrameMcapReader::rewind() {
+  in_.clear();
+  in_.seekg(0);
+  std::uint8_t magic[8] = {};
+  in_.read(reinterpret_cast<char*>(magic), sizeof magic);
+  if (!in_ || std::memcmp(magic, kMagic, sizeof magic) != 0) {
+    throw Error(ErrorCode::unsupported_format, path_ + ": not an MCAP file");
+  }
+  pending_.clear();
+  next_pending_ = 0;
+  bytes_lost_ = 0;
+}
+
+std::optional<FrameMessage> FrameMcapReader::next() {
+  while (next_pending_ == pending_.size()) {
+    if (!load_next_chunk()) return std::nullopt;
+  }
+  return std::move(pending_[next_pending_++]);
+}
+
+// What one record adds: a channel (the native one's id), a native frame, or a chunk's records.
+void FrameMcapReader::take_record(std::uint8_t opcode, const std::uint8_t* data, std::size_t size) {
+  Cursor body(data, size);
+  if (opcode == kChannelOpcode) {
+    const auto id = static_cast<std::uint16_t>(body.uint(2));
+    body.uint(2);  // schema
+    if (body.string() == kNativeTopic) native_channel_ = id;
+  } else if (opcode == kMessageOpcode) {
+    const auto channel = static_cast<std::uint16_t>(body.uint(2));
+    body.uint(4 + 8 + 8);  // sequence, log and publish times
+    if (channel != native_channel_) return;
+    recording::NativeFrame native;
+    const std::size_t n = body.remaining();
+    if (!native.ParseFromArray(body.take(n), static_cast<int>(n))) {
+      throw Error(ErrorCode::corrupt_payload, path_ + ": a native frame that does not parse");
+    }
+    pending_.push_back({native.header(),
+                        {native.color().begin(), native.color().end()},
+                        {native.depth().begin(), native.depth().end()}});
+  } else if (opcode == kChunkOpcode) {
+    const std::vector<std::uint8_t> records = chunk_records(body);
+    Cursor inner(records.data(), records.size());
+    while (inner.remaining() > 0) {
+      const auto inner_opcode = static_cast<std::uint8_t>(inner.uint(1));
+      const std::uint64_t length = inner.uint(8);
+      const std::uint8_t* inner_body = inner.take(length);
+      take_record(inner_opcode, inner_body, static_cast<std::size_t>(length));
+    }
+  }
+}
+
+// Reads records until one gives native frames; false at the end of the data section, or of the file.
+bool FrameMcapReader::load_next_chunk() {
+  pending_.clear();
+  next_pending_ = 0;
+  while (true) {
+    const auto start = static_cast<std::uint64_t>(in_.tellg());
+    std::uint8_t prefix[9];
+    in_.read(reinterpret_cast<char*>(prefix), sizeof prefix);
+    if (!in_) {
+      bytes_lost_ = size_ - start;  // cut inside a record's opcode or length (or a file without a summary)
+      return false;
+    }
+    Cursor head(prefix, sizeof prefix);
+    const auto opcode = static_cast<std::uint8_t>(head.uint(1));
+    const std::uint64_t length = head.uint(8);
+    if (length > kMostRecordBytes) throw Error(ErrorCode::oversized_payload, path_ + ": MCAP record beyond 256 MiB");
+    if (length > size_ - start - sizeof prefix) {
+      bytes_lost_ = size_ - start;  // the recorder stopped inside this record
+      return false;
+    }
+    if (opcode == kDataEndOpcode) return false;
+    std::vector<std::uint8_t> body(static_cast<std::size_t>(length));
+    in_.read(reinterpret_cast<char*>(body.data()), static_cast<std::streamsize>(body.size()));
+    take_record(opcode, body.data(), body.size());
+    if (!pending_.empty()) return true;
+  }
+}
+
+}  // namespace swoop
