@@ -11,7 +11,7 @@ target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
 # The Foxglove and swoop message types of MCAP recordings.
 protobuf_generate_cpp(RECORDING_PROTO_SRCS RECORDING_PROTO_HDRS io/proto/CompressedImage.proto io/proto/RawImage.proto
-                      io/proto/NativeFrame.proto)
+                      io/proto/NativeFrame.proto io/proto/PoseInFrame.proto)
 add_library(swoop_recording_proto STATIC ${RECORDING_PROTO_SRCS})
 target_include_directories(swoop_recording_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(swoop_recording_proto PUBLIC protobuf::libprotobuf)
@@ -69,7 +69,7 @@ swoop_library(bridge bridge/pose_script.cpp bridge/bridge_standin.cpp)
 target_link_libraries(swoop_bridge PUBLIC swoop_transport)
 
 # The offboard server: frames and poses in, targets out.
-swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/vision_server.cpp)
+swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/run_recorder.cpp vision/vision_server.cpp)
 target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_io)
 
 swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model.cpp sim/mask_model.cpp

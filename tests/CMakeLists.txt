@@ -52,7 +52,7 @@ target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>")
 add_dependencies(system_tests swoop swoop-camera)
 swoop_test(vision_tests SOURCES vision/reply_policy_test.cpp vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
-           vision/support_up_test.cpp vision/workspace_test.cpp
+           vision/support_up_test.cpp vision/workspace_test.cpp vision/run_recorder_test.cpp
            LIBS swoop_vision swoop_sim)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
 swoop_test(camera_tests SOURCES camera/camera_publisher_test.cpp LIBS swoop_camera swoop_transport)

@@ -17,7 +17,7 @@ namespace {
 
 struct VisionOptions {
   std::string protocol = "native", endpoint, bridge = kDefaultBridgeEndpoint, intrinsics;
-  std::string reply_csv, latency_csv;
+  std::string reply_csv, latency_csv, record;
   ConfigOptions config;
   double summary_every_s = 5.0, duration_s = 0.0;
   bool verbose = false;
@@ -36,6 +36,7 @@ VisionServerConfig server_config(const VisionOptions& o) {
   c.serving = settings.serving;
   c.reply_csv = o.reply_csv;
   c.latency_csv = o.latency_csv;
+  c.record_mcap = o.record;
   c.summary_every_s = o.summary_every_s;
   c.print_frames = o.verbose;
   return c;
@@ -88,6 +89,9 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   add_setting_switch(cmd, o->config, "--age-from-receipt", "vision.age_from_receipt");
   cmd->add_option("--reply-csv", o->reply_csv, "write one row per reply");
   cmd->add_option("--latency-csv", o->latency_csv, "write one row of stage timings per planned frame");
+  cmd->add_option("--record", o->record,
+                  "record every frame planned and its target to this MCAP file (Foxglove, Lichtblick, Rerun; "
+                  "replays with swoop camera --source recording:FILE)");
   cmd->add_option("--summary-every", o->summary_every_s, "seconds between latency summaries (0: at the end only)")
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: at SIGINT/SIGTERM)");

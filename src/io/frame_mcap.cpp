@@ -4,12 +4,14 @@
 #include <zlib.h>
 #include <zstd.h>
 
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <set>
 
 #include "CompressedImage.pb.h"
 #include "NativeFrame.pb.h"
+#include "PoseInFrame.pb.h"
 #include "RawImage.pb.h"
 #include "core/error.h"
 #include "io/mcap_writer.h"
@@ -21,6 +23,7 @@ namespace {
 constexpr char kColorTopic[] = "/camera/color/compressed";
 constexpr char kDepthTopic[] = "/camera/depth/image";
 constexpr char kNativeTopic[] = "/swoop/frame";
+constexpr char kTargetTopic[] = "/swoop/target";
 constexpr char kCameraFrame[] = "camera";
 constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 constexpr std::uint64_t kMostRecordBytes = 256ull << 20;
@@ -124,6 +127,7 @@ FrameMcapWriter::FrameMcapWriter(const std::string& path) : mcap_(std::make_uniq
   color_ = add_channel<foxglove::CompressedImage>(*mcap_, kColorTopic);
   depth_ = add_channel<foxglove::RawImage>(*mcap_, kDepthTopic);
   native_ = add_channel<recording::NativeFrame>(*mcap_, kNativeTopic);
+  target_ = add_channel<foxglove::PoseInFrame>(*mcap_, kTargetTopic);
 }
 
 FrameMcapWriter::~FrameMcapWriter() = default;
@@ -133,12 +137,15 @@ void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& fr
   const auto log_ns = static_cast<std::uint64_t>(received_ns);
   const auto capture_ns = static_cast<std::uint64_t>(frame.times.capture_ns);
 
-  foxglove::CompressedImage color;
-  set_time(*color.mutable_timestamp(), frame.times.capture_ns);
-  color.set_frame_id(kCameraFrame);
-  color.set_data(as_string(payloads.color));
-  color.set_format("jpeg");
-  mcap_->write(color_, sequence, log_ns, capture_ns, serialised(color));
+  const bool native_bytes = !payloads.header.empty();  // imagezmq frames keep none: depth and targets only
+  if (native_bytes) {
+    foxglove::CompressedImage color;
+    set_time(*color.mutable_timestamp(), frame.times.capture_ns);
+    color.set_frame_id(kCameraFrame);
+    color.set_data(as_string(payloads.color));
+    color.set_format("jpeg");
+    mcap_->write(color_, sequence, log_ns, capture_ns, serialised(color));
+  }
 
   foxglove::RawImage depth;
   set_time(*depth.mutable_timestamp(), frame.times.capture_ns);
@@ -151,12 +158,32 @@ void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& fr
   depth.set_data(pixels.data, pixels.total() * pixels.elemSize());  // little-endian hosts: as stored
   mcap_->write(depth_, sequence, log_ns, capture_ns, serialised(depth));
 
+  if (!native_bytes) {
+    ++frames_;
+    return;
+  }
   recording::NativeFrame native;
   native.set_header(payloads.header);
   native.set_color(as_string(payloads.color));
   native.set_depth(as_string(payloads.depth));
   mcap_->write(native_, sequence, log_ns, capture_ns, serialised(native));
   ++frames_;
+}
+
+void FrameMcapWriter::write_target(std::uint64_t sequence, std::int64_t capture_ns, std::int64_t planned_ns,
+                                   const Position<WorldFrame>& target, double yaw_rad) {
+  foxglove::PoseInFrame pose;
+  set_time(*pose.mutable_timestamp(), capture_ns);
+  pose.set_frame_id("world");
+  foxglove::Vector3& p = *pose.mutable_pose()->mutable_position();
+  p.set_x(target.metres.x());
+  p.set_y(target.metres.y());
+  p.set_z(target.metres.z());
+  foxglove::Quaternion& q = *pose.mutable_pose()->mutable_orientation();
+  q.set_z(std::sin(yaw_rad / 2.0));
+  q.set_w(std::cos(yaw_rad / 2.0));
+  mcap_->write(target_, static_cast<std::uint32_t>(sequence), static_cast<std::uint64_t>(planned_ns),
+               static_cast<std::uint64_t>(capture_ns), serialised(pose));
 }
 
 void FrameMcapWriter::close() { mcap_->close(); }

@@ -4,7 +4,9 @@
 //   /camera/color/compressed  foxglove.CompressedImage: the JPEG as received (no re-encode)
 //   /camera/depth/image       foxglove.RawImage 16UC1: the depth, decoded (viewers cannot read RVL)
 //   /swoop/frame              swoop.recording.NativeFrame: header and payloads byte for byte
-// Log time is the receipt, publish time and the images' timestamps the capture.
+// and, from `swoop vision --record`, the plans:
+//   /swoop/target             foxglove.PoseInFrame in "world": the target, the grasp yaw as orientation
+// Log time is the receipt (the plan's end for targets), publish time and timestamps the capture.
 
 #include <cstdint>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/frames.h"
 #include "transport/frame_message.h"
 
 namespace swoop {
@@ -25,12 +28,15 @@ class FrameMcapWriter {
   ~FrameMcapWriter();
   // `payloads`: the message as received; `frame`: it decoded. Throws swoop::Error(unreadable_file).
   void write(const FrameMessage& payloads, const DecodedFrame& frame, std::int64_t received_ns);
+  // The target planned from frame `sequence` (captured at capture_ns), at planned_ns.
+  void write_target(std::uint64_t sequence, std::int64_t capture_ns, std::int64_t planned_ns,
+                    const Position<WorldFrame>& target, double yaw_rad);
   void close();  // the summary and footer; throws swoop::Error(unreadable_file)
   std::size_t frames_written() const { return frames_; }
 
  private:
   std::unique_ptr<McapWriter> mcap_;
-  std::uint16_t color_ = 0, depth_ = 0, native_ = 0;
+  std::uint16_t color_ = 0, depth_ = 0, native_ = 0, target_ = 0;
   std::size_t frames_ = 0;
 };
 

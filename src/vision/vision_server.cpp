@@ -14,6 +14,7 @@
 #include "vision/pose_history.h"
 #include "vision/reply_log.h"
 #include "vision/reply_policy.h"
+#include "vision/run_recorder.h"
 
 namespace swoop {
 
@@ -48,6 +49,11 @@ class SharedPoses {
   std::int64_t newest_ns_ = 0;
 };
 
+FrameLinkConfig keeping_payloads(FrameLinkConfig link, bool keep) {
+  link.keep_payloads = link.keep_payloads || keep;
+  return link;
+}
+
 }  // namespace
 
 struct VisionServer::State {
@@ -63,6 +69,7 @@ struct VisionServer::State {
   ReplyLog replies;
   LatestSlot<ReceivedFrame> frames;
   LatestSlot<PlannedFrame> plans;
+  std::unique_ptr<RunRecorder> recorder;
   mutable std::mutex counters_mutex;
   VisionCounters counters;
   std::int64_t last_summary_steady_ns = 0;
@@ -76,14 +83,15 @@ struct VisionServer::State {
   State(const VisionServerConfig& c, std::ostream& l)
       : config(c),
         log(l),
-        receiver(make_frame_receiver(c.frames, c.imagezmq_intrinsics)),
+        receiver(make_frame_receiver(keeping_payloads(c.frames, !c.record_mcap.empty()), c.imagezmq_intrinsics)),
         bridge(c.bridge_endpoint, c.bridge_security),
         perception(c.perception),
         freshness{c.serving.max_frame_age_s, c.serving.max_capture_lead_s},
         policy(freshness, c.serving.workspace, c.serving.smoothing),
         poses(c.serving.max_pose_gap_s, c.serving.pose_at_capture),
         latency(c.latency_csv),
-        replies(c.reply_csv) {
+        replies(c.reply_csv),
+        recorder(c.record_mcap.empty() ? nullptr : std::make_unique<RunRecorder>(c.record_mcap)) {
     announce_plain_text("frame", receiver->endpoint(), c.frames.security,
                         "anyone who reaches it can send frames, and so choose the targets");
     announce_plain_text("bridge", c.bridge_endpoint, c.bridge_security,
@@ -187,13 +195,34 @@ struct VisionServer::State {
     const std::int64_t reference = reference_steady_ns(*frame);
     if (freshness.too_old(reference, steady_ns())) {
       count([](VisionCounters& c) { ++c.frames_stale; });
+      record(std::move(*frame), {});
       return;
     }
-    const bool replaced = plans.put(plan(*frame, reference));
+    PlannedFrame planned = plan(*frame, reference);
+    record(std::move(*frame), planned);
+    const bool replaced = plans.put(std::move(planned));
     count([&](VisionCounters& c) {
       ++c.frames_planned;
       c.plans_overwritten += replaced;
     });
+  }
+
+  void record(ReceivedFrame f, const PlannedFrame& planned) {
+    if (!recorder) return;
+    recorder->offer({std::move(f.payloads), std::move(f.frame), f.received.wall_ns, planned.target_world,
+                     planned.yaw_deg, planned.timeline.planned_ns});
+  }
+
+  void close_recording() {
+    if (!recorder) return;
+    try {
+      recorder->close();
+      const std::uint64_t dropped = recorder->dropped();
+      log.say("vision: recorded ", recorder->written(), " frames to ", config.record_mcap,
+              dropped ? ", " + std::to_string(dropped) + " dropped (the disk fell behind)" : std::string(), "\n");
+    } catch (const Error& e) {
+      log.say("vision: ", e.what(), "\n");
+    }
   }
 
   PlannedFrame plan(const ReceivedFrame& f, std::int64_t reference) {
@@ -362,6 +391,7 @@ void VisionServer::run(const std::atomic<bool>& stop) {
   stop_workers = true;
   receiver.join();
   planner.join();
+  state_->close_recording();
   state_->log.say(state_->summary_text());
 }
 

@@ -36,6 +36,7 @@ struct VisionServerConfig {
   Milliseconds closing_wait{2000};  // at stop, how long to wait for the bridge to ask, to answer "closing"
   std::string reply_csv;            // one row per reply (frame, pose, raw and sent target, kind, reason)
   std::string latency_csv;          // one row per planned frame
+  std::string record_mcap;          // every frame the planner takes and its target, in MCAP (run_recorder.h)
   double summary_every_s = 5.0;     // periodic latency summary on the log; 0: only at the end
   bool print_frames = false;        // one log line per planned frame
 };

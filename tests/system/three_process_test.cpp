@@ -7,11 +7,14 @@
 #include <algorithm>
 #include <atomic>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "sources/open_frame_source.h"
 #include "support/csv.h"
 #include "support/not_zeromq.h"
+#include "support/npm_tools.h"
 #include "support/process.h"
 #include "support/test_data.h"
 #include "support/tiny_yolox.h"
@@ -618,6 +621,47 @@ TEST(ThreeProcesses, AnMcapRecordingReplaysTheBytesItRecorded) {
     EXPECT_EQ(fa->color, fb->color);
     EXPECT_EQ(fa->depth, fb->depth);
   }
+}
+
+// swoop vision --record: the official reader decodes, with the file's own schemas, the frames the server
+// planned and a target for each, the very target the bridge was sent for that frame.
+TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const System sys("system_vision_record");
+  const std::string mcap = (sys.dir / "run.mcap").string();
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--record", mcap});
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 8)) << vision->log() << camera->log();
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  camera->signal(SIGTERM);
+  camera->wait(10);
+  bridge->wait(10);
+  EXPECT_NE(vision->log().find("vision: recorded "), std::string::npos) << vision->log();
+
+  const test::CommandResult result = test::run_node("mcap_frames.mjs", mcap);
+  ASSERT_EQ(result.status, 0) << "the official reader refused " << mcap;
+  const nlohmann::json topics = nlohmann::json::parse(result.output);
+  EXPECT_EQ(topics["/swoop/target"]["schema"], "foxglove.PoseInFrame");
+  std::map<std::uint64_t, Eigen::Vector3d> recorded;
+  for (const auto& m : topics["/swoop/target"]["messages"]) {
+    EXPECT_EQ(m["frame_id"], "world");
+    const auto& p = m["pose"]["position"];
+    recorded[m["sequence"].get<std::uint64_t>()] = {p["x"].get<double>(), p["y"].get<double>(), p["z"].get<double>()};
+  }
+  EXPECT_GE(topics["/camera/color/compressed"]["messages"].size(), recorded.size());
+  std::size_t compared = 0;
+  for (const auto& reply : sys.rows("replies.csv")) {
+    if (reply.at("kind") != "target") continue;
+    const auto found = recorded.find(std::stoull(reply.at("frame_sequence")));
+    if (found == recorded.end()) continue;  // a frame the recorder's queue dropped
+    const Eigen::Vector3d sent(std::stod(reply.at("raw_x_m")), std::stod(reply.at("raw_y_m")),
+                               std::stod(reply.at("raw_z_m")));
+    EXPECT_LT((found->second - sent).norm(), 1e-3) << "frame " << found->first;
+    ++compared;
+  }
+  EXPECT_GE(compared, 5u);
 }
 
 // A recording with a minute's gap between its frames, replayed at its recorded rate: a stop ends the wait at once.

@@ -1,0 +1,79 @@
+#include "vision/run_recorder.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace swoop {
+
+RunRecorder::RunRecorder(const std::string& path, std::size_t queue_capacity)
+    : writer_(path), capacity_(std::max<std::size_t>(1, queue_capacity)), thread_([this] { write_queued(); }) {}
+
+RunRecorder::~RunRecorder() {
+  try {
+    close();
+  } catch (const Error&) {  // a destructor cannot report it; close() does
+  }
+}
+
+void RunRecorder::offer(Entry entry) {
+  {
+    const std::lock_guard lock(mutex_);
+    if (closing_ || failure_) return;
+    if (queue_.size() == capacity_) {
+      queue_.pop_front();
+      ++dropped_;
+    }
+    queue_.push_back(std::move(entry));
+  }
+  changed_.notify_one();
+}
+
+void RunRecorder::write_queued() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    changed_.wait(lock, [this] { return closing_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // closing, and all written
+    Entry e = std::move(queue_.front());
+    queue_.pop_front();
+    lock.unlock();
+    try {
+      writer_.write(e.payloads, e.frame, e.received_ns);
+      if (e.target) {
+        writer_.write_target(e.frame.sequence, e.frame.times.capture_ns, e.planned_ns, *e.target,
+                             e.yaw_deg * M_PI / 180.0);
+      }
+      lock.lock();
+      ++written_;
+    } catch (const Error& error) {
+      lock.lock();
+      failure_ = error.what();
+      queue_.clear();
+      return;
+    }
+  }
+}
+
+void RunRecorder::close() {
+  {
+    const std::lock_guard lock(mutex_);
+    if (closing_) return;
+    closing_ = true;
+  }
+  changed_.notify_one();
+  thread_.join();
+  if (failure_) throw Error(ErrorCode::unreadable_file, "recording stopped: " + *failure_);
+  writer_.close();
+}
+
+std::uint64_t RunRecorder::written() const {
+  const std::lock_guard lock(mutex_);
+  return written_;
+}
+
+std::uint64_t RunRecorder::dropped() const {
+  const std::lock_guard lock(mutex_);
+  return dropped_;
+}
+
+}  // namespace swoop

@@ -1,0 +1,58 @@
+#pragma once
+// `swoop vision --record FILE`: what the server received and what it planned
+// from it, in MCAP (io/frame_mcap.h), written on a thread of its own through a
+// short queue, so a slow disk never delays a plan or a reply: when the queue is
+// full the oldest waiting frame is dropped, and counted.
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "geometry/frames.h"
+#include "io/frame_mcap.h"
+
+namespace swoop {
+
+class RunRecorder {
+ public:
+  struct Entry {
+    FrameMessage payloads;  // as received
+    DecodedFrame frame;
+    std::int64_t received_ns = 0;
+    std::optional<Position<WorldFrame>> target;  // nothing: no target from this frame
+    double yaw_deg = 0.0;
+    std::int64_t planned_ns = 0;
+  };
+
+  // Throws swoop::Error(unreadable_file) when the file cannot be created.
+  explicit RunRecorder(const std::string& path, std::size_t queue_capacity = 4);
+  ~RunRecorder();  // as close(), errors unreported
+  RunRecorder(const RunRecorder&) = delete;
+  RunRecorder& operator=(const RunRecorder&) = delete;
+
+  void offer(Entry entry);
+  // Writes what is queued and closes the file. Throws swoop::Error(unreadable_file) if a write failed.
+  void close();
+
+  std::uint64_t written() const;
+  std::uint64_t dropped() const;
+
+ private:
+  void write_queued();
+
+  FrameMcapWriter writer_;
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Entry> queue_;
+  bool closing_ = false;
+  std::uint64_t written_ = 0, dropped_ = 0;
+  std::optional<std::string> failure_;
+  std::thread thread_;
+};
+
+}  // namespace swoop

@@ -1,0 +1,58 @@
+// The vision server's recorder: every frame offered is written or, when the
+// queue is full, dropped and counted; what is written replays in order.
+
+#include "vision/run_recorder.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "sim/synthetic_scene.h"
+#include "support/test_data.h"
+
+namespace swoop {
+namespace {
+
+RunRecorder::Entry entry_numbered(std::uint64_t n) {
+  static const SyntheticFrame f = render_bottle_scene();
+  RunRecorder::Entry e;
+  e.payloads = encode_frame(f.color_bgr, f.depth, f.intrinsics, n, {1000 + static_cast<std::int64_t>(n), 0});
+  e.frame.sequence = n;
+  e.frame.times.capture_ns = 1000 + static_cast<std::int64_t>(n);
+  e.frame.depth = f.depth;
+  e.received_ns = 2000 + static_cast<std::int64_t>(n);
+  if (n % 2 == 0) e.target = Position<WorldFrame>{{0.1 * static_cast<double>(n), 0.0, 1.0}};
+  return e;
+}
+
+TEST(RunRecorder, WritesOrDropsEveryOfferedFrameAndWhatItWroteReplaysInOrder) {
+  const std::string path = (test::temp_dir("run_recorder") / "run.mcap").string();
+  constexpr std::uint64_t kOffered = 40;
+  {
+    RunRecorder recorder(path, 2);  // a queue of two: offered faster than written, some are dropped
+    for (std::uint64_t n = 1; n <= kOffered; ++n) recorder.offer(entry_numbered(n));
+    recorder.close();
+    EXPECT_EQ(recorder.written() + recorder.dropped(), kOffered);
+    EXPECT_GE(recorder.written(), 2u);  // at least what the queue held at the close
+    recorder.close();                   // a second close does nothing
+  }
+  FrameMcapReader reader(path);
+  std::uint64_t previous = 0, replayed = 0;
+  while (const auto frame = reader.next()) {
+    const std::uint64_t sequence =
+        decode_frame(std::span(reinterpret_cast<const std::uint8_t*>(frame->header.data()), frame->header.size()),
+                     frame->color, frame->depth)
+            .sequence;
+    EXPECT_GT(sequence, previous);  // in the order offered: the oldest were the ones dropped
+    previous = sequence;
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 2u);
+  EXPECT_EQ(previous, kOffered);  // the newest is never the one dropped
+}
+
+TEST(RunRecorder, AFileThatCannotBeCreatedIsANamedError) {
+  EXPECT_EQ(test::error_code_of([] { RunRecorder("/nonexistent/dir/run.mcap"); }), ErrorCode::unreadable_file);
+}
+
+}  // namespace
+}  // namespace swoop
