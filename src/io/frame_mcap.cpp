@@ -26,7 +26,7 @@ constexpr char kNativeTopic[] = "/swoop/frame";
 constexpr char kTargetTopic[] = "/swoop/target";
 constexpr char kCameraFrame[] = "camera";
 constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
-constexpr std::uint64_t kMostRecordBytes = 256ull << 20;
+constexpr std::uint64_t kMostRecordBytes = 64ull << 20;  // writers chunk at 1-4 MiB
 constexpr std::uint8_t kChannelOpcode = 0x04, kMessageOpcode = 0x05, kChunkOpcode = 0x06, kDataEndOpcode = 0x0F;
 
 // The schema of a message type as MCAP's protobuf profile wants it: a FileDescriptorSet of its file and
@@ -105,7 +105,7 @@ std::vector<std::uint8_t> chunk_records(Cursor& chunk) {
   const std::string compression = chunk.string();
   const std::uint64_t stored = chunk.uint(8);
   const std::uint8_t* bytes = chunk.take(stored);
-  if (size > kMostRecordBytes) throw Error(ErrorCode::oversized_payload, "MCAP chunk beyond 256 MiB");
+  if (size > kMostRecordBytes) throw Error(ErrorCode::oversized_payload, "MCAP chunk beyond 64 MiB");
   std::vector<std::uint8_t> records(static_cast<std::size_t>(size));
   if (compression == "zstd") {
     const std::size_t n = ZSTD_decompress(records.data(), records.size(), bytes, static_cast<std::size_t>(stored));
@@ -263,7 +263,7 @@ bool FrameMcapReader::load_next_chunk() {
     Cursor head(prefix, sizeof prefix);
     const auto opcode = static_cast<std::uint8_t>(head.uint(1));
     const std::uint64_t length = head.uint(8);
-    if (length > kMostRecordBytes) throw Error(ErrorCode::oversized_payload, path_ + ": MCAP record beyond 256 MiB");
+    if (length > kMostRecordBytes) throw Error(ErrorCode::oversized_payload, path_ + ": MCAP record beyond 64 MiB");
     if (length > size_ - start - sizeof prefix) {
       bytes_lost_ = size_ - start;  // the recorder stopped inside this record
       return false;

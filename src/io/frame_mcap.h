@@ -48,7 +48,7 @@ class FrameMcapReader {
   explicit FrameMcapReader(const std::string& path);
   ~FrameMcapReader();
   // The next frame; nothing at the end. Throws swoop::Error: corrupt_payload (a record or chunk that does not
-  // parse, a chunk failing its CRC), oversized_payload (a record beyond 256 MiB).
+  // parse, a chunk failing its CRC), oversized_payload (a record or chunk beyond 64 MiB).
   std::optional<FrameMessage> next();
   void rewind();
   // After the end: bytes after the last whole record (a recording cut short), 0 for a file closed properly.

@@ -1,5 +1,5 @@
 # libFuzzer targets for every decoder; configure with clang++ and -DSWOOP_FUZZ=ON (scripts/fuzz.sh).
-foreach(target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages)
+foreach(target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_recordings)
   add_executable(${target} ${target}.cpp)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -7,3 +7,4 @@ foreach(target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages)
   target_link_libraries(${target} PRIVATE swoop_codec)
 endforeach()
 target_link_libraries(fuzz_wire_messages PRIVATE swoop_transport)
+target_link_libraries(fuzz_recordings PRIVATE swoop_io swoop_transport)
