@@ -13,6 +13,12 @@ if ! command -v npm >/dev/null; then
   $SUDO apt-get install -y -qq nodejs npm
 fi
 (cd tests/npm && npm ci --no-audit --no-fund --loglevel=error)
+# Debian's Chromium, driven headless by playwright-core: the live view's page (test time only).
+if ! command -v chromium >/dev/null; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium >/dev/null
+fi
 data_dir="$(realpath -m "${SWOOP_DATA_DIR:-../shared/data}")"
 [ -d "$data_dir" ] || echo "swoop tests: real data not found at $data_dir; the tests on it report themselves skipped"
 cd build

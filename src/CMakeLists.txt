@@ -11,12 +11,13 @@ target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
 # The Foxglove and swoop message types of MCAP recordings.
 protobuf_generate_cpp(RECORDING_PROTO_SRCS RECORDING_PROTO_HDRS io/proto/CompressedImage.proto io/proto/RawImage.proto
-                      io/proto/NativeFrame.proto io/proto/PoseInFrame.proto)
+                      io/proto/NativeFrame.proto io/proto/PoseInFrame.proto io/proto/PointCloud.proto
+                      io/proto/SceneUpdate.proto io/proto/FrameTransforms.proto)
 add_library(swoop_recording_proto STATIC ${RECORDING_PROTO_SRCS})
 target_include_directories(swoop_recording_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(swoop_recording_proto PUBLIC protobuf::libprotobuf)
 
-swoop_library(io io/frame_mcap.cpp io/mcap_writer.cpp io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
+swoop_library(io io/frame_mcap.cpp io/foxglove_messages.cpp io/mcap_writer.cpp io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
               io/real_data.cpp)
 target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud nlohmann_json::nlohmann_json
                       opencv_core swoop_transport PRIVATE swoop_codec swoop_recording_proto TIFF::TIFF opencv_imgproc
@@ -46,9 +47,12 @@ target_link_libraries(swoop_wire_proto PUBLIC protobuf::libprotobuf)
 find_library(ZMQ_LIBRARY zmq REQUIRED)
 swoop_library(transport transport/detection_message.cpp transport/frame_message.cpp transport/imagezmq_message.cpp
               transport/zmq_socket.cpp transport/persistent_connection.cpp transport/zmtp_inspector.cpp transport/zmtp_gate.cpp transport/curve_certificate.cpp transport/client_allow_list.cpp transport/link_security.cpp transport/lazy_pirate.cpp transport/bridge_link.cpp transport/frame_link.cpp
-              transport/frame_recording.cpp)
+              transport/frame_recording.cpp transport/foxglove_server.cpp)
+# The live view's WebSocket server: Boost.Beast, header-only.
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
 target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto ${ZMQ_LIBRARY}
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp segmentation/support_planes.cpp segmentation/creases.cpp segmentation/object_clusters.cpp segmentation/cluster_scoring.cpp
               segmentation/dnn_support.cpp segmentation/mask_rcnn_segmenter.cpp segmentation/yolo_seg_segmenter.cpp
@@ -69,8 +73,14 @@ swoop_library(bridge bridge/pose_script.cpp bridge/bridge_standin.cpp)
 target_link_libraries(swoop_bridge PUBLIC swoop_transport)
 
 # The offboard server: frames and poses in, targets out.
-swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/run_recorder.cpp vision/vision_server.cpp)
-target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_io)
+swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/live_view.cpp vision/vision_server.cpp)
+# The live view's page, built in from its HTML.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/vision/view_page.html VIEW_PAGE_HTML)
+configure_file(vision/view_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS vision/view_page.html)
+target_sources(swoop_vision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp)
+target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_io PRIVATE swoop_codec
+                      opencv_imgproc)
 
 swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model.cpp sim/mask_model.cpp
               sim/synthetic_scene.cpp)
@@ -92,7 +102,7 @@ target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(swoop swoop-full)
 
 add_executable(swoop-full app/main.cpp app/reporting.cpp app/plan_command.cpp app/demo_command.cpp
-               app/overlay.cpp app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp
+               app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp
                app/camera_command.cpp app/keys_command.cpp app/vision_command.cpp app/bridge_command.cpp
                app/record_command.cpp app/eval_command.cpp app/config_options.cpp app/config_command.cpp)
 swoop_warnings(swoop-full)

@@ -1,6 +1,7 @@
 # Unit tests per library, plus end-to-end tests that run the real `swoop` binary.
 find_package(GTest REQUIRED)
 find_package(Protobuf REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # the Foxglove server tests' own WebSocket client
 include(GoogleTest)
 
 function(swoop_test name)
@@ -26,8 +27,8 @@ swoop_test(io_tests SOURCES io/frame_mcap_test.cpp io/mcap_writer_test.cpp io/js
            LIBS swoop_io swoop_sim opencv_imgcodecs Open3D::Open3D)
 swoop_test(codec_tests SOURCES codec/compressed_depth_test.cpp codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
 swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transport/frame_message_test.cpp
-           transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp
-           LIBS swoop_transport swoop_wire_proto swoop_sim zmq)
+           transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp transport/foxglove_server_test.cpp
+           LIBS swoop_transport swoop_wire_proto swoop_sim zmq Boost::headers nlohmann_json::nlohmann_json)
 swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentation/geometric_segmenter_test.cpp
            segmentation/mask_rcnn_segmenter_test.cpp segmentation/yolo_seg_segmenter_test.cpp
            segmentation/yolox_detector_test.cpp segmentation/depth_mask_test.cpp segmentation/detection_fusion_test.cpp
@@ -45,7 +46,7 @@ target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
 add_dependencies(app_tests swoop swoop-camera swoop-bench)
 
 # The three processes (camera, vision, bridge) started for real and talking over loopback.
-swoop_test(system_tests SOURCES system/three_process_test.cpp
+swoop_test(system_tests SOURCES system/three_process_test.cpp system/live_view_test.cpp
            LIBS swoop_camera swoop_sources swoop_vision swoop_transport swoop_wire_proto onnx_proto protobuf::libprotobuf)
 target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"

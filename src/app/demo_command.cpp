@@ -7,7 +7,7 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "app/overlay.h"
+#include "vision/overlay.h"
 #include "grasp/grasp_json.h"
 #include "grasp/grasp_planner.h"
 #include "io/cloud_io.h"

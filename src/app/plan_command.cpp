@@ -8,7 +8,7 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "app/overlay.h"
+#include "vision/overlay.h"
 #include "app/segmenter_options.h"
 #include "core/error.h"
 #include "grasp/grasp_json.h"

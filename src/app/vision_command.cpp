@@ -17,7 +17,7 @@ namespace {
 
 struct VisionOptions {
   std::string protocol = "native", endpoint, bridge = kDefaultBridgeEndpoint, intrinsics;
-  std::string reply_csv, latency_csv, record;
+  std::string reply_csv, latency_csv, record, view;
   ConfigOptions config;
   double summary_every_s = 5.0, duration_s = 0.0;
   bool verbose = false;
@@ -37,6 +37,7 @@ VisionServerConfig server_config(const VisionOptions& o) {
   c.reply_csv = o.reply_csv;
   c.latency_csv = o.latency_csv;
   c.record_mcap = o.record;
+  c.view_endpoint = o.view;
   c.summary_every_s = o.summary_every_s;
   c.print_frames = o.verbose;
   return c;
@@ -92,6 +93,9 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--record", o->record,
                   "record every frame planned and its target to this MCAP file (Foxglove, Lichtblick, Rerun; "
                   "replays with swoop camera --source recording:FILE)");
+  cmd->add_option("--view", o->view,
+                  "serve a live view on HOST:PORT (e.g. 127.0.0.1:8765, port 0: any free one): the Foxglove WebSocket "
+                  "protocol for Foxglove and Lichtblick, and a page of its own at http://HOST:PORT/");
   cmd->add_option("--summary-every", o->summary_every_s, "seconds between latency summaries (0: at the end only)")
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: at SIGINT/SIGTERM)");

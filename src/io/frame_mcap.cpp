@@ -1,6 +1,5 @@
 #include "io/frame_mcap.h"
 
-#include <google/protobuf/descriptor.pb.h>
 #include <zlib.h>
 #include <zstd.h>
 
@@ -9,11 +8,9 @@
 #include <functional>
 #include <set>
 
-#include "CompressedImage.pb.h"
 #include "NativeFrame.pb.h"
-#include "PoseInFrame.pb.h"
-#include "RawImage.pb.h"
 #include "core/error.h"
+#include "io/foxglove_messages.h"
 #include "io/mcap_writer.h"
 
 namespace swoop {
@@ -29,36 +26,12 @@ constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 constexpr std::uint64_t kMostRecordBytes = 64ull << 20;  // writers chunk at 1-4 MiB
 constexpr std::uint8_t kChannelOpcode = 0x04, kMessageOpcode = 0x05, kChunkOpcode = 0x06, kDataEndOpcode = 0x0F;
 
-// The schema of a message type as MCAP's protobuf profile wants it: a FileDescriptorSet of its file and
-// everything that file imports.
-std::vector<std::uint8_t> descriptor_set_of(const google::protobuf::Descriptor* type) {
-  google::protobuf::FileDescriptorSet set;
-  std::set<std::string> added;
-  std::function<void(const google::protobuf::FileDescriptor*)> add = [&](const google::protobuf::FileDescriptor* f) {
-    if (!added.insert(std::string(f->name())).second) return;
-    for (int i = 0; i < f->dependency_count(); ++i) add(f->dependency(i));
-    f->CopyTo(set.add_file());
-  };
-  add(type->file());
-  std::vector<std::uint8_t> bytes(set.ByteSizeLong());
-  set.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-  return bytes;
+std::uint16_t add_channel(McapWriter& mcap, const MessageSchema& schema, const std::string& topic) {
+  return mcap.add_channel({mcap.add_schema(schema.name, "protobuf", schema.descriptor_set), topic, "protobuf", {}});
 }
 
-template <class Message>
-std::uint16_t add_channel(McapWriter& mcap, const std::string& topic) {
-  const google::protobuf::Descriptor* type = Message::descriptor();
-  const std::uint16_t schema = mcap.add_schema(std::string(type->full_name()), "protobuf", descriptor_set_of(type));
-  return mcap.add_channel({schema, topic, "protobuf", {}});
-}
-
-void set_time(google::protobuf::Timestamp& t, std::int64_t ns) {
-  t.set_seconds(ns / 1'000'000'000);
-  t.set_nanos(static_cast<std::int32_t>(ns % 1'000'000'000));
-}
-
-std::vector<std::uint8_t> serialised(const google::protobuf::MessageLite& m) {
-  std::vector<std::uint8_t> bytes(m.ByteSizeLong());
+MessageBytes serialised(const google::protobuf::MessageLite& m) {
+  MessageBytes bytes(m.ByteSizeLong());
   m.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
   return bytes;
 }
@@ -124,10 +97,10 @@ std::vector<std::uint8_t> chunk_records(Cursor& chunk) {
 }  // namespace
 
 FrameMcapWriter::FrameMcapWriter(const std::string& path) : mcap_(std::make_unique<McapWriter>(path)) {
-  color_ = add_channel<foxglove::CompressedImage>(*mcap_, kColorTopic);
-  depth_ = add_channel<foxglove::RawImage>(*mcap_, kDepthTopic);
-  native_ = add_channel<recording::NativeFrame>(*mcap_, kNativeTopic);
-  target_ = add_channel<foxglove::PoseInFrame>(*mcap_, kTargetTopic);
+  color_ = add_channel(*mcap_, schema_of(FoxgloveType::compressed_image), kColorTopic);
+  depth_ = add_channel(*mcap_, schema_of(FoxgloveType::raw_image), kDepthTopic);
+  native_ = add_channel(*mcap_, schema_of(recording::NativeFrame::descriptor()), kNativeTopic);
+  target_ = add_channel(*mcap_, schema_of(FoxgloveType::pose_in_frame), kTargetTopic);
 }
 
 FrameMcapWriter::~FrameMcapWriter() = default;
@@ -139,24 +112,12 @@ void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& fr
 
   const bool native_bytes = !payloads.header.empty();  // imagezmq frames keep none: depth and targets only
   if (native_bytes) {
-    foxglove::CompressedImage color;
-    set_time(*color.mutable_timestamp(), frame.times.capture_ns);
-    color.set_frame_id(kCameraFrame);
-    color.set_data(as_string(payloads.color));
-    color.set_format("jpeg");
-    mcap_->write(color_, sequence, log_ns, capture_ns, serialised(color));
+    mcap_->write(color_, sequence, log_ns, capture_ns,
+                 compressed_image_message(frame.times.capture_ns, kCameraFrame, payloads.color, "jpeg"));
   }
 
-  foxglove::RawImage depth;
-  set_time(*depth.mutable_timestamp(), frame.times.capture_ns);
-  depth.set_frame_id(kCameraFrame);
-  depth.set_width(static_cast<std::uint32_t>(frame.depth.cols));
-  depth.set_height(static_cast<std::uint32_t>(frame.depth.rows));
-  depth.set_encoding("16UC1");
-  depth.set_step(static_cast<std::uint32_t>(frame.depth.cols * 2));
-  const cv::Mat pixels = frame.depth.isContinuous() ? frame.depth : frame.depth.clone();
-  depth.set_data(pixels.data, pixels.total() * pixels.elemSize());  // little-endian hosts: as stored
-  mcap_->write(depth_, sequence, log_ns, capture_ns, serialised(depth));
+  mcap_->write(depth_, sequence, log_ns, capture_ns,
+               depth_image_message(frame.times.capture_ns, kCameraFrame, frame.depth));
 
   if (!native_bytes) {
     ++frames_;
@@ -172,18 +133,10 @@ void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& fr
 
 void FrameMcapWriter::write_target(std::uint64_t sequence, std::int64_t capture_ns, std::int64_t planned_ns,
                                    const Position<WorldFrame>& target, double yaw_rad) {
-  foxglove::PoseInFrame pose;
-  set_time(*pose.mutable_timestamp(), capture_ns);
-  pose.set_frame_id("world");
-  foxglove::Vector3& p = *pose.mutable_pose()->mutable_position();
-  p.set_x(target.metres.x());
-  p.set_y(target.metres.y());
-  p.set_z(target.metres.z());
-  foxglove::Quaternion& q = *pose.mutable_pose()->mutable_orientation();
-  q.set_z(std::sin(yaw_rad / 2.0));
-  q.set_w(std::cos(yaw_rad / 2.0));
   mcap_->write(target_, static_cast<std::uint32_t>(sequence), static_cast<std::uint64_t>(planned_ns),
-               static_cast<std::uint64_t>(capture_ns), serialised(pose));
+               static_cast<std::uint64_t>(capture_ns),
+               pose_message(capture_ns, "world", target.metres,
+                            Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()))));
 }
 
 void FrameMcapWriter::close() { mcap_->close(); }

@@ -6,6 +6,7 @@
 //   /swoop/frame              swoop.recording.NativeFrame: header and payloads byte for byte
 // and, from `swoop vision --record`, the plans:
 //   /swoop/target             foxglove.PoseInFrame in "world": the target, the grasp yaw as orientation
+//   /swoop/plan               JSON (vision/run_recorder.h): every planned frame's outcome and stage times
 // Log time is the receipt (the plan's end for targets), publish time and timestamps the capture.
 
 #include <cstdint>
@@ -33,6 +34,7 @@ class FrameMcapWriter {
                     const Position<WorldFrame>& target, double yaw_rad);
   void close();  // the summary and footer; throws swoop::Error(unreadable_file)
   std::size_t frames_written() const { return frames_; }
+  McapWriter& mcap() { return *mcap_; }  // for a caller's channels of its own
 
  private:
   std::unique_ptr<McapWriter> mcap_;

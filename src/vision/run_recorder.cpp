@@ -3,11 +3,27 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "io/mcap_writer.h"
+#include "vision/plan_json.h"
 
 namespace swoop {
 
+namespace {
+
+std::uint16_t add_plan_channel(McapWriter& mcap) {
+  const std::string_view schema(kPlanJsonSchema);
+  const std::uint16_t id = mcap.add_schema("swoop.Plan", "jsonschema",
+                                           {reinterpret_cast<const std::uint8_t*>(schema.data()), schema.size()});
+  return mcap.add_channel({id, "/swoop/plan", "json", {}});
+}
+
+}  // namespace
+
 RunRecorder::RunRecorder(const std::string& path, std::size_t queue_capacity)
-    : writer_(path), capacity_(std::max<std::size_t>(1, queue_capacity)), thread_([this] { write_queued(); }) {}
+    : writer_(path),
+      plan_channel_(add_plan_channel(writer_.mcap())),
+      capacity_(std::max<std::size_t>(1, queue_capacity)),
+      thread_([this] { write_queued(); }) {}
 
 RunRecorder::~RunRecorder() {
   try {
@@ -39,10 +55,16 @@ void RunRecorder::write_queued() {
     lock.unlock();
     try {
       writer_.write(e.payloads, e.frame, e.received_ns);
-      if (e.target) {
-        writer_.write_target(e.frame.sequence, e.frame.times.capture_ns, e.planned_ns, *e.target,
-                             e.yaw_deg * M_PI / 180.0);
+      const PlannedFrame& p = e.planned;
+      if (p.target_world) {
+        writer_.write_target(e.frame.sequence, e.frame.times.capture_ns, p.timeline.planned_ns, *p.target_world,
+                             p.yaw_deg * M_PI / 180.0);
       }
+      const std::string json = plan_json(p).dump();
+      writer_.mcap().write(plan_channel_, static_cast<std::uint32_t>(e.frame.sequence),
+                           static_cast<std::uint64_t>(std::max(p.timeline.planned_ns, e.received_ns)),
+                           static_cast<std::uint64_t>(e.frame.times.capture_ns),
+                           {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
       lock.lock();
       ++written_;
     } catch (const Error& error) {

@@ -2,7 +2,9 @@
 // `swoop vision --record FILE`: what the server received and what it planned
 // from it, in MCAP (io/frame_mcap.h), written on a thread of its own through a
 // short queue, so a slow disk never delays a plan or a reply: when the queue is
-// full the oldest waiting frame is dropped, and counted.
+// full the oldest waiting frame is dropped, and counted. Each frame's plan goes
+// to /swoop/plan as JSON: sequence, target (x, y, z in metres, yaw in degrees,
+// label, confidence) or reason, and the stage times of latency.h in ms.
 
 #include <condition_variable>
 #include <cstdint>
@@ -14,6 +16,7 @@
 
 #include "geometry/frames.h"
 #include "io/frame_mcap.h"
+#include "vision/reply.h"
 
 namespace swoop {
 
@@ -23,9 +26,7 @@ class RunRecorder {
     FrameMessage payloads;  // as received
     DecodedFrame frame;
     std::int64_t received_ns = 0;
-    std::optional<Position<WorldFrame>> target;  // nothing: no target from this frame
-    double yaw_deg = 0.0;
-    std::int64_t planned_ns = 0;
+    PlannedFrame planned;  // its target, or the reason there is none; its stage times
   };
 
   // Throws swoop::Error(unreadable_file) when the file cannot be created.
@@ -45,6 +46,7 @@ class RunRecorder {
   void write_queued();
 
   FrameMcapWriter writer_;
+  std::uint16_t plan_channel_;
   std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/latest_slot.h"
 #include "core/shared_log.h"
+#include "vision/live_view.h"
 #include "vision/pose_history.h"
 #include "vision/reply_log.h"
 #include "vision/reply_policy.h"
@@ -49,6 +50,11 @@ class SharedPoses {
   std::int64_t newest_ns_ = 0;
 };
 
+// The latency log compares stamps from both machines: wall clock.
+FrameTimeline timeline_of(const ReceivedFrame& f) {
+  return {f.frame.sequence, f.frame.times.capture_ns, f.frame.times.send_ns, f.received.wall_ns, f.decoded_ns};
+}
+
 FrameLinkConfig keeping_payloads(FrameLinkConfig link, bool keep) {
   link.keep_payloads = link.keep_payloads || keep;
   return link;
@@ -70,6 +76,7 @@ struct VisionServer::State {
   LatestSlot<ReceivedFrame> frames;
   LatestSlot<PlannedFrame> plans;
   std::unique_ptr<RunRecorder> recorder;
+  std::unique_ptr<LiveView> view;
   mutable std::mutex counters_mutex;
   VisionCounters counters;
   std::int64_t last_summary_steady_ns = 0;
@@ -83,7 +90,8 @@ struct VisionServer::State {
   State(const VisionServerConfig& c, std::ostream& l)
       : config(c),
         log(l),
-        receiver(make_frame_receiver(keeping_payloads(c.frames, !c.record_mcap.empty()), c.imagezmq_intrinsics)),
+        receiver(make_frame_receiver(keeping_payloads(c.frames, !c.record_mcap.empty() || !c.view_endpoint.empty()),
+                                     c.imagezmq_intrinsics)),
         bridge(c.bridge_endpoint, c.bridge_security),
         perception(c.perception),
         freshness{c.serving.max_frame_age_s, c.serving.max_capture_lead_s},
@@ -91,11 +99,27 @@ struct VisionServer::State {
         poses(c.serving.max_pose_gap_s, c.serving.pose_at_capture),
         latency(c.latency_csv),
         replies(c.reply_csv),
-        recorder(c.record_mcap.empty() ? nullptr : std::make_unique<RunRecorder>(c.record_mcap)) {
+        recorder(c.record_mcap.empty() ? nullptr : std::make_unique<RunRecorder>(c.record_mcap)),
+        view(open_view()) {
     announce_plain_text("frame", receiver->endpoint(), c.frames.security,
                         "anyone who reaches it can send frames, and so choose the targets");
     announce_plain_text("bridge", c.bridge_endpoint, c.bridge_security,
                         "anyone who reaches it can send poses and read the targets, or answer the bridge in our place");
+  }
+
+  std::unique_ptr<LiveView> open_view() {
+    if (config.view_endpoint.empty()) return nullptr;
+    LiveViewConfig v;
+    v.server.endpoint = config.view_endpoint;
+    v.server.name = "swoop vision";
+    v.server.log = [this](const std::string& line) { log.say(line, "\n"); };
+    v.mounting = config.perception.planner.mounting;
+    v.pose_convention = config.perception.planner.pose_convention;
+    auto opened = std::make_unique<LiveView>(std::move(v));
+    log.say("vision: live view on ws://", config.view_endpoint.substr(0, config.view_endpoint.rfind(':')), ":",
+            opened->port(), " (Foxglove WebSocket) and its page at http://",
+            config.view_endpoint.substr(0, config.view_endpoint.rfind(':')), ":", opened->port(), "/\n");
+    return opened;
   }
 
   void announce_plain_text(const char* link, const std::string& endpoint, const LinkSecurity& security,
@@ -195,10 +219,15 @@ struct VisionServer::State {
     const std::int64_t reference = reference_steady_ns(*frame);
     if (freshness.too_old(reference, steady_ns())) {
       count([](VisionCounters& c) { ++c.frames_stale; });
-      record(std::move(*frame), {});
+      PlannedFrame stale;
+      stale.timeline = timeline_of(*frame);
+      stale.reason = "frame too old when the planner took it";
+      show(*frame, stale, std::nullopt);
+      record(std::move(*frame), stale);
       return;
     }
-    PlannedFrame planned = plan(*frame, reference);
+    auto [planned, perceived] = plan(*frame, reference);
+    show(*frame, planned, std::move(perceived));
     record(std::move(*frame), planned);
     const bool replaced = plans.put(std::move(planned));
     count([&](VisionCounters& c) {
@@ -207,10 +236,19 @@ struct VisionServer::State {
     });
   }
 
+  // Nothing is copied while nobody watches.
+  void show(const ReceivedFrame& f, const PlannedFrame& planned, std::optional<FramePerception> perceived) {
+    if (!view || !view->watched()) return;
+    const bool native = !f.payloads.header.empty();
+    view->offer({f.frame, native ? f.payloads.color : std::vector<std::uint8_t>{}, planned, std::move(perceived), [&] {
+                   const std::lock_guard lock(counters_mutex);
+                   return counters;
+                 }()});
+  }
+
   void record(ReceivedFrame f, const PlannedFrame& planned) {
     if (!recorder) return;
-    recorder->offer({std::move(f.payloads), std::move(f.frame), f.received.wall_ns, planned.target_world,
-                     planned.yaw_deg, planned.timeline.planned_ns});
+    recorder->offer({std::move(f.payloads), std::move(f.frame), f.received.wall_ns, planned});
   }
 
   void close_recording() {
@@ -225,40 +263,49 @@ struct VisionServer::State {
     }
   }
 
-  PlannedFrame plan(const ReceivedFrame& f, std::int64_t reference) {
+  void summarise_view() {
+    if (!view) return;
+    const FoxgloveServerCounters c = view->counters();
+    log.say("vision: view: ", c.viewers_connected, " viewer(s), ", c.messages_sent, " messages sent, ",
+            c.messages_dropped, " dropped for slow viewers, ", c.connections_refused, " connection(s) refused, ",
+            c.requests_refused, " request(s) refused, ", c.pages_served, " page(s) served\n");
+  }
+
+  // The plan, and what perception made of the frame when it ran.
+  std::pair<PlannedFrame, std::optional<FramePerception>> plan(const ReceivedFrame& f, std::int64_t reference) {
     PlannedFrame p;
     p.reference_steady_ns = reference;
     p.reference_wall_ns = reference_wall_ns(f);
-    // The latency log compares stamps from both machines: wall clock.
-    p.timeline = {f.frame.sequence, f.frame.times.capture_ns, f.frame.times.send_ns, f.received.wall_ns, f.decoded_ns};
+    p.timeline = timeline_of(f);
     const auto pose = poses.at(reference);  // to interpolate, may wait for the bridge's next pose
     p.timeline.picked_ns = now_ns();
     if (!pose) {
       p.reason = "no drone pose within " + milliseconds(config.serving.max_pose_gap_s) + " ms of the frame's capture";
       p.timeline.segmented_ns = p.timeline.planned_ns = p.timeline.picked_ns;
-      return p;
+      return {p, std::nullopt};
     }
     p.pose = *pose;
     // The pose matters beyond the last transform: the round-section fit takes the vertical from it.
-    const FramePerception result = perception.run(f.frame.color_bgr, f.frame.depth, f.frame.intrinsics, *pose);
+    FramePerception result = perception.run(f.frame.color_bgr, f.frame.depth, f.frame.intrinsics, *pose);
     p.timeline.segmented_ns = p.timeline.picked_ns + static_cast<std::int64_t>(result.segment_ms * 1e6);
     p.timeline.detect_ms = result.detection.detect_ms;
     p.timeline.detection_age_ms = result.detection.age_ms;
     p.timeline.planned_ns = now_ns();
     if (!result.usable()) {
       p.reason = result.reason;
-      return p;
+      return {p, std::move(result)};
     }
     p.target_world = result.plan.target_world;
     p.yaw_deg = result.plan.grasp_yaw_deg;
     p.label = result.target_instance()->class_name;
     p.confidence = result.target_instance()->score;
-    return p;
+    return {p, std::move(result)};
   }
 
   void send(const Reply& r) {
     bridge.reply(encode(r));
     replies.add(r, now_ns());
+    if (view) view->note_reply(r);
     count([&](VisionCounters& c) {
       c.targets += r.kind == ReplyKind::target;
       c.repeats += r.kind == ReplyKind::repeat;
@@ -392,6 +439,7 @@ void VisionServer::run(const std::atomic<bool>& stop) {
   receiver.join();
   planner.join();
   state_->close_recording();
+  state_->summarise_view();
   state_->log.say(state_->summary_text());
 }
 

@@ -20,6 +20,7 @@
 #include "vision/perception.h"
 #include "vision/pose_history.h"
 #include "vision/vision_config.h"
+#include "vision/vision_counters.h"
 
 namespace swoop {
 
@@ -37,19 +38,9 @@ struct VisionServerConfig {
   std::string reply_csv;            // one row per reply (frame, pose, raw and sent target, kind, reason)
   std::string latency_csv;          // one row per planned frame
   std::string record_mcap;          // every frame the planner takes and its target, in MCAP (run_recorder.h)
+  std::string view_endpoint;        // host:port of the live view (live_view.h); empty: none
   double summary_every_s = 5.0;     // periodic latency summary on the log; 0: only at the end
   bool print_frames = false;        // one log line per planned frame
-};
-
-struct VisionCounters {
-  std::uint64_t frames_received = 0, frames_refused = 0, frames_overwritten = 0, frames_stale = 0;
-  std::uint64_t frames_from_future = 0;  // refused: stamped more than max_capture_lead_s ahead
-  std::uint64_t frames_planned = 0, plans_overwritten = 0;
-  std::uint64_t poses = 0, poses_refused = 0, targets = 0, repeats = 0, nothings = 0;
-  std::uint64_t bridge_link_resets = 0, frame_link_resets = 0;  // lost links reopened
-  std::uint64_t clients_refused = 0;                            // CURVE handshakes from keys not on a link's allow-list
-  std::uint64_t unexpected_errors = 0;  // exceptions that escaped a step of a thread: logged, the thread went on
-  bool closing_sent = false;
 };
 
 class VisionServer {

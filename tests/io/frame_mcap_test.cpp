@@ -59,7 +59,7 @@ TEST(FrameMcap, FoxgloveSchemasDecodeInTheOfficialReaderToWhatWasRecorded) {
   SWOOP_SKIP_WITHOUT_NPM_TOOLS();
   const std::string path = (test::temp_dir("frame_mcap_official") / "frames.mcap").string();
   const Recorded r = record_frames(path);
-  const test::CommandResult result = test::run_node("mcap_frames.mjs", path);
+  const test::CommandResult result = test::run_node("mcap_frames.mjs", {path});
   ASSERT_EQ(result.status, 0) << "the official reader or the file's own schemas refused it";
   const nlohmann::json topics = nlohmann::json::parse(result.output);
   const auto& color = topics["/camera/color/compressed"];

@@ -32,7 +32,7 @@ nlohmann::json described(const Written& w) {
 }
 
 nlohmann::json official_reading(const std::string& path) {
-  const test::CommandResult result = test::run_node("mcap_check.mjs", path);
+  const test::CommandResult result = test::run_node("mcap_check.mjs", {path});
   EXPECT_EQ(result.status, 0) << "the official readers refused " << path;
   return result.status == 0 ? nlohmann::json::parse(result.output) : nlohmann::json();
 }

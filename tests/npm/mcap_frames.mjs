@@ -1,5 +1,5 @@
 // Decodes every message of an MCAP file with the schemas the file itself
-// carries (protobuf FileDescriptorSets, through protobufjs) after reading it
+// carries (protobuf FileDescriptorSets through protobufjs, or JSON) after reading it
 // with the official @mcap/core indexed reader, and prints per message what a
 // test compares with what was recorded. Usage: node mcap_frames.mjs FILE
 
@@ -23,18 +23,26 @@ async function main() {
   const bytes = new Uint8Array(await readFile(process.argv[2]));
   const readable = readableOf(bytes);
   const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
-  const types = new Map();
+  // Each channel's decoder, from its schema: protobuf through the FileDescriptorSet, JSON with a JSON Schema.
+  const decoders = new Map();
   for (const channel of reader.channelsById.values()) {
     const schema = reader.schemasById.get(channel.schemaId);
-    if (schema.encoding !== "protobuf") throw new Error(`${channel.topic}: schema encoding ${schema.encoding}`);
-    const set = descriptor.FileDescriptorSet.decode(schema.data);
-    const root = protobuf.Root.fromDescriptor(set);
-    types.set(channel.id, { topic: channel.topic, schema: schema.name, type: root.lookupType(schema.name) });
+    let decode;
+    if (schema.encoding === "protobuf" && channel.messageEncoding === "protobuf") {
+      const type = protobuf.Root.fromDescriptor(descriptor.FileDescriptorSet.decode(schema.data)).lookupType(schema.name);
+      decode = (data) => type.toObject(type.decode(data), { longs: Number, bytes: Uint8Array, defaults: true });
+    } else if (schema.encoding === "jsonschema" && channel.messageEncoding === "json") {
+      JSON.parse(new TextDecoder().decode(schema.data));  // the schema itself must be JSON
+      decode = (data) => JSON.parse(new TextDecoder().decode(data));
+    } else {
+      throw new Error(`${channel.topic}: schema ${schema.encoding}, messages ${channel.messageEncoding}`);
+    }
+    decoders.set(channel.id, { topic: channel.topic, schema: schema.name, decode });
   }
   const topics = {};
   for await (const message of reader.readMessages({ validateCrcs: true })) {
-    const { topic, schema, type } = types.get(message.channelId);
-    const decoded = type.toObject(type.decode(message.data), { longs: Number, bytes: Uint8Array, defaults: true });
+    const { topic, schema, decode } = decoders.get(message.channelId);
+    const decoded = decode(message.data);
     (topics[topic] ??= { schema, messages: [] }).messages.push({
       sequence: message.sequence,
       logTime: message.logTime.toString(),

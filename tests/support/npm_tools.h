@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace swoop::test {
 
@@ -29,9 +30,10 @@ struct CommandResult {
   std::string output;  // stdout
 };
 
-// Runs `node SCRIPT ARGUMENT` from the tools folder; stderr goes to the test log.
-inline CommandResult run_node(const std::string& script, const std::string& argument) {
-  const std::string command = "cd '" + npm_tools_dir().string() + "' && node '" + script + "' '" + argument + "'";
+// Runs `node SCRIPT ARGUMENTS...` from the tools folder; stderr goes to the test log.
+inline CommandResult run_node(const std::string& script, const std::vector<std::string>& arguments) {
+  std::string command = "cd '" + npm_tools_dir().string() + "' && node '" + script + "'";
+  for (const std::string& a : arguments) command += " '" + a + "'";
   CommandResult result;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return result;

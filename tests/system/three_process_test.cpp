@@ -16,6 +16,7 @@
 #include "support/not_zeromq.h"
 #include "support/npm_tools.h"
 #include "support/process.h"
+#include "support/system_run.h"
 #include "support/test_data.h"
 #include "support/tiny_yolox.h"
 #include "support/zmtp_flood.h"
@@ -31,96 +32,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CsvRow;
+using test::Links;
 using test::Process;
+using test::System;
+using test::operator+;
 
 double cell(const CsvRow& row, const std::string& column) { return std::stod(row.at(column)); }
 std::int64_t cell_ns(const CsvRow& row, const std::string& column) { return std::stoll(row.at(column)); }
-
-std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-// How the processes of a run talk: CURVE on every link (the vision server admits the camera's and the bridge's
-// keys), or plain text as with the original peers.
-enum class Links { curve, plain };
-
-// Ports, keys and files of one system run.
-struct System {
-  fs::path dir;
-  Links links;
-  int frame_port = test::free_port();
-  int bridge_port = test::free_port();
-
-  explicit System(const std::string& name, Links l = Links::curve) : dir(test::temp_dir(name)), links(l) {
-    if (links == Links::plain) return;
-    fs::create_directories(dir / "keys" / "clients");
-    for (const char* owner : {"vision", "camera", "bridge", "stranger", "impostor"}) {
-      write_curve_certificates((dir / "keys").string(), owner, generate_curve_keys());
-    }
-    for (const char* client : {"camera.key", "bridge.key"}) {
-      fs::copy_file(dir / "keys" / client, dir / "keys" / "clients" / client);
-    }
-  }
-
-  std::string key(const std::string& file) const { return (dir / "keys" / file).string(); }
-  // The flags of a CURVE client (camera, bridge) that holds `who`'s secret and trusts the vision server's key.
-  std::vector<std::string> client_keys(const std::string& who = "camera") const {
-    if (links == Links::plain) return {};
-    return {"--curve-key", key(who + ".key_secret"), "--curve-server", key("vision.key")};
-  }
-  std::vector<std::string> server_keys(const std::string& who = "vision") const {
-    if (links == Links::plain) return {};
-    return {"--curve-key", key(who + ".key_secret"), "--curve-clients", key("clients")};
-  }
-  LinkSecurity camera_security() const {
-    if (links == Links::plain) return PlainText{};
-    return curve_client_from_files(key("camera.key_secret"), key("vision.key"));
-  }
-
-  std::unique_ptr<Process> start(const std::string& log, std::vector<std::string> args,
-                                 const std::vector<std::string>& env = {}) const {
-    return std::make_unique<Process>(SWOOP_EXE, std::move(args), dir / log, env);
-  }
-  std::unique_ptr<Process> bridge(const std::string& csv, std::vector<std::string> extra = {}) const {
-    const std::vector<std::string> args{"bridge", "--bind", test::loopback(bridge_port), "--rate", "20", "--timeout-ms",
-                                        "500",    "--csv",  (dir / csv).string(),        "--quiet"};
-    return start(csv + ".log", args + client_keys("bridge") + extra);
-  }
-  std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {},
-                                  const std::string& who = "vision", const std::vector<std::string>& env = {}) const {
-    const std::vector<std::string> args{
-        "vision",      "--endpoint",         test::loopback(frame_port), "--bridge", test::loopback(bridge_port),
-        "--reply-csv", (dir / csv).string(), "--summary-every",          "0"};
-    return start(csv + ".log", args + server_keys(who) + extra, env);
-  }
-  std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
-                                  const std::string& fps = "15", const std::string& who = "camera") const {
-    // The drone's own executable; `swoop camera` is the same command (CamerasWithoutAnAdmittedKeyGetNoFrameIn).
-    const std::vector<std::string> args{"--endpoint", test::loopback(frame_port), "--fps", fps, "--timeout-ms", "300"};
-    return std::make_unique<Process>(SWOOP_CAMERA_EXE, args + client_keys(who) + extra, dir / log);
-  }
-  std::vector<CsvRow> rows(const std::string& csv) const { return test::read_csv(dir / csv); }
-  // Waits until a row of the reply CSV gives a reason that contains `text`.
-  bool reason_appears(const std::string& csv, const std::string& text, double seconds = 15.0) const {
-    return test::eventually(
-        [&] {
-          const auto all = rows(csv);
-          return std::any_of(all.begin(), all.end(),
-                             [&](const CsvRow& r) { return r.at("reason").find(text) != std::string::npos; });
-        },
-        seconds);
-  }
-  std::size_t count(const std::string& csv, const std::string& column, const std::string& value) const {
-    return test::count_rows(rows(csv), column, value);
-  }
-  // Waits until the CSV holds `n` more rows with column == value than it had when called.
-  bool more(const std::string& csv, const std::string& column, const std::string& value, std::size_t n,
-            double seconds = 15.0) const {
-    const std::size_t before = count(csv, column, value);
-    return test::eventually([&] { return count(csv, column, value) >= before + n; }, seconds);
-  }
-};
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -597,10 +515,10 @@ TEST(ThreeProcesses, RecordedStreamReplaysBitExactAndIsServed) {
 TEST(ThreeProcesses, AnMcapRecordingReplaysTheBytesItRecorded) {
   const System sys("system_record_mcap");
   const std::string native = (sys.dir / "first.swoop").string(), mcap = (sys.dir / "first.mcap").string();
-  auto recorder = sys.start("record.log",
-                            std::vector<std::string>{"record", "--endpoint", test::loopback(sys.frame_port), "-o",
-                                                     native, "--mcap", mcap, "--frames", "4"} +
-                                sys.server_keys());
+  auto recorder =
+      sys.start("record.log", std::vector<std::string>{"record", "--endpoint", test::loopback(sys.frame_port), "-o",
+                                                       native, "--mcap", mcap, "--frames", "4"} +
+                                  sys.server_keys());
   auto camera = sys.camera("camera.log");
   ASSERT_EQ(recorder->wait(20), 0) << recorder->log();
   camera->signal(SIGTERM);
@@ -640,7 +558,7 @@ TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
   bridge->wait(10);
   EXPECT_NE(vision->log().find("vision: recorded "), std::string::npos) << vision->log();
 
-  const test::CommandResult result = test::run_node("mcap_frames.mjs", mcap);
+  const test::CommandResult result = test::run_node("mcap_frames.mjs", {mcap});
   ASSERT_EQ(result.status, 0) << "the official reader refused " << mcap;
   const nlohmann::json topics = nlohmann::json::parse(result.output);
   EXPECT_EQ(topics["/swoop/target"]["schema"], "foxglove.PoseInFrame");
@@ -662,6 +580,20 @@ TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
     ++compared;
   }
   EXPECT_GE(compared, 5u);
+  // The plan channel: one outcome per recorded frame, the targets again, with the stage times.
+  const auto& plans = topics["/swoop/plan"]["messages"];
+  EXPECT_EQ(topics["/swoop/plan"]["schema"], "swoop.Plan");
+  EXPECT_EQ(plans.size(), topics["/camera/depth/image"]["messages"].size());
+  std::size_t targets = 0;
+  for (const auto& p : plans) {
+    EXPECT_GE(p["stage_ms"]["segment"].get<double>(), 0.0);
+    if (!p["target"].get<bool>()) continue;
+    ++targets;
+    const auto found = recorded.find(p["sequence"].get<std::uint64_t>());
+    ASSERT_NE(found, recorded.end());
+    EXPECT_NEAR(p["x_m"].get<double>(), found->second.x(), 1e-9);
+  }
+  EXPECT_EQ(targets, recorded.size());
 }
 
 // A recording with a minute's gap between its frames, replayed at its recorded rate: a stop ends the wait at once.

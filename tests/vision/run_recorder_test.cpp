@@ -20,7 +20,8 @@ RunRecorder::Entry entry_numbered(std::uint64_t n) {
   e.frame.times.capture_ns = 1000 + static_cast<std::int64_t>(n);
   e.frame.depth = f.depth;
   e.received_ns = 2000 + static_cast<std::int64_t>(n);
-  if (n % 2 == 0) e.target = Position<WorldFrame>{{0.1 * static_cast<double>(n), 0.0, 1.0}};
+  e.planned.timeline.sequence = n;
+  if (n % 2 == 0) e.planned.target_world = Position<WorldFrame>{{0.1 * static_cast<double>(n), 0.0, 1.0}};
   return e;
 }
 

@@ -1,8 +1,8 @@
-#include "app/overlay.h"
+#include "vision/overlay.h"
 
 #include <opencv2/imgproc.hpp>
 
-namespace swoop::app {
+namespace swoop {
 
 namespace {
 
@@ -82,4 +82,4 @@ PointCloud annotated_cloud(const GraspPlan& plan) {
   return out;
 }
 
-}  // namespace swoop::app
+}  // namespace swoop

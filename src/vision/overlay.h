@@ -7,7 +7,7 @@
 #include "grasp/grasp_plan.h"
 #include "segmentation/instance.h"
 
-namespace swoop::app {
+namespace swoop {
 
 // On the colour image (or, without one, a false-colour depth image): every
 // segmented instance with its label, the target mask's outline, the projected
@@ -19,4 +19,4 @@ cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const cv::M
 // copy in blue, slab candidates in red, contacts in green.
 PointCloud annotated_cloud(const GraspPlan& plan);
 
-}  // namespace swoop::app
+}  // namespace swoop

@@ -1,0 +1,80 @@
+#pragma once
+// `swoop vision --view HOST:PORT`: what the server sees and plans, live, over
+// the Foxglove WebSocket protocol (transport/foxglove_server.h), in Foxglove's
+// own schemas, for Foxglove, Lichtblick or the built-in page (GET /):
+//   /camera/color/compressed   CompressedImage: the JPEG as received (encoded only for imagezmq frames)
+//   /camera/depth/image        RawImage 16UC1
+//   /swoop/overlay/compressed  CompressedImage: masks, labels, contacts, target drawn on the frame
+//   /swoop/cloud               PointCloud in "world": the object cloud (overlay.h's colours)
+//   /swoop/scene               SceneUpdate in "world": target, contact pair, gripper opening, label
+//   /tf                        FrameTransforms: world -> body, body -> camera (when the mounting is a rotation)
+//   /swoop/target              PoseInFrame in "world": the target, the grasp yaw as orientation
+//   /swoop/status              JSON: the plan (plan_json.h), frame age, counts, the last reply to the bridge
+// Every message is stamped with the frame's capture time. Its own thread builds
+// them from the newest planned frame only (a slower view skips frames, the
+// planner never waits), and only for channels someone subscribes to.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "core/latest_slot.h"
+#include "geometry/mounting.h"
+#include "transport/foxglove_server.h"
+#include "transport/frame_message.h"
+#include "vision/perception.h"
+#include "vision/reply.h"
+#include "vision/vision_counters.h"
+
+namespace swoop {
+
+// What the view shows of one planned frame; copies share the images.
+struct ViewedFrame {
+  DecodedFrame frame;
+  std::vector<std::uint8_t> color_jpeg;  // as received; empty: encoded from frame.color_bgr when watched
+  PlannedFrame planned;
+  std::optional<FramePerception> perception;  // none: the frame was not segmented (stale, no pose)
+  VisionCounters counters;                    // the server's, when it was planned
+};
+
+struct LiveViewConfig {
+  FoxgloveServerConfig server;
+  int overlay_jpeg_quality = 80;
+  CameraMounting mounting;
+  PoseConvention pose_convention;
+};
+
+class LiveView {
+ public:
+  // Throws FoxgloveServer's errors for an endpoint it cannot listen on.
+  explicit LiveView(LiveViewConfig config);
+  ~LiveView();
+  LiveView(const LiveView&) = delete;
+  LiveView& operator=(const LiveView&) = delete;
+
+  // Whether anyone subscribes to anything: when not, the server need not hand frames over.
+  bool watched() const;
+  void offer(ViewedFrame frame);  // never waits
+  void note_reply(const Reply& reply);
+  std::uint16_t port() const;
+  FoxgloveServerCounters counters() const;
+
+ private:
+  void show_frames();
+  void show(const ViewedFrame& v);
+  nlohmann::json status_json(const ViewedFrame& v) const;
+
+  LiveViewConfig config_;
+  FoxgloveServer server_;
+  LatestSlot<ViewedFrame> newest_;
+  mutable std::mutex reply_mutex_;
+  std::optional<Reply> last_reply_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace swoop

@@ -1,0 +1,106 @@
+#pragma once
+// One run of the three processes for the end-to-end tests: its ports, its CURVE
+// keys (or plain text, as with the original peers), the real executables started
+// with them, and its reply CSV read back.
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "support/csv.h"
+#include "support/process.h"
+#include "support/test_data.h"
+#include "transport/curve_certificate.h"
+#include "transport/link_security.h"
+
+namespace swoop::test {
+
+inline std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// How the processes of a run talk: CURVE on every link (the vision server admits the camera's and the bridge's
+// keys), or plain text as with the original peers.
+enum class Links { curve, plain };
+
+// Ports, keys and files of one system run.
+struct System {
+  std::filesystem::path dir;
+  Links links;
+  int frame_port = free_port();
+  int bridge_port = free_port();
+
+  explicit System(const std::string& name, Links l = Links::curve) : dir(temp_dir(name)), links(l) {
+    if (links == Links::plain) return;
+    std::filesystem::create_directories(dir / "keys" / "clients");
+    for (const char* owner : {"vision", "camera", "bridge", "stranger", "impostor"}) {
+      write_curve_certificates((dir / "keys").string(), owner, generate_curve_keys());
+    }
+    for (const char* client : {"camera.key", "bridge.key"}) {
+      std::filesystem::copy_file(dir / "keys" / client, dir / "keys" / "clients" / client);
+    }
+  }
+
+  std::string key(const std::string& file) const { return (dir / "keys" / file).string(); }
+  // The flags of a CURVE client (camera, bridge) that holds `who`'s secret and trusts the vision server's key.
+  std::vector<std::string> client_keys(const std::string& who = "camera") const {
+    if (links == Links::plain) return {};
+    return {"--curve-key", key(who + ".key_secret"), "--curve-server", key("vision.key")};
+  }
+  std::vector<std::string> server_keys(const std::string& who = "vision") const {
+    if (links == Links::plain) return {};
+    return {"--curve-key", key(who + ".key_secret"), "--curve-clients", key("clients")};
+  }
+  LinkSecurity camera_security() const {
+    if (links == Links::plain) return PlainText{};
+    return curve_client_from_files(key("camera.key_secret"), key("vision.key"));
+  }
+
+  std::unique_ptr<Process> start(const std::string& log, std::vector<std::string> args,
+                                 const std::vector<std::string>& env = {}) const {
+    return std::make_unique<Process>(SWOOP_EXE, std::move(args), dir / log, env);
+  }
+  std::unique_ptr<Process> bridge(const std::string& csv, std::vector<std::string> extra = {}) const {
+    const std::vector<std::string> args{"bridge", "--bind", loopback(bridge_port), "--rate", "20", "--timeout-ms",
+                                        "500",    "--csv",  (dir / csv).string(),  "--quiet"};
+    return start(csv + ".log", args + client_keys("bridge") + extra);
+  }
+  std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {},
+                                  const std::string& who = "vision", const std::vector<std::string>& env = {}) const {
+    const std::vector<std::string> args{
+        "vision",      "--endpoint",         loopback(frame_port), "--bridge", loopback(bridge_port),
+        "--reply-csv", (dir / csv).string(), "--summary-every",    "0"};
+    return start(csv + ".log", args + server_keys(who) + extra, env);
+  }
+  std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
+                                  const std::string& fps = "15", const std::string& who = "camera") const {
+    // The drone's own executable; `swoop camera` is the same command (CamerasWithoutAnAdmittedKeyGetNoFrameIn).
+    const std::vector<std::string> args{"--endpoint", loopback(frame_port), "--fps", fps, "--timeout-ms", "300"};
+    return std::make_unique<Process>(SWOOP_CAMERA_EXE, args + client_keys(who) + extra, dir / log);
+  }
+  std::vector<CsvRow> rows(const std::string& csv) const { return read_csv(dir / csv); }
+  // Waits until a row of the reply CSV gives a reason that contains `text`.
+  bool reason_appears(const std::string& csv, const std::string& text, double seconds = 15.0) const {
+    return eventually(
+        [&] {
+          const auto all = rows(csv);
+          return std::any_of(all.begin(), all.end(),
+                             [&](const CsvRow& r) { return r.at("reason").find(text) != std::string::npos; });
+        },
+        seconds);
+  }
+  std::size_t count(const std::string& csv, const std::string& column, const std::string& value) const {
+    return count_rows(rows(csv), column, value);
+  }
+  // Waits until the CSV holds `n` more rows with column == value than it had when called.
+  bool more(const std::string& csv, const std::string& column, const std::string& value, std::size_t n,
+            double seconds = 15.0) const {
+    const std::size_t before = count(csv, column, value);
+    return eventually([&] { return count(csv, column, value) >= before + n; }, seconds);
+  }
+};
+
+}  // namespace swoop::test
