@@ -26,10 +26,6 @@ constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 constexpr std::uint64_t kMostRecordBytes = 64ull << 20;  // writers chunk at 1-4 MiB
 constexpr std::uint8_t kChannelOpcode = 0x04, kMessageOpcode = 0x05, kChunkOpcode = 0x06, kDataEndOpcode = 0x0F;
 
-std::uint16_t add_channel(McapWriter& mcap, const MessageSchema& schema, const std::string& topic) {
-  return mcap.add_channel({mcap.add_schema(schema.name, "protobuf", schema.descriptor_set), topic, "protobuf", {}});
-}
-
 MessageBytes serialised(const google::protobuf::MessageLite& m) {
   MessageBytes bytes(m.ByteSizeLong());
   m.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
@@ -96,11 +92,15 @@ std::vector<std::uint8_t> chunk_records(Cursor& chunk) {
 
 }  // namespace
 
+std::uint16_t add_protobuf_channel(McapWriter& mcap, const MessageSchema& schema, const std::string& topic) {
+  return mcap.add_channel({mcap.add_schema(schema.name, "protobuf", schema.descriptor_set), topic, "protobuf", {}});
+}
+
 FrameMcapWriter::FrameMcapWriter(const std::string& path) : mcap_(std::make_unique<McapWriter>(path)) {
-  color_ = add_channel(*mcap_, schema_of(FoxgloveType::compressed_image), kColorTopic);
-  depth_ = add_channel(*mcap_, schema_of(FoxgloveType::raw_image), kDepthTopic);
-  native_ = add_channel(*mcap_, schema_of(recording::NativeFrame::descriptor()), kNativeTopic);
-  target_ = add_channel(*mcap_, schema_of(FoxgloveType::pose_in_frame), kTargetTopic);
+  color_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::compressed_image), kColorTopic);
+  depth_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::raw_image), kDepthTopic);
+  native_ = add_protobuf_channel(*mcap_, schema_of(recording::NativeFrame::descriptor()), kNativeTopic);
+  target_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::pose_in_frame), kTargetTopic);
 }
 
 FrameMcapWriter::~FrameMcapWriter() = default;

@@ -17,11 +17,15 @@
 #include <vector>
 
 #include "geometry/frames.h"
+#include "io/foxglove_messages.h"
 #include "transport/frame_message.h"
 
 namespace swoop {
 
 class McapWriter;
+
+// A channel of protobuf messages of this schema, its schema added with it.
+std::uint16_t add_protobuf_channel(McapWriter& mcap, const MessageSchema& schema, const std::string& topic);
 
 class FrameMcapWriter {
  public:

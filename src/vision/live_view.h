@@ -4,10 +4,7 @@
 // own schemas, for Foxglove, Lichtblick or the built-in page (GET /):
 //   /camera/color/compressed   CompressedImage: the JPEG as received (encoded only for imagezmq frames)
 //   /camera/depth/image        RawImage 16UC1
-//   /swoop/overlay/compressed  CompressedImage: masks, labels, contacts, target drawn on the frame
-//   /swoop/cloud               PointCloud in "world": the object cloud (overlay.h's colours)
-//   /swoop/scene               SceneUpdate in "world": target, contact pair, gripper opening, label
-//   /tf                        FrameTransforms: world -> body, body -> camera (when the mounting is a rotation)
+//   the overlay, the object cloud, the scene and /tf         (view_messages.h)
 //   /swoop/target              PoseInFrame in "world": the target, the grasp yaw as orientation
 //   /swoop/status              JSON: the plan (plan_json.h), frame age, counts, the last reply to the bridge
 // Every message is stamped with the frame's capture time. Its own thread builds
@@ -23,11 +20,11 @@
 #include <thread>
 
 #include "core/latest_slot.h"
-#include "geometry/mounting.h"
 #include "transport/foxglove_server.h"
 #include "transport/frame_message.h"
 #include "vision/perception.h"
 #include "vision/reply.h"
+#include "vision/view_messages.h"
 #include "vision/vision_counters.h"
 
 namespace swoop {
@@ -43,9 +40,7 @@ struct ViewedFrame {
 
 struct LiveViewConfig {
   FoxgloveServerConfig server;
-  int overlay_jpeg_quality = 80;
-  CameraMounting mounting;
-  PoseConvention pose_convention;
+  ViewSettings view;
 };
 
 class LiveView {

@@ -19,11 +19,17 @@ std::uint16_t add_plan_channel(McapWriter& mcap) {
 
 }  // namespace
 
-RunRecorder::RunRecorder(const std::string& path, std::size_t queue_capacity)
+RunRecorder::RunRecorder(const std::string& path, const ViewSettings& view, std::size_t queue_capacity)
     : writer_(path),
+      view_(view),
       plan_channel_(add_plan_channel(writer_.mcap())),
-      capacity_(std::max<std::size_t>(1, queue_capacity)),
-      thread_([this] { write_queued(); }) {}
+      capacity_(std::max<std::size_t>(1, queue_capacity)) {
+  for (ViewChannel c : kViewChannels) {
+    view_channels_[static_cast<std::size_t>(c)] =
+        add_protobuf_channel(writer_.mcap(), schema_of(type_of(c)), topic_of(c));
+  }
+  thread_ = std::thread([this] { write_queued(); });
+}
 
 RunRecorder::~RunRecorder() {
   try {
@@ -45,6 +51,23 @@ void RunRecorder::offer(Entry entry) {
   changed_.notify_one();
 }
 
+// Logged at the plan's end, published at the capture, as the targets.
+void RunRecorder::write_plan(const Entry& e) {
+  const PlannedFrame& p = e.planned;
+  const auto sequence = static_cast<std::uint32_t>(e.frame.sequence);
+  const auto log_ns = static_cast<std::uint64_t>(std::max(p.timeline.planned_ns, e.received_ns));
+  const auto capture_ns = static_cast<std::uint64_t>(e.frame.times.capture_ns);
+  const std::string json = plan_json(p).dump();
+  McapWriter& mcap = writer_.mcap();
+  mcap.write(plan_channel_, sequence, log_ns, capture_ns,
+             {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+  for (ViewChannel c : kViewChannels) {
+    if (auto m = view_message(c, e.frame, p, e.perception, view_)) {
+      mcap.write(view_channels_[static_cast<std::size_t>(c)], sequence, log_ns, capture_ns, *m);
+    }
+  }
+}
+
 void RunRecorder::write_queued() {
   std::unique_lock lock(mutex_);
   while (true) {
@@ -60,11 +83,7 @@ void RunRecorder::write_queued() {
         writer_.write_target(e.frame.sequence, e.frame.times.capture_ns, p.timeline.planned_ns, *p.target_world,
                              p.yaw_deg * M_PI / 180.0);
       }
-      const std::string json = plan_json(p).dump();
-      writer_.mcap().write(plan_channel_, static_cast<std::uint32_t>(e.frame.sequence),
-                           static_cast<std::uint64_t>(std::max(p.timeline.planned_ns, e.received_ns)),
-                           static_cast<std::uint64_t>(e.frame.times.capture_ns),
-                           {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+      write_plan(e);
       lock.lock();
       ++written_;
     } catch (const Error& error) {

@@ -4,8 +4,10 @@
 // short queue, so a slow disk never delays a plan or a reply: when the queue is
 // full the oldest waiting frame is dropped, and counted. Each frame's plan goes
 // to /swoop/plan as JSON: sequence, target (x, y, z in metres, yaw in degrees,
-// label, confidence) or reason, and the stage times of latency.h in ms.
+// label, confidence) or reason, and the stage times of latency.h in ms; and
+// what the live view shows of it (view_messages.h: overlay, cloud, scene, /tf).
 
+#include <array>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -17,6 +19,7 @@
 #include "geometry/frames.h"
 #include "io/frame_mcap.h"
 #include "vision/reply.h"
+#include "vision/view_messages.h"
 
 namespace swoop {
 
@@ -26,11 +29,12 @@ class RunRecorder {
     FrameMessage payloads;  // as received
     DecodedFrame frame;
     std::int64_t received_ns = 0;
-    PlannedFrame planned;  // its target, or the reason there is none; its stage times
+    PlannedFrame planned;                       // its target, or the reason there is none; its stage times
+    std::optional<FramePerception> perception;  // none: the frame was not segmented
   };
 
   // Throws swoop::Error(unreadable_file) when the file cannot be created.
-  explicit RunRecorder(const std::string& path, std::size_t queue_capacity = 4);
+  RunRecorder(const std::string& path, const ViewSettings& view, std::size_t queue_capacity = 4);
   ~RunRecorder();  // as close(), errors unreported
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
@@ -44,9 +48,12 @@ class RunRecorder {
 
  private:
   void write_queued();
+  void write_plan(const Entry& e);
 
   FrameMcapWriter writer_;
+  ViewSettings view_;
   std::uint16_t plan_channel_;
+  std::array<std::uint16_t, kViewChannels.size()> view_channels_{};
   std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;

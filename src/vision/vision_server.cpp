@@ -99,12 +99,16 @@ struct VisionServer::State {
         poses(c.serving.max_pose_gap_s, c.serving.pose_at_capture),
         latency(c.latency_csv),
         replies(c.reply_csv),
-        recorder(c.record_mcap.empty() ? nullptr : std::make_unique<RunRecorder>(c.record_mcap)),
+        recorder(c.record_mcap.empty() ? nullptr : std::make_unique<RunRecorder>(c.record_mcap, view_settings())),
         view(open_view()) {
     announce_plain_text("frame", receiver->endpoint(), c.frames.security,
                         "anyone who reaches it can send frames, and so choose the targets");
     announce_plain_text("bridge", c.bridge_endpoint, c.bridge_security,
                         "anyone who reaches it can send poses and read the targets, or answer the bridge in our place");
+  }
+
+  ViewSettings view_settings() const {
+    return {config.perception.planner.mounting, config.perception.planner.pose_convention};
   }
 
   std::unique_ptr<LiveView> open_view() {
@@ -113,8 +117,7 @@ struct VisionServer::State {
     v.server.endpoint = config.view_endpoint;
     v.server.name = "swoop vision";
     v.server.log = [this](const std::string& line) { log.say(line, "\n"); };
-    v.mounting = config.perception.planner.mounting;
-    v.pose_convention = config.perception.planner.pose_convention;
+    v.view = view_settings();
     auto opened = std::make_unique<LiveView>(std::move(v));
     log.say("vision: live view on ws://", config.view_endpoint.substr(0, config.view_endpoint.rfind(':')), ":",
             opened->port(), " (Foxglove WebSocket) and its page at http://",
@@ -223,12 +226,12 @@ struct VisionServer::State {
       stale.timeline = timeline_of(*frame);
       stale.reason = "frame too old when the planner took it";
       show(*frame, stale, std::nullopt);
-      record(std::move(*frame), stale);
+      record(std::move(*frame), stale, std::nullopt);
       return;
     }
     auto [planned, perceived] = plan(*frame, reference);
-    show(*frame, planned, std::move(perceived));
-    record(std::move(*frame), planned);
+    show(*frame, planned, perceived);
+    record(std::move(*frame), planned, std::move(perceived));
     const bool replaced = plans.put(std::move(planned));
     count([&](VisionCounters& c) {
       ++c.frames_planned;
@@ -237,7 +240,7 @@ struct VisionServer::State {
   }
 
   // Nothing is copied while nobody watches.
-  void show(const ReceivedFrame& f, const PlannedFrame& planned, std::optional<FramePerception> perceived) {
+  void show(const ReceivedFrame& f, const PlannedFrame& planned, const std::optional<FramePerception>& perceived) {
     if (!view || !view->watched()) return;
     const bool native = !f.payloads.header.empty();
     view->offer({f.frame, native ? f.payloads.color : std::vector<std::uint8_t>{}, planned, std::move(perceived), [&] {
@@ -246,9 +249,9 @@ struct VisionServer::State {
                  }()});
   }
 
-  void record(ReceivedFrame f, const PlannedFrame& planned) {
+  void record(ReceivedFrame f, const PlannedFrame& planned, std::optional<FramePerception> perceived) {
     if (!recorder) return;
-    recorder->offer({std::move(f.payloads), std::move(f.frame), f.received.wall_ns, planned});
+    recorder->offer({std::move(f.payloads), std::move(f.frame), f.received.wall_ns, planned, std::move(perceived)});
   }
 
   void close_recording() {

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "support/npm_tools.h"
 #include "support/system_run.h"
@@ -17,14 +18,14 @@ namespace {
 
 using test::System;
 
-const std::vector<std::string> kTopics{"/camera/color/compressed",
-                                       "/camera/depth/image",
-                                       "/swoop/overlay/compressed",
-                                       "/swoop/cloud",
-                                       "/swoop/scene",
-                                       "/tf",
-                                       "/swoop/target",
-                                       "/swoop/status"};
+const std::set<std::string> kTopics{"/camera/color/compressed",
+                                    "/camera/depth/image",
+                                    "/swoop/overlay/compressed",
+                                    "/swoop/cloud",
+                                    "/swoop/scene",
+                                    "/tf",
+                                    "/swoop/target",
+                                    "/swoop/status"};
 
 // Frame sequence -> the target the bridge was sent for it (as sent, before smoothing: the plan's own).
 std::map<std::uint64_t, Eigen::Vector3d> targets_sent(const System& sys, const std::string& csv) {
@@ -67,8 +68,8 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
                               << run.vision->log();
   const nlohmann::json view = nlohmann::json::parse(result.output);
   EXPECT_EQ(view["serverInfo"]["name"], "swoop vision");
-  std::vector<std::string> topics;
-  for (const auto& c : view["channels"]) topics.push_back(c["topic"]);
+  std::set<std::string> topics;
+  for (const auto& c : view["channels"]) topics.insert(c["topic"].get<std::string>());
   EXPECT_EQ(topics, kTopics);
   EXPECT_TRUE(view["statuses"].empty()) << view["statuses"].dump();
   const auto& t = view["topics"];

@@ -594,6 +594,20 @@ TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
     EXPECT_NEAR(p["x_m"].get<double>(), found->second.x(), 1e-9);
   }
   EXPECT_EQ(targets, recorded.size());
+  // What the live view shows of each frame, recorded with it (vision/view_messages.h).
+  EXPECT_EQ(topics["/swoop/overlay/compressed"]["messages"].size(), plans.size());
+  EXPECT_EQ(topics["/tf"]["messages"].size(), plans.size());
+  EXPECT_EQ(topics["/swoop/cloud"]["schema"], "foxglove.PointCloud");
+  EXPECT_EQ(topics["/swoop/cloud"]["messages"].size(), recorded.size()) << "a cloud for each target";
+  std::size_t scenes = 0;
+  for (const auto& m : topics["/swoop/scene"]["messages"]) {
+    const auto found = recorded.find(m["sequence"].get<std::uint64_t>());
+    if (found == recorded.end()) continue;
+    const auto& centre = m["entities"][0]["spheres"][0]["pose"]["position"];
+    EXPECT_NEAR(centre["x"].get<double>(), found->second.x(), 1e-9);
+    ++scenes;
+  }
+  EXPECT_EQ(scenes, recorded.size());
 }
 
 // A recording with a minute's gap between its frames, replayed at its recorded rate: a stop ends the wait at once.

@@ -29,7 +29,7 @@ TEST(RunRecorder, WritesOrDropsEveryOfferedFrameAndWhatItWroteReplaysInOrder) {
   const std::string path = (test::temp_dir("run_recorder") / "run.mcap").string();
   constexpr std::uint64_t kOffered = 40;
   {
-    RunRecorder recorder(path, 2);  // a queue of two: offered faster than written, some are dropped
+    RunRecorder recorder(path, ViewSettings{}, 2);  // a queue of two: offered faster than written, some are dropped
     for (std::uint64_t n = 1; n <= kOffered; ++n) recorder.offer(entry_numbered(n));
     recorder.close();
     EXPECT_EQ(recorder.written() + recorder.dropped(), kOffered);
@@ -52,7 +52,8 @@ TEST(RunRecorder, WritesOrDropsEveryOfferedFrameAndWhatItWroteReplaysInOrder) {
 }
 
 TEST(RunRecorder, AFileThatCannotBeCreatedIsANamedError) {
-  EXPECT_EQ(test::error_code_of([] { RunRecorder("/nonexistent/dir/run.mcap"); }), ErrorCode::unreadable_file);
+  EXPECT_EQ(test::error_code_of([] { RunRecorder("/nonexistent/dir/run.mcap", ViewSettings{}); }),
+            ErrorCode::unreadable_file);
 }
 
 }  // namespace

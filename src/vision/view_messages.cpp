@@ -1,0 +1,133 @@
+#include "vision/view_messages.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+#include "codec/jpeg_codec.h"
+#include "vision/overlay.h"
+
+namespace swoop {
+
+namespace {
+
+constexpr char kCameraFrame[] = "camera";
+constexpr char kBodyFrame[] = "body";
+constexpr char kWorldFrame[] = "world";
+
+Eigen::Quaterniond rotation_of(const Eigen::Matrix3d& linear) { return Eigen::Quaterniond(linear).normalized(); }
+
+std::string centimetres(double metres) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << metres * 100.0 << " cm";
+  return s.str();
+}
+
+constexpr SceneColor kTargetColor{1.0, 0.1, 0.1, 1.0}, kContactColor{0.1, 0.9, 0.2, 1.0},
+    kPlaneColor{0.6, 0.6, 0.7, 0.35}, kTextColor{1.0, 1.0, 1.0, 1.0};
+
+// The plane the target stands on, drawn through the object's lowest point along the plane's normal.
+std::optional<SceneBox> support_plane(const FramePerception& p, const T_world_camera& world_camera) {
+  const Instance* target = p.target_instance();
+  if (!target || !target->support_up_camera || p.plan.object_cloud.empty()) return std::nullopt;
+  const Eigen::Vector3d up = world_camera.rotate(*target->support_up_camera).normalized();
+  const auto& points = p.plan.object_cloud.points_m;
+  const auto lowest = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
+    return (world_camera * Position<CameraFrame>{a}).metres.dot(up) <
+           (world_camera * Position<CameraFrame>{b}).metres.dot(up);
+  });
+  const Eigen::Vector3d centre = p.plan.target_world.metres;
+  const Eigen::Vector3d foot = centre - up * (centre - (world_camera * Position<CameraFrame>{*lowest}).metres).dot(up);
+  return SceneBox{
+      foot, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up), {0.4, 0.4, 0.002}, kPlaneColor};
+}
+
+Scene scene_of(const PlannedFrame& planned, const std::optional<FramePerception>& perception,
+               const T_world_camera& world_camera) {
+  Scene s{"plan", kWorldFrame, {}, {}, {}, {}};
+  if (!perception || !planned.target_world) return s;  // an empty entity: the last target goes
+  const GraspPlan& plan = perception->plan;
+  const Eigen::Vector3d centre = planned.target_world->metres;
+  s.spheres.push_back({centre, 0.03, kTargetColor});
+  std::string label = planned.label + " " + std::to_string(static_cast<int>(planned.confidence * 100)) + "%";
+  if (plan.contacts_world) {
+    const Eigen::Vector3d a = plan.contacts_world->first.metres, b = plan.contacts_world->second.metres;
+    s.spheres.push_back({a, 0.015, kContactColor});
+    s.spheres.push_back({b, 0.015, kContactColor});
+    s.lines.push_back({{a, b}, 0.004, kContactColor});
+    label += ", opening " + centimetres(plan.grasp_width_m);
+  }
+  s.texts.push_back({centre + Eigen::Vector3d(0, 0, 0.08), label, kTextColor});
+  if (auto plane = support_plane(*perception, world_camera)) s.boxes.push_back(*plane);
+  return s;
+}
+
+std::vector<NamedTransform> transforms_of(const DronePose& pose, const ViewSettings& c) {
+  std::vector<NamedTransform> out;
+  const T_world_body world_body = world_from_body(pose, c.pose_convention);
+  if (world_body.is_proper_rotation()) {
+    out.push_back({kWorldFrame, kBodyFrame, world_body.translation_m(), rotation_of(world_body.linear())});
+  }
+  // The original mounting maps the camera's axes with a reflection: no rotation can say it, so the viewers get
+  // the cloud and the scene in the world frame and no camera frame.
+  const T_body_camera body_camera = body_from_camera(c.mounting);
+  if (body_camera.is_proper_rotation()) {
+    out.push_back({kBodyFrame, kCameraFrame, body_camera.translation_m(), rotation_of(body_camera.linear())});
+  }
+  return out;
+}
+
+PointCloud in_world(PointCloud cloud, const T_world_camera& world_camera) {
+  for (Eigen::Vector3d& p : cloud.points_m) p = (world_camera * Position<CameraFrame>{p}).metres;
+  return cloud;
+}
+
+MessageBytes overlay_message(const DecodedFrame& frame, const FramePerception& p, const ViewSettings& settings) {
+  const cv::Mat mask = p.target_instance() ? p.target_instance()->mask : cv::Mat();
+  const cv::Mat drawn =
+      draw_overlay(frame.color_bgr, frame.depth, mask.empty() ? cv::Mat::zeros(frame.depth.size(), CV_8UC1) : mask,
+                   p.plan, frame.intrinsics, p.instances);
+  return compressed_image_message(frame.times.capture_ns, kCameraFrame,
+                                  encode_jpeg_bgr(drawn, settings.overlay_jpeg_quality), "jpeg");
+}
+
+}  // namespace
+
+namespace {
+
+struct ChannelInfo {
+  const char* topic;
+  FoxgloveType type;
+};
+constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{
+    {{"/swoop/overlay/compressed", FoxgloveType::compressed_image},
+     {"/swoop/cloud", FoxgloveType::point_cloud},
+     {"/swoop/scene", FoxgloveType::scene_update},
+     {"/tf", FoxgloveType::frame_transforms}}};
+
+}  // namespace
+
+const char* topic_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].topic; }
+FoxgloveType type_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].type; }
+
+std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame& frame, const PlannedFrame& planned,
+                                         const std::optional<FramePerception>& perception,
+                                         const ViewSettings& settings) {
+  const std::int64_t stamp = frame.times.capture_ns;
+  const T_world_camera world_camera = world_from_camera(planned.pose, settings.mounting, settings.pose_convention);
+  switch (channel) {
+    case ViewChannel::overlay:
+      if (!perception) return std::nullopt;
+      return overlay_message(frame, *perception, settings);
+    case ViewChannel::cloud:
+      if (!perception || !planned.target_world) return std::nullopt;
+      return point_cloud_message(stamp, kWorldFrame, in_world(annotated_cloud(perception->plan), world_camera));
+    case ViewChannel::scene:
+      return scene_update_message(stamp, scene_of(planned, perception, world_camera));
+    case ViewChannel::transforms:
+      return frame_transforms_message(stamp, transforms_of(planned.pose, settings));
+  }
+  return std::nullopt;
+}
+
+}  // namespace swoop

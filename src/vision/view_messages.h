@@ -1,0 +1,40 @@
+#pragma once
+// What a viewer is shown of one planned frame beyond the camera's images, in
+// Foxglove's schemas (io/foxglove_messages.h): the live view publishes these
+// and the run recorder writes them, so a file and a socket show the same.
+//   overlay     /swoop/overlay/compressed  masks, labels, contacts and target drawn on the frame (JPEG)
+//   cloud       /swoop/cloud               the object cloud in "world" (overlay.h's colours)
+//   scene       /swoop/scene               in "world": target, contact pair, gripper opening, support plane
+//   transforms  /tf                        world -> body; body -> camera when the mounting is a rotation
+
+#include <array>
+#include <optional>
+
+#include "geometry/mounting.h"
+#include "io/foxglove_messages.h"
+#include "transport/frame_message.h"
+#include "vision/perception.h"
+#include "vision/reply.h"
+
+namespace swoop {
+
+enum class ViewChannel { overlay, cloud, scene, transforms };
+inline constexpr std::array<ViewChannel, 4> kViewChannels{ViewChannel::overlay, ViewChannel::cloud, ViewChannel::scene,
+                                                          ViewChannel::transforms};
+const char* topic_of(ViewChannel channel);
+FoxgloveType type_of(ViewChannel channel);
+
+struct ViewSettings {
+  CameraMounting mounting;
+  PoseConvention pose_convention;
+  int overlay_jpeg_quality = 80;
+};
+
+// The channel's message for the frame stamped with its capture, or nothing when it has none (a frame that was
+// not segmented has no overlay; one without a target, no cloud; the scene of a frame without a target is
+// empty, so that the last target goes).
+std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame& frame, const PlannedFrame& planned,
+                                         const std::optional<FramePerception>& perception,
+                                         const ViewSettings& settings);
+
+}  // namespace swoop
