@@ -5,7 +5,7 @@ set(SWOOP_LAYERS
     core=0
     geometry=1 codec=1
     cloud=2 transport=2
-    io=3 segmentation=3 bridge=3 reference=3
+    io=3 segmentation=3 bridge=3 reference=3 ros2=3
     grasp=4 sim=4
     camera=5 vision=5 eval=5
     sources=6)

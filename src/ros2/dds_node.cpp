@@ -1,0 +1,196 @@
+#include "ros2/dds_node.h"
+
+#include <fastrtps/utils/IPLocator.h>
+
+#include <atomic>
+#include <cstring>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <mutex>
+
+#include "core/error.h"
+
+namespace swoop::ros2 {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+constexpr std::uint32_t kEncapsulationBytes = 4;
+
+// A message type whose samples are CDR bytes, encapsulation included: Fast DDS carries them as they are, under
+// the type's ROS 2 DDS name, so it matches the rosidl-generated type of a ROS 2 peer.
+class RawCdrType : public dds::TopicDataType {
+ public:
+  RawCdrType(const char* dds_name, std::size_t max_bytes, std::atomic<std::uint64_t>* refused)
+      : max_bytes_(max_bytes), refused_(refused) {
+    setName(dds_name);
+    m_typeSize = 1024;  // a first guess for the pools; larger samples grow them
+    m_isGetKeyDefined = false;
+  }
+
+  bool serialize(void* data, rtps::SerializedPayload_t* payload) override {
+    const auto& bytes = *static_cast<const CdrBytes*>(data);
+    if (bytes.size() < kEncapsulationBytes) return false;
+    payload->reserve(static_cast<std::uint32_t>(bytes.size()));
+    std::memcpy(payload->data, bytes.data(), bytes.size());
+    payload->length = static_cast<std::uint32_t>(bytes.size());
+    payload->encapsulation = static_cast<std::uint16_t>(bytes[1]);
+    return true;
+  }
+
+  bool deserialize(rtps::SerializedPayload_t* payload, void* data) override {
+    if (payload->length > max_bytes_ || payload->length < kEncapsulationBytes) {
+      ++*refused_;
+      return false;
+    }
+    static_cast<CdrBytes*>(data)->assign(payload->data, payload->data + payload->length);
+    return true;
+  }
+
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    const auto size = static_cast<std::uint32_t>(static_cast<const CdrBytes*>(data)->size());
+    return [size] { return size; };
+  }
+
+  void* createData() override { return new CdrBytes(); }
+  void deleteData(void* data) override { delete static_cast<CdrBytes*>(data); }
+  bool getKey(void*, rtps::InstanceHandle_t*, bool) override { return false; }
+
+ private:
+  std::size_t max_bytes_;
+  std::atomic<std::uint64_t>* refused_;
+};
+
+class Listener : public dds::DataReaderListener {
+ public:
+  Listener(DdsNode::OnMessage on_message, std::atomic<std::uint64_t>* received)
+      : on_message_(std::move(on_message)), received_(received) {}
+  void on_data_available(dds::DataReader* reader) override {
+    CdrBytes sample;
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++*received_;
+      on_message_(std::move(sample));
+      sample = CdrBytes();
+    }
+  }
+
+ private:
+  DdsNode::OnMessage on_message_;
+  std::atomic<std::uint64_t>* received_;
+};
+
+template <class EndpointQos>
+EndpointQos with_ros_qos(EndpointQos q, Qos qos) {
+  q.reliability().kind = qos.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = static_cast<std::int32_t>(qos.depth);
+  q.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return q;
+}
+
+class Writer : public DdsPublisher {
+ public:
+  explicit Writer(dds::DataWriter* writer) : writer_(writer) {}
+  void publish(const CdrBytes& message) override { writer_->write(const_cast<CdrBytes*>(&message)); }
+  std::size_t matched() const override {
+    dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return static_cast<std::size_t>(status.current_count);
+  }
+
+ private:
+  dds::DataWriter* writer_;  // owned by the participant
+};
+
+}  // namespace
+
+struct DdsNode::Impl {
+  DdsNodeConfig config;
+  dds::DomainParticipant* participant = nullptr;
+  dds::Publisher* publisher = nullptr;
+  dds::Subscriber* subscriber = nullptr;
+  std::map<std::string, dds::Topic*> topics;
+  std::vector<std::unique_ptr<Listener>> listeners;  // outlive their readers
+  std::atomic<std::uint64_t> received{0}, refused{0};
+  std::mutex mutex;
+
+  dds::Topic* topic(const std::string& ros_topic, const RosType& type) {
+    const std::string name = dds_topic(ros_topic);
+    std::lock_guard lock(mutex);
+    if (auto found = topics.find(name); found != topics.end()) {
+      if (found->second->get_type_name() != type.dds_name) {
+        throw Error(ErrorCode::invalid_argument,
+                    "ROS topic " + ros_topic + " is already of type " + found->second->get_type_name());
+      }
+      return found->second;
+    }
+    dds::TypeSupport support(new RawCdrType(type.dds_name, config.max_message_bytes, &refused));
+    if (participant->find_type(type.dds_name).empty() &&
+        support.register_type(participant) != ReturnCode_t::RETCODE_OK) {
+      throw Error(ErrorCode::socket_error, std::string("Fast DDS refused the type ") + type.dds_name);
+    }
+    dds::Topic* t = participant->create_topic(name, type.dds_name, dds::TOPIC_QOS_DEFAULT);
+    if (!t) throw Error(ErrorCode::socket_error, "Fast DDS refused the topic " + name);
+    topics[name] = t;
+    return t;
+  }
+};
+
+DdsNode::DdsNode(DdsNodeConfig config) : impl_(std::make_unique<Impl>()) {
+  impl_->config = std::move(config);
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(impl_->config.name);
+  for (const std::string& peer : impl_->config.peers) {
+    rtps::Locator_t locator;
+    rtps::IPLocator::setIPv4(locator, peer);
+    qos.wire_protocol().builtin.initialPeersList.push_back(locator);
+  }
+  impl_->participant = dds::DomainParticipantFactory::get_instance()->create_participant(impl_->config.domain_id, qos);
+  if (!impl_->participant) {
+    throw Error(ErrorCode::socket_error,
+                "Fast DDS could not create a participant on domain " + std::to_string(impl_->config.domain_id));
+  }
+  impl_->publisher = impl_->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  impl_->subscriber = impl_->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!impl_->publisher || !impl_->subscriber) throw Error(ErrorCode::socket_error, "Fast DDS refused an endpoint");
+}
+
+DdsNode::~DdsNode() {
+  impl_->participant->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+}
+
+std::unique_ptr<DdsPublisher> DdsNode::publisher(const std::string& ros_topic, const RosType& type, Qos qos) {
+  dds::Topic* topic = impl_->topic(ros_topic, type);
+  dds::DataWriter* writer = impl_->publisher->create_datawriter(topic, with_ros_qos(dds::DATAWRITER_QOS_DEFAULT, qos));
+  if (!writer) throw Error(ErrorCode::socket_error, "Fast DDS refused a writer on " + ros_topic);
+  return std::make_unique<Writer>(writer);
+}
+
+void DdsNode::subscribe(const std::string& ros_topic, const RosType& type, Qos qos, OnMessage on_message) {
+  dds::Topic* topic = impl_->topic(ros_topic, type);
+  auto listener = std::make_unique<Listener>(std::move(on_message), &impl_->received);
+  dds::DataReader* reader =
+      impl_->subscriber->create_datareader(topic, with_ros_qos(dds::DATAREADER_QOS_DEFAULT, qos), listener.get());
+  if (!reader) throw Error(ErrorCode::socket_error, "Fast DDS refused a reader on " + ros_topic);
+  std::lock_guard lock(impl_->mutex);
+  impl_->listeners.push_back(std::move(listener));
+}
+
+DdsNodeCounters DdsNode::counters() const { return {impl_->received.load(), impl_->refused.load()}; }
+
+}  // namespace swoop::ros2

@@ -1,0 +1,63 @@
+#pragma once
+// ROS 2 topics over Fast DDS without ROS: a participant whose publishers and
+// subscriptions use ROS 2's names (rt/ topics, pkg::msg::dds_::T_ types) and
+// QoS profiles, carrying CDR messages (ros_messages.h) as they are, so a ROS 2
+// node (rmw_fastrtps or any rmw on DDS) matches them unchanged.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ros2/ros_messages.h"
+
+namespace swoop::ros2 {
+
+struct Qos {
+  bool reliable = true;
+  std::size_t depth = 10;  // keep last
+};
+inline constexpr Qos kSensorDataQos{false, 5};  // rmw_qos_profile_sensor_data: best effort, volatile, keep last 5
+inline constexpr Qos kDefaultQos{true, 10};     // rmw_qos_profile_default: reliable, volatile, keep last 10
+
+struct DdsNodeConfig {
+  int domain_id = 0;               // ROS_DOMAIN_ID
+  std::string name = "swoop";      // the participant's name, as ros2 node list would show a node's
+  std::vector<std::string> peers;  // unicast addresses to discover through, beside multicast (e.g. 127.0.0.1)
+  std::size_t max_message_bytes = 64u << 20;  // a received message over this is dropped, and counted
+};
+
+class DdsPublisher {
+ public:
+  virtual ~DdsPublisher() = default;
+  virtual void publish(const CdrBytes& message) = 0;
+  virtual std::size_t matched() const = 0;  // subscriptions matched now
+};
+
+struct DdsNodeCounters {
+  std::uint64_t received = 0, refused = 0;  // refused: over max_message_bytes
+};
+
+class DdsNode {
+ public:
+  using OnMessage = std::function<void(CdrBytes)>;  // on Fast DDS's thread: keep it short
+
+  // Throws swoop::Error(socket_error) when Fast DDS cannot create the participant.
+  explicit DdsNode(DdsNodeConfig config);
+  ~DdsNode();
+  DdsNode(const DdsNode&) = delete;
+  DdsNode& operator=(const DdsNode&) = delete;
+
+  // Throws swoop::Error(invalid_argument) for a topic that is not /ns/name, socket_error when Fast DDS refuses.
+  std::unique_ptr<DdsPublisher> publisher(const std::string& ros_topic, const RosType& type, Qos qos);
+  void subscribe(const std::string& ros_topic, const RosType& type, Qos qos, OnMessage on_message);
+  DdsNodeCounters counters() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swoop::ros2

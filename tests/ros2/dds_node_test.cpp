@@ -1,0 +1,120 @@
+// Two Fast DDS participants on loopback, ROS 2 names and QoS: messages arrive
+// as written, big images too, and a sender cannot make a receiver hold more
+// than its cap.
+
+#include "ros2/dds_node.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "core/error.h"
+
+namespace swoop::ros2 {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Each test on a domain of its own: parallel test processes never hear each other.
+DdsNodeConfig on_domain(int test, const char* name) {
+  DdsNodeConfig c;
+  c.domain_id = 100 + static_cast<int>(::getpid() % 30) * 4 + test;
+  c.name = name;
+  return c;
+}
+
+struct Inbox {
+  std::mutex mutex;
+  std::vector<CdrBytes> messages;
+  DdsNode::OnMessage handler() {
+    return [this](CdrBytes m) {
+      std::lock_guard lock(mutex);
+      messages.push_back(std::move(m));
+    };
+  }
+  std::size_t size() {
+    std::lock_guard lock(mutex);
+    return messages.size();
+  }
+};
+
+template <class Condition>
+bool within_10s(Condition condition) {
+  for (int i = 0; i < 1000; ++i) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+// Publishes until the inbox has something: best-effort and late-joining readers miss the first samples.
+bool delivered(DdsPublisher& publisher, const CdrBytes& message, Inbox& inbox) {
+  if (!within_10s([&] { return publisher.matched() > 0; })) return false;
+  return within_10s([&] {
+    publisher.publish(message);
+    std::this_thread::sleep_for(20ms);
+    return inbox.size() > 0;
+  });
+}
+
+TEST(DdsNode, APoseArrivesAsWrittenOnTheRosTopic) {
+  DdsNode sender(on_domain(0, "swoop_test_sender")), receiver(on_domain(0, "swoop_test_receiver"));
+  Inbox inbox;
+  receiver.subscribe("/drone/pose", kPoseStampedType, kDefaultQos, inbox.handler());
+  auto publisher = sender.publisher("/drone/pose", kPoseStampedType, kDefaultQos);
+  const CdrBytes message = encode(PoseStamped{{42, "world"}, {{1, 2, 3}, Eigen::Quaterniond::Identity()}});
+  ASSERT_TRUE(delivered(*publisher, message, inbox)) << "no match or no sample within 10 s";
+  std::lock_guard lock(inbox.mutex);
+  EXPECT_EQ(inbox.messages.front(), message);
+  EXPECT_EQ(decode_pose_stamped(inbox.messages.front()).pose.position_m, Eigen::Vector3d(1, 2, 3));
+  EXPECT_GE(receiver.counters().received, 1u);
+}
+
+TEST(DdsNode, ACameraSizedImageArrivesWithSensorDataQos) {
+  DdsNode sender(on_domain(1, "swoop_test_camera")), receiver(on_domain(1, "swoop_test_vision"));
+  Inbox inbox;
+  receiver.subscribe("/camera/color/image_raw", kImageType, kSensorDataQos, inbox.handler());
+  auto publisher = sender.publisher("/camera/color/image_raw", kImageType, kSensorDataQos);
+  Image image;
+  image.header = {7, "camera_color_optical_frame"};
+  image.height = 480;
+  image.width = 640;
+  image.encoding = "rgb8";
+  image.step = 640 * 3;
+  image.data.resize(640 * 480 * 3);
+  for (std::size_t i = 0; i < image.data.size(); ++i) image.data[i] = static_cast<std::uint8_t>(i * 31);
+  const CdrBytes message = encode(image);
+  ASSERT_TRUE(delivered(*publisher, message, inbox));
+  std::lock_guard lock(inbox.mutex);
+  EXPECT_EQ(decode_image(inbox.messages.front()).data, image.data);
+}
+
+TEST(DdsNode, AMessageOverTheReceiversCapIsDroppedAndCounted) {
+  DdsNodeConfig small = on_domain(2, "swoop_test_small");
+  small.max_message_bytes = 1000;
+  DdsNode sender(on_domain(2, "swoop_test_big")), receiver(small);
+  Inbox inbox;
+  receiver.subscribe("/camera/color/compressed", kCompressedImageType, kDefaultQos, inbox.handler());
+  auto publisher = sender.publisher("/camera/color/compressed", kCompressedImageType, kDefaultQos);
+  ASSERT_TRUE(within_10s([&] { return publisher->matched() > 0; }));
+  publisher->publish(encode(CompressedImage{{1, "c"}, "jpeg", std::vector<std::uint8_t>(5000)}));
+  EXPECT_TRUE(within_10s([&] { return receiver.counters().refused > 0; }));
+  const CdrBytes fits = encode(CompressedImage{{2, "c"}, "jpeg", std::vector<std::uint8_t>(10)});
+  ASSERT_TRUE(delivered(*publisher, fits, inbox)) << "still served after the refusal";
+  std::lock_guard lock(inbox.mutex);
+  EXPECT_EQ(inbox.messages.back(), fits);
+}
+
+TEST(DdsNode, ATopicKeepsOneTypeAndNamesMustBeRosTopics) {
+  DdsNode node(on_domain(3, "swoop_test_types"));
+  auto pose = node.publisher("/target", kPoseStampedType, kDefaultQos);
+  EXPECT_THROW(node.publisher("/target", kImageType, kDefaultQos), Error);
+  EXPECT_THROW(node.publisher("target", kPoseStampedType, kDefaultQos), Error);
+  EXPECT_EQ(pose->matched(), 0u);
+}
+
+}  // namespace
+}  // namespace swoop::ros2
