@@ -78,13 +78,13 @@ swoop_library(ros2 ros2/cdr.cpp ros2/ros_messages.cpp ros2/dds_node.cpp)
 target_link_libraries(swoop_ros2 PUBLIC swoop_cloud Eigen3::Eigen PRIVATE swoop_core fastrtps)
 
 # The offboard server: frames and poses in, targets out.
-swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/vision_server.cpp)
+swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/ros2_outputs.cpp vision/vision_server.cpp)
 # The live view's page, built in from its HTML.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/vision/view_page.html VIEW_PAGE_HTML)
 configure_file(vision/view_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS vision/view_page.html)
 target_sources(swoop_vision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp)
-target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_io PRIVATE swoop_codec
+target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_io swoop_ros2 PRIVATE swoop_codec
                       opencv_imgproc)
 
 swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model.cpp sim/mask_model.cpp

@@ -1,5 +1,6 @@
 // `swoop vision`: the offboard server between the camera stream and the bridge.
 
+#include <cstdlib>
 #include <iostream>
 
 #include "app/command_list.h"
@@ -15,12 +16,23 @@ namespace swoop::app {
 
 namespace {
 
+// ROS 2's own default: the domain in ROS_DOMAIN_ID, else 0.
+int ros_domain_from_environment() {
+  const char* set = std::getenv("ROS_DOMAIN_ID");
+  try {
+    return set ? std::stoi(set) : 0;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 struct VisionOptions {
   std::string protocol = "native", endpoint, bridge = kDefaultBridgeEndpoint, intrinsics;
   std::string reply_csv, latency_csv, record, view;
   ConfigOptions config;
   double summary_every_s = 5.0, duration_s = 0.0;
-  bool verbose = false;
+  bool verbose = false, ros2 = false;
+  int ros2_domain = ros_domain_from_environment();
 };
 
 VisionServerConfig server_config(const VisionOptions& o) {
@@ -38,6 +50,8 @@ VisionServerConfig server_config(const VisionOptions& o) {
   c.latency_csv = o.latency_csv;
   c.record_mcap = o.record;
   c.view_endpoint = o.view;
+  c.ros2 = o.ros2;
+  c.ros2_domain = o.ros2_domain;
   c.summary_every_s = o.summary_every_s;
   c.print_frames = o.verbose;
   return c;
@@ -93,6 +107,11 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--record", o->record,
                   "record every frame planned and its target to this MCAP file (Foxglove, Lichtblick, Rerun; "
                   "replays with swoop camera --source recording:FILE)");
+  cmd->add_flag("--ros2", o->ros2,
+                "publish each plan's outcome as ROS 2 topics over Fast DDS (no ROS needed): /swoop/target, "
+                "/swoop/detections, /swoop/object_cloud, /tf");
+  cmd->add_option("--ros2-domain", o->ros2_domain, "their DDS domain (default: ROS_DOMAIN_ID, else 0)")
+      ->check(CLI::Range(0, 232));
   cmd->add_option("--view", o->view,
                   "serve a live view on HOST:PORT (e.g. 127.0.0.1:8765, port 0: any free one): the Foxglove WebSocket "
                   "protocol for Foxglove and Lichtblick, and a page of its own at http://HOST:PORT/");

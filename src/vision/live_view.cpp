@@ -49,14 +49,9 @@ std::string as_text(const MessageBytes& bytes) { return {bytes.begin(), bytes.en
 }  // namespace
 
 LiveView::LiveView(LiveViewConfig config)
-    : config_(std::move(config)),
-      server_(with_page(config_.server), view_channels()),
-      thread_([this] { show_frames(); }) {}
+    : config_(std::move(config)), server_(with_page(config_.server), view_channels()) {}
 
-LiveView::~LiveView() {
-  stop_ = true;
-  thread_.join();
-}
+LiveView::~LiveView() = default;
 
 bool LiveView::watched() const {
   for (ChannelId c = 0; c < kChannels; ++c) {
@@ -65,7 +60,7 @@ bool LiveView::watched() const {
   return false;
 }
 
-void LiveView::offer(ViewedFrame frame) { newest_.put(std::move(frame)); }
+void LiveView::offer(ViewedFrame frame) { worker_.offer(std::move(frame)); }
 
 void LiveView::note_reply(const Reply& reply) {
   std::lock_guard lock(reply_mutex_);
@@ -75,18 +70,6 @@ void LiveView::note_reply(const Reply& reply) {
 std::uint16_t LiveView::port() const { return server_.port(); }
 
 FoxgloveServerCounters LiveView::counters() const { return server_.counters(); }
-
-void LiveView::show_frames() {
-  while (!stop_) {
-    if (auto v = newest_.take(std::chrono::milliseconds(100))) {
-      try {
-        show(*v);
-      } catch (const std::exception&) {
-        // A frame the view cannot draw (an image of another size) is skipped; planning is untouched.
-      }
-    }
-  }
-}
 
 void LiveView::show(const ViewedFrame& v) {
   const std::int64_t stamp = v.frame.times.capture_ns;

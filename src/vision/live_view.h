@@ -11,15 +11,13 @@
 // them from the newest planned frame only (a slower view skips frames, the
 // planner never waits), and only for channels someone subscribes to.
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-#include <thread>
 
-#include "core/latest_slot.h"
+#include "core/latest_worker.h"
 #include "transport/foxglove_server.h"
 #include "transport/frame_message.h"
 #include "vision/perception.h"
@@ -59,17 +57,14 @@ class LiveView {
   FoxgloveServerCounters counters() const;
 
  private:
-  void show_frames();
   void show(const ViewedFrame& v);
   nlohmann::json status_json(const ViewedFrame& v) const;
 
   LiveViewConfig config_;
   FoxgloveServer server_;
-  LatestSlot<ViewedFrame> newest_;
   mutable std::mutex reply_mutex_;
   std::optional<Reply> last_reply_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
+  LatestWorker<ViewedFrame> worker_{[this](const ViewedFrame& v) { show(v); }};  // last: it uses the rest
 };
 
 }  // namespace swoop

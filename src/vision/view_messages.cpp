@@ -62,26 +62,6 @@ Scene scene_of(const PlannedFrame& planned, const std::optional<FramePerception>
   return s;
 }
 
-std::vector<NamedTransform> transforms_of(const DronePose& pose, const ViewSettings& c) {
-  std::vector<NamedTransform> out;
-  const T_world_body world_body = world_from_body(pose, c.pose_convention);
-  if (world_body.is_proper_rotation()) {
-    out.push_back({kWorldFrame, kBodyFrame, world_body.translation_m(), rotation_of(world_body.linear())});
-  }
-  // The original mounting maps the camera's axes with a reflection: no rotation can say it, so the viewers get
-  // the cloud and the scene in the world frame and no camera frame.
-  const T_body_camera body_camera = body_from_camera(c.mounting);
-  if (body_camera.is_proper_rotation()) {
-    out.push_back({kBodyFrame, kCameraFrame, body_camera.translation_m(), rotation_of(body_camera.linear())});
-  }
-  return out;
-}
-
-PointCloud in_world(PointCloud cloud, const T_world_camera& world_camera) {
-  for (Eigen::Vector3d& p : cloud.points_m) p = (world_camera * Position<CameraFrame>{p}).metres;
-  return cloud;
-}
-
 MessageBytes overlay_message(const DecodedFrame& frame, const FramePerception& p, const ViewSettings& settings) {
   const cv::Mat mask = p.target_instance() ? p.target_instance()->mask : cv::Mat();
   const cv::Mat drawn =
@@ -110,6 +90,29 @@ constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{
 const char* topic_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].topic; }
 FoxgloveType type_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].type; }
 
+std::vector<NamedTransform> world_transforms(const DronePose& pose, const ViewSettings& c) {
+  std::vector<NamedTransform> out;
+  const T_world_body world_body = world_from_body(pose, c.pose_convention);
+  if (world_body.is_proper_rotation()) {
+    out.push_back({kWorldFrame, kBodyFrame, world_body.translation_m(), rotation_of(world_body.linear())});
+  }
+  // The original mounting maps the camera's axes with a reflection: no rotation can say it, so the viewers get
+  // the cloud and the scene in the world frame and no camera frame.
+  const T_body_camera body_camera = body_from_camera(c.mounting);
+  if (body_camera.is_proper_rotation()) {
+    out.push_back({kBodyFrame, kCameraFrame, body_camera.translation_m(), rotation_of(body_camera.linear())});
+  }
+  return out;
+}
+
+PointCloud object_cloud_in_world(const FramePerception& perception, const DronePose& pose,
+                                 const ViewSettings& settings) {
+  const T_world_camera world_camera = world_from_camera(pose, settings.mounting, settings.pose_convention);
+  PointCloud cloud = annotated_cloud(perception.plan);
+  for (Eigen::Vector3d& p : cloud.points_m) p = (world_camera * Position<CameraFrame>{p}).metres;
+  return cloud;
+}
+
 std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame& frame, const PlannedFrame& planned,
                                          const std::optional<FramePerception>& perception,
                                          const ViewSettings& settings) {
@@ -121,11 +124,11 @@ std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame
       return overlay_message(frame, *perception, settings);
     case ViewChannel::cloud:
       if (!perception || !planned.target_world) return std::nullopt;
-      return point_cloud_message(stamp, kWorldFrame, in_world(annotated_cloud(perception->plan), world_camera));
+      return point_cloud_message(stamp, kWorldFrame, object_cloud_in_world(*perception, planned.pose, settings));
     case ViewChannel::scene:
       return scene_update_message(stamp, scene_of(planned, perception, world_camera));
     case ViewChannel::transforms:
-      return frame_transforms_message(stamp, transforms_of(planned.pose, settings));
+      return frame_transforms_message(stamp, world_transforms(planned.pose, settings));
   }
   return std::nullopt;
 }

@@ -30,6 +30,13 @@ struct ViewSettings {
   int overlay_jpeg_quality = 80;
 };
 
+// world -> body from the pose; body -> camera when the mounting is a rotation (the original's axis map is a
+// reflection, which no quaternion can say).
+std::vector<NamedTransform> world_transforms(const DronePose& pose, const ViewSettings& settings);
+// The object cloud (overlay.h's annotated_cloud) in the world frame, placed with the pose it was planned with.
+PointCloud object_cloud_in_world(const FramePerception& perception, const DronePose& pose,
+                                 const ViewSettings& settings);
+
 // The channel's message for the frame stamped with its capture, or nothing when it has none (a frame that was
 // not segmented has no overlay; one without a target, no cloud; the scene of a frame without a target is
 // empty, so that the last target goes).

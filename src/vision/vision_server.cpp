@@ -13,6 +13,7 @@
 #include "core/shared_log.h"
 #include "vision/live_view.h"
 #include "vision/pose_history.h"
+#include "vision/ros2_outputs.h"
 #include "vision/reply_log.h"
 #include "vision/reply_policy.h"
 #include "vision/run_recorder.h"
@@ -77,6 +78,7 @@ struct VisionServer::State {
   LatestSlot<PlannedFrame> plans;
   std::unique_ptr<RunRecorder> recorder;
   std::unique_ptr<LiveView> view;
+  std::unique_ptr<Ros2Outputs> ros2;
   mutable std::mutex counters_mutex;
   VisionCounters counters;
   std::int64_t last_summary_steady_ns = 0;
@@ -100,7 +102,8 @@ struct VisionServer::State {
         latency(c.latency_csv),
         replies(c.reply_csv),
         recorder(c.record_mcap.empty() ? nullptr : std::make_unique<RunRecorder>(c.record_mcap, view_settings())),
-        view(open_view()) {
+        view(open_view()),
+        ros2(open_ros2()) {
     announce_plain_text("frame", receiver->endpoint(), c.frames.security,
                         "anyone who reaches it can send frames, and so choose the targets");
     announce_plain_text("bridge", c.bridge_endpoint, c.bridge_security,
@@ -109,6 +112,18 @@ struct VisionServer::State {
 
   ViewSettings view_settings() const {
     return {config.perception.planner.mounting, config.perception.planner.pose_convention};
+  }
+
+  std::unique_ptr<Ros2Outputs> open_ros2() {
+    if (!config.ros2) return nullptr;
+    Ros2OutputsConfig r;
+    r.node.domain_id = config.ros2_domain;
+    r.node.name = "swoop_vision";
+    r.view = view_settings();
+    auto opened = std::make_unique<Ros2Outputs>(std::move(r));
+    log.say("vision: ROS 2 topics /swoop/target, /swoop/detections, /swoop/object_cloud and /tf on DDS domain ",
+            config.ros2_domain, " (Fast DDS)\n");
+    return opened;
   }
 
   std::unique_ptr<LiveView> open_view() {
@@ -231,6 +246,7 @@ struct VisionServer::State {
     }
     auto [planned, perceived] = plan(*frame, reference);
     show(*frame, planned, perceived);
+    if (ros2) ros2->offer({planned, perceived});
     record(std::move(*frame), planned, std::move(perceived));
     const bool replaced = plans.put(std::move(planned));
     count([&](VisionCounters& c) {

@@ -39,6 +39,8 @@ struct VisionServerConfig {
   std::string latency_csv;          // one row per planned frame
   std::string record_mcap;          // every frame the planner takes and its target, in MCAP (run_recorder.h)
   std::string view_endpoint;        // host:port of the live view (live_view.h); empty: none
+  bool ros2 = false;                // each plan's outcome as ROS 2 topics (ros2_outputs.h)
+  int ros2_domain = 0;              // their DDS domain (ROS_DOMAIN_ID)
   double summary_every_s = 5.0;     // periodic latency summary on the log; 0: only at the end
   bool print_frames = false;        // one log line per planned frame
 };

@@ -1,0 +1,56 @@
+#include "vision/ros2_outputs.h"
+
+namespace swoop {
+
+namespace {
+
+constexpr char kWorldFrame[] = "world";
+
+ros2::Pose target_pose(const PlannedFrame& p) {
+  return {p.target_world->metres,
+          Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))};
+}
+
+// The target with its class, score and the world-aligned box of its cloud.
+ros2::Detection3D detection_of(const PublishedFrame& f, const ros2::Header& header, const PointCloud& cloud) {
+  ros2::Detection3D d;
+  d.header = header;
+  d.class_id = f.planned.label;
+  d.score = f.planned.confidence;
+  d.pose = target_pose(f.planned);
+  if (!cloud.empty()) {
+    const Bounds b = bounds(cloud);
+    d.size_m = b.max_m - b.min_m;
+  }
+  d.id = std::to_string(f.planned.timeline.sequence);
+  return d;
+}
+
+}  // namespace
+
+Ros2Outputs::Ros2Outputs(Ros2OutputsConfig config)
+    : config_(std::move(config)),
+      node_(config_.node),
+      target_(node_.publisher("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos)),
+      detections_(node_.publisher("/swoop/detections", ros2::kDetection3DArrayType, ros2::kDefaultQos)),
+      cloud_(node_.publisher("/swoop/object_cloud", ros2::kPointCloud2Type, ros2::kSensorDataQos)),
+      tf_(node_.publisher("/tf", ros2::kTfMessageType, ros2::kDefaultQos)) {}
+
+void Ros2Outputs::publish(const PublishedFrame& f) {
+  const ros2::Header header(f.planned.timeline.captured_ns, kWorldFrame);
+  std::vector<ros2::TransformStamped> tf;
+  for (const NamedTransform& t : world_transforms(f.planned.pose, config_.view)) {
+    tf.push_back({{header.stamp_ns, t.parent_frame}, t.child_frame, t.translation_m, t.rotation});
+  }
+  tf_->publish(ros2::encode_tf(tf));
+  if (!f.planned.target_world || !f.perception) {
+    detections_->publish(ros2::encode_detections(header, {}));
+    return;
+  }
+  const PointCloud cloud = object_cloud_in_world(*f.perception, f.planned.pose, config_.view);
+  target_->publish(ros2::encode(ros2::PoseStamped{header, target_pose(f.planned)}));
+  detections_->publish(ros2::encode_detections(header, {detection_of(f, header, cloud)}));
+  cloud_->publish(ros2::encode_point_cloud(header, cloud));
+}
+
+}  // namespace swoop

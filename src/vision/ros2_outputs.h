@@ -1,0 +1,48 @@
+#pragma once
+// `swoop vision --ros2`: each planned frame's outcome as ROS 2 topics, over
+// Fast DDS without ROS (ros2/), for a robot whose flight stack listens there:
+//   /swoop/target        geometry_msgs/PoseStamped in "world": the target, the grasp yaw as orientation
+//   /swoop/detections    vision_msgs/Detection3DArray: the target's class, score and box in "world";
+//                        empty for a frame without a target
+//   /swoop/object_cloud  sensor_msgs/PointCloud2 in "world": the object cloud (sensor-data QoS)
+//   /tf                  tf2_msgs/TFMessage: world -> body, body -> camera when the mounting is a rotation
+// Stamped with the frame's capture; reliable, keep last 10, except the cloud. Its own thread publishes the
+// newest planned frame only: a slow network never holds up the planner.
+
+#include <memory>
+#include <optional>
+
+#include "core/latest_worker.h"
+#include "ros2/dds_node.h"
+#include "vision/perception.h"
+#include "vision/reply.h"
+#include "vision/view_messages.h"
+
+namespace swoop {
+
+struct Ros2OutputsConfig {
+  ros2::DdsNodeConfig node;
+  ViewSettings view;
+};
+
+struct PublishedFrame {
+  PlannedFrame planned;
+  std::optional<FramePerception> perception;
+};
+
+class Ros2Outputs {
+ public:
+  // Throws swoop::Error(socket_error) when Fast DDS refuses the participant or a topic.
+  explicit Ros2Outputs(Ros2OutputsConfig config);
+  void offer(PublishedFrame frame) { worker_.offer(std::move(frame)); }
+
+ private:
+  void publish(const PublishedFrame& f);
+
+  Ros2OutputsConfig config_;
+  ros2::DdsNode node_;
+  std::unique_ptr<ros2::DdsPublisher> target_, detections_, cloud_, tf_;
+  LatestWorker<PublishedFrame> worker_{[this](const PublishedFrame& f) { publish(f); }};  // last: it uses the rest
+};
+
+}  // namespace swoop
