@@ -74,8 +74,8 @@ target_link_libraries(swoop_bridge PUBLIC swoop_transport)
 
 # ROS 2 topics without ROS: CDR messages with ROS 2's names and QoS over Fast DDS (Debian's libfastrtps-dev).
 find_package(fastrtps REQUIRED)
-swoop_library(ros2 ros2/cdr.cpp ros2/ros_messages.cpp ros2/dds_node.cpp)
-target_link_libraries(swoop_ros2 PUBLIC swoop_cloud Eigen3::Eigen PRIVATE swoop_core fastrtps)
+swoop_library(ros2 ros2/cdr.cpp ros2/ros_messages.cpp ros2/dds_node.cpp ros2/realsense_receiver.cpp)
+target_link_libraries(swoop_ros2 PUBLIC swoop_cloud swoop_transport Eigen3::Eigen PRIVATE swoop_core swoop_codec opencv_imgproc fastrtps)
 
 # The offboard server: frames and poses in, targets out.
 swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/ros2_outputs.cpp vision/vision_server.cpp)

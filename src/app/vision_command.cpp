@@ -31,7 +31,8 @@ struct VisionOptions {
   std::string reply_csv, latency_csv, record, view;
   ConfigOptions config;
   double summary_every_s = 5.0, duration_s = 0.0;
-  bool verbose = false, ros2 = false;
+  bool verbose = false, ros2 = false, ros2_compressed = false;
+  std::string ros2_camera, ros2_pose;
   int ros2_domain = ros_domain_from_environment();
 };
 
@@ -52,6 +53,8 @@ VisionServerConfig server_config(const VisionOptions& o) {
   c.view_endpoint = o.view;
   c.ros2 = o.ros2;
   c.ros2_domain = o.ros2_domain;
+  c.ros2_camera = {o.ros2_camera, o.ros2_compressed};
+  c.ros2_pose_topic = o.ros2_pose;
   c.summary_every_s = o.summary_every_s;
   c.print_frames = o.verbose;
   return c;
@@ -110,7 +113,16 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--ros2", o->ros2,
                 "publish each plan's outcome as ROS 2 topics over Fast DDS (no ROS needed): /swoop/target, "
                 "/swoop/detections, /swoop/object_cloud, /tf");
-  cmd->add_option("--ros2-domain", o->ros2_domain, "their DDS domain (default: ROS_DOMAIN_ID, else 0)")
+  cmd->add_option("--ros2-camera", o->ros2_camera,
+                  "take frames from realsense-ros under this namespace (e.g. /camera/camera: its color/image_raw, "
+                  "aligned_depth_to_color/image_raw and color/camera_info) instead of --protocol");
+  cmd->add_flag("--ros2-compressed", o->ros2_compressed,
+                "with --ros2-camera: image_transport's compressed colour and compressedDepth depth");
+  cmd->add_option("--ros2-pose", o->ros2_pose,
+                  "take drone poses from this geometry_msgs/PoseStamped topic (e.g. a mocap or PX4 pose), read "
+                  "with the configured pose convention");
+  cmd->add_option("--ros2-domain", o->ros2_domain,
+                  "the DDS domain of every ROS 2 topic (default: ROS_DOMAIN_ID, else 0)")
       ->check(CLI::Range(0, 232));
   cmd->add_option("--view", o->view,
                   "serve a live view on HOST:PORT (e.g. 127.0.0.1:8765, port 0: any free one): the Foxglove WebSocket "

@@ -1,5 +1,6 @@
 #include "geometry/euler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -25,6 +26,20 @@ Eigen::Matrix3d rotation_matrix(const EulerXYZ& a, RotationConvention convention
     rz.transposeInPlace();
   }
   return rz * ry * rx;
+}
+
+EulerXYZ euler_of(const Eigen::Matrix3d& r, RotationConvention convention) {
+  EulerXYZ a;
+  a.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  if (std::abs(r(2, 0)) < 1.0 - 1e-12) {
+    a.roll_rad = std::atan2(r(2, 1), r(2, 2));
+    a.yaw_rad = std::atan2(r(1, 0), r(0, 0));
+  } else {
+    a.yaw_rad = std::atan2(-r(0, 1), r(1, 1));
+  }
+  // The original's matrices are the active ones of the negated angles.
+  if (convention == RotationConvention::original_passive) a = {-a.roll_rad, -a.pitch_rad, -a.yaw_rad};
+  return a;
 }
 
 }  // namespace swoop

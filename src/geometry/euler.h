@@ -26,6 +26,9 @@ struct EulerXYZ {
 };
 
 Eigen::Matrix3d rotation_matrix(const EulerXYZ& angles, RotationConvention convention);
+// The angles whose rotation_matrix is `rotation` (a proper rotation): pitch in [-pi/2, pi/2]; at gimbal lock
+// (pitch +-pi/2) roll is 0 and yaw carries the rest.
+EulerXYZ euler_of(const Eigen::Matrix3d& rotation, RotationConvention convention);
 
 double degrees_to_radians(double degrees);
 double radians_to_degrees(double radians);

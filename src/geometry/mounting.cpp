@@ -27,6 +27,13 @@ T_world_body world_from_body(const DronePose& pose, const PoseConvention& conven
   return {rotation_matrix(attitude, convention.convention), pose.position_m};
 }
 
+DronePose drone_pose_of(const Eigen::Vector3d& position_m, const Eigen::Matrix3d& rotation,
+                        const PoseConvention& convention) {
+  DronePose pose{position_m, euler_of(rotation, convention.convention)};
+  if (convention.negate_pitch) pose.attitude.pitch_rad = -pose.attitude.pitch_rad;
+  return pose;
+}
+
 T_world_camera world_from_camera(const DronePose& pose, const CameraMounting& mounting,
                                  const PoseConvention& convention) {
   return world_from_body(pose, convention) * body_from_camera(mounting);

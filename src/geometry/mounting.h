@@ -46,6 +46,10 @@ struct DronePose {
 // Throws std::invalid_argument when the axis map is not a signed permutation-like orthogonal matrix.
 T_body_camera body_from_camera(const CameraMounting& mounting);
 T_world_body world_from_body(const DronePose& pose, const PoseConvention& convention);
+// The inverse: the pose whose world_from_body has this rotation (a proper one) and position, e.g. from a
+// quaternion of a ROS 2 pose topic.
+DronePose drone_pose_of(const Eigen::Vector3d& position_m, const Eigen::Matrix3d& world_from_body_rotation,
+                        const PoseConvention& convention);
 // The camera of a drone at `pose`: T_world_body * T_body_camera.
 T_world_camera world_from_camera(const DronePose& pose, const CameraMounting& mounting,
                                  const PoseConvention& convention);

@@ -13,9 +13,9 @@
 #include "core/shared_log.h"
 #include "vision/live_view.h"
 #include "vision/pose_history.h"
-#include "vision/ros2_outputs.h"
 #include "vision/reply_log.h"
 #include "vision/reply_policy.h"
+#include "vision/ros2_outputs.h"
 #include "vision/run_recorder.h"
 
 namespace swoop {
@@ -79,6 +79,7 @@ struct VisionServer::State {
   std::unique_ptr<RunRecorder> recorder;
   std::unique_ptr<LiveView> view;
   std::unique_ptr<Ros2Outputs> ros2;
+  std::unique_ptr<ros2::DdsNode> pose_topic;
   mutable std::mutex counters_mutex;
   VisionCounters counters;
   std::int64_t last_summary_steady_ns = 0;
@@ -92,8 +93,7 @@ struct VisionServer::State {
   State(const VisionServerConfig& c, std::ostream& l)
       : config(c),
         log(l),
-        receiver(make_frame_receiver(keeping_payloads(c.frames, !c.record_mcap.empty() || !c.view_endpoint.empty()),
-                                     c.imagezmq_intrinsics)),
+        receiver(open_receiver(c)),
         bridge(c.bridge_endpoint, c.bridge_security),
         perception(c.perception),
         freshness{c.serving.max_frame_age_s, c.serving.max_capture_lead_s},
@@ -103,7 +103,8 @@ struct VisionServer::State {
         replies(c.reply_csv),
         recorder(c.record_mcap.empty() ? nullptr : std::make_unique<RunRecorder>(c.record_mcap, view_settings())),
         view(open_view()),
-        ros2(open_ros2()) {
+        ros2(open_ros2()),
+        pose_topic(open_pose_topic()) {
     announce_plain_text("frame", receiver->endpoint(), c.frames.security,
                         "anyone who reaches it can send frames, and so choose the targets");
     announce_plain_text("bridge", c.bridge_endpoint, c.bridge_security,
@@ -112,6 +113,50 @@ struct VisionServer::State {
 
   ViewSettings view_settings() const {
     return {config.perception.planner.mounting, config.perception.planner.pose_convention};
+  }
+
+  static std::unique_ptr<FrameReceiver> open_receiver(const VisionServerConfig& c) {
+    if (c.ros2_camera.camera.empty()) {
+      return make_frame_receiver(keeping_payloads(c.frames, !c.record_mcap.empty() || !c.view_endpoint.empty()),
+                                 c.imagezmq_intrinsics);
+    }
+    ros2::RealsenseReceiverConfig r;
+    r.node.domain_id = c.ros2_domain;
+    r.node.name = "swoop_vision_frames";
+    r.topics = c.ros2_camera;
+    return ros2::make_realsense_receiver(r);
+  }
+
+  // Best effort: it matches reliable and best-effort publishers alike (PX4's bridges, mocap nodes).
+  std::unique_ptr<ros2::DdsNode> open_pose_topic() {
+    if (config.ros2_pose_topic.empty()) return nullptr;
+    ros2::DdsNodeConfig n;
+    n.domain_id = config.ros2_domain;
+    n.name = "swoop_vision_pose";
+    auto node = std::make_unique<ros2::DdsNode>(n);
+    node->subscribe(config.ros2_pose_topic, ros2::kPoseStampedType, ros2::kSensorDataQos,
+                    [this](ros2::CdrBytes m) { guarded("pose topic", [&] { add_topic_pose(m); }); });
+    log.say("vision: drone poses from the ROS 2 topic ", config.ros2_pose_topic, " (DDS domain ", config.ros2_domain,
+            ")\n");
+    return node;
+  }
+
+  // Placed on the steady clock by its stamp, as a frame's capture is.
+  void add_topic_pose(const ros2::CdrBytes& message) {
+    const Instant received = Instant::now();
+    count([](VisionCounters& c) { ++c.poses; });
+    try {
+      const ros2::PoseStamped p = ros2::decode_pose_stamped(message);
+      const DronePose pose = drone_pose_of(p.pose.position_m, p.pose.orientation.normalized().toRotationMatrix(),
+                                           config.perception.planner.pose_convention);
+      if (config.serving.workspace.refuses(pose)) {
+        count([](VisionCounters& c) { ++c.poses_refused; });
+        return;
+      }
+      poses.add(pose, received.steady_of(p.header.stamp_ns));
+    } catch (const Error&) {
+      count([](VisionCounters& c) { ++c.poses_refused; });
+    }
   }
 
   std::unique_ptr<Ros2Outputs> open_ros2() {

@@ -14,6 +14,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "ros2/realsense_receiver.h"
 #include "transport/bridge_link.h"
 #include "transport/frame_link.h"
 #include "vision/latency.h"
@@ -40,9 +41,12 @@ struct VisionServerConfig {
   std::string record_mcap;          // every frame the planner takes and its target, in MCAP (run_recorder.h)
   std::string view_endpoint;        // host:port of the live view (live_view.h); empty: none
   bool ros2 = false;                // each plan's outcome as ROS 2 topics (ros2_outputs.h)
-  int ros2_domain = 0;              // their DDS domain (ROS_DOMAIN_ID)
-  double summary_every_s = 5.0;     // periodic latency summary on the log; 0: only at the end
-  bool print_frames = false;        // one log line per planned frame
+  int ros2_domain = 0;              // the DDS domain of every ROS 2 topic (ROS_DOMAIN_ID)
+  // Frames from realsense-ros (ros2/realsense_receiver.h) instead of `frames`' protocol; topics.camera empty: none.
+  ros2::RealsenseTopics ros2_camera{"", false};
+  std::string ros2_pose_topic;   // geometry_msgs/PoseStamped drone poses, beside the bridge's; empty: none
+  double summary_every_s = 5.0;  // periodic latency summary on the log; 0: only at the end
+  bool print_frames = false;     // one log line per planned frame
 };
 
 class VisionServer {

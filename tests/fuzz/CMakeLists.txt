@@ -1,5 +1,5 @@
 # libFuzzer targets for every decoder; configure with clang++ and -DSWOOP_FUZZ=ON (scripts/fuzz.sh).
-foreach(target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_recordings)
+foreach(target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_recordings fuzz_ros2_messages)
   add_executable(${target} ${target}.cpp)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -8,3 +8,4 @@ foreach(target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_re
 endforeach()
 target_link_libraries(fuzz_wire_messages PRIVATE swoop_transport)
 target_link_libraries(fuzz_recordings PRIVATE swoop_io swoop_transport)
+target_link_libraries(fuzz_ros2_messages PRIVATE swoop_ros2)

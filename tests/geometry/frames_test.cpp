@@ -44,6 +44,46 @@ TEST(Euler, ComposesZThenYThenX) {
   EXPECT_TRUE(rotation_matrix(a, RotationConvention::original_passive).isApprox((rx * ry * rz).transpose(), kTol));
 }
 
+TEST(Euler, AnglesOfAHandComputedRotation) {
+  // x -> y, y -> -x: a quarter turn about z, which the original's matrices call yaw -90 degrees.
+  Eigen::Matrix3d quarter;
+  quarter << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  const EulerXYZ active = euler_of(quarter, RotationConvention::active);
+  EXPECT_NEAR(active.yaw_rad, M_PI / 2, kTol);
+  EXPECT_NEAR(active.roll_rad, 0.0, kTol);
+  EXPECT_NEAR(active.pitch_rad, 0.0, kTol);
+  EXPECT_NEAR(euler_of(quarter, RotationConvention::original_passive).yaw_rad, -M_PI / 2, kTol);
+  // Roll 90 then yaw 90 (ComposesZThenYThenX): y -> z, x -> y.
+  Eigen::Matrix3d roll_then_yaw;
+  roll_then_yaw << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  const EulerXYZ a = euler_of(roll_then_yaw, RotationConvention::active);
+  EXPECT_NEAR(a.roll_rad, M_PI / 2, kTol);
+  EXPECT_NEAR(a.yaw_rad, M_PI / 2, kTol);
+}
+
+TEST(Euler, AnglesRoundTripInBothConventionsAndAtGimbalLock) {
+  for (RotationConvention c : {RotationConvention::active, RotationConvention::original_passive}) {
+    for (const EulerXYZ& angles : {EulerXYZ{0.3, -0.4, 1.1}, EulerXYZ{-2.5, 1.2, -3.0}, EulerXYZ{0.2, M_PI / 2, 0.7}}) {
+      const Eigen::Matrix3d r = rotation_matrix(angles, c);
+      EXPECT_TRUE(rotation_matrix(euler_of(r, c), c).isApprox(r, 1e-9)) << kRotationConventionNames.name(c);
+    }
+  }
+}
+
+TEST(Mounting, APoseGivenAsARotationComesBackAsThatRotation) {
+  // The original's convention: pitch negated, passive matrices; and ROS's: active, as given.
+  const Eigen::Matrix3d r = rotation_matrix({0.1, -0.2, 0.9}, RotationConvention::active);
+  for (const PoseConvention& c : {PoseConvention{}, PoseConvention{false, RotationConvention::active}}) {
+    const DronePose pose = drone_pose_of({1, 2, 3}, r, c);
+    const T_world_body world_body = world_from_body(pose, c);
+    EXPECT_TRUE(world_body.linear().isApprox(r, 1e-12));
+    expect_near(world_body.translation_m(), {1, 2, 3});
+  }
+  const DronePose ros = drone_pose_of({0, 0, 0}, r, {false, RotationConvention::active});
+  EXPECT_NEAR(ros.attitude.yaw_rad, 0.9, kTol);
+  EXPECT_NEAR(ros.attitude.pitch_rad, -0.2, kTol);
+}
+
 TEST(Mounting, OriginalAxisMapSendsCameraAxesToBodyAxes) {
   const Eigen::Matrix3d a = CameraMounting::original_axis_map();
   expect_near(a * Eigen::Vector3d(0, 0, 1), {1, 0, 0});   // forward

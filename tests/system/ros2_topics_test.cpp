@@ -1,0 +1,265 @@
+// End to end over Fast DDS on loopback: `swoop vision --ros2` beside the camera
+// and the bridge, heard by a participant of the test's own (the targets on the
+// ROS 2 topics are the bridge's, and every message type decodes with the
+// official ROS 2 definitions, @foxglove/rosmsg2-serialization); and vision fed
+// by this test as realsense-ros would feed it (frames, CameraInfo, a pose topic).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <thread>
+
+#include "codec/compressed_depth.h"
+#include "codec/jpeg_codec.h"
+#include "ros2/dds_node.h"
+#include "ros2/realsense_receiver.h"
+#include "sources/open_frame_source.h"
+#include "support/npm_tools.h"
+#include "support/system_run.h"
+#include "vision/perception.h"
+
+namespace swoop {
+namespace {
+
+using test::System;
+using Json = nlohmann::json;
+
+class Heard {
+ public:
+  ros2::DdsNode::OnMessage on(const std::string& topic) {
+    return [this, topic](ros2::CdrBytes m) {
+      std::lock_guard lock(mutex_);
+      messages_[topic].push_back(std::move(m));
+    };
+  }
+  std::vector<ros2::CdrBytes> of(const std::string& topic) {
+    std::lock_guard lock(mutex_);
+    return messages_[topic];
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::vector<ros2::CdrBytes>> messages_;
+};
+
+Json official_reading(const char* type, const ros2::CdrBytes& bytes, const std::filesystem::path& dir) {
+  const std::string path = (dir / "message.cdr").string();
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  const test::CommandResult result = test::run_node("ros2_cdr.mjs", {"decode", type, path});
+  EXPECT_EQ(result.status, 0) << "the official reader refused our " << type;
+  return result.status == 0 ? Json::parse(result.output)["message"] : Json();
+}
+
+TEST(Ros2Outputs, TheTargetsOnTheRos2TopicsAreTheBridgesAndDecodeWithTheOfficialDefinitions) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const int domain = 180 + static_cast<int>(::getpid() % 50);
+  ros2::DdsNodeConfig node;
+  node.domain_id = domain;
+  node.name = "swoop_test_listener";
+  ros2::DdsNode listener(node);
+  Heard heard;
+  listener.subscribe("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
+  listener.subscribe("/swoop/detections", ros2::kDetection3DArrayType, ros2::kDefaultQos, heard.on("detections"));
+  listener.subscribe("/swoop/object_cloud", ros2::kPointCloud2Type, ros2::kSensorDataQos, heard.on("cloud"));
+  listener.subscribe("/tf", ros2::kTfMessageType, ros2::kDefaultQos, heard.on("tf"));
+
+  System sys("system_ros2", test::Links::plain);
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--ros2", "--ros2-domain", std::to_string(domain)});
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 10)) << vision->log();
+  ASSERT_TRUE(test::eventually(
+      [&] { return heard.of("target").size() >= 5 && heard.of("cloud").size() >= 3 && heard.of("tf").size() >= 5; },
+      15.0))
+      << "heard " << heard.of("target").size() << " targets, " << heard.of("cloud").size() << " clouds, "
+      << heard.of("tf").size() << " tf\n"
+      << vision->log();
+  for (auto* p : {camera.get(), vision.get(), bridge.get()}) p->signal(SIGTERM);
+  for (auto* p : {camera.get(), vision.get(), bridge.get()}) p->wait(10);
+  EXPECT_NE(vision->log().find("ROS 2 topics"), std::string::npos);
+
+  // Each target, found by its capture stamp, is the one the bridge was sent for that frame.
+  std::map<std::int64_t, Eigen::Vector3d> sent;
+  for (const auto& r : sys.rows("replies.csv")) {
+    if (r.at("kind") != "target") continue;
+    sent[std::stoll(r.at("frame_captured_ns"))] = {std::stod(r.at("raw_x_m")), std::stod(r.at("raw_y_m")),
+                                                   std::stod(r.at("raw_z_m"))};
+  }
+  std::size_t compared = 0;
+  for (const auto& bytes : heard.of("target")) {
+    const ros2::PoseStamped pose = ros2::decode_pose_stamped(bytes);
+    EXPECT_EQ(pose.header.frame_id, "world");
+    const auto found = sent.find(pose.header.stamp_ns);
+    if (found == sent.end()) continue;  // a plan the bridge was not asked for in time
+    EXPECT_LT((pose.pose.position_m - found->second).norm(), 1e-3);
+    ++compared;
+  }
+  EXPECT_GE(compared, 3u);
+
+  const std::filesystem::path& dir = sys.dir;
+  const Json target = official_reading("geometry_msgs/msg/PoseStamped", heard.of("target").back(), dir);
+  EXPECT_EQ(target["header"]["frame_id"], "world");
+  EXPECT_NEAR(
+      std::hypot(target["pose"]["orientation"]["z"].get<double>(), target["pose"]["orientation"]["w"].get<double>()),
+      1.0, 1e-9)
+      << "the yaw as a rotation about z";
+  const Json detections = official_reading("vision_msgs/msg/Detection3DArray", heard.of("detections").back(), dir);
+  ASSERT_LE(detections["detections"].size(), 1u);
+  if (!detections["detections"].empty()) {
+    const Json& d = detections["detections"][0];
+    EXPECT_FALSE(d["results"][0]["hypothesis"]["class_id"].get<std::string>().empty());
+    EXPECT_GT(d["bbox"]["size"]["z"].get<double>(), 0.01);
+  }
+  const Json cloud = official_reading("sensor_msgs/msg/PointCloud2", heard.of("cloud").back(), dir);
+  EXPECT_EQ(cloud["header"]["frame_id"], "world");
+  EXPECT_GT(cloud["width"].get<int>(), 50);
+  EXPECT_EQ(cloud["data"][0].get<int>(), cloud["width"].get<int>() * 16);
+  const Json tf = official_reading("tf2_msgs/msg/TFMessage", heard.of("tf").back(), dir);
+  ASSERT_GE(tf["transforms"].size(), 1u);
+  EXPECT_EQ(tf["transforms"][0]["header"]["frame_id"], "world");
+  EXPECT_EQ(tf["transforms"][0]["child_frame_id"], "body");
+}
+
+ros2::CameraInfo camera_info_of(const CameraIntrinsics& k, const ros2::Header& header) {
+  ros2::CameraInfo info;
+  info.header = header;
+  info.width = static_cast<std::uint32_t>(k.width_px);
+  info.height = static_cast<std::uint32_t>(k.height_px);
+  info.distortion_model = "plumb_bob";  // as realsense-ros says it for a D4xx colour stream
+  info.d.assign(k.coeffs.begin(), k.coeffs.end());
+  info.k = {k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1};
+  info.r = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.p = {k.fx_px, 0, k.cx_px, 0, 0, k.fy_px, k.cy_px, 0, 0, 0, 1, 0};
+  return info;
+}
+
+ros2::Image image_of(const cv::Mat& m, const char* encoding, const ros2::Header& header) {
+  ros2::Image i;
+  i.header = header;
+  i.height = static_cast<std::uint32_t>(m.rows);
+  i.width = static_cast<std::uint32_t>(m.cols);
+  i.encoding = encoding;
+  i.step = static_cast<std::uint32_t>(m.cols * m.elemSize());
+  const cv::Mat packed = m.isContinuous() ? m : m.clone();
+  i.data.assign(packed.data, packed.data + packed.total() * packed.elemSize());
+  return i;
+}
+
+// realsense-ros's topics, from the synthetic frames, with a mocap-like pose topic beside.
+class RealsenseRosStandIn {
+ public:
+  RealsenseRosStandIn(int domain, bool compressed) : node_(config(domain)), compressed_(compressed) {
+    const ros2::RealsenseTopics topics{"/camera/camera", compressed};
+    const ros2::RosType& image = compressed ? ros2::kCompressedImageType : ros2::kImageType;
+    color_ = node_.publisher(topics.color(), image, ros2::kSensorDataQos);
+    depth_ = node_.publisher(topics.depth(), image, ros2::kSensorDataQos);
+    info_ = node_.publisher(topics.info(), ros2::kCameraInfoType, ros2::kSensorDataQos);
+    pose_ = node_.publisher("/drone/pose", ros2::kPoseStampedType, ros2::kSensorDataQos);
+    thread_ = std::thread([this] { publish(); });
+  }
+  ~RealsenseRosStandIn() {
+    stop_ = true;
+    thread_.join();
+  }
+  // The frame published with this stamp.
+  const SourceFrame* frame_at(std::int64_t stamp_ns) {
+    std::lock_guard lock(mutex_);
+    const auto found = published_.find(stamp_ns);
+    return found == published_.end() ? nullptr : &frames_[found->second];
+  }
+  static DronePose pose() { return {{0.0, 0.0, 0.85}, {}}; }
+
+ private:
+  static ros2::DdsNodeConfig config(int domain) {
+    ros2::DdsNodeConfig c;
+    c.domain_id = domain;
+    c.name = "realsense_ros_stand_in";
+    return c;
+  }
+
+  void publish() {
+    for (std::size_t n = 0; !stop_; ++n) {
+      const SourceFrame& f = frames_[n % frames_.size()];
+      const std::int64_t stamp = now_ns();
+      {
+        std::lock_guard lock(mutex_);
+        published_[stamp] = n % frames_.size();
+      }
+      const ros2::Header color_header(stamp, "camera_color_optical_frame");
+      pose_->publish(
+          ros2::encode(ros2::PoseStamped{{stamp, "world"}, {pose().position_m, Eigen::Quaterniond::Identity()}}));
+      info_->publish(ros2::encode(camera_info_of(f.intrinsics, color_header)));
+      if (compressed_) {
+        const auto depth = encode_compressed_depth(f.depth, {CompressedDepthCodec::rvl});
+        color_->publish(ros2::encode(
+            ros2::CompressedImage{color_header, "rgb8; jpeg compressed bgr8", encode_jpeg_bgr(f.color_bgr, 95)}));
+        depth_->publish(ros2::encode(ros2::CompressedImage{color_header, depth.format, depth.data}));
+      } else {
+        cv::Mat rgb;
+        cv::cvtColor(f.color_bgr, rgb, cv::COLOR_BGR2RGB);
+        color_->publish(ros2::encode(image_of(rgb, "rgb8", color_header)));
+        depth_->publish(ros2::encode(image_of(f.depth, "16UC1", color_header)));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(66));
+    }
+  }
+
+  ros2::DdsNode node_;
+  bool compressed_;
+  std::unique_ptr<ros2::DdsPublisher> color_, depth_, info_, pose_;
+  const std::vector<SourceFrame> frames_ = load_frame_source("synthetic");
+  std::mutex mutex_;
+  std::map<std::int64_t, std::size_t> published_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+class FromRealsenseRos : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FromRealsenseRos, FramesAndPosesFromRos2TopicsGiveTheLibrarysTargets) {
+  const bool compressed = GetParam();
+  const int domain = 100 + static_cast<int>(::getpid() % 40) * 2 + (compressed ? 1 : 0);
+  ros2::DdsNodeConfig node;
+  node.domain_id = domain;
+  node.name = "swoop_test_listener";
+  ros2::DdsNode listener(node);
+  Heard heard;
+  listener.subscribe("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
+  RealsenseRosStandIn camera(domain, compressed);
+
+  System sys(compressed ? "system_ros2_in_compressed" : "system_ros2_in", test::Links::plain);
+  std::vector<std::string> args{"--ros2-camera", "/camera/camera", "--ros2-pose",         "/drone/pose",
+                                "--ros2",        "--ros2-domain",  std::to_string(domain)};
+  if (compressed) args.push_back("--ros2-compressed");
+  auto vision = sys.vision("replies.csv", args);
+  ASSERT_TRUE(test::eventually([&] { return heard.of("target").size() >= 5; }, 20.0)) << vision->log();
+  vision->signal(SIGTERM);
+  vision->wait(10);
+  EXPECT_NE(vision->log().find("drone poses from the ROS 2 topic /drone/pose"), std::string::npos) << vision->log();
+
+  Perception library(PerceptionConfig{});
+  std::size_t compared = 0;
+  for (const auto& bytes : heard.of("target")) {
+    const ros2::PoseStamped target = ros2::decode_pose_stamped(bytes);
+    const SourceFrame* f = camera.frame_at(target.header.stamp_ns);
+    ASSERT_NE(f, nullptr) << "a target stamped with no published frame's stamp";
+    const FramePerception want = library.run(f->color_bgr, f->depth, f->intrinsics, RealsenseRosStandIn::pose());
+    ASSERT_TRUE(want.usable()) << want.reason;
+    // Raw images arrive bit for bit; JPEG colour moves the geometric segmenter's mask by a pixel here and there.
+    EXPECT_LT((target.pose.position_m - want.plan.target_world.metres).norm(), compressed ? 5e-3 : 1e-6) << f->name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 5u);
+}
+
+INSTANTIATE_TEST_SUITE_P(RawAndImageTransport, FromRealsenseRos, ::testing::Values(false, true));
+
+}  // namespace
+}  // namespace swoop
