@@ -22,6 +22,7 @@
 #include "sources/open_frame_source.h"
 #include "support/npm_tools.h"
 #include "support/system_run.h"
+#include "support/test_data.h"
 #include "vision/perception.h"
 
 namespace swoop {
@@ -155,7 +156,8 @@ ros2::Image image_of(const cv::Mat& m, const char* encoding, const ros2::Header&
 // realsense-ros's topics, from the synthetic frames, with a mocap-like pose topic beside.
 class RealsenseRosStandIn {
  public:
-  RealsenseRosStandIn(int domain, bool compressed) : node_(config(domain)), compressed_(compressed) {
+  RealsenseRosStandIn(int domain, bool compressed, std::vector<SourceFrame> frames)
+      : node_(config(domain)), compressed_(compressed), frames_(std::move(frames)) {
     const ros2::RealsenseTopics topics{"/camera/camera", compressed};
     const ros2::RosType& image = compressed ? ros2::kCompressedImageType : ros2::kImageType;
     color_ = node_.publisher(topics.color(), image, ros2::kSensorDataQos);
@@ -214,32 +216,31 @@ class RealsenseRosStandIn {
   ros2::DdsNode node_;
   bool compressed_;
   std::unique_ptr<ros2::DdsPublisher> color_, depth_, info_, pose_;
-  const std::vector<SourceFrame> frames_ = load_frame_source("synthetic");
+  const std::vector<SourceFrame> frames_;
   std::mutex mutex_;
   std::map<std::int64_t, std::size_t> published_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
 
-class FromRealsenseRos : public ::testing::TestWithParam<bool> {};
-
-TEST_P(FromRealsenseRos, FramesAndPosesFromRos2TopicsGiveTheLibrarysTargets) {
-  const bool compressed = GetParam();
-  const int domain = 100 + static_cast<int>(::getpid() % 40) * 2 + (compressed ? 1 : 0);
+// Vision fed by the stand-in; each target it publishes is compared with the library's plan on the frame of that
+// stamp, with the intrinsics vision read from the CameraInfo.
+void expect_library_targets(const std::vector<SourceFrame>& frames, bool compressed, int domain,
+                            const std::string& name, std::size_t at_least) {
   ros2::DdsNodeConfig node;
   node.domain_id = domain;
   node.name = "swoop_test_listener";
   ros2::DdsNode listener(node);
   Heard heard;
   listener.subscribe("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
-  RealsenseRosStandIn camera(domain, compressed);
+  RealsenseRosStandIn camera(domain, compressed, frames);
 
-  System sys(compressed ? "system_ros2_in_compressed" : "system_ros2_in", test::Links::plain);
+  System sys(name, test::Links::plain);
   std::vector<std::string> args{"--ros2-camera", "/camera/camera", "--ros2-pose",         "/drone/pose",
                                 "--ros2",        "--ros2-domain",  std::to_string(domain)};
   if (compressed) args.push_back("--ros2-compressed");
   auto vision = sys.vision("replies.csv", args);
-  ASSERT_TRUE(test::eventually([&] { return heard.of("target").size() >= 5; }, 20.0)) << vision->log();
+  ASSERT_TRUE(test::eventually([&] { return heard.of("target").size() >= at_least; }, 30.0)) << vision->log();
   vision->signal(SIGTERM);
   vision->wait(10);
   EXPECT_NE(vision->log().find("drone poses from the ROS 2 topic /drone/pose"), std::string::npos) << vision->log();
@@ -250,13 +251,30 @@ TEST_P(FromRealsenseRos, FramesAndPosesFromRos2TopicsGiveTheLibrarysTargets) {
     const ros2::PoseStamped target = ros2::decode_pose_stamped(bytes);
     const SourceFrame* f = camera.frame_at(target.header.stamp_ns);
     ASSERT_NE(f, nullptr) << "a target stamped with no published frame's stamp";
-    const FramePerception want = library.run(f->color_bgr, f->depth, f->intrinsics, RealsenseRosStandIn::pose());
-    ASSERT_TRUE(want.usable()) << want.reason;
+    const CameraIntrinsics as_read = ros2::intrinsics_of(camera_info_of(f->intrinsics, {}));
+    const FramePerception want = library.run(f->color_bgr, f->depth, as_read, RealsenseRosStandIn::pose());
+    ASSERT_TRUE(want.usable()) << f->name << ": vision planned a frame the library cannot: " << want.reason;
     // Raw images arrive bit for bit; JPEG colour moves the geometric segmenter's mask by a pixel here and there.
     EXPECT_LT((target.pose.position_m - want.plan.target_world.metres).norm(), compressed ? 5e-3 : 1e-6) << f->name;
     ++compared;
   }
-  EXPECT_GE(compared, 5u);
+  EXPECT_GE(compared, at_least);
+}
+
+int test_domain(int offset) { return 100 + static_cast<int>(::getpid() % 40) * 3 + offset; }
+
+class FromRealsenseRos : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FromRealsenseRos, FramesAndPosesFromRos2TopicsGiveTheLibrarysTargets) {
+  const bool compressed = GetParam();
+  expect_library_targets(load_frame_source("synthetic"), compressed, test_domain(compressed ? 1 : 0),
+                         compressed ? "system_ros2_in_compressed" : "system_ros2_in", 5);
+}
+
+TEST(FromRealsenseRosData, TheRealRecordingsThroughRos2TopicsGiveTheLibrarysTargets) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  expect_library_targets(load_frame_source("data:" + test::data_dir()), false, test_domain(2), "system_ros2_in_data",
+                         3);
 }
 
 INSTANTIATE_TEST_SUITE_P(RawAndImageTransport, FromRealsenseRos, ::testing::Values(false, true));
