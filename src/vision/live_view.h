@@ -55,6 +55,7 @@ class LiveView {
   void note_reply(const Reply& reply);
   std::uint16_t port() const;
   FoxgloveServerCounters counters() const;
+  std::uint64_t frames_not_shown() const { return worker_.failures(); }  // a message that could not be built
 
  private:
   void show(const ViewedFrame& v);

@@ -35,6 +35,7 @@ class Ros2Outputs {
   // Throws swoop::Error(socket_error) when Fast DDS refuses the participant or a topic.
   explicit Ros2Outputs(Ros2OutputsConfig config);
   void offer(PublishedFrame frame) { worker_.offer(std::move(frame)); }
+  std::uint64_t frames_not_published() const { return worker_.failures(); }
 
  private:
   void publish(const PublishedFrame& f);

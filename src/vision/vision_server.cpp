@@ -327,12 +327,16 @@ struct VisionServer::State {
     }
   }
 
-  void summarise_view() {
-    if (!view) return;
-    const FoxgloveServerCounters c = view->counters();
-    log.say("vision: view: ", c.viewers_connected, " viewer(s), ", c.messages_sent, " messages sent, ",
-            c.messages_dropped, " dropped for slow viewers, ", c.connections_refused, " connection(s) refused, ",
-            c.requests_refused, " request(s) refused, ", c.pages_served, " page(s) served\n");
+  // The observers' threads say nothing while they run: their counts, at the end.
+  void summarise_observers() {
+    if (view) {
+      const FoxgloveServerCounters c = view->counters();
+      log.say("vision: view: ", c.viewers_connected, " viewer(s), ", c.messages_sent, " messages sent, ",
+              c.messages_dropped, " dropped for slow viewers, ", c.connections_refused, " connection(s) refused, ",
+              c.requests_refused, " request(s) refused, ", c.pages_served, " page(s) served, ",
+              view->frames_not_shown(), " frame(s) it could not show\n");
+    }
+    if (ros2) log.say("vision: ROS 2: ", ros2->frames_not_published(), " frame(s) that could not be published\n");
   }
 
   // The plan, and what perception made of the frame when it ran.
@@ -503,7 +507,7 @@ void VisionServer::run(const std::atomic<bool>& stop) {
   receiver.join();
   planner.join();
   state_->close_recording();
-  state_->summarise_view();
+  state_->summarise_observers();
   state_->log.say(state_->summary_text());
 }
 
