@@ -44,7 +44,8 @@ for label in "swoop --help" "swoop plan --cloud (195 points)" "swoop camera --he
   printf '\n'
 done
 printf '%-34s %10s\n' "swoop-camera --help (the drone's)" "$(median_ms ./build/src/swoop-camera --help)"
-printf 'shared libraries loaded: swoop %s, then the command'"'"'s swoop-full %s (swoop-camera %s)' "$(ldd "$swoop" | wc -l)" \
-  "$(ldd ./build/src/swoop-full | wc -l)" "$(ldd ./build/src/swoop-camera | wc -l)"
+printf 'shared libraries loaded: swoop %s, then the command'"'"'s swoop-full %s (swoop-camera %s, swoop-vision %s)' \
+  "$(ldd "$swoop" | wc -l)" "$(ldd ./build/src/swoop-full | wc -l)" "$(ldd ./build/src/swoop-camera | wc -l)" \
+  "$(ldd ./build/src/swoop-vision | wc -l)"
 [ -n "$baseline" ] && printf ' (baseline %s)' "$(ldd "$baseline" | wc -l)"
 printf '\n'

@@ -104,17 +104,26 @@ target_link_libraries(swoop_reference PUBLIC swoop_cloud Open3D::Open3D PRIVATE 
 add_executable(swoop app/front_main.cpp)
 swoop_warnings(swoop)
 target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
-add_dependencies(swoop swoop-full)
+add_dependencies(swoop swoop-full swoop-vision)
 
 add_executable(swoop-full app/main.cpp app/reporting.cpp app/plan_command.cpp app/demo_command.cpp
                app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp
-               app/camera_command.cpp app/keys_command.cpp app/vision_command.cpp app/bridge_command.cpp
+               app/camera_command.cpp app/keys_command.cpp app/bridge_command.cpp
                app/record_command.cpp app/eval_command.cpp app/config_options.cpp app/config_command.cpp)
 swoop_warnings(swoop-full)
 target_include_directories(swoop-full PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-full PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim
                       swoop_camera swoop_sources swoop_vision swoop_bridge swoop_eval CLI11::CLI11
                       opencv_imgproc)
+# It uses the vision library's configuration and overlay, not its server: no Fast DDS, no TLS libraries at start.
+target_link_options(swoop-full PRIVATE -Wl,--as-needed)
+
+# The vision server alone: the one command that loads Fast DDS (ROS 2 topics).
+add_executable(swoop-vision app/vision_main.cpp app/reporting.cpp app/vision_command.cpp app/segmenter_options.cpp
+               app/security_options.cpp app/stop_signal.cpp app/config_options.cpp)
+swoop_warnings(swoop-vision)
+target_include_directories(swoop-vision PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop-vision PRIVATE swoop_vision swoop_segmentation swoop_io CLI11::CLI11)
 
 # The camera side alone, for the drone's companion computer: no segmentation, no DNN runtime.
 add_executable(swoop-camera app/camera_main.cpp app/reporting.cpp app/camera_command.cpp app/security_options.cpp

@@ -43,7 +43,7 @@ swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp sim/shapes_test.cpp si
 swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim swoop_segmentation nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>" SWOOP_BENCH_EXE="$<TARGET_FILE:swoop-bench>")
-add_dependencies(app_tests swoop swoop-camera swoop-bench)
+add_dependencies(app_tests swoop swoop-camera swoop-bench swoop-vision)
 
 # The three processes (camera, vision, bridge) started for real and talking over loopback.
 swoop_test(system_tests SOURCES system/three_process_test.cpp system/live_view_test.cpp system/ros2_topics_test.cpp

@@ -17,7 +17,7 @@ inline constexpr std::array<CommandInfo, 10> kCommands{{
     {"plan", "Plan a grasp on one masked RGB-D frame or one object cloud", "swoop-full"},
     {"demo", "Plan a grasp on a built-in synthetic D455 frame (no files needed)", "swoop-full"},
     {"camera", "Stream RGB-D frames to the vision server (the onboard publisher)", "swoop-full"},
-    {"vision", "Serve targets to the bridge from the camera's frames", "swoop-full"},
+    {"vision", "Serve targets to the bridge from the camera's frames", "swoop-vision"},
     {"bridge", "Stand in for the flight-side bridge: send poses, log the replies", "swoop-full"},
     {"record", "Record a native camera stream to a file `swoop camera` replays", "swoop-full"},
     {"eval", "Reproduce the paper's experiments in simulation", "swoop-full"},

@@ -1,4 +1,5 @@
-// swoop-full: every command of swoop but the benchmarks (swoop-bench); `swoop` runs it (front_main.cpp).
+// swoop-full: every command of swoop but the benchmarks (swoop-bench) and the vision server (swoop-vision);
+// `swoop` runs it (front_main.cpp).
 
 #include "app/commands.h"
 #include "core/memory.h"
@@ -11,7 +12,6 @@ int main(int argc, char** argv) {
   swoop::app::add_plan_command(app, exit_code);
   swoop::app::add_demo_command(app, exit_code);
   swoop::app::add_camera_command(app, exit_code);
-  swoop::app::add_vision_command(app, exit_code);
   swoop::app::add_bridge_command(app, exit_code);
   swoop::app::add_record_command(app, exit_code);
   swoop::app::add_eval_command(app, exit_code);

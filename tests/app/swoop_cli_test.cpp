@@ -352,7 +352,7 @@ TEST(SwoopEval, SeveralSeedsEndWithATableOfTheWorstErrors) {
 }
 
 // The shared libraries each executable loads: Open3D and OpenCV's imgcodecs (the benchmarks' yardsticks, GDAL
-// with it) only in swoop-bench, no DNN runtime in the drone's swoop-camera.
+// with it) only in swoop-bench, no DNN runtime in the drone's swoop-camera, Fast DDS only in swoop-vision.
 TEST(SwoopExecutables, LoadOnlyWhatTheirCommandsUse) {
   const auto libraries = [](const std::string& exe) { return run_exe("ldd", exe).out; };
   const std::string front_libs = libraries(SWOOP_EXE);
@@ -368,6 +368,12 @@ TEST(SwoopExecutables, LoadOnlyWhatTheirCommandsUse) {
   EXPECT_EQ(swoop_libs.find("libOpen3D"), std::string::npos) << swoop_libs;
   EXPECT_EQ(camera_libs.find("libOpen3D"), std::string::npos) << camera_libs;
   EXPECT_EQ(camera_libs.find("libopencv_dnn"), std::string::npos) << camera_libs;
+  const std::string vision_libs = libraries((fs::path(SWOOP_EXE).parent_path() / "swoop-vision").string());
+  EXPECT_NE(vision_libs.find("libfastrtps"), std::string::npos) << vision_libs;
+  for (const std::string* libs : {&swoop_libs, &camera_libs, &front_libs}) {
+    EXPECT_EQ(libs->find("libfastrtps"), std::string::npos) << *libs;
+    EXPECT_EQ(libs->find("libssl"), std::string::npos) << *libs;
+  }
   const CliRun camera = run_exe(SWOOP_CAMERA_EXE, "--help");
   EXPECT_EQ(camera.exit_code, 0) << camera.err;
   EXPECT_NE(camera.out.find("--curve-server"), std::string::npos) << camera.out;
