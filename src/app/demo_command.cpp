@@ -7,13 +7,13 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "vision/overlay.h"
 #include "grasp/grasp_json.h"
 #include "grasp/grasp_planner.h"
 #include "io/cloud_io.h"
 #include "io/image_io.h"
 #include "segmentation/geometric_segmenter.h"
 #include "sim/synthetic_scene.h"
+#include "vision/overlay.h"
 
 namespace swoop::app {
 

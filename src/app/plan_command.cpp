@@ -8,7 +8,6 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "vision/overlay.h"
 #include "app/segmenter_options.h"
 #include "core/error.h"
 #include "grasp/grasp_json.h"
@@ -16,6 +15,7 @@
 #include "io/image_io.h"
 #include "io/json_config.h"
 #include "segmentation/segmenter.h"
+#include "vision/overlay.h"
 #include "vision/vision_config.h"
 
 namespace swoop::app {
