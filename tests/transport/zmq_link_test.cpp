@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <pthread.h>
 
+#include <algorithm>
 #include <csignal>
 #include <opencv2/imgproc.hpp>
 #include <thread>
@@ -503,17 +504,22 @@ TEST(FrameLink, SubscriptionOutlivesAMessageOverItsBounds) {
     ZmqSocket rogue(SocketType::pub);
     rogue.bind(endpoint);
     const std::string huge(4u << 20, 'x');  // over three raw 640x480 images, under libzmq's 64 MiB part cap
+    // On a loaded machine a heartbeat can time out first: that reopening is said too, and the drop after it.
     std::vector<std::string> lines;
+    const auto dropped = [&] {
+      return std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
+        return l.find("dropped: message of more than 2830336 bytes") != std::string::npos;
+      });
+    };
     EXPECT_TRUE(test::eventually(
         [&] {
           rogue.send({huge});
           EXPECT_FALSE(receiver->receive(100ms).has_value());
-          lines = receiver->take_link_resets();
-          return !lines.empty();
+          for (std::string& l : receiver->take_link_resets()) lines.push_back(std::move(l));
+          return dropped();
         },
         10.0));
-    ASSERT_FALSE(lines.empty());
-    EXPECT_NE(lines.front().find("dropped: message of more than 2830336 bytes"), std::string::npos) << lines.front();
+    EXPECT_TRUE(dropped()) << ::testing::PrintToString(lines);
   }
   std::unique_ptr<FrameSender> sender;
   ASSERT_TRUE(test::eventually(
