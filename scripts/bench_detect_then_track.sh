@@ -17,6 +17,7 @@ for needed in "$data/mustard_color.png" "$model"; do
 done
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+source scripts/bench_system.sh
 # The folder source wants NAME_color.png, NAME_depth.png and intrinsics.json: links to the data, not copies.
 mkdir "$out/frames"
 ln -s "$data/mustard_color.png" "$out/frames/mustard_color.png"
@@ -26,19 +27,8 @@ ln -s "$data/intrinsics.json" "$out/frames/intrinsics.json"
 run_mode() {
   local mode=$1
   shift
-  "$swoop" bridge --bind tcp://127.0.0.1:2233 --pose-values 0 0 0.85 0 0 0 --rate 31 --quiet \
-    --csv "$out/bridge_$mode.csv" >/dev/null &
-  local bridge=$!
-  "$swoop" vision --endpoint tcp://127.0.0.1:5566 --bridge tcp://127.0.0.1:2233 --duration "$seconds" \
-    --summary-every 0 --pose-at-capture extrapolate --segment yolox --yolox-model "$model" --target-class bottle \
-    --reply-csv "$out/replies_$mode.csv" "$@" >"$out/vision_$mode.log" &
-  local vision=$!
-  "$swoop" camera --source "folder:$out/frames" --endpoint tcp://127.0.0.1:5566 --fps 15 >/dev/null 2>&1 &
-  local camera=$!
-  wait $vision
-  wait $bridge
-  kill -INT $camera
-  wait $camera 2>/dev/null || true
+  run_system "$mode" "folder:$out/frames" --pose-at-capture extrapolate --segment yolox --yolox-model "$model" \
+    --target-class bottle --reply-csv "$out/replies_$mode.csv" "$@"
   local labelled
   labelled=$(grep -c ',bottle,' "$out/replies_$mode.csv" || true)
   echo "== yolox $mode: $labelled replies named the bottle"

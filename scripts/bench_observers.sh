@@ -12,27 +12,21 @@ seconds=${SWOOP_BENCH_SECONDS:-10}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
+source scripts/bench_system.sh
+
+# Two viewers of the `viewed` run, each subscribed to every channel.
+during_run() {
+  [ "$1" = viewed ] || return 0
+  sleep 1
+  for viewer in 1 2; do
+    (cd tests/npm && node foxglove_view.mjs ws://127.0.0.1:8799 1000000000 $((seconds - 2)) >"$out/viewer_$viewer.json" || true) &
+  done
+}
+
 run() {
   local name=$1
   shift
-  "$swoop" bridge --bind tcp://127.0.0.1:2233 --pose-values 0 0 0.85 0 0 0 --rate 31 --quiet \
-    --csv "$out/bridge_$name.csv" >/dev/null &
-  local bridge=$!
-  "$swoop" vision --endpoint tcp://127.0.0.1:5566 --bridge tcp://127.0.0.1:2233 --duration "$seconds" \
-    --summary-every 0 "$@" >"$out/vision_$name.log" 2>&1 &
-  local vision=$!
-  "$swoop" camera --source synthetic --endpoint tcp://127.0.0.1:5566 --fps 15 >/dev/null 2>&1 &
-  local camera=$!
-  if [ "$name" = viewed ]; then
-    sleep 1
-    for viewer in 1 2; do
-      (cd tests/npm && node foxglove_view.mjs ws://127.0.0.1:8799 1000000000 $((seconds - 2)) >"$out/viewer_$viewer.json" || true) &
-    done
-  fi
-  wait $vision
-  wait $bridge
-  kill -INT $camera
-  wait $camera 2>/dev/null || true
+  run_system "$name" synthetic "$@"
   echo "== $name"
   sed -n '/latency over/,/total/p' "$out/vision_$name.log"
   grep "recorded\|view:.*messages" "$out/vision_$name.log" || true
@@ -49,7 +43,6 @@ for viewer in 1 2; do
     console.log(`viewer: ${n.reduce((a, b) => a + b, 0)} messages on ${n.filter((c) => c > 0).length} channels`);' \
     "$out/viewer_$viewer.json"
 done
-median_of() { awk '$1 == "total" {print $2}' "$out/vision_$1.log"; }
 for observed in recording viewed; do
   awk -v a="$(median_of $observed)" -v b="$(median_of without)" -v what="$observed" \
     'BEGIN {printf "capture to reply, median: %s %.1f ms, alone %.1f ms: %.2fx\n", what, a, b, a / b}'

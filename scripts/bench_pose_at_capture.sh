@@ -11,27 +11,16 @@ swoop=./build/src/swoop
 seconds=${SWOOP_BENCH_SECONDS:-10}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+source scripts/bench_system.sh
 
 run_mode() {
   local mode=$1
-  "$swoop" bridge --bind tcp://127.0.0.1:2232 --pose-values 0 0 0.85 0 0 0 --rate 31 --quiet \
-    --csv "$out/bridge_$mode.csv" >/dev/null &
-  local bridge=$!
-  "$swoop" vision --endpoint tcp://127.0.0.1:5565 --bridge tcp://127.0.0.1:2232 --duration "$seconds" \
-    --summary-every 0 --pose-at-capture "$mode" >"$out/vision_$mode.log" &
-  local vision=$!
-  "$swoop" camera --source synthetic --endpoint tcp://127.0.0.1:5565 --fps 15 >/dev/null 2>&1 &
-  local camera=$!
-  wait $vision
-  wait $bridge
-  kill -INT $camera
-  wait $camera 2>/dev/null || true
+  run_system "$mode" synthetic --pose-at-capture "$mode"
   echo "== --pose-at-capture $mode"
   sed -n '/latency over/,/total/p' "$out/vision_$mode.log"
 }
 
 run_mode interpolate
 run_mode extrapolate
-median_of() { awk '$1 == "total" {print $2}' "$out/vision_$1.log"; }
 awk -v a="$(median_of interpolate)" -v b="$(median_of extrapolate)" \
   'BEGIN {printf "capture to reply, median: interpolate %.1f ms, extrapolate %.1f ms: %.2fx\n", a, b, a / b}'

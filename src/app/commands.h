@@ -32,4 +32,9 @@ auto parse_or_fail(Parse&& parse) {
 // Runs `body`, turning any error into one line on stderr ("swoop NAME: error: ...") and exit status 2.
 int run_reporting_errors(const char* name, const std::function<void()>& body);
 
+// The main of an executable that serves one command (swoop-camera, swoop-vision): `EXE ARGS` runs as
+// `swoop NAME ARGS` would.
+int run_single_command(int argc, char** argv, const char* name, const std::string& description,
+                       void (*add_command)(CLI::App&, int&));
+
 }  // namespace swoop::app

@@ -1,6 +1,5 @@
 // `swoop vision`: the offboard server between the camera stream and the bridge.
 
-#include <cstdlib>
 #include <iostream>
 
 #include "app/command_list.h"
@@ -16,16 +15,6 @@ namespace swoop::app {
 
 namespace {
 
-// ROS 2's own default: the domain in ROS_DOMAIN_ID, else 0.
-int ros_domain_from_environment() {
-  const char* set = std::getenv("ROS_DOMAIN_ID");
-  try {
-    return set ? std::stoi(set) : 0;
-  } catch (const std::exception&) {
-    return 0;
-  }
-}
-
 struct VisionOptions {
   std::string protocol = "native", endpoint, bridge = kDefaultBridgeEndpoint, intrinsics;
   std::string reply_csv, latency_csv, record, view;
@@ -33,7 +22,7 @@ struct VisionOptions {
   double summary_every_s = 5.0, duration_s = 0.0;
   bool verbose = false, ros2 = false, ros2_compressed = false;
   std::string ros2_camera, ros2_pose;
-  int ros2_domain = ros_domain_from_environment();
+  int ros2_domain = 0;
 };
 
 VisionServerConfig server_config(const VisionOptions& o) {
@@ -123,6 +112,7 @@ void add_vision_command(CLI::App& app, int& exit_code) {
                   "with the configured pose convention");
   cmd->add_option("--ros2-domain", o->ros2_domain,
                   "the DDS domain of every ROS 2 topic (default: ROS_DOMAIN_ID, else 0)")
+      ->envname("ROS_DOMAIN_ID")  // ROS 2's own; an unusable value is refused like a flag's
       ->check(CLI::Range(0, 232));
   cmd->add_option("--view", o->view,
                   "serve a live view on HOST:PORT (e.g. 127.0.0.1:8765, port 0: any free one): the Foxglove WebSocket "

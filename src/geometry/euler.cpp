@@ -9,6 +9,10 @@
 
 namespace swoop {
 
+Eigen::Quaterniond yaw_rotation(double yaw_rad) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
+}
+
 double degrees_to_radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 double radians_to_degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 

@@ -2,6 +2,7 @@
 // Euler angles (roll about x, pitch about y, yaw about z) composed as R = Rz * Ry * Rx.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 
 #include "core/enum_names.h"
@@ -29,6 +30,9 @@ Eigen::Matrix3d rotation_matrix(const EulerXYZ& angles, RotationConvention conve
 // The angles whose rotation_matrix is `rotation` (a proper rotation): pitch in [-pi/2, pi/2]; at gimbal lock
 // (pitch +-pi/2) roll is 0 and yaw carries the rest.
 EulerXYZ euler_of(const Eigen::Matrix3d& rotation, RotationConvention convention);
+
+// A heading as the rotation about z it is (the grasp yaw as an orientation).
+Eigen::Quaterniond yaw_rotation(double yaw_rad);
 
 double degrees_to_radians(double degrees);
 double radians_to_degrees(double radians);

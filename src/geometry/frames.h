@@ -13,6 +13,11 @@ struct CameraFrame {};  // librealsense optical frame: x right, y down, z forwar
 struct BodyFrame {};    // the drone body frame of the configured mounting convention
 struct WorldFrame {};   // the motion-capture frame the bridge reports the drone pose in
 
+// Their names in messages for other tools (MCAP, the live view, ROS 2's tf).
+inline constexpr const char* kCameraFrameId = "camera";
+inline constexpr const char* kBodyFrameId = "body";
+inline constexpr const char* kWorldFrameId = "world";
+
 template <class Frame>
 struct Position {
   Eigen::Vector3d metres = Eigen::Vector3d::Zero();

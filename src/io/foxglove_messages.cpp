@@ -38,12 +38,6 @@ void set_time(google::protobuf::Timestamp& t, std::int64_t ns) {
   t.set_nanos(static_cast<std::int32_t>(ns % 1'000'000'000));
 }
 
-MessageBytes serialised(const google::protobuf::MessageLite& m) {
-  MessageBytes bytes(m.ByteSizeLong());
-  m.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-  return bytes;
-}
-
 void set_vector(foxglove::Vector3& out, const Eigen::Vector3d& v) {
   out.set_x(v.x());
   out.set_y(v.y());
@@ -120,6 +114,12 @@ void add_primitives(foxglove::SceneEntity& entity, const Scene& scene) {
 }
 
 }  // namespace
+
+MessageBytes serialised(const google::protobuf::MessageLite& m) {
+  MessageBytes bytes(m.ByteSizeLong());
+  m.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
+  return bytes;
+}
 
 MessageSchema schema_of(const google::protobuf::Descriptor* type) {
   return {std::string(type->full_name()), descriptor_set_of(type)};

@@ -16,7 +16,8 @@
 
 namespace google::protobuf {
 class Descriptor;
-}
+class MessageLite;
+}  // namespace google::protobuf
 
 namespace swoop {
 
@@ -30,6 +31,7 @@ MessageSchema schema_of(FoxgloveType type);
 MessageSchema schema_of(const google::protobuf::Descriptor* type);  // any protobuf message type
 
 using MessageBytes = std::vector<std::uint8_t>;
+MessageBytes serialised(const google::protobuf::MessageLite& message);  // any protobuf message
 
 MessageBytes compressed_image_message(std::int64_t stamp_ns, const std::string& frame_id,
                                       std::span<const std::uint8_t> data, const std::string& format);

@@ -5,11 +5,10 @@
 
 #include <cmath>
 #include <cstring>
-#include <functional>
-#include <set>
 
 #include "NativeFrame.pb.h"
 #include "core/error.h"
+#include "geometry/euler.h"
 #include "io/foxglove_messages.h"
 #include "io/mcap_writer.h"
 
@@ -17,20 +16,9 @@ namespace swoop {
 
 namespace {
 
-constexpr char kColorTopic[] = "/camera/color/compressed";
-constexpr char kDepthTopic[] = "/camera/depth/image";
-constexpr char kNativeTopic[] = "/swoop/frame";
-constexpr char kTargetTopic[] = "/swoop/target";
-constexpr char kCameraFrame[] = "camera";
 constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 constexpr std::uint64_t kMostRecordBytes = 64ull << 20;  // writers chunk at 1-4 MiB
 constexpr std::uint8_t kChannelOpcode = 0x04, kMessageOpcode = 0x05, kChunkOpcode = 0x06, kDataEndOpcode = 0x0F;
-
-MessageBytes serialised(const google::protobuf::MessageLite& m) {
-  MessageBytes bytes(m.ByteSizeLong());
-  m.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-  return bytes;
-}
 
 std::string as_string(const std::vector<std::uint8_t>& v) { return {v.begin(), v.end()}; }
 
@@ -113,11 +101,11 @@ void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& fr
   const bool native_bytes = !payloads.header.empty();  // imagezmq frames keep none: depth and targets only
   if (native_bytes) {
     mcap_->write(color_, sequence, log_ns, capture_ns,
-                 compressed_image_message(frame.times.capture_ns, kCameraFrame, payloads.color, "jpeg"));
+                 compressed_image_message(frame.times.capture_ns, kCameraFrameId, payloads.color, "jpeg"));
   }
 
   mcap_->write(depth_, sequence, log_ns, capture_ns,
-               depth_image_message(frame.times.capture_ns, kCameraFrame, frame.depth));
+               depth_image_message(frame.times.capture_ns, kCameraFrameId, frame.depth));
 
   if (!native_bytes) {
     ++frames_;
@@ -135,8 +123,7 @@ void FrameMcapWriter::write_target(std::uint64_t sequence, std::int64_t capture_
                                    const Position<WorldFrame>& target, double yaw_rad) {
   mcap_->write(target_, static_cast<std::uint32_t>(sequence), static_cast<std::uint64_t>(planned_ns),
                static_cast<std::uint64_t>(capture_ns),
-               pose_message(capture_ns, "world", target.metres,
-                            Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()))));
+               pose_message(capture_ns, kWorldFrameId, target.metres, yaw_rotation(yaw_rad)));
 }
 
 void FrameMcapWriter::close() { mcap_->close(); }

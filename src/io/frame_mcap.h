@@ -22,6 +22,12 @@
 
 namespace swoop {
 
+// The topics, also the live view's (vision/live_view.h), so a file and a socket look the same to a viewer.
+inline constexpr const char* kColorTopic = "/camera/color/compressed";
+inline constexpr const char* kDepthTopic = "/camera/depth/image";
+inline constexpr const char* kNativeTopic = "/swoop/frame";
+inline constexpr const char* kTargetTopic = "/swoop/target";
+
 class McapWriter;
 
 // A channel of protobuf messages of this schema, its schema added with it.

@@ -1,7 +1,5 @@
 #include "ros2/dds_node.h"
 
-#include <fastrtps/utils/IPLocator.h>
-
 #include <atomic>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -154,11 +152,6 @@ DdsNode::DdsNode(DdsNodeConfig config) : impl_(std::make_unique<Impl>()) {
   impl_->config = std::move(config);
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(impl_->config.name);
-  for (const std::string& peer : impl_->config.peers) {
-    rtps::Locator_t locator;
-    rtps::IPLocator::setIPv4(locator, peer);
-    qos.wire_protocol().builtin.initialPeersList.push_back(locator);
-  }
   impl_->participant = dds::DomainParticipantFactory::get_instance()->create_participant(impl_->config.domain_id, qos);
   if (!impl_->participant) {
     throw Error(ErrorCode::socket_error,

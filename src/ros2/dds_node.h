@@ -22,9 +22,8 @@ inline constexpr Qos kSensorDataQos{false, 5};  // rmw_qos_profile_sensor_data: 
 inline constexpr Qos kDefaultQos{true, 10};     // rmw_qos_profile_default: reliable, volatile, keep last 10
 
 struct DdsNodeConfig {
-  int domain_id = 0;               // ROS_DOMAIN_ID
-  std::string name = "swoop";      // the participant's name, as ros2 node list would show a node's
-  std::vector<std::string> peers;  // unicast addresses to discover through, beside multicast (e.g. 127.0.0.1)
+  int domain_id = 0;                          // ROS_DOMAIN_ID
+  std::string name = "swoop";                 // the participant's name, as DDS tools show it
   std::size_t max_message_bytes = 64u << 20;  // a received message over this is dropped, and counted
 };
 

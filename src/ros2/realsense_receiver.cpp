@@ -5,6 +5,7 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <utility>
 
 #include "codec/compressed_depth.h"
 #include "codec/jpeg_codec.h"
@@ -126,15 +127,22 @@ class RealsenseReceiver : public FrameReceiver {
 
   void note_problem(const Error& e) {
     std::lock_guard lock(mutex_);
-    if (!problem_) problem_ = e;
+    if (problem_) {
+      ++more_problems_;
+    } else {
+      problem_ = e;
+    }
   }
 
+  // The first problem since the last call, with how many more there were: each is a refused frame.
   void throw_pending_problem() {
     std::lock_guard lock(mutex_);
     if (!problem_) return;
-    const Error e = *problem_;
+    const Error first = *problem_;
+    const std::size_t more = std::exchange(more_problems_, 0);
     problem_.reset();
-    throw e;
+    if (more == 0) throw first;
+    throw Error(first.code(), std::string(first.what()) + " (and " + std::to_string(more) + " more messages since)");
   }
 
   ReceivedFrame frame_of(const Pair& p) {
@@ -167,6 +175,7 @@ class RealsenseReceiver : public FrameReceiver {
   std::optional<Arrived> color_, depth_;
   std::optional<CameraIntrinsics> intrinsics_;
   std::optional<Error> problem_;  // the first since the last receive(), thrown from it
+  std::size_t more_problems_ = 0;
   LatestSlot<Pair> pairs_;
   std::uint64_t sequence_ = 0;
   DdsNode node_;  // last: its threads call into the rest

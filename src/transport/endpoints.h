@@ -8,5 +8,6 @@ namespace swoop {
 
 inline constexpr const char* kDefaultFrameEndpoint = "tcp://127.0.0.1:5555";   // the vision server's frame port
 inline constexpr const char* kDefaultBridgeEndpoint = "tcp://127.0.0.1:2222";  // the bridge's REQ
+inline constexpr const char* kDefaultViewEndpoint = "127.0.0.1:8765";  // the live view's (Foxglove's own default)
 
 }  // namespace swoop

@@ -29,6 +29,7 @@ namespace http = beast::http;
 namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 using Json = nlohmann::json;
+using Payload = FoxgloveServer::Payload;
 
 namespace {
 
@@ -86,7 +87,7 @@ struct Outgoing {
   bool text = true;
   bool droppable = false;  // message data; replies to requests are not
   std::string head;
-  std::shared_ptr<const std::string> body;
+  std::shared_ptr<const Payload> body;
 };
 
 class Viewer;
@@ -118,7 +119,7 @@ struct FoxgloveServer::Impl {
   std::string server_info() const;
   std::string advertise() const;
   void accept_next();
-  void publish(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const std::string>& payload);
+  void publish(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const Payload>& payload);
 };
 
 namespace {
@@ -143,7 +144,7 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
     ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) { self->on_accept(ec); });
   }
 
-  void send_data(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const std::string>& payload) {
+  void send_data(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const Payload>& payload) {
     for (const auto& [id, subscribed] : subscriptions_) {
       if (subscribed == channel) enqueue({false, true, message_data_head(id, timestamp_ns), payload});
     }
@@ -435,7 +436,7 @@ void FoxgloveServer::Impl::accept_next() {
 }
 
 void FoxgloveServer::Impl::publish(ChannelId channel, std::uint64_t timestamp_ns,
-                                   const std::shared_ptr<const std::string>& payload) {
+                                   const std::shared_ptr<const Payload>& payload) {
   for (const auto& viewer : viewers) viewer->send_data(channel, timestamp_ns, payload);
 }
 
@@ -471,14 +472,14 @@ bool FoxgloveServer::has_subscribers(ChannelId channel) const {
   return channel < impl_->channels.size() && impl_->subscribers[channel].load() > 0;
 }
 
-void FoxgloveServer::publish(ChannelId channel, std::uint64_t timestamp_ns, std::string payload) {
+void FoxgloveServer::publish(ChannelId channel, std::uint64_t timestamp_ns, Payload payload) {
   if (!has_subscribers(channel)) return;
   if (impl_->pending_publishes.fetch_add(1) >= kMaxPendingPublishes) {
     impl_->pending_publishes.fetch_sub(1);
     impl_->count([](auto& c) { ++c.messages_dropped; });
     return;
   }
-  auto shared = std::make_shared<const std::string>(std::move(payload));
+  auto shared = std::make_shared<const Payload>(std::move(payload));
   asio::post(impl_->io, [impl = impl_.get(), channel, timestamp_ns, shared] {
     impl->pending_publishes.fetch_sub(1);
     impl->publish(channel, timestamp_ns, shared);

@@ -18,10 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "transport/endpoints.h"
+
 namespace swoop {
 
 inline constexpr const char* kFoxgloveSubprotocol = "foxglove.websocket.v1";
-inline constexpr const char* kDefaultViewEndpoint = "127.0.0.1:8765";
 
 struct FoxgloveChannel {
   std::string topic;
@@ -68,7 +69,9 @@ class FoxgloveServer {
   // Whether any viewer subscribes to the channel now: a caller encodes nothing for a channel nobody reads.
   bool has_subscribers(ChannelId channel) const;
   // To every viewer subscribed to the channel, stamped with `timestamp_ns`. Never blocks; thread-safe.
-  void publish(ChannelId channel, std::uint64_t timestamp_ns, std::string payload);
+  // The payload is shared by every viewer's queue, never copied.
+  using Payload = std::vector<std::uint8_t>;
+  void publish(ChannelId channel, std::uint64_t timestamp_ns, Payload payload);
   FoxgloveServerCounters counters() const;
 
   struct Impl;

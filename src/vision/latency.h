@@ -39,6 +39,9 @@ struct FrameTimeline {
   // frame to this one; 0 when detected on this frame). -1: no detection.
   double detect_ms = -1.0, detection_age_ms = -1.0;
   std::array<double, kLatencyStages> stage_ms() const;
+  // The planner took the frame at `picked` and went no further (too old, no pose for it): segment and plan take
+  // no time, so no stage up to the plan reads as less than zero.
+  void stop_at_pickup(std::int64_t picked) { picked_ns = segmented_ns = planned_ns = picked; }
 };
 
 struct StageSummary {

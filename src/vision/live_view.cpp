@@ -4,7 +4,9 @@
 
 #include "codec/jpeg_codec.h"
 #include "core/base64.h"
+#include "geometry/euler.h"
 #include "io/foxglove_messages.h"
+#include "io/frame_mcap.h"
 #include "vision/plan_json.h"
 #include "vision/view_messages.h"
 #include "vision/view_page.h"
@@ -17,9 +19,6 @@ namespace {
 enum Channel : ChannelId { overlay, cloud, scene, transforms, color, depth, target, status, kChannels };
 static_assert(static_cast<ChannelId>(ViewChannel::transforms) == transforms);
 
-constexpr char kCameraFrame[] = "camera";
-constexpr char kWorldFrame[] = "world";
-
 constexpr char kStatusJsonSchema[] = R"({"title": "swoop.Status", "type": "object", "properties": {
   "plan": {"type": "object"}, "frame_age_ms": {"type": "number"}, "counts": {"type": "object"},
   "last_reply": {"type": "object"}, "view": {"type": "object"}}})";
@@ -31,10 +30,10 @@ FoxgloveChannel protobuf_channel(const char* topic, FoxgloveType type) {
 
 std::vector<FoxgloveChannel> view_channels() {
   std::vector<FoxgloveChannel> c(kChannels);
-  c[color] = protobuf_channel("/camera/color/compressed", FoxgloveType::compressed_image);
-  c[depth] = protobuf_channel("/camera/depth/image", FoxgloveType::raw_image);
+  c[color] = protobuf_channel(kColorTopic, FoxgloveType::compressed_image);
+  c[depth] = protobuf_channel(kDepthTopic, FoxgloveType::raw_image);
   for (ViewChannel v : kViewChannels) c[static_cast<ChannelId>(v)] = protobuf_channel(topic_of(v), type_of(v));
-  c[target] = protobuf_channel("/swoop/target", FoxgloveType::pose_in_frame);
+  c[target] = protobuf_channel(kTargetTopic, FoxgloveType::pose_in_frame);
   c[status] = {"/swoop/status", "json", "swoop.Status", kStatusJsonSchema, "jsonschema"};
   return c;
 }
@@ -43,8 +42,6 @@ FoxgloveServerConfig with_page(FoxgloveServerConfig config) {
   if (config.page_html.empty()) config.page_html = kViewPageHtml;
   return config;
 }
-
-std::string as_text(const MessageBytes& bytes) { return {bytes.begin(), bytes.end()}; }
 
 }  // namespace
 
@@ -77,22 +74,26 @@ void LiveView::show(const ViewedFrame& v) {
   const auto wanted = [&](Channel c) { return server_.has_subscribers(c); };
   if (wanted(color) && !v.frame.color_bgr.empty()) {
     const std::vector<std::uint8_t> jpeg = v.color_jpeg.empty() ? encode_jpeg_bgr(v.frame.color_bgr, 90) : v.color_jpeg;
-    server_.publish(color, when, as_text(compressed_image_message(stamp, kCameraFrame, jpeg, "jpeg")));
+    server_.publish(color, when, compressed_image_message(stamp, kCameraFrameId, jpeg, "jpeg"));
   }
   if (wanted(depth) && !v.frame.depth.empty()) {
-    server_.publish(depth, when, as_text(depth_image_message(stamp, kCameraFrame, v.frame.depth)));
+    server_.publish(depth, when, depth_image_message(stamp, kCameraFrameId, v.frame.depth));
   }
   for (ViewChannel c : kViewChannels) {
     const auto channel = static_cast<Channel>(c);
     if (!wanted(channel)) continue;
     if (auto m = view_message(c, v.frame, v.planned, v.perception, config_.view))
-      server_.publish(channel, when, as_text(*m));
+      server_.publish(channel, when, std::move(*m));
   }
   if (wanted(target) && v.planned.target_world) {
-    const Eigen::Quaterniond yaw(Eigen::AngleAxisd(v.planned.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
-    server_.publish(target, when, as_text(pose_message(stamp, kWorldFrame, v.planned.target_world->metres, yaw)));
+    server_.publish(target, when,
+                    pose_message(stamp, kWorldFrameId, v.planned.target_world->metres,
+                                 yaw_rotation(degrees_to_radians(v.planned.yaw_deg))));
   }
-  if (wanted(status)) server_.publish(status, when, status_json(v).dump());
+  if (wanted(status)) {
+    const std::string json = status_json(v).dump();
+    server_.publish(status, when, {json.begin(), json.end()});
+  }
 }
 
 nlohmann::json LiveView::status_json(const ViewedFrame& v) const {

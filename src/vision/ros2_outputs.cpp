@@ -1,14 +1,13 @@
 #include "vision/ros2_outputs.h"
 
+#include "geometry/euler.h"
+
 namespace swoop {
 
 namespace {
 
-constexpr char kWorldFrame[] = "world";
-
 ros2::Pose target_pose(const PlannedFrame& p) {
-  return {p.target_world->metres,
-          Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))};
+  return {p.target_world->metres, yaw_rotation(degrees_to_radians(p.yaw_deg))};
 }
 
 // The target with its class, score and the world-aligned box of its cloud.
@@ -37,13 +36,15 @@ Ros2Outputs::Ros2Outputs(Ros2OutputsConfig config)
       tf_(node_.publisher("/tf", ros2::kTfMessageType, ros2::kDefaultQos)) {}
 
 void Ros2Outputs::publish(const PublishedFrame& f) {
-  const ros2::Header header(f.planned.timeline.captured_ns, kWorldFrame);
-  std::vector<ros2::TransformStamped> tf;
-  for (const NamedTransform& t : world_transforms(f.planned.pose, config_.view)) {
-    tf.push_back({{header.stamp_ns, t.parent_frame}, t.child_frame, t.translation_m, t.rotation});
+  const ros2::Header header(f.planned.timeline.captured_ns, kWorldFrameId);
+  if (f.perception) {  // perception ran with a pose found for the frame: there is something to place
+    std::vector<ros2::TransformStamped> tf;
+    for (const NamedTransform& t : world_transforms(f.planned.pose, config_.view)) {
+      tf.push_back({{header.stamp_ns, t.parent_frame}, t.child_frame, t.translation_m, t.rotation});
+    }
+    tf_->publish(ros2::encode_tf(tf));
   }
-  tf_->publish(ros2::encode_tf(tf));
-  if (!f.planned.target_world || !f.perception) {
+  if (!f.perception || !f.planned.target_world) {
     detections_->publish(ros2::encode_detections(header, {}));
     return;
   }

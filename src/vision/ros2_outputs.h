@@ -5,7 +5,8 @@
 //   /swoop/detections    vision_msgs/Detection3DArray: the target's class, score and box in "world";
 //                        empty for a frame without a target
 //   /swoop/object_cloud  sensor_msgs/PointCloud2 in "world": the object cloud (sensor-data QoS)
-//   /tf                  tf2_msgs/TFMessage: world -> body, body -> camera when the mounting is a rotation
+//   /tf                  tf2_msgs/TFMessage: world -> body, body -> camera when the mounting is a rotation;
+//                        only for frames a pose was found for
 // Stamped with the frame's capture; reliable, keep last 10, except the cloud. Its own thread publishes the
 // newest planned frame only: a slow network never holds up the planner.
 

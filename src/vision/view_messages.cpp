@@ -11,10 +11,6 @@ namespace swoop {
 
 namespace {
 
-constexpr char kCameraFrame[] = "camera";
-constexpr char kBodyFrame[] = "body";
-constexpr char kWorldFrame[] = "world";
-
 Eigen::Quaterniond rotation_of(const Eigen::Matrix3d& linear) { return Eigen::Quaterniond(linear).normalized(); }
 
 std::string centimetres(double metres) {
@@ -26,16 +22,16 @@ std::string centimetres(double metres) {
 constexpr SceneColor kTargetColor{1.0, 0.1, 0.1, 1.0}, kContactColor{0.1, 0.9, 0.2, 1.0},
     kPlaneColor{0.6, 0.6, 0.7, 0.35}, kTextColor{1.0, 1.0, 1.0, 1.0};
 
-// The plane the target stands on, drawn through the object's lowest point along the plane's normal.
+// The plane the target stands on, drawn through the object's lowest point along the plane's normal (found in
+// the camera frame: a rigid transform keeps the order of heights).
 std::optional<SceneBox> support_plane(const FramePerception& p, const T_world_camera& world_camera) {
   const Instance* target = p.target_instance();
   if (!target || !target->support_up_camera || p.plan.object_cloud.empty()) return std::nullopt;
-  const Eigen::Vector3d up = world_camera.rotate(*target->support_up_camera).normalized();
+  const Eigen::Vector3d up_camera = target->support_up_camera->normalized();
   const auto& points = p.plan.object_cloud.points_m;
-  const auto lowest = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
-    return (world_camera * Position<CameraFrame>{a}).metres.dot(up) <
-           (world_camera * Position<CameraFrame>{b}).metres.dot(up);
-  });
+  const auto lowest = std::min_element(
+      points.begin(), points.end(), [&](const auto& a, const auto& b) { return a.dot(up_camera) < b.dot(up_camera); });
+  const Eigen::Vector3d up = world_camera.rotate(up_camera);
   const Eigen::Vector3d centre = p.plan.target_world.metres;
   const Eigen::Vector3d foot = centre - up * (centre - (world_camera * Position<CameraFrame>{*lowest}).metres).dot(up);
   return SceneBox{
@@ -44,7 +40,7 @@ std::optional<SceneBox> support_plane(const FramePerception& p, const T_world_ca
 
 Scene scene_of(const PlannedFrame& planned, const std::optional<FramePerception>& perception,
                const T_world_camera& world_camera) {
-  Scene s{"plan", kWorldFrame, {}, {}, {}, {}};
+  Scene s{"plan", kWorldFrameId, {}, {}, {}, {}};
   if (!perception || !planned.target_world) return s;  // an empty entity: the last target goes
   const GraspPlan& plan = perception->plan;
   const Eigen::Vector3d centre = planned.target_world->metres;
@@ -67,13 +63,9 @@ MessageBytes overlay_message(const DecodedFrame& frame, const FramePerception& p
   const cv::Mat drawn =
       draw_overlay(frame.color_bgr, frame.depth, mask.empty() ? cv::Mat::zeros(frame.depth.size(), CV_8UC1) : mask,
                    p.plan, frame.intrinsics, p.instances);
-  return compressed_image_message(frame.times.capture_ns, kCameraFrame,
+  return compressed_image_message(frame.times.capture_ns, kCameraFrameId,
                                   encode_jpeg_bgr(drawn, settings.overlay_jpeg_quality), "jpeg");
 }
-
-}  // namespace
-
-namespace {
 
 struct ChannelInfo {
   const char* topic;
@@ -94,13 +86,13 @@ std::vector<NamedTransform> world_transforms(const DronePose& pose, const ViewSe
   std::vector<NamedTransform> out;
   const T_world_body world_body = world_from_body(pose, c.pose_convention);
   if (world_body.is_proper_rotation()) {
-    out.push_back({kWorldFrame, kBodyFrame, world_body.translation_m(), rotation_of(world_body.linear())});
+    out.push_back({kWorldFrameId, kBodyFrameId, world_body.translation_m(), rotation_of(world_body.linear())});
   }
   // The original mounting maps the camera's axes with a reflection: no rotation can say it, so the viewers get
   // the cloud and the scene in the world frame and no camera frame.
   const T_body_camera body_camera = body_from_camera(c.mounting);
   if (body_camera.is_proper_rotation()) {
-    out.push_back({kBodyFrame, kCameraFrame, body_camera.translation_m(), rotation_of(body_camera.linear())});
+    out.push_back({kBodyFrameId, kCameraFrameId, body_camera.translation_m(), rotation_of(body_camera.linear())});
   }
   return out;
 }
@@ -124,10 +116,11 @@ std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame
       return overlay_message(frame, *perception, settings);
     case ViewChannel::cloud:
       if (!perception || !planned.target_world) return std::nullopt;
-      return point_cloud_message(stamp, kWorldFrame, object_cloud_in_world(*perception, planned.pose, settings));
+      return point_cloud_message(stamp, kWorldFrameId, object_cloud_in_world(*perception, planned.pose, settings));
     case ViewChannel::scene:
       return scene_update_message(stamp, scene_of(planned, perception, world_camera));
     case ViewChannel::transforms:
+      if (!perception) return std::nullopt;  // no pose was found for the frame: nothing to place
       return frame_transforms_message(stamp, world_transforms(planned.pose, settings));
   }
   return std::nullopt;

@@ -38,8 +38,8 @@ PointCloud object_cloud_in_world(const FramePerception& perception, const DroneP
                                  const ViewSettings& settings);
 
 // The channel's message for the frame stamped with its capture, or nothing when it has none (a frame that was
-// not segmented has no overlay; one without a target, no cloud; the scene of a frame without a target is
-// empty, so that the last target goes).
+// not segmented (no pose for it, or too old) has no overlay and no transforms; one without a target, no cloud;
+// the scene of a frame without a target is empty, so that the last target goes).
 std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame& frame, const PlannedFrame& planned,
                                          const std::optional<FramePerception>& perception,
                                          const ViewSettings& settings);

@@ -179,9 +179,10 @@ struct VisionServer::State {
     v.server.log = [this](const std::string& line) { log.say(line, "\n"); };
     v.view = view_settings();
     auto opened = std::make_unique<LiveView>(std::move(v));
-    log.say("vision: live view on ws://", config.view_endpoint.substr(0, config.view_endpoint.rfind(':')), ":",
-            opened->port(), " (Foxglove WebSocket) and its page at http://",
-            config.view_endpoint.substr(0, config.view_endpoint.rfind(':')), ":", opened->port(), "/\n");
+    // The port as bound: 0 in the endpoint picks a free one.
+    const std::string at =
+        config.view_endpoint.substr(0, config.view_endpoint.rfind(':') + 1) + std::to_string(opened->port());
+    log.say("vision: live view on ws://", at, " (Foxglove WebSocket) and its page at http://", at, "/\n");
     return opened;
   }
 
@@ -284,6 +285,7 @@ struct VisionServer::State {
       count([](VisionCounters& c) { ++c.frames_stale; });
       PlannedFrame stale;
       stale.timeline = timeline_of(*frame);
+      stale.timeline.stop_at_pickup(now_ns());
       stale.reason = "frame too old when the planner took it";
       show(*frame, stale, std::nullopt);
       record(std::move(*frame), stale, std::nullopt);
@@ -304,7 +306,7 @@ struct VisionServer::State {
   void show(const ReceivedFrame& f, const PlannedFrame& planned, const std::optional<FramePerception>& perceived) {
     if (!view || !view->watched()) return;
     const bool native = !f.payloads.header.empty();
-    view->offer({f.frame, native ? f.payloads.color : std::vector<std::uint8_t>{}, planned, std::move(perceived), [&] {
+    view->offer({f.frame, native ? f.payloads.color : std::vector<std::uint8_t>{}, planned, perceived, [&] {
                    const std::lock_guard lock(counters_mutex);
                    return counters;
                  }()});
@@ -349,7 +351,7 @@ struct VisionServer::State {
     p.timeline.picked_ns = now_ns();
     if (!pose) {
       p.reason = "no drone pose within " + milliseconds(config.serving.max_pose_gap_s) + " ms of the frame's capture";
-      p.timeline.segmented_ns = p.timeline.planned_ns = p.timeline.picked_ns;
+      p.timeline.stop_at_pickup(p.timeline.picked_ns);
       return {p, std::nullopt};
     }
     p.pose = *pose;

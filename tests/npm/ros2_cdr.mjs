@@ -63,8 +63,10 @@ function typed(value, key) {
 const [mode, type, file, out] = process.argv.slice(2);
 if (mode === "decode") {
   const reader = new MessageReader(definitionsOf(type));
-  const message = reader.readMessage(readFileSync(file));
-  console.log(JSON.stringify({ message: plain(message), trailing: reader.lastReadHadTrailingBytes() }));
+  const bytes = readFileSync(file);
+  const message = reader.readMessage(bytes);
+  // How many bytes the definition did not account for.
+  console.log(JSON.stringify({ message: plain(message), unread: bytes.length - reader.lastReadByteLength() }));
 } else if (mode === "encode") {
   const writer = new MessageWriter(definitionsOf(type));
   writeFileSync(out, writer.writeMessage(typed(JSON.parse(readFileSync(file, "utf8")))));

@@ -5,41 +5,24 @@
 #include "ros2/dds_node.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <chrono>
-#include <mutex>
 #include <thread>
 
 #include "core/error.h"
+#include "support/ros2_tools.h"
 
 namespace swoop::ros2 {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Each test on a domain of its own: parallel test processes never hear each other.
-DdsNodeConfig on_domain(int test, const char* name) {
+DdsNodeConfig on_domain(const char* name) {
   DdsNodeConfig c;
-  c.domain_id = 100 + static_cast<int>(::getpid() % 30) * 4 + test;
+  c.domain_id = test::exclusive_domain();
   c.name = name;
   return c;
 }
-
-struct Inbox {
-  std::mutex mutex;
-  std::vector<CdrBytes> messages;
-  DdsNode::OnMessage handler() {
-    return [this](CdrBytes m) {
-      std::lock_guard lock(mutex);
-      messages.push_back(std::move(m));
-    };
-  }
-  std::size_t size() {
-    std::lock_guard lock(mutex);
-    return messages.size();
-  }
-};
 
 template <class Condition>
 bool within_10s(Condition condition) {
@@ -50,33 +33,32 @@ bool within_10s(Condition condition) {
   return false;
 }
 
-// Publishes until the inbox has something: best-effort and late-joining readers miss the first samples.
-bool delivered(DdsPublisher& publisher, const CdrBytes& message, Inbox& inbox) {
+// Publishes until the topic has been heard: best-effort and late-joining readers miss the first samples.
+bool delivered(DdsPublisher& publisher, const CdrBytes& message, test::Heard& heard, const std::string& topic) {
   if (!within_10s([&] { return publisher.matched() > 0; })) return false;
   return within_10s([&] {
     publisher.publish(message);
     std::this_thread::sleep_for(20ms);
-    return inbox.size() > 0;
+    return !heard.of(topic).empty();
   });
 }
 
 TEST(DdsNode, APoseArrivesAsWrittenOnTheRosTopic) {
-  DdsNode sender(on_domain(0, "swoop_test_sender")), receiver(on_domain(0, "swoop_test_receiver"));
-  Inbox inbox;
-  receiver.subscribe("/drone/pose", kPoseStampedType, kDefaultQos, inbox.handler());
+  DdsNode sender(on_domain("swoop_test_sender")), receiver(on_domain("swoop_test_receiver"));
+  test::Heard heard;
+  receiver.subscribe("/drone/pose", kPoseStampedType, kDefaultQos, heard.on("m"));
   auto publisher = sender.publisher("/drone/pose", kPoseStampedType, kDefaultQos);
   const CdrBytes message = encode(PoseStamped{{42, "world"}, {{1, 2, 3}, Eigen::Quaterniond::Identity()}});
-  ASSERT_TRUE(delivered(*publisher, message, inbox)) << "no match or no sample within 10 s";
-  std::lock_guard lock(inbox.mutex);
-  EXPECT_EQ(inbox.messages.front(), message);
-  EXPECT_EQ(decode_pose_stamped(inbox.messages.front()).pose.position_m, Eigen::Vector3d(1, 2, 3));
+  ASSERT_TRUE(delivered(*publisher, message, heard, "m")) << "no match or no sample within 10 s";
+  EXPECT_EQ(heard.of("m").front(), message);
+  EXPECT_EQ(decode_pose_stamped(heard.of("m").front()).pose.position_m, Eigen::Vector3d(1, 2, 3));
   EXPECT_GE(receiver.counters().received, 1u);
 }
 
 TEST(DdsNode, ACameraSizedImageArrivesWithSensorDataQos) {
-  DdsNode sender(on_domain(1, "swoop_test_camera")), receiver(on_domain(1, "swoop_test_vision"));
-  Inbox inbox;
-  receiver.subscribe("/camera/color/image_raw", kImageType, kSensorDataQos, inbox.handler());
+  DdsNode sender(on_domain("swoop_test_camera")), receiver(on_domain("swoop_test_vision"));
+  test::Heard heard;
+  receiver.subscribe("/camera/color/image_raw", kImageType, kSensorDataQos, heard.on("m"));
   auto publisher = sender.publisher("/camera/color/image_raw", kImageType, kSensorDataQos);
   Image image;
   image.header = {7, "camera_color_optical_frame"};
@@ -87,29 +69,27 @@ TEST(DdsNode, ACameraSizedImageArrivesWithSensorDataQos) {
   image.data.resize(640 * 480 * 3);
   for (std::size_t i = 0; i < image.data.size(); ++i) image.data[i] = static_cast<std::uint8_t>(i * 31);
   const CdrBytes message = encode(image);
-  ASSERT_TRUE(delivered(*publisher, message, inbox));
-  std::lock_guard lock(inbox.mutex);
-  EXPECT_EQ(decode_image(inbox.messages.front()).data, image.data);
+  ASSERT_TRUE(delivered(*publisher, message, heard, "m"));
+  EXPECT_EQ(decode_image(heard.of("m").front()).data, image.data);
 }
 
 TEST(DdsNode, AMessageOverTheReceiversCapIsDroppedAndCounted) {
-  DdsNodeConfig small = on_domain(2, "swoop_test_small");
+  DdsNodeConfig small = on_domain("swoop_test_small");
   small.max_message_bytes = 1000;
-  DdsNode sender(on_domain(2, "swoop_test_big")), receiver(small);
-  Inbox inbox;
-  receiver.subscribe("/camera/color/compressed", kCompressedImageType, kDefaultQos, inbox.handler());
+  DdsNode sender(on_domain("swoop_test_big")), receiver(small);
+  test::Heard heard;
+  receiver.subscribe("/camera/color/compressed", kCompressedImageType, kDefaultQos, heard.on("m"));
   auto publisher = sender.publisher("/camera/color/compressed", kCompressedImageType, kDefaultQos);
   ASSERT_TRUE(within_10s([&] { return publisher->matched() > 0; }));
   publisher->publish(encode(CompressedImage{{1, "c"}, "jpeg", std::vector<std::uint8_t>(5000)}));
   EXPECT_TRUE(within_10s([&] { return receiver.counters().refused > 0; }));
   const CdrBytes fits = encode(CompressedImage{{2, "c"}, "jpeg", std::vector<std::uint8_t>(10)});
-  ASSERT_TRUE(delivered(*publisher, fits, inbox)) << "still served after the refusal";
-  std::lock_guard lock(inbox.mutex);
-  EXPECT_EQ(inbox.messages.back(), fits);
+  ASSERT_TRUE(delivered(*publisher, fits, heard, "m")) << "still served after the refusal";
+  EXPECT_EQ(heard.of("m").back(), fits);
 }
 
 TEST(DdsNode, ATopicKeepsOneTypeAndNamesMustBeRosTopics) {
-  DdsNode node(on_domain(3, "swoop_test_types"));
+  DdsNode node(on_domain("swoop_test_types"));
   auto pose = node.publisher("/target", kPoseStampedType, kDefaultQos);
   EXPECT_THROW(node.publisher("/target", kImageType, kDefaultQos), Error);
   EXPECT_THROW(node.publisher("target", kPoseStampedType, kDefaultQos), Error);

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "ros2/cdr.h"
 #include "support/npm_tools.h"
+#include "support/ros2_tools.h"
 #include "support/test_data.h"
 
 namespace swoop::ros2 {
@@ -150,19 +151,6 @@ TEST(RosMessages, HostileMessagesAreNamedErrors) {
   EXPECT_EQ(dds_topic("/camera/color/image_raw"), "rt/camera/color/image_raw");
 }
 
-// What the official reader makes of bytes we wrote.
-Json official_reading(const RosType& type, const CdrBytes& bytes, const std::string& name) {
-  const std::string path = (test::temp_dir("ros2_cdr") / (name + ".cdr")).string();
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  const test::CommandResult result = test::run_node("ros2_cdr.mjs", {"decode", type.ros_name, path});
-  EXPECT_EQ(result.status, 0) << "the official reader refused our " << type.ros_name;
-  if (result.status != 0) return Json();
-  const Json j = Json::parse(result.output);
-  EXPECT_FALSE(j["trailing"].get<bool>()) << type.ros_name << ": bytes the official reader did not read";
-  return j["message"];
-}
-
 // What we make of bytes the official writer wrote from this JSON.
 CdrBytes official_writing(const RosType& type, const Json& message, const std::string& name) {
   const auto dir = test::temp_dir("ros2_cdr");
@@ -185,7 +173,7 @@ TEST(RosMessagesOfficial, TheOfficialReaderReadsEveryMessageWeWrite) {
   SWOOP_SKIP_WITHOUT_NPM_TOOLS();
   Image image = image_of(2, 3, "bgr8", 9, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18});
   image.header.stamp_ns = 1'700'000'000'000'000'123;
-  Json i = official_reading(kImageType, encode(image), "image");
+  Json i = test::official_reading(kImageType, encode(image));
   EXPECT_EQ(i["header"], (Json{{"stamp", time_of(1'700'000'000, 123)}, {"frame_id", "cam"}}));
   EXPECT_EQ(i["height"], 2);
   EXPECT_EQ(i["width"], 3);
@@ -194,13 +182,13 @@ TEST(RosMessagesOfficial, TheOfficialReaderReadsEveryMessageWeWrite) {
   EXPECT_EQ(i["step"], 9);
   EXPECT_EQ(i["data"], checksum_of(image.data));
 
-  Json c = official_reading(kCompressedImageType,
-                            encode(CompressedImage{{7, "d"}, "16UC1; compressedDepth rvl", {9, 8, 7}}), "compressed");
+  Json c = test::official_reading(kCompressedImageType,
+                                  encode(CompressedImage{{7, "d"}, "16UC1; compressedDepth rvl", {9, 8, 7}}));
   EXPECT_EQ(c["format"], "16UC1; compressedDepth rvl");
   EXPECT_EQ(c["data"], checksum_of({9, 8, 7}));
 
   const CameraInfo info = d455_info();
-  Json k = official_reading(kCameraInfoType, encode(info), "camera_info");
+  Json k = test::official_reading(kCameraInfoType, encode(info));
   EXPECT_EQ(k["distortion_model"], "plumb_bob");
   EXPECT_EQ(k["d"], Json(info.d));
   EXPECT_EQ(k["k"], Json(info.k));
@@ -210,14 +198,14 @@ TEST(RosMessagesOfficial, TheOfficialReaderReadsEveryMessageWeWrite) {
   EXPECT_EQ(k["roi"]["do_rectify"], true);
 
   PoseStamped pose{{3'000'000'001, "world"}, {{0.1, 0.2, 0.3}, Eigen::Quaterniond(0.0, 0.0, 0.0, 1.0)}};
-  Json p = official_reading(kPoseStampedType, encode(pose), "pose");
+  Json p = test::official_reading(kPoseStampedType, encode(pose));
   EXPECT_EQ(p["header"]["stamp"], time_of(3, 1));
   EXPECT_EQ(p["pose"]["position"], (Json{{"x", 0.1}, {"y", 0.2}, {"z", 0.3}}));
   EXPECT_EQ(p["pose"]["orientation"], (Json{{"x", 0.0}, {"y", 0.0}, {"z", 1.0}, {"w", 0.0}}));
 
   const std::vector<TransformStamped> tf{{{5, "world"}, "body", {1, 2, 3}, Eigen::Quaterniond(1, 0, 0, 0)},
                                          {{5, "body"}, "camera", {0.1, 0, -0.1}, Eigen::Quaterniond(0, 1, 0, 0)}};
-  Json t = official_reading(kTfMessageType, encode_tf(tf), "tf");
+  Json t = test::official_reading(kTfMessageType, encode_tf(tf));
   ASSERT_EQ(t["transforms"].size(), 2u);
   EXPECT_EQ(t["transforms"][1]["header"]["frame_id"], "body");
   EXPECT_EQ(t["transforms"][1]["child_frame_id"], "camera");
@@ -228,7 +216,7 @@ TEST(RosMessagesOfficial, TheOfficialReaderReadsEveryMessageWeWrite) {
   cloud.points_m = {{1, 2, 3}, {-1, 0.5, 2}};
   cloud.colors_rgb = {{1, 0, 0}, {0, 0, 1}};
   const CdrBytes cloud_bytes = encode_point_cloud({9, "world"}, cloud);
-  Json pc = official_reading(kPointCloud2Type, cloud_bytes, "cloud");
+  Json pc = test::official_reading(kPointCloud2Type, cloud_bytes);
   EXPECT_EQ(pc["height"], 1);
   EXPECT_EQ(pc["width"], 2);
   ASSERT_EQ(pc["fields"].size(), 4u);
@@ -245,7 +233,7 @@ TEST(RosMessagesOfficial, TheOfficialReaderReadsEveryMessageWeWrite) {
   d.pose.position_m = {1.5, -0.25, 0.125};
   d.size_m = {0.07, 0.07, 0.2};
   d.id = "42";
-  Json det = official_reading(kDetection3DArrayType, encode_detections({11, "world"}, {d}), "detections");
+  Json det = test::official_reading(kDetection3DArrayType, encode_detections({11, "world"}, {d}));
   ASSERT_EQ(det["detections"].size(), 1u);
   const Json& one = det["detections"][0];
   EXPECT_EQ(one["results"][0]["hypothesis"], (Json{{"class_id", "bottle"}, {"score", 0.75}}));

@@ -8,7 +8,6 @@
 #include <csignal>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "support/npm_tools.h"
 #include "support/system_run.h"
@@ -18,14 +17,15 @@ namespace {
 
 using test::System;
 
-const std::set<std::string> kTopics{"/camera/color/compressed",
-                                    "/camera/depth/image",
-                                    "/swoop/overlay/compressed",
-                                    "/swoop/cloud",
-                                    "/swoop/scene",
-                                    "/tf",
-                                    "/swoop/target",
-                                    "/swoop/status"};
+// Each channel and its schema.
+const std::map<std::string, std::string> kChannels{{"/camera/color/compressed", "foxglove.CompressedImage"},
+                                                   {"/camera/depth/image", "foxglove.RawImage"},
+                                                   {"/swoop/overlay/compressed", "foxglove.CompressedImage"},
+                                                   {"/swoop/cloud", "foxglove.PointCloud"},
+                                                   {"/swoop/scene", "foxglove.SceneUpdate"},
+                                                   {"/tf", "foxglove.FrameTransforms"},
+                                                   {"/swoop/target", "foxglove.PoseInFrame"},
+                                                   {"/swoop/status", "swoop.Status"}};
 
 // Frame sequence -> the target the bridge was sent for it (as sent, before smoothing: the plan's own).
 std::map<std::uint64_t, Eigen::Vector3d> targets_sent(const System& sys, const std::string& csv) {
@@ -68,14 +68,11 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
                               << run.vision->log();
   const nlohmann::json view = nlohmann::json::parse(result.output);
   EXPECT_EQ(view["serverInfo"]["name"], "swoop vision");
-  std::set<std::string> topics;
-  for (const auto& c : view["channels"]) topics.insert(c["topic"].get<std::string>());
-  EXPECT_EQ(topics, kTopics);
+  std::map<std::string, std::string> channels;
+  for (const auto& c : view["channels"]) channels[c["topic"]] = c["schemaName"];
+  EXPECT_EQ(channels, kChannels);
   EXPECT_TRUE(view["statuses"].empty()) << view["statuses"].dump();
   const auto& t = view["topics"];
-  EXPECT_EQ(t["/swoop/cloud"]["schema"], "foxglove.PointCloud");
-  EXPECT_EQ(t["/swoop/scene"]["schema"], "foxglove.SceneUpdate");
-  EXPECT_EQ(t["/tf"]["schema"], "foxglove.FrameTransforms");
 
   // Let the bridge's CSV catch up with the frames the view showed.
   ASSERT_TRUE(run.sys.more("replies.csv", "kind", "target", 3));
@@ -93,32 +90,41 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
     ++compared;
   }
   EXPECT_GE(compared, 2u);
+  // The status of the same frame (same stamp), when the client has it; each channel is compared at least once.
+  std::map<std::string, std::size_t> checked;
+  const auto status_of = [&](const nlohmann::json& m, const char* topic) -> const Eigen::Vector3d* {
+    const auto found = status_target_at.find(m["receiveTime"]);
+    if (found == status_target_at.end()) return nullptr;
+    ++checked[topic];
+    return &found->second;
+  };
   for (const auto& m : t["/swoop/target"]["messages"]) {
     EXPECT_EQ(m["frame_id"], "world");
-    const auto found = status_target_at.find(m["receiveTime"]);
-    if (found == status_target_at.end()) continue;
-    EXPECT_LT((xyz(m["pose"]["position"]) - found->second).norm(), 1e-9);
+    if (const Eigen::Vector3d* target = status_of(m, "target")) {
+      EXPECT_LT((xyz(m["pose"]["position"]) - *target).norm(), 1e-9);
+    }
   }
   for (const auto& m : t["/swoop/scene"]["messages"]) {
     const auto& entity = m["entities"][0];
     EXPECT_EQ(entity["frame_id"], "world");
-    const auto found = status_target_at.find(m["receiveTime"]);
-    if (found == status_target_at.end()) continue;
+    const Eigen::Vector3d* target = status_of(m, "scene");
+    if (!target) continue;
     ASSERT_GE(entity["spheres"].size(), 3u) << "target and two contacts";
-    EXPECT_LT((xyz(entity["spheres"][0]["pose"]["position"]) - found->second).norm(), 1e-9);
+    EXPECT_LT((xyz(entity["spheres"][0]["pose"]["position"]) - *target).norm(), 1e-9);
     EXPECT_NE(entity["texts"][0]["text"].get<std::string>().find("opening"), std::string::npos);
   }
   for (const auto& m : t["/swoop/cloud"]["messages"]) {
     EXPECT_EQ(m["point_stride"], 16);
     ASSERT_GT(m["points"].size(), 50u);
-    const auto found = status_target_at.find(m["receiveTime"]);
-    if (found == status_target_at.end()) continue;
+    const Eigen::Vector3d* target = status_of(m, "cloud");
+    if (!target) continue;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (const auto& p : m["points"])
       mean += Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
     mean /= static_cast<double>(m["points"].size());
-    EXPECT_LT((mean - found->second).norm(), 0.1) << "the object's cloud, in world, around its target";
+    EXPECT_LT((mean - *target).norm(), 0.1) << "the object's cloud, in world, around its target";
   }
+  for (const char* topic : {"target", "scene", "cloud"}) EXPECT_GE(checked[topic], 1u) << topic;
   for (const char* image : {"/camera/color/compressed", "/swoop/overlay/compressed"}) {
     for (const auto& m : t[image]["messages"]) {
       EXPECT_EQ(m["format"], "jpeg");

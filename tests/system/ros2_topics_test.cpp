@@ -5,10 +5,9 @@
 // by this test as realsense-ros would feed it (frames, CameraInfo, a pose topic).
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -21,6 +20,7 @@
 #include "ros2/realsense_receiver.h"
 #include "sources/open_frame_source.h"
 #include "support/npm_tools.h"
+#include "support/ros2_tools.h"
 #include "support/system_run.h"
 #include "support/test_data.h"
 #include "vision/perception.h"
@@ -31,41 +31,14 @@ namespace {
 using test::System;
 using Json = nlohmann::json;
 
-class Heard {
- public:
-  ros2::DdsNode::OnMessage on(const std::string& topic) {
-    return [this, topic](ros2::CdrBytes m) {
-      std::lock_guard lock(mutex_);
-      messages_[topic].push_back(std::move(m));
-    };
-  }
-  std::vector<ros2::CdrBytes> of(const std::string& topic) {
-    std::lock_guard lock(mutex_);
-    return messages_[topic];
-  }
-
- private:
-  std::mutex mutex_;
-  std::map<std::string, std::vector<ros2::CdrBytes>> messages_;
-};
-
-Json official_reading(const char* type, const ros2::CdrBytes& bytes, const std::filesystem::path& dir) {
-  const std::string path = (dir / "message.cdr").string();
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  const test::CommandResult result = test::run_node("ros2_cdr.mjs", {"decode", type, path});
-  EXPECT_EQ(result.status, 0) << "the official reader refused our " << type;
-  return result.status == 0 ? Json::parse(result.output)["message"] : Json();
-}
-
 TEST(Ros2Outputs, TheTargetsOnTheRos2TopicsAreTheBridgesAndDecodeWithTheOfficialDefinitions) {
   SWOOP_SKIP_WITHOUT_NPM_TOOLS();
-  const int domain = 180 + static_cast<int>(::getpid() % 50);
+  const int domain = test::exclusive_domain();
   ros2::DdsNodeConfig node;
   node.domain_id = domain;
   node.name = "swoop_test_listener";
   ros2::DdsNode listener(node);
-  Heard heard;
+  test::Heard heard;
   listener.subscribe("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
   listener.subscribe("/swoop/detections", ros2::kDetection3DArrayType, ros2::kDefaultQos, heard.on("detections"));
   listener.subscribe("/swoop/object_cloud", ros2::kPointCloud2Type, ros2::kSensorDataQos, heard.on("cloud"));
@@ -104,25 +77,27 @@ TEST(Ros2Outputs, TheTargetsOnTheRos2TopicsAreTheBridgesAndDecodeWithTheOfficial
   }
   EXPECT_GE(compared, 3u);
 
-  const std::filesystem::path& dir = sys.dir;
-  const Json target = official_reading("geometry_msgs/msg/PoseStamped", heard.of("target").back(), dir);
+  const Json target = test::official_reading(ros2::kPoseStampedType, heard.of("target").back(), test::kRtpsPadding);
   EXPECT_EQ(target["header"]["frame_id"], "world");
   EXPECT_NEAR(
       std::hypot(target["pose"]["orientation"]["z"].get<double>(), target["pose"]["orientation"]["w"].get<double>()),
       1.0, 1e-9)
       << "the yaw as a rotation about z";
-  const Json detections = official_reading("vision_msgs/msg/Detection3DArray", heard.of("detections").back(), dir);
-  ASSERT_LE(detections["detections"].size(), 1u);
-  if (!detections["detections"].empty()) {
-    const Json& d = detections["detections"][0];
-    EXPECT_FALSE(d["results"][0]["hypothesis"]["class_id"].get<std::string>().empty());
-    EXPECT_GT(d["bbox"]["size"]["z"].get<double>(), 0.01);
-  }
-  const Json cloud = official_reading("sensor_msgs/msg/PointCloud2", heard.of("cloud").back(), dir);
+  // The largest is one with the target (an empty array is a header and a count).
+  const auto all_detections = heard.of("detections");
+  const auto with_target = std::max_element(all_detections.begin(), all_detections.end(),
+                                            [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  ASSERT_NE(with_target, all_detections.end());
+  const Json detections = test::official_reading(ros2::kDetection3DArrayType, *with_target, test::kRtpsPadding);
+  ASSERT_EQ(detections["detections"].size(), 1u);
+  const Json& d = detections["detections"][0];
+  EXPECT_FALSE(d["results"][0]["hypothesis"]["class_id"].get<std::string>().empty());
+  EXPECT_GT(d["bbox"]["size"]["z"].get<double>(), 0.01);
+  const Json cloud = test::official_reading(ros2::kPointCloud2Type, heard.of("cloud").back(), test::kRtpsPadding);
   EXPECT_EQ(cloud["header"]["frame_id"], "world");
   EXPECT_GT(cloud["width"].get<int>(), 50);
   EXPECT_EQ(cloud["data"][0].get<int>(), cloud["width"].get<int>() * 16);
-  const Json tf = official_reading("tf2_msgs/msg/TFMessage", heard.of("tf").back(), dir);
+  const Json tf = test::official_reading(ros2::kTfMessageType, heard.of("tf").back(), test::kRtpsPadding);
   ASSERT_GE(tf["transforms"].size(), 1u);
   EXPECT_EQ(tf["transforms"][0]["header"]["frame_id"], "world");
   EXPECT_EQ(tf["transforms"][0]["child_frame_id"], "body");
@@ -231,7 +206,7 @@ void expect_library_targets(const std::vector<SourceFrame>& frames, bool compres
   node.domain_id = domain;
   node.name = "swoop_test_listener";
   ros2::DdsNode listener(node);
-  Heard heard;
+  test::Heard heard;
   listener.subscribe("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
   RealsenseRosStandIn camera(domain, compressed, frames);
 
@@ -261,20 +236,18 @@ void expect_library_targets(const std::vector<SourceFrame>& frames, bool compres
   EXPECT_GE(compared, at_least);
 }
 
-int test_domain(int offset) { return 100 + static_cast<int>(::getpid() % 40) * 3 + offset; }
-
 class FromRealsenseRos : public ::testing::TestWithParam<bool> {};
 
 TEST_P(FromRealsenseRos, FramesAndPosesFromRos2TopicsGiveTheLibrarysTargets) {
   const bool compressed = GetParam();
-  expect_library_targets(load_frame_source("synthetic"), compressed, test_domain(compressed ? 1 : 0),
+  expect_library_targets(load_frame_source("synthetic"), compressed, test::exclusive_domain(),
                          compressed ? "system_ros2_in_compressed" : "system_ros2_in", 5);
 }
 
 TEST(FromRealsenseRosData, TheRealRecordingsThroughRos2TopicsGiveTheLibrarysTargets) {
   SWOOP_SKIP_WITHOUT_DATA();
-  expect_library_targets(load_frame_source("data:" + test::data_dir()), false, test_domain(2), "system_ros2_in_data",
-                         3);
+  expect_library_targets(load_frame_source("data:" + test::data_dir()), false, test::exclusive_domain(),
+                         "system_ros2_in_data", 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(RawAndImageTransport, FromRealsenseRos, ::testing::Values(false, true));

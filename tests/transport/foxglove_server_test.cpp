@@ -36,6 +36,8 @@ std::vector<FoxgloveChannel> two_channels() {
           {"/b", "protobuf", "foxglove.B", "AAEC", "protobuf"}};
 }
 
+FoxgloveServer::Payload bytes(std::string_view text) { return {text.begin(), text.end()}; }
+
 FoxgloveServerConfig loopback(FoxgloveServerConfig c = {}) {
   c.endpoint = "127.0.0.1:0";
   return c;
@@ -117,6 +119,11 @@ class Viewer {
   bool text_ = false;
 };
 
+// A viewer past its greeting (serverInfo, advertise).
+struct Greeted : Viewer {
+  explicit Greeted(std::uint16_t port) : Viewer(port) { skip_greeting(); }
+};
+
 template <class Condition>
 bool eventually(Condition condition) {
   for (int i = 0; i < 500; ++i) {
@@ -151,28 +158,26 @@ TEST(FoxgloveServer, ANewViewerGetsServerInfoThenEveryChannelWithItsSchema) {
 
 TEST(FoxgloveServer, ASubscriberGetsMessageDataWithItsSubscriptionIdAndTheStamp) {
   FoxgloveServer server(loopback(), two_channels());
-  Viewer viewer(server.port());
-  viewer.skip_greeting();
+  Greeted viewer(server.port());
   EXPECT_FALSE(server.has_subscribers(1));
   viewer.subscribe_now(7, 1);
   EXPECT_FALSE(server.has_subscribers(0));
-  server.publish(0, 1, "nobody reads channel 0");
-  server.publish(1, 1'700'000'000'123'456'789ull, std::string("\x00\x01payload", 9));
+  server.publish(0, 1, bytes("nobody reads channel 0"));
+  server.publish(1, 1'700'000'000'123'456'789ull, bytes(std::string("\x00\x01payload", 9)));
   const auto [id, stamp, payload] = viewer.read_data();
   EXPECT_EQ(id, 7u);
   EXPECT_EQ(stamp, 1'700'000'000'123'456'789ull);
   EXPECT_EQ(payload, std::string("\x00\x01payload", 9));
   viewer.send_json(Json{{"op", "unsubscribe"}, {"subscriptionIds", {7}}});
   EXPECT_TRUE(eventually([&] { return !server.has_subscribers(1); }));
-  server.publish(1, 2, "after unsubscribing");
+  server.publish(1, 2, bytes("after unsubscribing"));
   EXPECT_FALSE(viewer.read(300ms)) << "nothing after the unsubscribe";
   EXPECT_EQ(server.counters().messages_sent, 1u);
 }
 
 TEST(FoxgloveServer, RefusedRequestsGetAnErrorStatusAndTheViewerIsStillServed) {
   FoxgloveServer server(loopback(), two_channels());
-  Viewer viewer(server.port());
-  viewer.skip_greeting();
+  Greeted viewer(server.port());
   viewer.subscribe(1, 0);
   for (const std::string bad : {R"(not json)", R"({"no": "op"})", R"({"op": "setParameters"})",
                                 R"({"op": "subscribe", "subscriptions": [{"id": 2, "channelId": 9}]})",
@@ -190,7 +195,7 @@ TEST(FoxgloveServer, RefusedRequestsGetAnErrorStatusAndTheViewerIsStillServed) {
   EXPECT_EQ(viewer.read_json()["level"], 2);
   EXPECT_EQ(server.counters().requests_refused, 9u);
   EXPECT_FALSE(server.has_subscribers(1)) << "no refused subscription took effect";
-  server.publish(0, 5, "still served");
+  server.publish(0, 5, bytes("still served"));
   EXPECT_EQ(std::get<2>(viewer.read_data()), "still served");
 }
 
@@ -206,14 +211,12 @@ TEST(FoxgloveServer, AnOversizedRequestClosesThatViewerOnly) {
   FoxgloveServerConfig config = loopback();
   config.max_request_bytes = 1024;
   FoxgloveServer server(config, two_channels());
-  Viewer hostile(server.port()), other(server.port());
-  hostile.skip_greeting();
-  other.skip_greeting();
+  Greeted hostile(server.port()), other(server.port());
   hostile.send(std::string(4096, 'x'));
   EXPECT_FALSE(hostile.read()) << "closed";
   EXPECT_TRUE(eventually([&] { return server.counters().viewers_now == 1; }));
   other.subscribe_now(0, 0);
-  server.publish(0, 1, "{}");
+  server.publish(0, 1, bytes("{}"));
   EXPECT_EQ(std::get<2>(other.read_data()), "{}");
 }
 
@@ -221,9 +224,7 @@ TEST(FoxgloveServer, ConnectionsBeyondTheCapAreClosedAtOnce) {
   FoxgloveServerConfig config = loopback();
   config.max_connections = 2;
   FoxgloveServer server(config, two_channels());
-  Viewer first(server.port()), second(server.port());
-  first.skip_greeting();
-  second.skip_greeting();
+  Greeted first(server.port()), second(server.port());
   Viewer third(server.port());
   EXPECT_TRUE(third.error());
   EXPECT_EQ(server.counters().viewers_now, 2u);
@@ -234,18 +235,16 @@ TEST(FoxgloveServer, AViewerThatStopsReadingLosesItsOldestMessagesAndNobodyElseW
   FoxgloveServerConfig config = loopback();
   config.queue_messages = 4;
   FoxgloveServer server(config, two_channels());
-  Viewer stalled(server.port()), reader(server.port());
-  stalled.skip_greeting();
-  reader.skip_greeting();
+  Greeted stalled(server.port()), reader(server.port());
   stalled.subscribe_now(1, 1);
   const int published = 200;
   const std::string megabyte(1 << 20, 'm');
-  for (int i = 0; i < published; ++i) server.publish(1, static_cast<std::uint64_t>(i), megabyte);
+  for (int i = 0; i < published; ++i) server.publish(1, static_cast<std::uint64_t>(i), bytes(megabyte));
   // Queued, in the socket buffers, or dropped: never 200 MB held for a viewer that does not read.
   EXPECT_TRUE(eventually([&] { return server.counters().messages_dropped >= published - 40; }))
       << server.counters().messages_dropped << " dropped";
   reader.subscribe_now(2, 1);
-  server.publish(1, 999, "newest");
+  server.publish(1, 999, bytes("newest"));
   for (int i = 0; i < 10; ++i) {
     const auto [id, stamp, payload] = reader.read_data();
     if (payload == "newest") {
@@ -258,17 +257,15 @@ TEST(FoxgloveServer, AViewerThatStopsReadingLosesItsOldestMessagesAndNobodyElseW
 
 TEST(FoxgloveServer, AViewerThatVanishesInTheMiddleOfAWriteLeavesTheOthersServed) {
   FoxgloveServer server(loopback(), two_channels());
-  Viewer vanishing(server.port()), reader(server.port());
-  vanishing.skip_greeting();
-  reader.skip_greeting();
+  Greeted vanishing(server.port()), reader(server.port());
   vanishing.subscribe_now(1, 1);
   const std::string megabyte(1 << 20, 'm');
-  for (int i = 0; i < 20; ++i) server.publish(1, static_cast<std::uint64_t>(i), megabyte);
+  for (int i = 0; i < 20; ++i) server.publish(1, static_cast<std::uint64_t>(i), bytes(megabyte));
   ASSERT_TRUE(eventually([&] { return server.counters().messages_sent >= 1; }));
   vanishing.vanish();
   EXPECT_TRUE(eventually([&] { return server.counters().viewers_now == 1 && !server.has_subscribers(1); }));
   reader.subscribe_now(3, 1);
-  server.publish(1, 21, "after");
+  server.publish(1, 21, bytes("after"));
   EXPECT_EQ(std::get<2>(reader.read_data()), "after");
 }
 

@@ -24,6 +24,15 @@ TEST(Latency, StagesAreTheDifferencesOfTheTimestamps) {
   for (std::size_t s = 0; s < kLatencyStages; ++s) EXPECT_NEAR(ms[s], want[s], 1e-9) << s;
 }
 
+TEST(Latency, AFrameStoppedAtPickupSpendsNothingInSegmentOrPlan) {
+  FrameTimeline t = timeline(1, 1000 * kMs);
+  FrameTimeline unplanned{t.sequence, t.captured_ns, t.sent_ns, t.received_ns, t.decoded_ns};  // as taken
+  unplanned.stop_at_pickup(t.decoded_ns + 6 * kMs);
+  const auto ms = unplanned.stage_ms();
+  const std::array<double, 6> want{2, 3, 4, 6, 0, 0};  // encode .. plan; unstopped, segment would be minus the epoch
+  for (std::size_t s = 0; s < want.size(); ++s) EXPECT_NEAR(ms[s], want[s], 1e-9) << s;
+}
+
 TEST(Latency, QuantilesInterpolateBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.5), 2.5);
   EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 5}, 0.95), 4.8);
