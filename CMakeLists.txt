@@ -23,6 +23,7 @@ find_package(OpenMP REQUIRED)
 
 include(cmake/warnings.cmake)
 include(cmake/layers.cmake)
+include(cmake/onnxruntime.cmake)
 
 # Real data lives beside the repository; tests and benchmarks read it from there.
 set(SWOOP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Directory of the real RGB-D recordings")

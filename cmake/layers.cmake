@@ -3,7 +3,7 @@
 # accident. Checked when CMake configures: a link upwards, or sideways within a layer, stops the build.
 set(SWOOP_LAYERS
     core=0
-    geometry=1 codec=1
+    geometry=1 codec=1 inference=1
     cloud=2 transport=2
     io=3 segmentation=3 bridge=3 reference=3 ros2=3
     grasp=4 sim=4

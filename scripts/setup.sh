@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package swoop needs to build, test and benchmark.
+# Installs every Debian 12 package swoop needs to build, test and benchmark, then ONNX Runtime's official
+# binaries outside the source tree (scripts/install_onnxruntime.sh: Debian 12 has none).
 # Idempotent: safe to run on a bare machine (as root) and again on a set-up one.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -21,12 +23,12 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
-  exit 0
+else
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "setup: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "setup: done"
 fi
-
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "setup: installing ${missing[*]}"
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-echo "setup: done"
+bash scripts/install_onnxruntime.sh

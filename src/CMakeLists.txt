@@ -54,11 +54,26 @@ find_package(Threads REQUIRED)
 target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto ${ZMQ_LIBRARY}
                       nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
 
+# Neural networks from ONNX files, on ONNX Runtime (loaded when first needed) or OpenCV DNN.
+if(SWOOP_HAVE_ONNXRUNTIME)
+  set(ONNXRUNTIME_ENGINE_SRC inference/onnxruntime_network.cpp)
+else()
+  set(ONNXRUNTIME_ENGINE_SRC inference/onnxruntime_absent.cpp)
+endif()
+swoop_library(inference inference/tensor.cpp inference/model_file.cpp inference/network.cpp inference/opencv_network.cpp
+              ${ONNXRUNTIME_ENGINE_SRC})
+target_link_libraries(swoop_inference PUBLIC swoop_core opencv_core opencv_dnn PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(swoop_inference PRIVATE SWOOP_DEFAULT_MODEL_DIR="${SWOOP_MODEL_DIR}")
+if(SWOOP_HAVE_ONNXRUNTIME)
+  target_include_directories(swoop_inference SYSTEM PRIVATE ${ONNXRUNTIME_INCLUDE_DIR})
+  target_compile_definitions(swoop_inference PRIVATE SWOOP_ONNXRUNTIME_DEFAULT_LIBRARY="${SWOOP_ONNXRUNTIME_LIBRARY}")
+endif()
+
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp segmentation/support_planes.cpp segmentation/creases.cpp segmentation/object_clusters.cpp segmentation/cluster_scoring.cpp
               segmentation/dnn_support.cpp segmentation/mask_rcnn_segmenter.cpp segmentation/yolo_seg_segmenter.cpp
-              segmentation/depth_components.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/detection_fusion.cpp segmentation/detect_then_track.cpp segmentation/segmenter.cpp)
-target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry opencv_core opencv_dnn PRIVATE opencv_imgproc)
-target_compile_definitions(swoop_segmentation PRIVATE SWOOP_DEFAULT_MODEL_DIR="${SWOOP_MODEL_DIR}")
+              segmentation/depth_components.cpp segmentation/object_measures.cpp segmentation/target_rules.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/detection_fusion.cpp segmentation/detect_then_track.cpp segmentation/segmenter.cpp)
+target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry swoop_inference opencv_core opencv_dnn
+                      PRIVATE opencv_imgproc)
 
 # The onboard publisher: frame sources, encoding, sending.
 swoop_library(camera camera/camera_publisher.cpp)

@@ -29,12 +29,15 @@ swoop_test(codec_tests SOURCES codec/compressed_depth_test.cpp codec/depth_codec
 swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transport/frame_message_test.cpp
            transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp transport/foxglove_server_test.cpp
            LIBS swoop_transport swoop_wire_proto swoop_sim zmq Boost::headers nlohmann_json::nlohmann_json)
+swoop_test(inference_tests SOURCES inference/network_test.cpp
+           LIBS swoop_inference swoop_io onnx_proto protobuf::libprotobuf)
+target_compile_definitions(inference_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentation/geometric_segmenter_test.cpp
            segmentation/mask_rcnn_segmenter_test.cpp segmentation/yolo_seg_segmenter_test.cpp
            segmentation/yolox_detector_test.cpp segmentation/depth_mask_test.cpp segmentation/detection_fusion_test.cpp
            segmentation/detect_then_track_test.cpp segmentation/clutter_test.cpp
            segmentation/support_planes_test.cpp segmentation/creases_test.cpp segmentation/object_clusters_test.cpp
-           segmentation/cluster_scoring_test.cpp
+           segmentation/cluster_scoring_test.cpp segmentation/target_rules_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc onnx_proto protobuf::libprotobuf)
 # The tests build their own tiny ONNX models with Debian's ONNX protobuf definitions.
 target_compile_definitions(segmentation_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)

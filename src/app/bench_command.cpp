@@ -225,8 +225,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--all-masked", options->all_masked, "every masked frame, not only the 6-DoF GraspNet ones");
   cmd->add_flag("--codecs", options->codecs, "the codec table (ratio, encode and decode time) instead");
   cmd->add_flag("--segmenters", options->segmenters,
-                "ms per frame of each segmentation backend on the real colour frames (YOLOX at 320 and 416 when its "
-                "model is found; Mask R-CNN and YOLOv5-seg when their files are given), instead");
+                "ms per frame of each segmentation backend on the real colour frames, each network on every engine "
+                "(ONNX Runtime, OpenCV DNN; YOLOX when its model is found, Mask R-CNN and YOLOv5-seg when their "
+                "files are given), and the YOLOX detector alone per engine, instead");
   cmd->add_option("--yolox-model", options->models.yolox, "--segmenters: the YOLOX model (default: YOLOX-Nano's)");
   cmd->add_option("--maskrcnn-graph", options->models.maskrcnn_graph, "--segmenters: Mask R-CNN's text graph");
   cmd->add_option("--maskrcnn-weights", options->models.maskrcnn_weights, "--segmenters: its frozen graph");

@@ -12,6 +12,7 @@
 #include "io/cloud_io.h"
 #include "io/image_io.h"
 #include "segmentation/geometric_segmenter.h"
+#include "segmentation/target_rules.h"
 #include "sim/synthetic_scene.h"
 #include "vision/overlay.h"
 

@@ -15,6 +15,7 @@
 #include "io/image_io.h"
 #include "io/json_config.h"
 #include "segmentation/segmenter.h"
+#include "segmentation/target_rules.h"
 #include "vision/overlay.h"
 #include "vision/vision_config.h"
 
@@ -58,52 +59,72 @@ std::vector<std::string> save_masks(const std::string& dir, const std::vector<In
   return files;
 }
 
-nlohmann::json to_json(const std::vector<Instance>& instances, std::size_t target, const std::string& why,
-                       const std::vector<std::string>& mask_files) {
+nlohmann::json box_json(const cv::Rect& b) { return {b.x, b.y, b.width, b.height}; }
+
+// Every instance, what the depth says of it, and why it was or was not the target.
+nlohmann::json to_json(const std::vector<Instance>& instances, std::optional<std::size_t> target,
+                       const TargetSelection& selection, const std::vector<std::string>& mask_files) {
   nlohmann::json list = nlohmann::json::array();
   for (std::size_t n = 0; n < instances.size(); ++n) {
     const Instance& i = instances[n];
     nlohmann::json entry = {{"class_name", i.class_name},
                             {"score", i.score},
-                            {"box_px", {i.box_px.x, i.box_px.y, i.box_px.width, i.box_px.height}},
+                            {"box_px", box_json(i.box_px)},
                             {"pixels", cv::countNonZero(i.mask)},
                             {"median_depth_m", i.median_depth_m},
-                            {"plannable", i.plannable()}};
+                            {"plannable", i.plannable()},
+                            {"target", target == n}};
     if (!i.plannable()) entry["mask_problem"] = i.mask_problem;
+    if (i.detection_box_px) entry["detection_box_px"] = box_json(*i.detection_box_px);
+    if (i.measures.measured) {
+      entry["extent_m"] = i.measures.extent_m;
+      entry["support_share"] = i.measures.support_share;
+    }
+    if (!selection.class_name.empty() && i.class_name != selection.class_name) {
+      entry["not_target_because"] = "not a " + selection.class_name;
+    } else if (target != n) {
+      const std::string refusal = target_refusal(i, selection.class_name, selection.rules);
+      entry["not_target_because"] =
+          refusal.empty() ? kTargetPolicyNames.name(selection.policy) + " chose another" : refusal;
+    }
     if (!mask_files.empty()) entry["mask_file"] = mask_files[n];
     list.push_back(entry);
   }
-  return {{"instances", list}, {"target_index", target}, {"target_reason", why}};
+  return {{"instances", list}, {"target_index", target ? nlohmann::json(*target) : nlohmann::json()}};
 }
 
 std::vector<Instance> run_segmenter(const SwoopConfig& config, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
-                                    const cv::Mat& color) {
+                                    const cv::Mat& color, std::string& engine) {
   const SegmenterConfig segmenter = segmenter_config(config);
   if (segmenter.kind != SegmenterKind::geometric && color.empty()) {
     throw Error(ErrorCode::invalid_argument, "--segment " + kSegmenterNames.name(segmenter.kind) + " needs --color");
   }
-  return make_segmenter(segmenter)->segment(color, depth, intrinsics);
+  const std::unique_ptr<Segmenter> s = make_segmenter(segmenter);
+  engine = s->engine_summary();
+  return s->segment(color, depth, intrinsics);
 }
 
 // The target among the chosen segmenter's instances, and a report of every instance it found.
 const Instance& segment_target(const PlanOptions& o, const SwoopConfig& config, const CameraIntrinsics& intrinsics,
                                const cv::Mat& depth, const cv::Mat& color, std::vector<Instance>& instances,
                                nlohmann::json& report) {
-  instances = run_segmenter(config, intrinsics, depth, color);
+  std::string engine;
+  instances = run_segmenter(config, intrinsics, depth, color, engine);
   const std::string& target_class = config.target.class_name;
   const std::string backend = kSegmenterNames.name(config.segmentation.kind);
-  const auto target = select_target(instances, target_class, config.target.policy);
+  const auto target = select_target(instances, target_class, config.target.policy, config.target.rules);
   const std::vector<std::string> mask_files =
       o.save_masks.empty() ? std::vector<std::string>{} : save_masks(o.save_masks, instances);
   if (!target) {
     throw Error(ErrorCode::empty_mask, o.depth + ": the " + backend + " segmenter found no " +
                                            (target_class.empty() ? "object" : target_class) +
-                                           unplannable_note(instances, target_class));
+                                           refusal_note(instances, target_class, config.target.rules));
   }
-  const std::string why = kTargetPolicyNames.name(config.target.policy) + " among the plannable instances" +
-                          (target_class.empty() ? "" : " of class '" + target_class + "'");
-  report = to_json(instances, *target, why, mask_files);
+  report = to_json(instances, target, config.target, mask_files);
+  report["target_reason"] = kTargetPolicyNames.name(config.target.policy) + " among the instances the target rules " +
+                            "allow" + (target_class.empty() ? "" : " of class '" + target_class + "'");
   report["backend"] = backend;
+  if (!engine.empty()) report["engine"] = engine;
   return instances[*target];
 }
 

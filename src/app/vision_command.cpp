@@ -63,6 +63,7 @@ void run_vision(const VisionOptions& o) {
             << ", smoothing " << kSmoothingNames.name(config.serving.smoothing.mode) << ", pose at capture "
             << kPoseAtCaptureNames.name(config.serving.pose_at_capture) << ", max frame age "
             << config.serving.max_frame_age_s * 1000 << " ms" << std::endl;
+  if (const std::string engine = server.engine_summary(); !engine.empty()) std::cout << "vision: " << engine << "\n";
   server.run(stop);
   const VisionCounters c = server.counters();
   std::cout << "vision: " << c.frames_received << " frames (" << c.frames_overwritten << " overwritten unread, "

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "segmentation/target_rules.h"
 #include "sim/renderer.h"
 
 namespace swoop {

@@ -28,6 +28,7 @@ class DetectThenTrack : public Segmenter {
   // returns its clusters labelled from the newest detection young enough.
   std::vector<Instance> segment(const cv::Mat& color_bgr, const cv::Mat& depth, const CameraIntrinsics& k) override;
   DetectionUse detection_use() const override { return use_; }
+  std::string engine_summary() const override { return swoop::engine_summary("yolox", detector_.network()); }
 
  private:
   struct Frame {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "segmentation/object_measures.h"
+
 namespace swoop {
 
 namespace {
@@ -123,8 +125,10 @@ std::vector<Instance> fuse_detections(const std::vector<Detection>& detections_i
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const Instance& a, const Instance& b) { return a.score > b.score; });
-  if (!frame.planes.empty()) {
-    for (Instance& i : out) i.support_up_camera = frame.planes.front().normal;
+  measure_objects(out, frame, geometry.rays());
+  for (Instance& i : out) {
+    i.detection_on_this_frame = source == DetectionSource::this_frame;
+    if (!frame.planes.empty()) i.support_up_camera = frame.planes.front().normal;
   }
   out.insert(out.end(), std::make_move_iterator(unexplained.begin()), std::make_move_iterator(unexplained.end()));
   return out;

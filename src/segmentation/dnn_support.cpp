@@ -1,56 +1,19 @@
 #include "segmentation/dnn_support.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
-
-#include "core/error.h"
 
 namespace swoop {
 
-std::string default_model_dir() {
-  if (const char* env = std::getenv("SWOOP_MODEL_DIR"); env && *env) return env;
-  return SWOOP_DEFAULT_MODEL_DIR;
+Tensor image_tensor(const cv::Mat& image, double scale, bool swap_rb) {
+  return Tensor::of_blob(cv::dnn::blobFromImage(image, scale, image.size(), cv::Scalar(), swap_rb, false));
 }
 
-std::string read_model_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(ErrorCode::file_not_found, path + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) throw Error(ErrorCode::unreadable_file, path + ": cannot be read");
-  return text.str();
-}
-
-void choose_compute(cv::dnn::Net& net, const std::string& compute) {
-  using namespace cv::dnn;
-  auto require = [&](Backend backend, Target target) {
-    const auto targets = getAvailableTargets(backend);
-    if (std::find(targets.begin(), targets.end(), target) == targets.end()) {
-      throw Error(ErrorCode::invalid_config, "compute '" + compute + "' is not available in this OpenCV build");
-    }
-    net.setPreferableBackend(backend);
-    net.setPreferableTarget(target);
-  };
-  if (compute == "cpu") return require(DNN_BACKEND_OPENCV, DNN_TARGET_CPU);
-  if (compute == "opencl") return require(DNN_BACKEND_OPENCV, DNN_TARGET_OPENCL);
-  if (compute == "cuda") return require(DNN_BACKEND_CUDA, DNN_TARGET_CUDA);
-  throw Error(ErrorCode::invalid_config, "unknown compute '" + compute + "' (expected cpu, opencl or cuda)");
-}
-
-cv::dnn::Net load_onnx(const std::string& path, const std::string& compute) {
-  const std::string model = read_model_file(path);
-  cv::dnn::Net net;
-  try {
-    net = cv::dnn::readNetFromONNX(model.data(), model.size());
-  } catch (const cv::Exception& e) {
-    throw Error(ErrorCode::unsupported_format, path + ": OpenCV DNN cannot load this model: " + e.msg);
-  }
-  choose_compute(net, compute);
-  return net;
+int declared_input_size(const Network& network) {
+  const std::vector<std::int64_t> shape = network.input_shape("");
+  if (shape.size() != 4 || shape[2] <= 0 || shape[2] != shape[3]) return 0;
+  return static_cast<int>(shape[2]);
 }
 
 cv::Rect Letterbox::to_frame(const cv::Rect2d& b, const cv::Size& frame) const {

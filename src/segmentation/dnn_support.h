@@ -1,24 +1,21 @@
 #pragma once
-// What the OpenCV DNN backends share: reading model files, choosing where the
-// network runs, fitting a frame into the network's square input, and keeping
-// the best of overlapping boxes.
+// What the detector backends share: fitting a frame into the network's square
+// input, and keeping the best of overlapping boxes.
 
-#include <opencv2/dnn.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
+#include "inference/model_file.h"
+#include "inference/network.h"
+
 namespace swoop {
 
-// $SWOOP_MODEL_DIR if set, else the folder configured at build time (SWOOP_MODEL_DIR, by default
-// ../shared/models beside the sources).
-std::string default_model_dir();
-// The whole file; throws swoop::Error(file_not_found / unreadable_file).
-std::string read_model_file(const std::string& path);
-// "cpu", "opencl" or "cuda"; throws swoop::Error(invalid_config) for one this OpenCV build lacks.
-void choose_compute(cv::dnn::Net& net, const std::string& compute);
-// An ONNX model set to run on `compute`; throws read_model_file's and choose_compute's errors, and
-// unsupported_format for a file OpenCV cannot load.
-cv::dnn::Net load_onnx(const std::string& path, const std::string& compute);
+// A network's input blob [1, 3, S, S] from a CV_8UC3 image: values scaled by `scale`, BGR swapped to RGB when
+// asked.
+Tensor image_tensor(const cv::Mat& image, double scale, bool swap_rb);
+// A square image network's input size as its file declares it, or 0 when dynamic or the engine cannot tell.
+int declared_input_size(const Network& network);
 
 // Where the frame lands inside the square network input: scaled by `scale` (aspect kept), placed at `offset`,
 // the rest filled with grey 114. YOLOv5 centres the frame; YOLOX puts it in the top-left corner.

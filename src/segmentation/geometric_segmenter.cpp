@@ -7,6 +7,7 @@
 #include "segmentation/cluster_scoring.h"
 #include "segmentation/creases.h"
 #include "segmentation/object_clusters.h"
+#include "segmentation/object_measures.h"
 
 namespace swoop {
 
@@ -120,6 +121,7 @@ std::vector<Instance> GeometricSegmenter::segment(const FrameGeometry& frame) co
     instance->mask = mask_of(components.labels, cluster_of, c, instance->box_px);
     instances.push_back(std::move(*instance));
   }
+  measure_objects(instances, frame, *rays_);
   return instances;
 }
 

@@ -9,10 +9,7 @@
 
 namespace swoop {
 
-namespace {
-
-// True when `a` beats `b` under the policy.
-bool better(const Instance& a, const Instance& b, TargetPolicy policy) {
+bool better_target(const Instance& a, const Instance& b, TargetPolicy policy) {
   switch (policy) {
     case TargetPolicy::first:
       return false;
@@ -26,8 +23,6 @@ bool better(const Instance& a, const Instance& b, TargetPolicy policy) {
   return false;
 }
 
-}  // namespace
-
 Instance instance_of(const Detection& d, const cv::Size& frame) {
   Instance inst;
   inst.class_name = d.class_name;
@@ -35,6 +30,7 @@ Instance instance_of(const Detection& d, const cv::Size& frame) {
   inst.score = d.score;
   inst.box_px = d.box_px;
   inst.mask = cv::Mat::zeros(frame, CV_8UC1);
+  inst.detection_box_px = d.box_px;
   return inst;
 }
 
@@ -63,26 +59,6 @@ double mask_median_depth_m(const cv::Mat& mask, const cv::Mat& depth, double dep
   if (values.empty()) return 0.0;
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
   return values[values.size() / 2];
-}
-
-std::optional<std::size_t> select_target(const std::vector<Instance>& instances, const std::string& class_name,
-                                         TargetPolicy policy) {
-  std::optional<std::size_t> best;
-  for (std::size_t i = 0; i < instances.size(); ++i) {
-    if (!instances[i].plannable() || (!class_name.empty() && instances[i].class_name != class_name)) continue;
-    if (!best || better(instances[i], instances[*best], policy)) best = i;
-  }
-  return best;
-}
-
-std::string unplannable_note(const std::vector<Instance>& instances, const std::string& class_name) {
-  std::string note;
-  for (std::size_t i = 0; i < instances.size(); ++i) {
-    const Instance& inst = instances[i];
-    if (inst.plannable() || (!class_name.empty() && inst.class_name != class_name)) continue;
-    note += "; " + inst.class_name + " " + std::to_string(i) + ": " + inst.mask_problem;
-  }
-  return note;
 }
 
 }  // namespace swoop

@@ -12,6 +12,14 @@
 
 namespace swoop {
 
+// What the frame's depth says of an instance (object_measures.h); `measured` stays false until a segmenter
+// measures it, or when no valid depth lies under its mask.
+struct ObjectMeasures {
+  bool measured = false;
+  double extent_m = 0.0;       // largest robust 3-D extent of its points off the support planes
+  double support_share = 0.0;  // of its valid depth, the share on a support plane (a floor, a table top)
+};
+
 struct Instance {
   std::string class_name;
   int class_id = -1;
@@ -25,6 +33,11 @@ struct Instance {
   bool plannable() const { return mask_problem.empty(); }
   // The normal of the plane the instance stands on (unit, camera frame, away from the support), when found.
   std::optional<Eigen::Vector3d> support_up_camera;
+  ObjectMeasures measures;
+  // For an instance from a detection: the detector's own box, and whether it was seen on this very frame (else on
+  // an earlier one, detect-then-track: its place may be off by the motion since, its size still holds).
+  std::optional<cv::Rect> detection_box_px;
+  bool detection_on_this_frame = true;
 };
 
 enum class TargetPolicy {
@@ -52,13 +65,7 @@ double best_mask_iou(const std::vector<Instance>& instances, const cv::Mat& trut
 // CV_32FC1 in metres; zero, NaN and infinite readings left out; 0 when none is valid.
 double mask_median_depth_m(const cv::Mat& mask, const cv::Mat& depth, double depth_scale_m_per_unit = 1.0);
 
-// Index of the chosen instance among the plannable ones of `class_name` (any class when empty); nullopt when
-// none.
-std::optional<std::size_t> select_target(const std::vector<Instance>& instances, const std::string& class_name,
-                                         TargetPolicy policy);
-
-// Why the instances of `class_name` (any when empty) that cannot be planned on were left:
-// "; bottle 2: no object in the depth of its box (...)" per instance; empty when none was left.
-std::string unplannable_note(const std::vector<Instance>& instances, const std::string& class_name);
+// True when `a` beats `b` under the policy.
+bool better_target(const Instance& a, const Instance& b, TargetPolicy policy);
 
 }  // namespace swoop

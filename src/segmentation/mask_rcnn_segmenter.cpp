@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "inference/opencv_network.h"
 #include "segmentation/dnn_support.h"
 
 namespace swoop {
@@ -127,7 +128,7 @@ MaskRcnnSegmenter::MaskRcnnSegmenter(const MaskRcnnConfig& config) : config_(con
       !(config.mask_threshold >= 0.0f && config.mask_threshold <= 1.0f)) {
     throw Error(ErrorCode::invalid_config, "Mask R-CNN thresholds must lie in [0, 1]");
   }
-  choose_compute(net_, config.compute);
+  choose_opencv_compute(net_, config.compute);
 }
 
 std::vector<Instance> MaskRcnnSegmenter::segment(const cv::Mat& color_bgr) const {
@@ -181,6 +182,7 @@ std::vector<Instance> MaskRcnnSegmenter::decode(const cv::Mat& detections, const
     inside.setTo(255, resized > config_.mask_threshold);
     if (cv::countNonZero(inside) == 0) continue;
     inst.box_px = cv::boundingRect(inst.mask);
+    inst.detection_box_px = box;
     instances.push_back(std::move(inst));
   }
   return instances;

@@ -41,6 +41,7 @@ class MaskRcnnSegmenter {
   // corrupt_payload when the network's outputs do not have the expected layout.
   // Not thread-safe: one segmenter per thread.
   std::vector<Instance> segment(const cv::Mat& color_bgr) const;
+  const MaskRcnnConfig& config() const { return config_; }
 
  private:
   std::vector<Instance> decode(const cv::Mat& detections, const cv::Mat& masks, const cv::Size& frame) const;

@@ -5,8 +5,14 @@
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "segmentation/detect_then_track.h"
+#include "segmentation/object_measures.h"
 
 namespace swoop {
+
+std::string engine_summary(const std::string& backend, const Network& network) {
+  const std::string note = network.note();
+  return backend + ": " + network.engine_version() + " on " + network.compute() + (note.empty() ? "" : "; " + note);
+}
 
 namespace {
 
@@ -47,6 +53,7 @@ class YoloxBackend : public Segmenter {
     return fuse_detections(detections, geometry.segment(frame), frame, geometry, DetectionSource::this_frame, fusion_);
   }
   DetectionUse detection_use() const override { return use_; }
+  std::string engine_summary() const override { return swoop::engine_summary("yolox", detector_.network()); }
 
  private:
   YoloxDetector detector_;
@@ -55,20 +62,32 @@ class YoloxBackend : public Segmenter {
   DetectionUse use_;
 };
 
-// A colour-only network; the instances' depths come from the depth image.
-template <class Network, class Config>
+// A colour-only network; the instances' depths and measures come from the depth image.
+template <class Model, class Config>
 class ColourBackend : public Segmenter {
  public:
-  ColourBackend(const Config& config, const char* name) : segmenter_(config), name_(name) {}
+  ColourBackend(const Config& config, const GeometricSegmenterConfig& geometric, const char* name)
+      : segmenter_(config), geometry_(geometric), name_(name) {}
   std::vector<Instance> segment(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics& k) override {
     require_colour(color, depth, name_);
+    const GeometricSegmenter& geometry = geometry_(k);
+    const FrameGeometry frame = geometry.analyse(depth);
     std::vector<Instance> instances = segmenter_.segment(color);
     assign_median_depth(instances, depth, k.depth_scale_m_per_unit);
+    measure_objects(instances, frame, geometry.rays());
     return instances;
+  }
+  std::string engine_summary() const override {
+    if constexpr (requires { segmenter_.network(); }) {
+      return swoop::engine_summary(name_, segmenter_.network());
+    } else {
+      return std::string(name_) + ": opencv " + CV_VERSION + " on " + segmenter_.config().compute;
+    }
   }
 
  private:
-  Network segmenter_;
+  Model segmenter_;
+  GeometryForCamera geometry_;
   const char* name_;
 };
 
@@ -93,23 +112,31 @@ std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
     if (config.yoloseg.model_path.empty()) {
       throw Error(ErrorCode::invalid_argument, "the yoloseg segmenter needs its ONNX model (--yoloseg-model)");
     }
-    return std::make_unique<ColourBackend<YoloSegSegmenter, YoloSegConfig>>(config.yoloseg, "yoloseg");
+    return std::make_unique<ColourBackend<YoloSegSegmenter, YoloSegConfig>>(config.yoloseg, config.geometric,
+                                                                            "yoloseg");
   }
   if (config.maskrcnn.graph_path.empty()) {
     throw Error(ErrorCode::invalid_argument, "the maskrcnn segmenter needs its text graph (--maskrcnn-graph)");
   }
-  return std::make_unique<ColourBackend<MaskRcnnSegmenter, MaskRcnnConfig>>(config.maskrcnn, "maskrcnn");
+  return std::make_unique<ColourBackend<MaskRcnnSegmenter, MaskRcnnConfig>>(config.maskrcnn, config.geometric,
+                                                                            "maskrcnn");
 }
 
 namespace {
 
-// Where every network runs: the three backends' own settings, set together.
+// Where every network runs: the backends' own settings, set together (Mask R-CNN's graph is OpenCV's alone).
 void read_compute(SegmenterConfig& c, const nlohmann::json& j) {
   const std::string compute = ConfigValue<std::string>::read(j);
   if (compute != "cpu" && compute != "opencl" && compute != "cuda") {
     throw std::invalid_argument("must be cpu, opencl or cuda");
   }
-  c.yolox.compute = c.maskrcnn.compute = c.yoloseg.compute = compute;
+  c.yolox.network.compute = c.maskrcnn.compute = c.yoloseg.network.compute = compute;
+}
+void read_engine(SegmenterConfig& c, const nlohmann::json& j) {
+  c.yolox.network.engine = c.yoloseg.network.engine = kEngineNames.parse(ConfigValue<std::string>::read(j));
+}
+void read_library(SegmenterConfig& c, const nlohmann::json& j) {
+  c.yolox.network.onnxruntime_library = c.yoloseg.network.onnxruntime_library = ConfigValue<std::string>::read(j);
 }
 
 }  // namespace
@@ -119,8 +146,18 @@ const ConfigTable<SegmenterConfig>& segmenter_fields() {
     ConfigTable<SegmenterConfig> t;
     t.choice("segmenter", kSegmenterNames, "which segmenter finds the instances", &SegmenterConfig::kind)
         .custom(
-            "compute", "", "where the networks run: cpu, opencl or cuda (as this OpenCV build has them)",
-            [](const SegmenterConfig& c) { return nlohmann::json(c.yolox.compute); }, read_compute)
+            "engine", "",
+            "what runs the ONNX networks: auto (ONNX Runtime where it loads, else OpenCV DNN), " + kEngineNames.list(),
+            [](const SegmenterConfig& c) { return nlohmann::json(kEngineNames.name(c.yolox.network.engine)); },
+            read_engine)
+        .custom(
+            "compute", "", "where the networks run: cpu, cuda (either engine, as its build has it) or opencl (OpenCV)",
+            [](const SegmenterConfig& c) { return nlohmann::json(c.yolox.network.compute); }, read_compute)
+        .custom(
+            "onnxruntime_library", "",
+            "ONNX Runtime's libonnxruntime.so.1 (empty: $SWOOP_ONNXRUNTIME_LIBRARY, else the one scripts/setup.sh "
+            "installed); an official GPU build here runs compute cuda",
+            [](const SegmenterConfig& c) { return nlohmann::json(c.yolox.network.onnxruntime_library); }, read_library)
         .value("detect_then_track", "", "yolox: the detector on its own thread, each frame labelled from the newest",
                &SegmenterConfig::detect_then_track)
         .value("max_detection_age_s", "s", "detect-then-track: older detections label nothing",

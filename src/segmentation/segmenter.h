@@ -54,7 +54,13 @@ class Segmenter {
                                         const CameraIntrinsics& intrinsics) = 0;
   // After segment(); a backend that detects on the frame it segments says detect_ms of that frame, age 0.
   virtual DetectionUse detection_use() const { return {}; }
+  // What runs its network and where, for a person: "yolox: onnxruntime 1.30.0 on cpu", with the reason when that
+  // is not where it was asked to run; empty for a backend without a network.
+  virtual std::string engine_summary() const { return {}; }
 };
+
+// "yolox: onnxruntime 1.30.0 on cpu" and, after "; ", the network's note when it has one.
+std::string engine_summary(const std::string& backend, const Network& network);
 
 // Throws swoop::Error (invalid_argument: maskrcnn without a graph; invalid_config: detect-then-track for another
 // backend than yolox, or a non-positive detection age; the backend's own load errors).

@@ -24,7 +24,7 @@ YoloSegSegmenter::YoloSegSegmenter(const YoloSegConfig& config) : config_(config
       !(config.mask_threshold >= 0.0f && config.mask_threshold <= 1.0f) || config.input_size_px < 32) {
     throw Error(ErrorCode::invalid_config, "YOLOv5-seg thresholds must lie in [0, 1] and the input be >= 32 px");
   }
-  net_ = load_onnx(config.model_path, config.compute);
+  net_ = load_network(config.model_path, config.network);
 }
 
 std::vector<Instance> YoloSegSegmenter::segment(const cv::Mat& color_bgr) const {
@@ -33,23 +33,19 @@ std::vector<Instance> YoloSegSegmenter::segment(const cv::Mat& color_bgr) const 
   }
   const int size = config_.input_size_px;
   const Letterbox l = letterbox(color_bgr, size, LetterboxPlacement::centre);
-  net_.setInput(cv::dnn::blobFromImage(l.image, 1.0 / 255.0, cv::Size(size, size), cv::Scalar(), true, false));
-  std::vector<cv::Mat> out;
-  try {
-    net_.forward(out, std::vector<cv::String>{"output0", "output1"});
-  } catch (const cv::Exception& e) {
-    throw Error(ErrorCode::corrupt_payload, "YOLOv5-seg forward pass failed: " + e.msg);
-  }
-  const cv::Mat& det = out[0];
-  const cv::Mat& proto = out[1];
+  const Tensor input = image_tensor(l.image, 1.0 / 255.0, true);
+  const std::vector<Tensor> out = net_->run({{"", &input}}, {"output0", "output1"});
+  const std::vector<std::int64_t>& det = out[0].shape;
+  const std::vector<std::int64_t>& proto = out[1].shape;
   const int classes = static_cast<int>(config_.labels.size());
-  if (det.dims != 3 || proto.dims != 4 || det.size[2] != 5 + classes + proto.size[1]) {
-    throw Error(ErrorCode::corrupt_payload, "YOLOv5-seg outputs do not have the output0 / output1 layout for " +
+  if (det.size() != 3 || proto.size() != 4 || det[2] != 5 + classes + proto[1]) {
+    throw Error(ErrorCode::corrupt_payload, "YOLOv5-seg outputs " + shape_text(det) + " and " + shape_text(proto) +
+                                                " do not have the output0 / output1 layout for " +
                                                 std::to_string(classes) + " classes");
   }
-  const int k = proto.size[1], ph = proto.size[2], pw = proto.size[3];
-  const cv::Mat rows(det.size[1], det.size[2], CV_32F, const_cast<float*>(det.ptr<float>()));
-  const cv::Mat protos(k, ph * pw, CV_32F, const_cast<float*>(proto.ptr<float>()));
+  const int k = static_cast<int>(proto[1]), ph = static_cast<int>(proto[2]), pw = static_cast<int>(proto[3]);
+  const cv::Mat rows(static_cast<int>(det[1]), static_cast<int>(det[2]), CV_32F, const_cast<float*>(out[0].data()));
+  const cv::Mat protos(k, ph * pw, CV_32F, const_cast<float*>(out[1].data()));
   std::vector<Instance> instances;
   for (const ScoredBox& c : suppress_per_class(score_rows(rows, classes, config_.score_threshold), config_.nms_iou)) {
     // Mask logits over the prototype grid, up to the input, back through the letterbox to the frame.
@@ -69,6 +65,7 @@ std::vector<Instance> YoloSegSegmenter::segment(const cv::Mat& color_bgr) const 
     inst.mask(box).setTo(255, mask_frame(box) > config_.mask_threshold);
     if (cv::countNonZero(inst.mask) == 0) continue;
     inst.box_px = cv::boundingRect(inst.mask);
+    inst.detection_box_px = box;
     instances.push_back(std::move(inst));
   }
   return instances;

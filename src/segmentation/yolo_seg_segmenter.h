@@ -1,16 +1,17 @@
 #pragma once
-// YOLOv5-seg through OpenCV DNN: an ONNX export with a static input (export.py
+// YOLOv5-seg on either network engine: an ONNX export with a static input (export.py
 // --include onnx --opset 12, without --dynamic; OpenCV 4.6 refuses dynamic
 // shapes). Outputs: "output0" [1, N, 5 + classes + k] (box centre and size in
 // input pixels, objectness, class scores, k mask coefficients) and "output1"
 // [1, k, H/4, W/4] (mask prototypes). The frame is letterboxed into the input
 // (aspect kept, grey bars), as YOLOv5 does.
 
-#include <opencv2/dnn.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/config_table.h"
+#include "inference/network.h"
 #include "segmentation/instance.h"
 
 namespace swoop {
@@ -24,7 +25,7 @@ struct YoloSegConfig {
   float score_threshold = 0.5f;  // objectness x class score
   float nms_iou = 0.45f;
   float mask_threshold = 0.5f;
-  std::string compute = "cpu";
+  NetworkOptions network;
   std::vector<std::string> labels = coco80_labels();
 };
 
@@ -33,15 +34,16 @@ const ConfigTable<YoloSegConfig>& yolo_seg_fields();
 
 class YoloSegSegmenter {
  public:
-  // Throws swoop::Error: file_not_found, unsupported_format (OpenCV cannot read it), invalid_config.
+  // Throws swoop::Error: file_not_found, unsupported_format (the engine cannot read it), invalid_config.
   explicit YoloSegSegmenter(const YoloSegConfig& config);
   // color_bgr: CV_8UC3. Throws swoop::Error(invalid_argument) for other images, corrupt_payload for outputs
   // without the layout above. Not thread-safe.
   std::vector<Instance> segment(const cv::Mat& color_bgr) const;
+  const Network& network() const { return *net_; }
 
  private:
   YoloSegConfig config_;
-  mutable cv::dnn::Net net_;
+  std::unique_ptr<Network> net_;
 };
 
 }  // namespace swoop

@@ -48,15 +48,24 @@ void validate(const YoloxConfig& config) {
     throw Error(ErrorCode::invalid_config,
                 "YOLOX input_size_px must be a positive multiple of 32, not " + std::to_string(config.input_size_px));
   }
-  if (config.threads < 0) throw Error(ErrorCode::invalid_config, "YOLOX threads must be >= 0 (0: OpenCV's choice)");
+  if (config.network.threads < 0) {
+    throw Error(ErrorCode::invalid_config, "YOLOX threads must be >= 0 (0: the engine's choice)");
+  }
 }
 
 YoloxDetector::YoloxDetector(const YoloxConfig& config) : config_(config) {
   if (config_.labels.empty()) config_.labels = coco80_labels();
   validate(config);
   config_.model_path = yolox_model_path(config);
-  net_ = load_onnx(config_.model_path, config.compute);
-  if (config.threads > 0) cv::setNumThreads(config.threads);
+  net_ = load_network(config_.model_path, config.network);
+  // ONNX Runtime keeps an export's static size (OpenCV DNN reshapes the network to any multiple of 32).
+  const int declared = declared_input_size(*net_);
+  if (declared > 0 && declared != config.input_size_px) {
+    throw Error(ErrorCode::invalid_config, config_.model_path + " takes " + std::to_string(declared) + " x " +
+                                               std::to_string(declared) + " px inputs, not the " +
+                                               std::to_string(config.input_size_px) +
+                                               " of segmentation.yolox.input_size_px");
+  }
 }
 
 std::vector<Detection> YoloxDetector::detect(const cv::Mat& color_bgr) const {
@@ -65,19 +74,15 @@ std::vector<Detection> YoloxDetector::detect(const cv::Mat& color_bgr) const {
   }
   const int size = config_.input_size_px;
   const Letterbox l = letterbox(color_bgr, size, LetterboxPlacement::top_left);
-  net_.setInput(cv::dnn::blobFromImage(l.image, 1.0, cv::Size(size, size), cv::Scalar(), false, false));
-  cv::Mat out;
-  try {
-    out = net_.forward();
-  } catch (const cv::Exception& e) {
-    throw Error(ErrorCode::corrupt_payload, "YOLOX forward pass failed: " + e.msg);
-  }
+  const Tensor input = image_tensor(l.image, 1.0, false);
+  Tensor out = net_->run({{"", &input}}, {}).front();
   const int classes = static_cast<int>(config_.labels.size());
-  if (out.dims != 3 || out.size[2] != 5 + classes) {
-    throw Error(ErrorCode::corrupt_payload, "YOLOX output is not [1, N, " + std::to_string(5 + classes) + "] for " +
-                                                std::to_string(classes) + " classes");
+  if (out.shape.size() != 3 || out.shape[0] != 1 || out.shape[2] != 5 + classes) {
+    throw Error(ErrorCode::corrupt_payload, "YOLOX output is " + shape_text(out.shape) + ", not [1, N, " +
+                                                std::to_string(5 + classes) + "] for " + std::to_string(classes) +
+                                                " classes");
   }
-  cv::Mat rows = cv::Mat(out.size[1], out.size[2], CV_32F, out.ptr<float>()).clone();
+  cv::Mat rows(static_cast<int>(out.shape[1]), static_cast<int>(out.shape[2]), CV_32F, out.data());
   if (!decode_grids(rows, size)) {
     throw Error(ErrorCode::corrupt_payload, "YOLOX output has " + std::to_string(rows.rows) +
                                                 " rows, not those of the stride 8, 16 and 32 grids of a " +
@@ -101,8 +106,9 @@ const ConfigTable<YoloxConfig>& yolox_fields() {
                &YoloxConfig::input_size_px, Bound::positive)
         .value("score_threshold", "", "least objectness x class score", &YoloxConfig::score_threshold, Bound::fraction)
         .value("nms_iou", "", "per-class non-maximum suppression's overlap", &YoloxConfig::nms_iou, Bound::fraction)
-        .value("threads", "", "OpenCV's worker threads, process-wide (0: OpenCV's choice)", &YoloxConfig::threads,
-               Bound::non_negative)
+        .value(
+            "threads", "", "the network's threads (0: the engine's choice; OpenCV's are process-wide)",
+            [](auto& c) -> auto& { return c.network.threads; }, Bound::non_negative)
         .check([](const YoloxConfig& c) {
           if (c.input_size_px % 32 != 0) throw std::invalid_argument("input_size_px must be a multiple of 32");
         });

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/stopwatch.h"
+#include "segmentation/target_rules.h"
 
 namespace swoop {
 
@@ -27,11 +28,12 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
   result.segment_ms = segment_time.elapsed_ms();
   if (!result.usable()) return result;
   result.detection = segmenter_->detection_use();
-  result.target = select_target(result.instances, config_.target.class_name, config_.target.policy);
+  const TargetSelection& t = config_.target;
+  result.target = select_target(result.instances, t.class_name, t.policy, t.rules);
   if (!result.target) {
     result.reason = "no " + (config_.target.class_name.empty() ? "object" : config_.target.class_name) + " among " +
                     std::to_string(result.instances.size()) + " instance(s)" +
-                    unplannable_note(result.instances, config_.target.class_name) +
+                    refusal_note(result.instances, t.class_name, t.rules) +
                     (result.detection.note.empty() ? "" : "; " + result.detection.note);
     return result;
   }

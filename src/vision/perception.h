@@ -7,12 +7,14 @@
 
 #include "grasp/grasp_planner.h"
 #include "segmentation/segmenter.h"
+#include "segmentation/target_rules.h"
 
 namespace swoop {
 
 struct TargetSelection {
   std::string class_name;  // COCO name for maskrcnn; empty: any instance
   TargetPolicy policy = TargetPolicy::highest_score;
+  TargetRules rules;  // which instances may be the target at all
 };
 
 struct PerceptionConfig {
@@ -44,6 +46,8 @@ class Perception {
                       const DronePose& pose);
 
   const PerceptionConfig& config() const { return config_; }
+  // What runs the segmenter's network and where (Segmenter::engine_summary).
+  std::string engine_summary() const { return segmenter_->engine_summary(); }
 
  private:
   const GraspPlanner& planner_for(const CameraIntrinsics& intrinsics);

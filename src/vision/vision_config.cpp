@@ -16,6 +16,9 @@ const ConfigTable<SwoopConfig>& vision_fields() {
         .choice(
             "target_policy", kTargetPolicyNames, "which instance is the target",
             [](auto& c) -> auto& { return c.target.policy; })
+        .section(
+            "target_rules", target_rules_fields(), "which instances may be the target at all: objects to grasp",
+            [](auto& c) -> auto& { return c.target.rules; })
         .value(
             "max_frame_age_s", "s", "an older frame (since capture) is never used",
             [](auto& c) -> auto& { return c.serving.max_frame_age_s; }, Bound::positive)

@@ -522,4 +522,6 @@ const LatencyLog& VisionServer::latency() const { return state_->latency; }
 
 std::string VisionServer::frame_endpoint() const { return state_->receiver->endpoint(); }
 
+std::string VisionServer::engine_summary() const { return state_->perception.engine_summary(); }
+
 }  // namespace swoop

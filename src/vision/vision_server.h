@@ -64,6 +64,7 @@ class VisionServer {
   VisionCounters counters() const;
   const LatencyLog& latency() const;
   std::string frame_endpoint() const;  // resolved when the config binds port "*"
+  std::string engine_summary() const;  // the segmenter's network and where it runs; empty without one
 
  private:
   struct State;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "inference/network.h"
 #include "io/cloud_io.h"
 #include "io/image_io.h"
 #include "io/json_config.h"
@@ -146,8 +147,13 @@ TEST(SwoopPlan, MaskRcnnBackendWithTheTinyModel) {
   write_image(files.color, color);
   const std::string graph = (files.dir / "tiny.pbtxt").string();
   std::ofstream(graph) << test::tiny_mask_rcnn_graph(90, 43, 120, 120.0);
-  const CliRun run = swoop("plan " + files.args_without_mask() +
-                           " --segment maskrcnn --target-class bottle --maskrcnn-graph " + graph);
+  // The tiny model's one box is a 120 px square around a bottle 20 px wide: the mask spans a few percent of it,
+  // which the target rules refuse, naming why; allowed here, the plan is the bottle's.
+  const std::string maskrcnn = " --segment maskrcnn --target-class bottle --maskrcnn-graph " + graph;
+  expect_one_line_error(swoop("plan " + files.args_without_mask() + maskrcnn),
+                        "bottle 0: its mask spans 7 % of its detection box (at least 50 %)");
+  const CliRun run =
+      swoop("plan " + files.args_without_mask() + maskrcnn + " --set vision.target_rules.min_box_cover=0.05");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto plan = nlohmann::json::parse(run.out);
   EXPECT_EQ(plan["segmentation"]["backend"], "maskrcnn");
@@ -426,8 +432,20 @@ TEST(SwoopBench, SegmentersSideBySideOnTheRealFrames) {
     EXPECT_EQ(b["best_iou_per_masked_frame"].size(), 6u) << b["backend"];  // five GraspNet frames, the milk carton
   }
   const std::string model = std::string(SWOOP_SOURCE_DIR) + "/../shared/models/yolox_nano/yolox_nano.onnx";
-  if (fs::exists(model)) {
-    EXPECT_EQ(backends.size(), 3u) << run.out;  // geometric, yolox 320, yolox 416
+  if (!fs::exists(model)) return;
+  const auto detector = nlohmann::json::parse(slurp(dir / "segmenters.json"))["yolox_detector"];
+  std::vector<std::string> names;
+  for (const auto& b : backends) names.push_back(b["backend"]);
+  if (onnxruntime_availability().available) {
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"geometric", "yolox 416 onnxruntime", "yolox 320 opencv", "yolox 416 opencv"}))
+        << run.out;
+    ASSERT_EQ(detector.size(), 2u) << run.out;  // the detector alone on each engine, ONNX Runtime first
+    EXPECT_EQ(detector[0]["engine"].get<std::string>().rfind("onnxruntime ", 0), 0u) << run.out;
+    EXPECT_EQ(detector[1]["engine"].get<std::string>().rfind("opencv ", 0), 0u) << run.out;
+  } else {
+    EXPECT_EQ(names, (std::vector<std::string>{"geometric", "yolox 320 opencv", "yolox 416 opencv"})) << run.out;
+    EXPECT_EQ(detector.size(), 1u) << run.out;
   }
 }
 

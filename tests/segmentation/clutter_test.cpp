@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "segmentation/geometric_segmenter.h"
+#include "segmentation/target_rules.h"
 #include "sim/renderer.h"
 #include "sim/scene.h"
 #include "sim/sensor_model.h"
@@ -123,14 +124,7 @@ Scene lying_mug_scene() {
   return s;
 }
 
-// A camera looking straight down from `height_m`, image x along world +x.
-T_world_camera top_down(double height_m) {
-  Eigen::Matrix3d r;
-  r.col(0) = Eigen::Vector3d(1, 0, 0);
-  r.col(1) = Eigen::Vector3d(0, -1, 0);
-  r.col(2) = Eigen::Vector3d(0, 0, -1);
-  return T_world_camera(r, Eigen::Vector3d(0.01, 0.02, height_m));
-}
+T_world_camera top_down(double height_m) { return test::top_down(height_m, 0.01, 0.02); }
 
 struct Case {
   std::string name;

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "segmentation/target_rules.h"
 #include "support/sim_views.h"
 
 namespace swoop {

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
+#include "segmentation/target_rules.h"
 #include "sim/synthetic_scene.h"
 #include "support/test_data.h"
 #include "support/tiny_yolox.h"

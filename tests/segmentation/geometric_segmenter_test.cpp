@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "io/real_data.h"
+#include "segmentation/target_rules.h"
 #include "sim/synthetic_scene.h"
 #include "support/sim_views.h"
 #include "support/test_data.h"

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "segmentation/target_rules.h"
+
 namespace swoop {
 namespace {
 
@@ -34,8 +36,8 @@ TEST(TargetSelection, InstancesWithoutAMaskAreNeverChosenAndSaySo) {
   EXPECT_EQ(select_target(found, "bottle", TargetPolicy::highest_score), 1u);
   EXPECT_EQ(select_target(found, "", TargetPolicy::highest_score), 1u);
   EXPECT_FALSE(select_target(found, "cup", TargetPolicy::highest_score));
-  EXPECT_EQ(unplannable_note(found, "cup"), "; cup 2: its box's depth is mostly support");
-  EXPECT_EQ(unplannable_note(found, ""),
+  EXPECT_EQ(refusal_note(found, "cup"), "; cup 2: its box's depth is mostly support");
+  EXPECT_EQ(refusal_note(found, ""),
             "; bottle 0: no object in the depth of its box; cup 2: its box's depth is mostly support");
 }
 

@@ -8,6 +8,7 @@
 #include "io/real_data.h"
 #include "segmentation/dnn_support.h"
 #include "segmentation/segmenter.h"
+#include "segmentation/target_rules.h"
 #include "support/test_data.h"
 #include "support/tiny_yolox.h"
 
@@ -87,15 +88,22 @@ TEST(Yolox, MissingCorruptMisconfiguredOrMismatchedModelsAreNamedErrors) {
   EXPECT_EQ(test::error_code_of([&] { YoloxDetector{junk}; }), ErrorCode::unsupported_format);
   for (const auto& spoil : std::vector<std::function<void(YoloxConfig&)>>{
            [](YoloxConfig& c) { c.input_size_px = 50; }, [](YoloxConfig& c) { c.score_threshold = 1.5f; },
-           [](YoloxConfig& c) { c.nms_iou = -0.1f; }, [](YoloxConfig& c) { c.threads = -1; },
-           [](YoloxConfig& c) { c.compute = "tpu"; }}) {
+           [](YoloxConfig& c) { c.nms_iou = -0.1f; }, [](YoloxConfig& c) { c.network.threads = -1; },
+           [](YoloxConfig& c) { c.network.compute = "tpu"; }}) {
     YoloxConfig bad = tiny("yolox_bad", {kBottle});
     spoil(bad);
     EXPECT_EQ(test::error_code_of([&] { YoloxDetector{bad}; }), ErrorCode::invalid_config);
   }
   YoloxConfig other_size = tiny("yolox_size", {kBottle});
-  other_size.input_size_px = 96;  // the export is static at 64
+  other_size.input_size_px = 96;  // the export is static at 64: OpenCV DNN fails the pass, ONNX Runtime the setting
+  other_size.network.engine = Engine::opencv;
   EXPECT_EQ(test::error_code_of([&] { YoloxDetector(other_size).detect(kFrame); }), ErrorCode::corrupt_payload);
+  if (onnxruntime_availability().available) {
+    other_size.network.engine = Engine::onnxruntime;
+    std::string message;
+    EXPECT_EQ(test::error_code_of([&] { YoloxDetector{other_size}; }, &message), ErrorCode::invalid_config);
+    EXPECT_NE(message.find("takes 64 x 64"), std::string::npos) << message;
+  }
   YoloxConfig fewer_labels = tiny("yolox_labels", {kBottle});
   fewer_labels.labels = {"bottle"};
   EXPECT_EQ(test::error_code_of([&] { YoloxDetector(fewer_labels).detect(kFrame); }), ErrorCode::corrupt_payload);
@@ -151,6 +159,43 @@ TEST_P(RealYolox, FindsTheObjectByClassWithAnExactMaskFromDepth) {
       EXPECT_GT(cv::countNonZero(i.mask), 1000) << i.class_name;
     }
   }
+}
+
+// Either engine runs the same YOLOX-Nano: on every real colour frame, each detection clear of the score threshold
+// (by 0.05, so that a rounding difference cannot move one across it) has its twin from the other engine, of the
+// same class, within 0.01 of its score and at IoU >= 0.95.
+double box_iou(const cv::Rect& a, const cv::Rect& b) {
+  const double inter = (a & b).area();
+  return inter / (a.area() + b.area() - inter);
+}
+
+void expect_twins(const std::vector<Detection>& from, const std::vector<Detection>& in, const std::string& frame) {
+  for (const Detection& d : from) {
+    if (d.score < 0.35f) continue;
+    const bool twin = std::any_of(in.begin(), in.end(), [&](const Detection& e) {
+      return e.class_id == d.class_id && std::abs(e.score - d.score) < 0.01f && box_iou(e.box_px, d.box_px) >= 0.95;
+    });
+    EXPECT_TRUE(twin) << frame << ": " << d.class_name << " " << d.score << " at " << d.box_px;
+  }
+}
+
+TEST(RealYoloxEngines, OnnxRuntimeAndOpenCvFindTheSameObjectsOnEveryRealFrame) {
+  SWOOP_SKIP_WITHOUT_YOLOX();
+  if (!onnxruntime_availability().available) GTEST_SKIP() << onnxruntime_availability().why_not;
+  YoloxConfig ort, opencv;
+  ort.network.engine = Engine::onnxruntime;
+  opencv.network.engine = Engine::opencv;
+  const YoloxDetector a(ort), b(opencv);
+  int detections = 0;
+  for (const RealFrameFiles& files : real_rgbd_frames(test::data_dir())) {
+    if (files.color.empty()) continue;
+    const RealFrame frame = load_real_frame(files);
+    const auto from_ort = a.detect(frame.color_bgr), from_opencv = b.detect(frame.color_bgr);
+    expect_twins(from_ort, from_opencv, files.name);
+    expect_twins(from_opencv, from_ort, files.name);
+    detections += static_cast<int>(from_ort.size());
+  }
+  EXPECT_GE(detections, 5);  // one object at least on each GraspNet frame
 }
 
 INSTANTIATE_TEST_SUITE_P(GraspNet, RealYolox,

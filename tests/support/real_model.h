@@ -9,6 +9,7 @@
 
 #include "io/real_data.h"
 #include "segmentation/instance.h"
+#include "segmentation/target_rules.h"
 #include "support/test_data.h"
 
 namespace swoop::test {

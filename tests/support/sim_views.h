@@ -28,4 +28,13 @@ inline SensedFrame seen_from(const Scene& scene, const StandView& view, Rendered
   return sense(frame.color_bgr, frame.depth_m, k, DepthSensorModel{}, seed);
 }
 
+// A camera looking straight down from `height_m` above (x, y), image x along world +x.
+inline T_world_camera top_down(double height_m, double x_m = 0.0, double y_m = 0.0) {
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d(1, 0, 0);
+  r.col(1) = Eigen::Vector3d(0, -1, 0);
+  r.col(2) = Eigen::Vector3d(0, 0, -1);
+  return T_world_camera(r, Eigen::Vector3d(x_m, y_m, height_m));
+}
+
 }  // namespace swoop::test

@@ -220,7 +220,8 @@ void expect_library_targets(const std::vector<SourceFrame>& frames, bool compres
   vision->wait(10);
   EXPECT_NE(vision->log().find("drone poses from the ROS 2 topic /drone/pose"), std::string::npos) << vision->log();
 
-  Perception library(PerceptionConfig{});
+  const PerceptionConfig defaults;
+  Perception library(defaults);
   std::size_t compared = 0;
   for (const auto& bytes : heard.of("target")) {
     const ros2::PoseStamped target = ros2::decode_pose_stamped(bytes);

@@ -259,7 +259,9 @@ TEST(ThreeProcesses, SegmenterFailingOnEveryFrameGivesNothingAndTheServerServesO
   const std::string model = (sys.dir / "tiny_yolox.onnx").string();
   test::write_tiny_yolox(model, 64, {});
   auto bridge = sys.bridge("bridge.csv");
-  auto vision = sys.vision("replies.csv", {"--segment", "yolox", "--yolox-model", model, "--yolox-input", "96"});
+  // OpenCV DNN takes the 96 px input and fails each pass (ONNX Runtime refuses the setting at start).
+  auto vision = sys.vision("replies.csv", {"--segment", "yolox", "--yolox-model", model, "--yolox-input", "96", "--set",
+                                           "segmentation.engine=opencv"});
   auto camera = sys.camera("camera.log");
   EXPECT_TRUE(sys.reason_appears("replies.csv", "segmenter failed (corrupt_payload): YOLOX output")) << vision->log();
   EXPECT_TRUE(sys.more("bridge.csv", "answer", "nothing", 5)) << vision->log();

@@ -79,11 +79,19 @@ TEST(SwoopConfig, SegmentersKeepTheDepthTheCloudKeeps) {
   EXPECT_DOUBLE_EQ(perception_config(c).segmenter.geometric.depth_range.max_m, 2.0);
 }
 
-TEST(SwoopConfig, ComputeIsWhereEveryNetworkRuns) {
-  const SwoopConfig c = parse(R"({"segmentation": {"compute": "cuda"}})");
-  EXPECT_EQ(c.segmentation.yolox.compute, "cuda");
+TEST(SwoopConfig, EngineComputeAndLibraryAreEveryNetworks) {
+  const SwoopConfig c = parse(
+      R"({"segmentation": {"compute": "cuda", "engine": "opencv", "onnxruntime_library": "/gpu/libonnxruntime.so.1"}})");
+  EXPECT_EQ(c.segmentation.yolox.network.compute, "cuda");
   EXPECT_EQ(c.segmentation.maskrcnn.compute, "cuda");
-  EXPECT_EQ(c.segmentation.yoloseg.compute, "cuda");
+  EXPECT_EQ(c.segmentation.yoloseg.network.compute, "cuda");
+  EXPECT_EQ(c.segmentation.yolox.network.engine, Engine::opencv);
+  EXPECT_EQ(c.segmentation.yoloseg.network.engine, Engine::opencv);
+  EXPECT_EQ(c.segmentation.yolox.network.onnxruntime_library, "/gpu/libonnxruntime.so.1");
+  EXPECT_EQ(c.segmentation.yoloseg.network.onnxruntime_library, "/gpu/libonnxruntime.so.1");
+  EXPECT_EQ(parse("{}").segmentation.yolox.network.engine, Engine::automatic);
+  EXPECT_EQ(test::error_code_of([] { parse(R"({"segmentation": {"engine": "tensorrt"}})"); }),
+            ErrorCode::invalid_config);
 }
 
 TEST(SwoopConfig, MisspeltOrInvalidSettingsAreErrors) {
