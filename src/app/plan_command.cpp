@@ -93,14 +93,22 @@ nlohmann::json to_json(const std::vector<Instance>& instances, std::optional<std
   return {{"instances", list}, {"target_index", target ? nlohmann::json(*target) : nlohmann::json()}};
 }
 
+// One frame: masks auto are prompted where the model runs and there is colour to prompt.
 std::vector<Instance> run_segmenter(const SwoopConfig& config, const CameraIntrinsics& intrinsics, const cv::Mat& depth,
-                                    const cv::Mat& color, std::string& engine) {
-  const SegmenterConfig segmenter = segmenter_config(config);
+                                    const cv::Mat& color, nlohmann::json& report) {
+  SegmenterConfig segmenter = segmenter_config(config);
   if (segmenter.kind != SegmenterKind::geometric && color.empty()) {
     throw Error(ErrorCode::invalid_argument, "--segment " + kSegmenterNames.name(segmenter.kind) + " needs --color");
   }
+  std::string masks = "masks " + kInstanceMasksNames.name(segmenter.masks);
+  if (segmenter.masks == InstanceMasks::automatic && color.empty()) {
+    segmenter.masks = InstanceMasks::depth;
+    masks = "masks from depth: no --color to prompt the mask model with";
+  }
+  segmenter = with_masks_for_one_frame(segmenter, masks);
   const std::unique_ptr<Segmenter> s = make_segmenter(segmenter);
-  engine = s->engine_summary();
+  report["masks"] = masks;
+  if (const std::string engine = s->engine_summary(); !engine.empty()) report["engine"] = engine;
   return s->segment(color, depth, intrinsics);
 }
 
@@ -108,8 +116,8 @@ std::vector<Instance> run_segmenter(const SwoopConfig& config, const CameraIntri
 const Instance& segment_target(const PlanOptions& o, const SwoopConfig& config, const CameraIntrinsics& intrinsics,
                                const cv::Mat& depth, const cv::Mat& color, std::vector<Instance>& instances,
                                nlohmann::json& report) {
-  std::string engine;
-  instances = run_segmenter(config, intrinsics, depth, color, engine);
+  nlohmann::json about;
+  instances = run_segmenter(config, intrinsics, depth, color, about);
   const std::string& target_class = config.target.class_name;
   const std::string backend = kSegmenterNames.name(config.segmentation.kind);
   const auto target = select_target(instances, target_class, config.target.policy, config.target.rules);
@@ -124,7 +132,7 @@ const Instance& segment_target(const PlanOptions& o, const SwoopConfig& config, 
   report["target_reason"] = kTargetPolicyNames.name(config.target.policy) + " among the instances the target rules " +
                             "allow" + (target_class.empty() ? "" : " of class '" + target_class + "'");
   report["backend"] = backend;
-  if (!engine.empty()) report["engine"] = engine;
+  report.update(about);
   return instances[*target];
 }
 

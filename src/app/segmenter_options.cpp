@@ -19,6 +19,7 @@ void add_segmenter_options(CLI::App* cmd, ConfigOptions& o, const std::string& s
   setting("--yolox-nms", "segmentation.yolox.nms_iou");
   setting("--yolox-threads", "segmentation.yolox.threads");
   setting("--compute", "segmentation.compute");
+  setting("--masks", "segmentation.masks");
 }
 
 }  // namespace swoop::app

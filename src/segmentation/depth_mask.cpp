@@ -68,12 +68,13 @@ cv::Mat off_support(const FrameGeometry& frame, const cv::Rect& region) {
 }  // namespace
 
 Instance mask_from_depth(const Detection& detection, const FrameGeometry& frame, const GeometricSegmenter& geometry,
-                         const DepthMaskConfig& config) {
+                         const DepthMaskConfig& config, const cv::Mat& within) {
   Instance inst = instance_of(detection, frame.depth_m.size());
   const cv::Rect box = detection.box_px & cv::Rect(cv::Point(0, 0), frame.depth_m.size());
   const cv::Rect region = grown(box, config.box_margin, frame.depth_m.size());
-  const DepthComponents components =
-      depth_components(frame.depth_m, off_support(frame, region), region, geometry.continuity());
+  cv::Mat eligible = off_support(frame, region);
+  if (!within.empty()) eligible &= within;
+  const DepthComponents components = depth_components(frame.depth_m, eligible, region, geometry.continuity());
   std::vector<Part> parts = measure_parts(components, frame.depth_m, region, box);
 
   // The object: the part with most pixels in the box among those the box frames; else (the object joined in

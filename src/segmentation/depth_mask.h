@@ -27,8 +27,9 @@ struct DepthMaskConfig {
 const ConfigTable<DepthMaskConfig>& depth_mask_fields();
 
 // The detection as an instance (class, score, box of the mask, median depth). When the box holds no object in
-// depth, the mask is empty and mask_problem says why. `frame` comes from `geometry.analyse`.
+// depth, the mask is empty and mask_problem says why. `frame` comes from `geometry.analyse`. `within`, when
+// given (CV_8UC1 at the frame's size): only its pixels may be the object's (a prompted model's mask of it).
 Instance mask_from_depth(const Detection& detection, const FrameGeometry& frame, const GeometricSegmenter& geometry,
-                         const DepthMaskConfig& config = {});
+                         const DepthMaskConfig& config = {}, const cv::Mat& within = cv::Mat());
 
 }  // namespace swoop

@@ -16,17 +16,6 @@ std::string engine_summary(const std::string& backend, const Network& network) {
 
 namespace {
 
-class GeometricBackend : public Segmenter {
- public:
-  explicit GeometricBackend(const GeometricSegmenterConfig& config) : geometry_(config) {}
-  std::vector<Instance> segment(const cv::Mat&, const cv::Mat& depth, const CameraIntrinsics& k) override {
-    return geometry_(k).segment(depth);
-  }
-
- private:
-  GeometryForCamera geometry_;
-};
-
 void require_colour(const cv::Mat& color, const cv::Mat& depth, const char* name) {
   if (color.empty())
     throw Error(ErrorCode::invalid_argument, std::string("the ") + name + " segmenter needs a colour image");
@@ -38,27 +27,44 @@ void require_colour(const cv::Mat& color, const cv::Mat& depth, const char* name
   }
 }
 
-// Detections in colour fused with the geometric clusters of the same frame; the support found once per frame.
-class YoloxBackend : public Segmenter {
+// The geometric clusters, labelled by a detector's boxes (yolox) and masked by a prompted model where configured;
+// the support found once per frame.
+class ClusterBackend : public Segmenter {
  public:
-  YoloxBackend(const YoloxConfig& yolox, const GeometricSegmenterConfig& geometric, const FusionConfig& fusion)
-      : detector_(yolox), geometry_(geometric), fusion_(fusion) {}
+  explicit ClusterBackend(const SegmenterConfig& c) : geometry_(c.geometric), fusion_(c.fusion), prompted_(c.prompted) {
+    if (c.kind == SegmenterKind::yolox) detector_.emplace(c.yolox);
+    if (c.masks == InstanceMasks::prompted) model_.emplace(c.prompted.model);
+  }
   std::vector<Instance> segment(const cv::Mat& color, const cv::Mat& depth, const CameraIntrinsics& k) override {
-    require_colour(color, depth, "yolox");
+    if (detector_ || model_) require_colour(color, depth, detector_ ? "yolox" : "prompted masks'");
     const GeometricSegmenter& geometry = geometry_(k);
     const FrameGeometry frame = geometry.analyse(depth);
-    const Stopwatch time;
-    const std::vector<Detection> detections = detector_.detect(color);
-    use_ = {time.elapsed_ms(), 0.0, ""};
-    return fuse_detections(detections, geometry.segment(frame), frame, geometry, DetectionSource::this_frame, fusion_);
+    std::vector<Detection> detections;
+    if (detector_) {
+      const Stopwatch time;
+      detections = detector_->detect(color);
+      use_ = {time.elapsed_ms(), 0.0, ""};
+    }
+    std::vector<Instance> clusters = geometry.segment(frame);
+    if (model_) {
+      return fuse_prompted(detections, clusters, frame, geometry, *model_, model_->embed(color), prompted_, fusion_);
+    }
+    if (!detector_) return clusters;
+    return fuse_detections(detections, clusters, frame, geometry, DetectionSource::this_frame, fusion_);
   }
   DetectionUse detection_use() const override { return use_; }
-  std::string engine_summary() const override { return swoop::engine_summary("yolox", detector_.network()); }
+  std::string engine_summary() const override {
+    std::string summary = detector_ ? swoop::engine_summary("yolox", detector_->network()) : "";
+    if (model_) summary += (summary.empty() ? "" : "; ") + swoop::engine_summary("prompted masks", model_->encoder());
+    return summary;
+  }
 
  private:
-  YoloxDetector detector_;
   GeometryForCamera geometry_;
   FusionConfig fusion_;
+  PromptedFusionConfig prompted_;
+  std::optional<YoloxDetector> detector_;
+  std::optional<PromptedMaskModel> model_;
   DetectionUse use_;
 };
 
@@ -95,6 +101,10 @@ class ColourBackend : public Segmenter {
 
 std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
   if (config.detect_then_track) {
+    if (config.masks == InstanceMasks::prompted) {
+      throw Error(ErrorCode::invalid_config,
+                  "prompted masks with detect-then-track are not built yet: masks depth, or no detect-then-track");
+    }
     if (config.kind != SegmenterKind::yolox) {
       throw Error(ErrorCode::invalid_config,
                   "detect-then-track runs the yolox detector, not " + kSegmenterNames.name(config.kind));
@@ -104,9 +114,12 @@ std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
     }
     return std::make_unique<DetectThenTrack>(config.yolox, config.geometric, config.fusion, config.max_detection_age_s);
   }
-  if (config.kind == SegmenterKind::geometric) return std::make_unique<GeometricBackend>(config.geometric);
-  if (config.kind == SegmenterKind::yolox) {
-    return std::make_unique<YoloxBackend>(config.yolox, config.geometric, config.fusion);
+  if (config.kind == SegmenterKind::geometric || config.kind == SegmenterKind::yolox) {
+    return std::make_unique<ClusterBackend>(config);
+  }
+  if (config.masks == InstanceMasks::prompted) {
+    throw Error(ErrorCode::invalid_config, "prompted masks are for the geometric and yolox segmenters; " +
+                                               kSegmenterNames.name(config.kind) + " makes masks of its own");
   }
   if (config.kind == SegmenterKind::yoloseg) {
     if (config.yoloseg.model_path.empty()) {
@@ -122,6 +135,20 @@ std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
                                                                             "maskrcnn");
 }
 
+SegmenterConfig with_masks_for_one_frame(SegmenterConfig config, std::string& why) {
+  if (config.masks != InstanceMasks::automatic) return config;
+  std::string why_not;
+  const bool colour_backend = config.kind == SegmenterKind::maskrcnn || config.kind == SegmenterKind::yoloseg;
+  if (!colour_backend && prompted_masks_available(config.prompted.model, why_not)) {
+    config.masks = InstanceMasks::prompted;
+    why = "masks prompted (the model runs here)";
+  } else {
+    config.masks = InstanceMasks::depth;
+    why = colour_backend ? "masks the network's own" : "masks from depth: " + why_not;
+  }
+  return config;
+}
+
 namespace {
 
 // Where every network runs: the backends' own settings, set together (Mask R-CNN's graph is OpenCV's alone).
@@ -130,13 +157,15 @@ void read_compute(SegmenterConfig& c, const nlohmann::json& j) {
   if (compute != "cpu" && compute != "opencl" && compute != "cuda") {
     throw std::invalid_argument("must be cpu, opencl or cuda");
   }
-  c.yolox.network.compute = c.maskrcnn.compute = c.yoloseg.network.compute = compute;
+  c.yolox.network.compute = c.maskrcnn.compute = c.yoloseg.network.compute = c.prompted.model.network.compute = compute;
 }
 void read_engine(SegmenterConfig& c, const nlohmann::json& j) {
-  c.yolox.network.engine = c.yoloseg.network.engine = kEngineNames.parse(ConfigValue<std::string>::read(j));
+  c.yolox.network.engine = c.yoloseg.network.engine = c.prompted.model.network.engine =
+      kEngineNames.parse(ConfigValue<std::string>::read(j));
 }
 void read_library(SegmenterConfig& c, const nlohmann::json& j) {
-  c.yolox.network.onnxruntime_library = c.yoloseg.network.onnxruntime_library = ConfigValue<std::string>::read(j);
+  c.yolox.network.onnxruntime_library = c.yoloseg.network.onnxruntime_library =
+      c.prompted.model.network.onnxruntime_library = ConfigValue<std::string>::read(j);
 }
 
 }  // namespace
@@ -145,6 +174,10 @@ const ConfigTable<SegmenterConfig>& segmenter_fields() {
   static const ConfigTable<SegmenterConfig> table = [] {
     ConfigTable<SegmenterConfig> t;
     t.choice("segmenter", kSegmenterNames, "which segmenter finds the instances", &SegmenterConfig::kind)
+        .choice("masks", kInstanceMasksNames,
+                "geometric and yolox: masks from depth, or from a prompted model cleaned with depth (auto: prompted "
+                "in swoop plan where the model runs, depth in a stream)",
+                &SegmenterConfig::masks)
         .custom(
             "engine", "",
             "what runs the ONNX networks: auto (ONNX Runtime where it loads, else OpenCV DNN), " + kEngineNames.list(),
@@ -165,6 +198,8 @@ const ConfigTable<SegmenterConfig>& segmenter_fields() {
         .section("geometric", geometric_segmenter_fields(), "the weight-free segmenter (and yolox's clusters)",
                  &SegmenterConfig::geometric)
         .section("fusion", fusion_fields(), "yolox: its detections joined with the clusters", &SegmenterConfig::fusion)
+        .section("prompted", prompted_fusion_fields(), "masks prompted: the model and its prompts",
+                 &SegmenterConfig::prompted)
         .section("yolox", yolox_fields(), "the YOLOX detector", &SegmenterConfig::yolox)
         .section("maskrcnn", mask_rcnn_fields(), "the TF Mask R-CNN, through OpenCV", &SegmenterConfig::maskrcnn)
         .section("yoloseg", yolo_seg_fields(), "a YOLOv5-seg ONNX export", &SegmenterConfig::yoloseg);

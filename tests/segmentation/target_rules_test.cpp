@@ -167,22 +167,6 @@ TEST(ObjectMeasures, ABottleSeenFromTheSideIsAsTallAsItIs) {
   EXPECT_LT(m.support_share, 0.1);      // its lowest 12 mm are within the floor plane's threshold
 }
 
-// One tiny-YOLOX row for a box in frame pixels, the frame letterboxed into a 64 px input (scale 0.1).
-test::TinyYoloxRow row_for(const cv::Rect& frame_box, int stride, int class_id, float score) {
-  const double cx = (frame_box.x + frame_box.width / 2.0) * 0.1, cy = (frame_box.y + frame_box.height / 2.0) * 0.1;
-  const int gx = static_cast<int>(cx / stride), gy = static_cast<int>(cy / stride);
-  return {stride,
-          gx,
-          gy,
-          static_cast<float>(cx / stride - gx),
-          static_cast<float>(cy / stride - gy),
-          static_cast<float>(frame_box.width * 0.1 / stride),
-          static_cast<float>(frame_box.height * 0.1 / stride),
-          score,
-          class_id,
-          1.0f};
-}
-
 // The detector calls the table top an "oven" (COCO 69) with a box over most of the frame, and sees the bottle:
 // without a class named the target is the bottle, never the oven; asked for an oven by name, the answer is a
 // refusal that says its mask (the bottle standing inside its box) spans little of its box.
@@ -194,7 +178,9 @@ TEST(TargetRules, ATableReportedAsAnOvenIsNeverTheTarget) {
   c.kind = SegmenterKind::yolox;
   c.yolox.model_path = (test::temp_dir("rules_oven") / "tiny_yolox.onnx").string();
   c.yolox.input_size_px = 64;
-  test::write_tiny_yolox(c.yolox.model_path, 64, {row_for(table_box, 32, 69, 0.6f), row_for(bottle_box, 8, 39, 0.5f)});
+  test::write_tiny_yolox(
+      c.yolox.model_path, 64,
+      {test::tiny_yolox_row_for(table_box, 32, 69, 0.6f), test::tiny_yolox_row_for(bottle_box, 8, 39, 0.5f)});
   const auto instances = make_segmenter(c)->segment(t.sensed.color_bgr, t.sensed.depth, d455_color_640x480());
   const auto oven =
       std::find_if(instances.begin(), instances.end(), [](const Instance& i) { return i.class_name == "oven"; });

@@ -7,6 +7,7 @@
 // real export uses.
 
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,23 @@ struct TinyYoloxRow {
   int class_id = 39;  // bottle
   float class_score = 0.95f;
 };
+
+// The row of a box in frame pixels, the frame letterboxed into the input at `scale` (64 px for 640: 0.1).
+inline TinyYoloxRow tiny_yolox_row_for(const cv::Rect& frame_box, int stride, int class_id, float score,
+                                       double scale = 0.1) {
+  const double cx = (frame_box.x + frame_box.width / 2.0) * scale, cy = (frame_box.y + frame_box.height / 2.0) * scale;
+  const int gx = static_cast<int>(cx / stride), gy = static_cast<int>(cy / stride);
+  return {stride,
+          gx,
+          gy,
+          static_cast<float>(cx / stride - gx),
+          static_cast<float>(cy / stride - gy),
+          static_cast<float>(frame_box.width * scale / stride),
+          static_cast<float>(frame_box.height * scale / stride),
+          score,
+          class_id,
+          1.0f};
+}
 
 inline int tiny_yolox_rows(int size) {
   return (size / 8) * (size / 8) + (size / 16) * (size / 16) + (size / 32) * (size / 32);
