@@ -39,6 +39,7 @@ swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentatio
            segmentation/support_planes_test.cpp segmentation/creases_test.cpp segmentation/object_clusters_test.cpp
            segmentation/cluster_scoring_test.cpp segmentation/target_rules_test.cpp
            segmentation/prompted_mask_model_test.cpp segmentation/prompted_fusion_test.cpp
+           segmentation/colour_split_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc onnx_proto protobuf::libprotobuf)
 # The tests build their own tiny ONNX models with Debian's ONNX protobuf definitions.
 target_compile_definitions(segmentation_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)

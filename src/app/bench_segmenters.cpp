@@ -36,6 +36,8 @@ std::vector<BackendRow> backends(const SegmenterModels& models) {
   };
   SegmenterConfig geometric;
   add("geometric", geometric);
+  geometric.colour_split.enabled = false;
+  add("geometric, depth only", geometric);
   for (Engine engine : engines()) {
     // ONNX Runtime keeps the export's static 416; OpenCV DNN also runs it at 320.
     for (int size : engine == Engine::opencv ? std::vector<int>{320, 416} : std::vector<int>{416}) {

@@ -7,10 +7,12 @@
 namespace swoop {
 
 DetectThenTrack::DetectThenTrack(const YoloxConfig& yolox, const GeometricSegmenterConfig& geometric,
-                                 const FusionConfig& fusion, double max_detection_age_s)
+                                 const FusionConfig& fusion, const ColourSplitConfig& colour_split,
+                                 double max_detection_age_s)
     : detector_(yolox),
       geometry_(geometric),
       fusion_(fusion),
+      colour_split_(colour_split),
       max_age_ns_(static_cast<std::int64_t>(max_detection_age_s * 1e9)),
       thread_([this] { detect_frames(); }) {}
 
@@ -56,7 +58,7 @@ std::vector<Instance> DetectThenTrack::segment(const cv::Mat& color, const cv::M
   const std::optional<Detections> d = newest();
   const std::int64_t seen_ns = now_ns();
   frames_.put({color, seen_ns});
-  std::vector<Instance> clusters = geometry.segment(frame);
+  std::vector<Instance> clusters = split_by_colour(geometry.segment(frame), color, frame, geometry, colour_split_);
   use_ = {};
   if (!d) {
     use_.note = "no detection yet";

@@ -19,7 +19,7 @@ class DetectThenTrack : public Segmenter {
  public:
   // Loads the detector (throws its errors) and starts its thread.
   DetectThenTrack(const YoloxConfig& yolox, const GeometricSegmenterConfig& geometric, const FusionConfig& fusion,
-                  double max_detection_age_s);
+                  const ColourSplitConfig& colour_split, double max_detection_age_s);
   ~DetectThenTrack() override;  // stops and joins the detector's thread
   DetectThenTrack(const DetectThenTrack&) = delete;
   DetectThenTrack& operator=(const DetectThenTrack&) = delete;
@@ -47,6 +47,7 @@ class DetectThenTrack : public Segmenter {
   YoloxDetector detector_;
   GeometryForCamera geometry_;
   FusionConfig fusion_;
+  ColourSplitConfig colour_split_;
   std::int64_t max_age_ns_;
   DetectionUse use_;
   LatestSlot<Frame> frames_;

@@ -31,7 +31,8 @@ void require_colour(const cv::Mat& color, const cv::Mat& depth, const char* name
 // the support found once per frame.
 class ClusterBackend : public Segmenter {
  public:
-  explicit ClusterBackend(const SegmenterConfig& c) : geometry_(c.geometric), fusion_(c.fusion), prompted_(c.prompted) {
+  explicit ClusterBackend(const SegmenterConfig& c)
+      : geometry_(c.geometric), fusion_(c.fusion), prompted_(c.prompted), colour_split_(c.colour_split) {
     if (c.kind == SegmenterKind::yolox) detector_.emplace(c.yolox);
     if (c.masks == InstanceMasks::prompted) model_.emplace(c.prompted.model);
   }
@@ -49,6 +50,7 @@ class ClusterBackend : public Segmenter {
     if (model_) {
       return fuse_prompted(detections, clusters, frame, geometry, *model_, model_->embed(color), prompted_, fusion_);
     }
+    if (!color.empty()) clusters = split_by_colour(clusters, color, frame, geometry, colour_split_);
     if (!detector_) return clusters;
     return fuse_detections(detections, clusters, frame, geometry, DetectionSource::this_frame, fusion_);
   }
@@ -63,6 +65,7 @@ class ClusterBackend : public Segmenter {
   GeometryForCamera geometry_;
   FusionConfig fusion_;
   PromptedFusionConfig prompted_;
+  ColourSplitConfig colour_split_;
   std::optional<YoloxDetector> detector_;
   std::optional<PromptedMaskModel> model_;
   DetectionUse use_;
@@ -112,7 +115,8 @@ std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
     if (!(config.max_detection_age_s > 0.0)) {
       throw Error(ErrorCode::invalid_config, "detect-then-track needs a positive max_detection_age_s");
     }
-    return std::make_unique<DetectThenTrack>(config.yolox, config.geometric, config.fusion, config.max_detection_age_s);
+    return std::make_unique<DetectThenTrack>(config.yolox, config.geometric, config.fusion, config.colour_split,
+                                             config.max_detection_age_s);
   }
   if (config.kind == SegmenterKind::geometric || config.kind == SegmenterKind::yolox) {
     return std::make_unique<ClusterBackend>(config);
@@ -200,6 +204,8 @@ const ConfigTable<SegmenterConfig>& segmenter_fields() {
         .section("fusion", fusion_fields(), "yolox: its detections joined with the clusters", &SegmenterConfig::fusion)
         .section("prompted", prompted_fusion_fields(), "masks prompted: the model and its prompts",
                  &SegmenterConfig::prompted)
+        .section("colour_split", colour_split_fields(), "masks depth: clusters cut where colour and surface change",
+                 &SegmenterConfig::colour_split)
         .section("yolox", yolox_fields(), "the YOLOX detector", &SegmenterConfig::yolox)
         .section("maskrcnn", mask_rcnn_fields(), "the TF Mask R-CNN, through OpenCV", &SegmenterConfig::maskrcnn)
         .section("yoloseg", yolo_seg_fields(), "a YOLOv5-seg ONNX export", &SegmenterConfig::yoloseg);

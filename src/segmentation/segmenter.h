@@ -8,6 +8,7 @@
 
 #include "core/config_table.h"
 #include "core/enum_names.h"
+#include "segmentation/colour_split.h"
 #include "segmentation/detection_fusion.h"
 #include "segmentation/geometric_segmenter.h"
 #include "segmentation/mask_rcnn_segmenter.h"
@@ -37,7 +38,8 @@ inline constexpr EnumNames<InstanceMasks, 3> kInstanceMasksNames{
 struct SegmenterConfig {
   SegmenterKind kind = SegmenterKind::geometric;
   InstanceMasks masks = InstanceMasks::automatic;
-  PromptedFusionConfig prompted;  // masks prompted
+  PromptedFusionConfig prompted;   // masks prompted
+  ColourSplitConfig colour_split;  // masks depth, with colour
   GeometricSegmenterConfig geometric;
   MaskRcnnConfig maskrcnn;  // graph_path (and weights_path) required for maskrcnn
   YoloSegConfig yoloseg;    // model_path required for yoloseg

@@ -437,14 +437,16 @@ TEST(SwoopBench, SegmentersSideBySideOnTheRealFrames) {
   std::vector<std::string> names;
   for (const auto& b : backends) names.push_back(b["backend"]);
   if (onnxruntime_availability().available) {
-    EXPECT_EQ(names,
-              (std::vector<std::string>{"geometric", "yolox 416 onnxruntime", "yolox 320 opencv", "yolox 416 opencv"}))
+    EXPECT_EQ(names, (std::vector<std::string>{"geometric", "geometric, depth only", "yolox 416 onnxruntime",
+                                               "yolox 320 opencv", "yolox 416 opencv"}))
         << run.out;
     ASSERT_EQ(detector.size(), 2u) << run.out;  // the detector alone on each engine, ONNX Runtime first
     EXPECT_EQ(detector[0]["engine"].get<std::string>().rfind("onnxruntime ", 0), 0u) << run.out;
     EXPECT_EQ(detector[1]["engine"].get<std::string>().rfind("opencv ", 0), 0u) << run.out;
   } else {
-    EXPECT_EQ(names, (std::vector<std::string>{"geometric", "yolox 320 opencv", "yolox 416 opencv"})) << run.out;
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"geometric", "geometric, depth only", "yolox 320 opencv", "yolox 416 opencv"}))
+        << run.out;
     EXPECT_EQ(detector.size(), 1u) << run.out;
   }
 }

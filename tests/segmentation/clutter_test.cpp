@@ -154,7 +154,7 @@ struct Outcome {
   int found = 0, total = 0;
 };
 
-Outcome run_case(const Case& c, InstanceMasks masks = InstanceMasks::depth) {
+Outcome run_case(const Case& c, InstanceMasks masks = InstanceMasks::depth, bool colour_split = true) {
   const CameraIntrinsics k = d455_color_640x480();
   RenderedFrame frame;
   SensedFrame sensed;
@@ -167,6 +167,7 @@ Outcome run_case(const Case& c, InstanceMasks masks = InstanceMasks::depth) {
   }
   SegmenterConfig config;
   config.masks = masks;
+  config.colour_split.enabled = colour_split;
   const auto instances = make_segmenter(config)->segment(sensed.color_bgr, sensed.depth, k);
   Outcome o;
   for (std::size_t i : c.objects) {
@@ -189,21 +190,16 @@ Outcome run_case(const Case& c, InstanceMasks masks = InstanceMasks::depth) {
   return o;
 }
 
-Outcome run_all(const std::vector<Case>& all_cases, InstanceMasks masks) {
+Outcome run_all(const std::vector<Case>& all_cases, InstanceMasks masks, bool colour_split = true) {
   Outcome all;
   for (const Case& c : all_cases) {
-    const Outcome o = run_case(c, masks);
+    const Outcome o = run_case(c, masks, colour_split);
     all.found += o.found;
     all.total += o.total;
   }
-  std::printf("  recall at IoU >= 0.5, masks %s: %d of %d\n", kInstanceMasksNames.name(masks).c_str(), all.found,
-              all.total);
+  std::printf("  recall at IoU >= 0.5, masks %s%s: %d of %d\n", kInstanceMasksNames.name(masks).c_str(),
+              colour_split ? "" : " without colour", all.found, all.total);
   return all;
-}
-
-TEST(Clutter, RecallOverEveryObjectOfEveryScene) {
-  const Outcome all = run_all(cases(), InstanceMasks::depth);
-  EXPECT_GE(all.found, 0.8 * all.total);
 }
 
 // Nine objects touching in a 3 x 3 block on a table, seen straight down: depth alone sees a few slabs of
@@ -221,6 +217,28 @@ Scene nine_touching() {
   return s;
 }
 
+std::vector<Case> nine_case() {
+  return {{"nine touching, top-down", nine_touching(), {0, 1, 2, 3, 4, 5, 6, 7, 8}, test::top_down(0.9)}};
+}
+
+// Depth alone (16 of 18: a bottle touching the side of a box that stands 1.5 cm in front of it is one cluster with
+// it), and with the colour split (the two differ in colour and meet at a step).
+TEST(Clutter, RecallOverEveryObjectOfEveryScene) {
+  const Outcome depth = run_all(cases(), InstanceMasks::depth, false);
+  EXPECT_GE(depth.found, 0.8 * depth.total);
+  const Outcome colour = run_all(cases(), InstanceMasks::depth);
+  EXPECT_GE(colour.found, depth.found + 2);
+}
+
+// Nine touching objects of different colours and heights, top-down: depth alone sees slabs; the colour split cuts
+// them where colour and surface both change.
+TEST(Clutter, TheColourSplitPartsTouchingObjectsOfDifferentColours) {
+  const Outcome depth = run_all(nine_case(), InstanceMasks::depth, false);
+  const Outcome colour = run_all(nine_case(), InstanceMasks::depth);
+  EXPECT_LE(depth.found, 4);
+  EXPECT_GE(colour.found, 8);
+}
+
 #define SWOOP_SKIP_WITHOUT_PROMPTED_MODEL()                              \
   do {                                                                   \
     std::string why_not;                                                 \
@@ -234,11 +252,9 @@ TEST(Clutter, PromptedMasksFindTouchingObjectsDepthJoins) {
   const Outcome prompted = run_all(cases(), InstanceMasks::prompted);
   EXPECT_GE(prompted.found, run_all(cases(), InstanceMasks::depth).found);
   EXPECT_GE(prompted.found, 0.9 * prompted.total);
-  const std::vector<Case> nine = {
-      {"nine touching, top-down", nine_touching(), {0, 1, 2, 3, 4, 5, 6, 7, 8}, test::top_down(0.9)}};
-  const Outcome depth = run_all(nine, InstanceMasks::depth);
-  const Outcome with_model = run_all(nine, InstanceMasks::prompted);
-  EXPECT_GE(with_model.found, 7);
+  const Outcome depth = run_all(nine_case(), InstanceMasks::depth, false);
+  const Outcome with_model = run_all(nine_case(), InstanceMasks::prompted);
+  EXPECT_GE(with_model.found, 8);
   EXPECT_GT(with_model.found, depth.found);
 }
 

@@ -36,7 +36,7 @@ std::vector<Instance> until_labelled(Segmenter& s, const SyntheticFrame& f, int 
 
 TEST(DetectThenTrack, FirstFramesAreClustersOnlyThenTheDetectionLabelsThem) {
   const SyntheticFrame f = render_bottle_scene();
-  DetectThenTrack segmenter(tiny_detector_of(cv::boundingRect(f.mask), "dtt_label"), {}, {}, 5.0);
+  DetectThenTrack segmenter(tiny_detector_of(cv::boundingRect(f.mask), "dtt_label"), {}, {}, {}, 5.0);
   const auto first = segmenter.segment(f.color_bgr, f.depth, f.intrinsics);
   EXPECT_EQ(segmenter.detection_use().note, "no detection yet");
   EXPECT_FALSE(select_target(first, "bottle", TargetPolicy::highest_score));
@@ -52,7 +52,7 @@ TEST(DetectThenTrack, FirstFramesAreClustersOnlyThenTheDetectionLabelsThem) {
 
 TEST(DetectThenTrack, DetectionsOlderThanTheLimitLabelNothing) {
   const SyntheticFrame f = render_bottle_scene();
-  DetectThenTrack segmenter(tiny_detector_of(cv::boundingRect(f.mask), "dtt_age"), {}, {}, 0.001);
+  DetectThenTrack segmenter(tiny_detector_of(cv::boundingRect(f.mask), "dtt_age"), {}, {}, {}, 0.001);
   for (int i = 0; i < 250 && segmenter.detection_use().note.find("older than") == std::string::npos; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const auto instances = segmenter.segment(f.color_bgr, f.depth, f.intrinsics);
