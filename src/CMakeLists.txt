@@ -71,7 +71,7 @@ endif()
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp segmentation/support_planes.cpp segmentation/creases.cpp segmentation/object_clusters.cpp segmentation/cluster_scoring.cpp
               segmentation/dnn_support.cpp segmentation/mask_rcnn_segmenter.cpp segmentation/yolo_seg_segmenter.cpp
-              segmentation/depth_components.cpp segmentation/object_measures.cpp segmentation/target_rules.cpp segmentation/prompted_mask_model.cpp segmentation/prompted_fusion.cpp segmentation/colour_split.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/detection_fusion.cpp segmentation/detect_then_track.cpp segmentation/segmenter.cpp)
+              segmentation/depth_components.cpp segmentation/object_measures.cpp segmentation/target_rules.cpp segmentation/prompted_mask_model.cpp segmentation/prompted_fusion.cpp segmentation/colour_split.cpp segmentation/detection_passes.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/detection_fusion.cpp segmentation/detect_then_track.cpp segmentation/segmenter.cpp)
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry swoop_inference opencv_core opencv_dnn
                       PRIVATE opencv_imgproc)
 
@@ -103,7 +103,7 @@ target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_t
                       opencv_imgproc)
 
 swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model.cpp sim/mask_model.cpp
-              sim/synthetic_scene.cpp)
+              sim/synthetic_scene.cpp sim/farther_view.cpp)
 target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core PRIVATE swoop_io opencv_imgproc)
 
 # The paper's experiments, reproduced in simulation with ground truth.
@@ -149,7 +149,7 @@ target_link_libraries(swoop-camera PRIVATE swoop_camera swoop_sources CLI11::CLI
 
 # The benchmarks time swoop against Open3D: apart, so that no other command loads Open3D.
 add_executable(swoop-bench app/bench_main.cpp app/reporting.cpp app/bench_command.cpp app/bench_codecs.cpp
-               app/bench_segmenters.cpp app/bench_transport.cpp)
+               app/bench_segmenters.cpp app/bench_range.cpp app/bench_transport.cpp)
 swoop_warnings(swoop-bench)
 target_include_directories(swoop-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-bench PRIVATE swoop_io swoop_grasp swoop_segmentation swoop_codec swoop_sim

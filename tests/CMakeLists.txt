@@ -39,11 +39,11 @@ swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentatio
            segmentation/support_planes_test.cpp segmentation/creases_test.cpp segmentation/object_clusters_test.cpp
            segmentation/cluster_scoring_test.cpp segmentation/target_rules_test.cpp
            segmentation/prompted_mask_model_test.cpp segmentation/prompted_fusion_test.cpp
-           segmentation/colour_split_test.cpp
+           segmentation/colour_split_test.cpp segmentation/detection_passes_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc onnx_proto protobuf::libprotobuf)
 # The tests build their own tiny ONNX models with Debian's ONNX protobuf definitions.
 target_compile_definitions(segmentation_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
-swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp sim/shapes_test.cpp sim/scene_render_test.cpp
+swoop_test(sim_tests SOURCES sim/synthetic_scene_test.cpp sim/farther_view_test.cpp sim/shapes_test.cpp sim/scene_render_test.cpp
            LIBS swoop_sim swoop_cloud swoop_segmentation opencv_imgproc)
 swoop_test(app_tests SOURCES app/swoop_cli_test.cpp LIBS swoop_io swoop_sim swoop_segmentation nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
@@ -58,7 +58,7 @@ target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>")
 add_dependencies(system_tests swoop swoop-camera)
 swoop_test(vision_tests SOURCES vision/reply_policy_test.cpp vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
-           vision/support_up_test.cpp vision/workspace_test.cpp vision/run_recorder_test.cpp
+           vision/support_up_test.cpp vision/workspace_test.cpp vision/run_recorder_test.cpp vision/range_test.cpp
            LIBS swoop_vision swoop_sim)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
 swoop_test(camera_tests SOURCES camera/camera_publisher_test.cpp LIBS swoop_camera swoop_transport)

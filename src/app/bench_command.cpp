@@ -34,6 +34,7 @@ struct BenchOptions {
   bool codecs = false;
   bool transport = false;
   bool segmenters = false;
+  bool range = false;
   SegmenterModels models;
 };
 
@@ -152,6 +153,7 @@ nlohmann::json to_json(const std::vector<Comparison>& rows) {
 void run_bench(const BenchOptions& o) {
   const std::string data_dir = o.data_dir.empty() ? default_data_dir() : o.data_dir;
   if (o.segmenters) return run_segmenter_bench(data_dir, o.repeat, o.models, o.json_path);
+  if (o.range) return run_range_bench(data_dir, o.repeat, o.json_path);
   reference::use_single_thread();
   if (o.codecs) return run_codec_bench(data_dir, o.repeat, o.json_path);
   if (o.transport) return run_transport_bench(data_dir, o.repeat, o.json_path);
@@ -228,6 +230,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                 "ms per frame of each segmentation backend on the real colour frames, each network on every engine "
                 "(ONNX Runtime, OpenCV DNN; YOLOX when its model is found, Mask R-CNN and YOLOv5-seg when their "
                 "files are given), and the YOLOX detector alone per engine, instead");
+  cmd->add_flag("--range", options->range,
+                "how far the mustard bottle is still found (the real frame seen from farther), with the detector "
+                "alone, with tiles and with the zoom on a track, instead");
   cmd->add_option("--yolox-model", options->models.yolox, "--segmenters: the YOLOX model (default: YOLOX-Nano's)");
   cmd->add_option("--maskrcnn-graph", options->models.maskrcnn_graph, "--segmenters: Mask R-CNN's text graph");
   cmd->add_option("--maskrcnn-weights", options->models.maskrcnn_weights, "--segmenters: its frozen graph");

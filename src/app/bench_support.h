@@ -43,6 +43,7 @@ struct SegmenterModels {
 
 void run_segmenter_bench(const std::string& data_dir, int repeat, const SegmenterModels& models,
                          const std::string& json_path);
+void run_range_bench(const std::string& data_dir, int repeat, const std::string& json_path);
 void run_codec_bench(const std::string& data_dir, int repeat, const std::string& json_path);
 void run_transport_bench(const std::string& data_dir, int repeat, const std::string& json_path);
 

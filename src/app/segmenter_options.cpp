@@ -20,6 +20,7 @@ void add_segmenter_options(CLI::App* cmd, ConfigOptions& o, const std::string& s
   setting("--yolox-threads", "segmentation.yolox.threads");
   setting("--compute", "segmentation.compute");
   setting("--masks", "segmentation.masks");
+  add_setting_switch(cmd, o, "--yolox-tiles", "segmentation.yolox.passes.tiles");
 }
 
 }  // namespace swoop::app

@@ -3,6 +3,7 @@
 #include "core/clock.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
+#include "segmentation/detection_passes.h"
 
 namespace swoop {
 
@@ -29,7 +30,7 @@ void DetectThenTrack::detect_frames() {
     d.seen_ns = frame->seen_ns;
     const Stopwatch time;
     try {
-      d.detections = detector_.detect(frame->color_bgr);
+      d.detections = detect_in_passes(detector_, frame->color_bgr, frame->tracked, detector_.config().passes);
     } catch (const std::exception& e) {  // swoop::Error or OpenCV's: the frame has no detections, the thread goes on
       d.error = e.what();
     }
@@ -57,7 +58,7 @@ std::vector<Instance> DetectThenTrack::segment(const cv::Mat& color, const cv::M
   // detector never finishes within this frame's few milliseconds anyway).
   const std::optional<Detections> d = newest();
   const std::int64_t seen_ns = now_ns();
-  frames_.put({color, seen_ns});
+  frames_.put({color, seen_ns, tracked_});
   std::vector<Instance> clusters = split_by_colour(geometry.segment(frame), color, frame, geometry, colour_split_);
   use_ = {};
   if (!d) {

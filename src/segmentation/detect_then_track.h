@@ -28,12 +28,14 @@ class DetectThenTrack : public Segmenter {
   // returns its clusters labelled from the newest detection young enough.
   std::vector<Instance> segment(const cv::Mat& color_bgr, const cv::Mat& depth, const CameraIntrinsics& k) override;
   DetectionUse detection_use() const override { return use_; }
+  void track(const std::optional<cv::Rect>& target_box_px) override { tracked_ = target_box_px; }
   std::string engine_summary() const override { return swoop::engine_summary("yolox", detector_.network()); }
 
  private:
   struct Frame {
     cv::Mat color_bgr;
     std::int64_t seen_ns = 0;
+    std::optional<cv::Rect> tracked;  // the target on the frame before: the detector zooms on it
   };
   struct Detections {
     std::vector<Detection> detections;
@@ -50,6 +52,7 @@ class DetectThenTrack : public Segmenter {
   ColourSplitConfig colour_split_;
   std::int64_t max_age_ns_;
   DetectionUse use_;
+  std::optional<cv::Rect> tracked_;  // the caller's thread's
   LatestSlot<Frame> frames_;
   mutable std::mutex newest_mutex_;
   std::optional<Detections> newest_;

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "segmentation/detect_then_track.h"
+#include "segmentation/detection_passes.h"
 #include "segmentation/object_measures.h"
 
 namespace swoop {
@@ -43,7 +44,7 @@ class ClusterBackend : public Segmenter {
     std::vector<Detection> detections;
     if (detector_) {
       const Stopwatch time;
-      detections = detector_->detect(color);
+      detections = detect_in_passes(*detector_, color, tracked_, detector_->config().passes);
       use_ = {time.elapsed_ms(), 0.0, ""};
     }
     std::vector<Instance> clusters = geometry.segment(frame);
@@ -55,6 +56,7 @@ class ClusterBackend : public Segmenter {
     return fuse_detections(detections, clusters, frame, geometry, DetectionSource::this_frame, fusion_);
   }
   DetectionUse detection_use() const override { return use_; }
+  void track(const std::optional<cv::Rect>& target_box_px) override { tracked_ = target_box_px; }
   std::string engine_summary() const override {
     std::string summary = detector_ ? swoop::engine_summary("yolox", detector_->network()) : "";
     if (model_) summary += (summary.empty() ? "" : "; ") + swoop::engine_summary("prompted masks", model_->encoder());
@@ -69,6 +71,7 @@ class ClusterBackend : public Segmenter {
   std::optional<YoloxDetector> detector_;
   std::optional<PromptedMaskModel> model_;
   DetectionUse use_;
+  std::optional<cv::Rect> tracked_;
 };
 
 // A colour-only network; the instances' depths and measures come from the depth image.

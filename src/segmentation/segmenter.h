@@ -69,6 +69,9 @@ class Segmenter {
                                         const CameraIntrinsics& intrinsics) = 0;
   // After segment(); a backend that detects on the frame it segments says detect_ms of that frame, age 0.
   virtual DetectionUse detection_use() const { return {}; }
+  // The target chosen on the frame just segmented, or none: a detecting backend zooms on it in the next frames
+  // (detection_passes.h).
+  virtual void track(const std::optional<cv::Rect>& target_box_px) { (void)target_box_px; }
   // What runs its network and where, for a person: "yolox: onnxruntime 1.30.0 on cpu", with the reason when that
   // is not where it was asked to run; empty for a backend without a network.
   virtual std::string engine_summary() const { return {}; }

@@ -109,6 +109,8 @@ const ConfigTable<YoloxConfig>& yolox_fields() {
         .value(
             "threads", "", "the network's threads (0: the engine's choice; OpenCV's are process-wide)",
             [](auto& c) -> auto& { return c.network.threads; }, Bound::non_negative)
+        .section("passes", detection_passes_fields(), "more passes for small, far objects: tiles and the zoom",
+                 &YoloxConfig::passes)
         .check([](const YoloxConfig& c) {
           if (c.input_size_px % 32 != 0) throw std::invalid_argument("input_size_px must be a multiple of 32");
         });

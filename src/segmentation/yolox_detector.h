@@ -13,6 +13,7 @@
 #include "core/config_table.h"
 #include "inference/network.h"
 #include "segmentation/detection.h"
+#include "segmentation/detection_passes_config.h"
 
 namespace swoop {
 
@@ -22,6 +23,7 @@ struct YoloxConfig {
   float score_threshold = 0.3f;     // objectness x class score
   float nms_iou = 0.45f;            // per class
   NetworkOptions network;           // engine, compute and threads
+  DetectionPassesConfig passes;     // tiles and zoom (detection_passes.h: run by the segmenters, not detect())
   std::vector<std::string> labels;  // empty: COCO's 80
 };
 

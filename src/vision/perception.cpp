@@ -6,6 +6,21 @@
 
 namespace swoop {
 
+namespace {
+
+// What a detecting segmenter zooms on next: the target, or else the best detection of the class asked for that
+// was refused (out of the depth range, far away: the object the drone is closing in on).
+std::optional<cv::Rect> tracked_box(const FramePerception& p, const std::string& class_name) {
+  if (p.target) return p.instances[*p.target].box_px;
+  if (class_name.empty()) return std::nullopt;
+  for (const Instance& i : p.instances) {  // highest score first
+    if (i.class_name == class_name && i.detection_box_px) return *i.detection_box_px;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Perception::Perception(const PerceptionConfig& config)
     : config_(config), segmenter_(make_segmenter(config.segmenter)) {}
 
@@ -26,10 +41,14 @@ FramePerception Perception::run(const cv::Mat& color, const cv::Mat& depth, cons
     result.reason = std::string("segmenter failed: ") + e.what();
   }
   result.segment_ms = segment_time.elapsed_ms();
-  if (!result.usable()) return result;
+  if (!result.usable()) {
+    segmenter_->track(std::nullopt);
+    return result;
+  }
   result.detection = segmenter_->detection_use();
   const TargetSelection& t = config_.target;
   result.target = select_target(result.instances, t.class_name, t.policy, t.rules);
+  segmenter_->track(tracked_box(result, t.class_name));
   if (!result.target) {
     result.reason = "no " + (config_.target.class_name.empty() ? "object" : config_.target.class_name) + " among " +
                     std::to_string(result.instances.size()) + " instance(s)" +

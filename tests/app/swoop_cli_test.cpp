@@ -451,6 +451,23 @@ TEST(SwoopBench, SegmentersSideBySideOnTheRealFrames) {
   }
 }
 
+// `swoop bench --range`: the real mustard frame seen from farther; the whole frame alone loses the bottle at
+// 40 px, tiles and the zoom see it far smaller, and no mode plans on anything else.
+TEST(SwoopBench, RangeOfEachDetectionMode) {
+  SWOOP_SKIP_WITHOUT_DATA();
+  const std::string model = std::string(SWOOP_SOURCE_DIR) + "/../shared/models/yolox_nano/yolox_nano.onnx";
+  if (!fs::exists(model)) GTEST_SKIP() << "YOLOX model not found at " << model;
+  const fs::path dir = test::temp_dir("cli_bench_range");
+  const CliRun run = swoop("bench --range --repeat 1 --json " + (dir / "range.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto modes = nlohmann::json::parse(slurp(dir / "range.json"))["modes"];
+  ASSERT_EQ(modes.size(), 3u);
+  EXPECT_GE(modes[0]["smallest_width_seen_px"].get<double>(), 40.0) << run.out;  // default
+  EXPECT_LE(modes[1]["smallest_width_seen_px"].get<double>(), 27.0) << run.out;  // tiles
+  EXPECT_LE(modes[2]["smallest_width_seen_px"].get<double>(), 15.0) << run.out;  // zoom
+  for (const auto& m : modes) EXPECT_EQ(m["wrong_objects"], 0) << m["mode"];
+}
+
 // `swoop config`: the defaults are config/default.json byte for byte; a file with --set over it, read as one
 // document (two settings with a rule between them may be moved together); every mistake a one-line error.
 TEST(SwoopConfigCommand, DefaultsAreTheShippedFileAndSetsGoOverAFile) {
