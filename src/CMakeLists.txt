@@ -71,7 +71,7 @@ endif()
 
 swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segmenter.cpp segmentation/support_planes.cpp segmentation/creases.cpp segmentation/object_clusters.cpp segmentation/cluster_scoring.cpp
               segmentation/dnn_support.cpp segmentation/mask_rcnn_segmenter.cpp segmentation/yolo_seg_segmenter.cpp
-              segmentation/depth_components.cpp segmentation/object_measures.cpp segmentation/target_rules.cpp segmentation/prompted_mask_model.cpp segmentation/prompted_fusion.cpp segmentation/colour_split.cpp segmentation/detection_passes.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/detection_fusion.cpp segmentation/detect_then_track.cpp segmentation/segmenter.cpp)
+              segmentation/depth_components.cpp segmentation/object_measures.cpp segmentation/target_rules.cpp segmentation/prompted_mask_model.cpp segmentation/prompted_fusion.cpp segmentation/colour_split.cpp segmentation/detection_passes.cpp segmentation/earlier_instances.cpp segmentation/prompted_track.cpp segmentation/yolox_detector.cpp segmentation/depth_mask.cpp segmentation/detection_fusion.cpp segmentation/detect_then_track.cpp segmentation/segmenter.cpp)
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry swoop_inference opencv_core opencv_dnn
                       PRIVATE opencv_imgproc)
 

@@ -40,6 +40,7 @@ swoop_test(segmentation_tests SOURCES segmentation/instance_test.cpp segmentatio
            segmentation/cluster_scoring_test.cpp segmentation/target_rules_test.cpp
            segmentation/prompted_mask_model_test.cpp segmentation/prompted_fusion_test.cpp
            segmentation/colour_split_test.cpp segmentation/detection_passes_test.cpp
+           segmentation/prompted_track_test.cpp
            LIBS swoop_segmentation swoop_io swoop_sim opencv_imgproc onnx_proto protobuf::libprotobuf)
 # The tests build their own tiny ONNX models with Debian's ONNX protobuf definitions.
 target_compile_definitions(segmentation_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)

@@ -57,7 +57,7 @@ std::vector<Instance> DetectThenTrack::segment(const cv::Mat& color, const cv::M
   // The newest detection before this frame goes to the detector: always one of an earlier frame (a real
   // detector never finishes within this frame's few milliseconds anyway).
   const std::optional<Detections> d = newest();
-  const std::int64_t seen_ns = now_ns();
+  const std::int64_t seen_ns = steady_ns();
   frames_.put({color, seen_ns, tracked_});
   std::vector<Instance> clusters = split_by_colour(geometry.segment(frame), color, frame, geometry, colour_split_);
   use_ = {};

@@ -34,7 +34,7 @@ class DetectThenTrack : public Segmenter {
  private:
   struct Frame {
     cv::Mat color_bgr;
-    std::int64_t seen_ns = 0;
+    std::int64_t seen_ns = 0;  // steady clock
     std::optional<cv::Rect> tracked;  // the target on the frame before: the detector zooms on it
   };
   struct Detections {

@@ -161,7 +161,11 @@ bool prompted_masks_available(const PromptedMaskConfig& config, std::string& why
 const ConfigTable<PromptedFusionConfig>& prompted_fusion_fields() {
   static const ConfigTable<PromptedFusionConfig> table = [] {
     ConfigTable<PromptedFusionConfig> t;
-    t.value("max_prompts", "", "decoder passes per frame", &PromptedFusionConfig::max_prompts, Bound::non_negative)
+    t.value("own_thread", "", "in swoop vision, on a thread of its own; frames named from its newest masks",
+            &PromptedFusionConfig::own_thread)
+        .value("max_age_s", "s", "own thread: older prompted masks name nothing", &PromptedFusionConfig::max_age_s,
+               Bound::positive)
+        .value("max_prompts", "", "decoder passes per frame", &PromptedFusionConfig::max_prompts, Bound::non_negative)
         .value("max_objects_per_cluster", "", "objects a geometric cluster may come apart into",
                &PromptedFusionConfig::max_objects_per_cluster, Bound::at_least_one)
         .value("one_object_cover", "", "a mask covering this share of the rest of a cluster: all of it one object",

@@ -19,7 +19,11 @@ namespace swoop {
 
 struct PromptedFusionConfig {
   PromptedMaskConfig model;
-  int max_prompts = 24;  // decoder passes per frame (each about 40 ms on these CPUs)
+  // In a stream (swoop vision), the prompted segmentation on its own thread, each frame's clusters named from its
+  // newest instances (prompted_track.h); swoop plan runs it inline.
+  bool own_thread = true;
+  double max_age_s = 1.5;  // older prompted instances name nothing
+  int max_prompts = 24;    // decoder passes per frame (each about 40 ms on these CPUs)
   int max_objects_per_cluster = 6;
   double one_object_cover = 0.85;    // a mask covering this share of what is left of a cluster: all of it is one object
   double min_object_share = 0.05;    // a part smaller than this share of its cluster joins the rest

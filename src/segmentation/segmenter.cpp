@@ -7,6 +7,7 @@
 #include "segmentation/detect_then_track.h"
 #include "segmentation/detection_passes.h"
 #include "segmentation/object_measures.h"
+#include "segmentation/prompted_track.h"
 
 namespace swoop {
 
@@ -122,6 +123,12 @@ std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
                                              config.max_detection_age_s);
   }
   if (config.kind == SegmenterKind::geometric || config.kind == SegmenterKind::yolox) {
+    if (config.masks == InstanceMasks::prompted && config.prompted.own_thread) {
+      SegmenterConfig inline_config = config;
+      inline_config.prompted.own_thread = false;
+      return std::make_unique<PromptedTrack>(std::make_unique<ClusterBackend>(inline_config), config,
+                                             config.prompted.max_age_s);
+    }
     return std::make_unique<ClusterBackend>(config);
   }
   if (config.masks == InstanceMasks::prompted) {
@@ -143,6 +150,7 @@ std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config) {
 }
 
 SegmenterConfig with_masks_for_one_frame(SegmenterConfig config, std::string& why) {
+  config.prompted.own_thread = false;  // no later frame to name
   if (config.masks != InstanceMasks::automatic) return config;
   std::string why_not;
   const bool colour_backend = config.kind == SegmenterKind::maskrcnn || config.kind == SegmenterKind::yoloseg;

@@ -85,7 +85,8 @@ std::string engine_summary(const std::string& backend, const Network& network);
 // with detect-then-track; the backend's own load errors, the prompted model's). Masks `auto` are depth here.
 std::unique_ptr<Segmenter> make_segmenter(const SegmenterConfig& config);
 
-// `auto` masks made prompted where the model runs, else depth; `why` says which and, when depth, why.
+// For one frame: `auto` masks made prompted where the model runs, else depth (`why` says which and, when depth,
+// why), and prompted masks inline.
 SegmenterConfig with_masks_for_one_frame(SegmenterConfig config, std::string& why);
 
 }  // namespace swoop

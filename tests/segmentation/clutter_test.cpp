@@ -167,6 +167,7 @@ Outcome run_case(const Case& c, InstanceMasks masks = InstanceMasks::depth, bool
   }
   SegmenterConfig config;
   config.masks = masks;
+  config.prompted.own_thread = false;  // one frame
   config.colour_split.enabled = colour_split;
   const auto instances = make_segmenter(config)->segment(sensed.color_bgr, sensed.depth, k);
   Outcome o;

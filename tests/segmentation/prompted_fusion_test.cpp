@@ -25,10 +25,12 @@ namespace {
     if (!prompted_masks_available({}, why_not)) GTEST_SKIP() << why_not; \
   } while (0)
 
+// One frame at a time: prompted masks inline.
 SegmenterConfig with(SegmenterKind kind, InstanceMasks masks) {
   SegmenterConfig c;
   c.kind = kind;
   c.masks = masks;
+  c.prompted.own_thread = false;
   return c;
 }
 
@@ -88,16 +90,19 @@ TEST(PromptedFusion, ADetectionTouchingANeighbourGetsItsOwnMask) {
 }
 
 TEST(PromptedFusion, OnlyForTheSegmentersWithoutMasksOfTheirOwnAndNotYetWithDetectThenTrack) {
+  std::string why;
   SegmenterConfig c = with(SegmenterKind::maskrcnn, InstanceMasks::prompted);
   c.maskrcnn.graph_path = "/nonexistent.pbtxt";
   EXPECT_EQ(test::error_code_of([&] { make_segmenter(c); }), ErrorCode::invalid_config);
   SegmenterConfig track = with(SegmenterKind::yolox, InstanceMasks::prompted);
   track.detect_then_track = true;
   EXPECT_EQ(test::error_code_of([&] { make_segmenter(track); }), ErrorCode::invalid_config);
+  SegmenterConfig threaded = with(SegmenterKind::geometric, InstanceMasks::prompted);
+  threaded.prompted.own_thread = true;
+  EXPECT_TRUE(with_masks_for_one_frame(threaded, why).prompted.own_thread == false);  // one frame: inline
   SegmenterConfig missing = with(SegmenterKind::geometric, InstanceMasks::prompted);
   missing.prompted.model.encoder_path = "/nonexistent/encoder.onnx";
   EXPECT_EQ(test::error_code_of([&] { make_segmenter(missing); }), ErrorCode::file_not_found);
-  std::string why;
   EXPECT_EQ(with_masks_for_one_frame(missing, why).masks, InstanceMasks::prompted);  // asked for: kept
   SegmenterConfig automatic = with(SegmenterKind::geometric, InstanceMasks::automatic);
   automatic.prompted.model.encoder_path = "/nonexistent/encoder.onnx";
