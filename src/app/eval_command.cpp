@@ -141,7 +141,8 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   eval->require_subcommand(1);
   CLI::App* cmd = eval->add_subcommand("localization", "Localization error over the paper's grid of drone positions");
   cmd->add_option("--object", o->object, "bottle, teddy, cup, box, or mesh (with --mesh)")->capture_default_str();
-  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), geometric, maskrcnn, yoloseg or yolox")
+  cmd->add_option("--masks", o->masks, "ideal, degraded (Mask R-CNN-like), box (a detector's box masked from depth), geometric, maskrcnn, yoloseg or "
+                  "yolox")
       ->capture_default_str();
   cmd->add_option("--bottle", o->bottle,
                   "bottle body radius, body height, shoulder height, neck radius, neck height (m)")

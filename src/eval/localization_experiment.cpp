@@ -1,9 +1,12 @@
 #include "eval/localization_experiment.h"
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "core/error.h"
+#include "segmentation/depth_mask.h"
+#include "segmentation/object_measures.h"
 #include "segmentation/target_rules.h"
 #include "sim/renderer.h"
 
@@ -110,8 +113,9 @@ class Experiment {
         scene_(localization_scene(c)),
         intrinsics_(d455_color_640x480()),
         rays_(shared_ray_table(intrinsics_)),
-        planner_(c.planner, intrinsics_) {
-    if (c.masks != MaskSource::ideal && c.masks != MaskSource::degraded) {
+        planner_(c.planner, intrinsics_),
+        geometry_(c.segmenter.geometric) {
+    if (c.masks != MaskSource::ideal && c.masks != MaskSource::degraded && c.masks != MaskSource::box) {
       SegmenterConfig s = c.segmenter;
       if (s.geometric.expected_length_m <= 0.0) {  // "bottle-sized": what a user tells the geometric segmenter
         const Eigen::Vector3d size = scene_.objects.front().bounds.sizes();
@@ -147,19 +151,22 @@ class Experiment {
     const SensedFrame sensed = sense(frame.color_bgr, frame.depth_m, intrinsics_, config_.sensor,
                                      seed_of(config_.seed, position, repetition, 1));
     const cv::Mat truth_mask = frame.instance_mask(0);
-    const cv::Mat mask = mask_for(truth_mask, sensed, seed_of(config_.seed, position, repetition, 2));
+    std::string why_none;
+    const cv::Mat mask = mask_for(truth_mask, sensed, seed_of(config_.seed, position, repetition, 2), why_none);
     m.mask_iou = mask_iou(mask, truth_mask);
-    plan(m, sensed, mask);
+    plan(m, sensed, mask, why_none);
     return m;
   }
 
  private:
-  cv::Mat mask_for(const cv::Mat& truth, const SensedFrame& sensed, std::uint32_t seed) const {
+  cv::Mat mask_for(const cv::Mat& truth, const SensedFrame& sensed, std::uint32_t seed, std::string& why_none) const {
     switch (config_.masks) {
       case MaskSource::ideal:
         return truth;
       case MaskSource::degraded:
         return degrade_mask(truth, config_.mask_model, seed);
+      case MaskSource::box:
+        return box_mask(truth, sensed, seed, why_none);
       case MaskSource::geometric:
       case MaskSource::maskrcnn:
       case MaskSource::yoloseg:
@@ -173,10 +180,29 @@ class Experiment {
     return truth;
   }
 
-  void plan(LocalizationMeasurement& m, const SensedFrame& sensed, const cv::Mat& mask) const {
+  // The object's box as a detector gives it (each edge off by a normal error), masked from depth as the yolox
+  // segmenter does, through the target rules.
+  cv::Mat box_mask(const cv::Mat& truth, const SensedFrame& sensed, std::uint32_t seed, std::string& why_none) const {
+    std::mt19937 rng(seed);
+    const cv::Rect box = cv::boundingRect(truth);
+    std::normal_distribution<double> dx(0.0, config_.box_error * box.width), dy(0.0, config_.box_error * box.height);
+    const cv::Point tl(cvRound(box.x + dx(rng)), cvRound(box.y + dy(rng)));
+    const cv::Point br(cvRound(box.br().x + dx(rng)), cvRound(box.br().y + dy(rng)));
+    const cv::Rect detected = cv::Rect(tl, br) & cv::Rect({0, 0}, truth.size());
+    const GeometricSegmenter& geometry = geometry_(intrinsics_);
+    const FrameGeometry frame = geometry.analyse(sensed.depth);
+    std::vector<Instance> found = {mask_from_depth({coco_class(config_), -1, 0.9f, detected}, frame, geometry,
+                                                   config_.segmenter.fusion.depth_mask)};
+    measure_objects(found, frame, geometry.rays());
+    why_none = target_refusal(found[0], "", TargetRules{});
+    return why_none.empty() ? found[0].mask : cv::Mat::zeros(truth.size(), CV_8UC1);
+  }
+
+  void plan(LocalizationMeasurement& m, const SensedFrame& sensed, const cv::Mat& mask,
+            const std::string& why_none) const {
     if (cv::countNonZero(mask) == 0) {
       m.status = "no_mask";
-      m.reason = "the mask is empty";
+      m.reason = why_none.empty() ? "the mask is empty" : why_none;
       return;
     }
     try {
@@ -205,6 +231,7 @@ class Experiment {
   std::shared_ptr<const RayTable> rays_;  // shared with the segmenter and the planner of the same camera
   GraspPlanner planner_;
   std::unique_ptr<Segmenter> segmenter_;
+  mutable GeometryForCamera geometry_;  // MaskSource::box: the frame's support, the depth masks (a cache)
 };
 
 }  // namespace

@@ -28,9 +28,12 @@ inline constexpr EnumNames<ObjectKind, 5> kObjectNames{{{{ObjectKind::bottle, "b
                                                          {ObjectKind::mesh, "mesh"}}},
                                                        "object"};
 
-enum class MaskSource { ideal, degraded, geometric, maskrcnn, yoloseg, yolox };
-inline constexpr EnumNames<MaskSource, 6> kMaskSourceNames{{{{MaskSource::ideal, "ideal"},
+// ideal: the rendered mask; degraded: it, as Mask R-CNN's look; box: a detector's box (the object's, off by the
+// detector's typical error) masked from depth, as --segment yolox does; the rest: that segmenter on the frame.
+enum class MaskSource { ideal, degraded, box, geometric, maskrcnn, yoloseg, yolox };
+inline constexpr EnumNames<MaskSource, 7> kMaskSourceNames{{{{MaskSource::ideal, "ideal"},
                                                              {MaskSource::degraded, "degraded"},
+                                                             {MaskSource::box, "box"},
                                                              {MaskSource::geometric, "geometric"},
                                                              {MaskSource::maskrcnn, "maskrcnn"},
                                                              {MaskSource::yoloseg, "yoloseg"},
@@ -60,6 +63,9 @@ struct LocalizationConfig {
   double mocap_noise_m = 0.001, mocap_noise_rad = 0.002;  // the reported pose around the true one
   DepthSensorModel sensor;
   MaskDegradation mask_model;
+  // MaskSource::box: each edge of the object's box moved by a normal error of this share of its side (YOLOX's
+  // boxes on the real frames are off by 5-10 % of the side).
+  double box_error = 0.08;
   // For geometric, maskrcnn, yoloseg and yolox (its kind is set from `masks`). Without a size prior of its own, the
   // geometric segmenter is told the target's size, as a user would say "bottle-sized".
   SegmenterConfig segmenter;

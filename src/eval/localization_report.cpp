@@ -135,6 +135,33 @@ LocalizationReport summarise(const LocalizationRun& run) {
   return r;
 }
 
+namespace {
+
+// Per distance ahead: how many were planned on, and our horizontal error, where range tells.
+void print_by_distance(std::ostream& out, const LocalizationRun& run) {
+  out << "  by distance ahead (m):  planned     ours horizontal, cm: median    max\n";
+  for (double d : run.config.grid.distances_m) {
+    int total = 0, planned = 0;
+    std::vector<double> errors;
+    for (const LocalizationMeasurement& m : run.measurements) {
+      if (m.distance_m != d) continue;
+      ++total;
+      if (!m.planned) continue;
+      ++planned;
+      errors.push_back((m.ours_m - m.truth_m).head<2>().norm());
+    }
+    out << "  " << std::setw(8) << std::setprecision(3) << d << std::setw(15)
+        << (std::to_string(planned) + " of " + std::to_string(total));
+    if (!errors.empty()) {
+      out << std::setw(31) << cm(median(errors), 0) << std::setw(7)
+          << cm(*std::max_element(errors.begin(), errors.end()), 0);
+    }
+    out << "\n";
+  }
+}
+
+}  // namespace
+
 std::string report_text(const LocalizationRun& run, const LocalizationReport& r) {
   const LocalizationGrid& g = run.config.grid;
   std::ostringstream out;
@@ -153,6 +180,7 @@ std::string report_text(const LocalizationRun& run, const LocalizationReport& r)
   }
   print_estimator(out, r.paper);
   print_estimator(out, r.ours);
+  print_by_distance(out, run);
   out << "  along / across: horizontal, along the camera's view of the object and across it; grasp: contacts on "
          "the object and the estimate within w/2 horizontally, 5 cm vertically\n";
   return out.str();

@@ -138,6 +138,33 @@ TEST(Localization, MaskRcnnBackendRunsOnTheRenderedColour) {
   EXPECT_EQ(test::error_code_of([&] { run_localization(c); }), ErrorCode::invalid_argument);
 }
 
+// A detector's box (the object's, off by 8 % of its side per edge) masked from depth, out to 3 m ahead, where the
+// D455's noise grows with the square of the range and the depth range ends: each measurement is a plan on the
+// bottle (within its half width horizontally) or a named refusal, never a plan elsewhere.
+TEST(Localization, DetectorBoxesAtRangeGiveAPlanOnTheObjectOrANamedRefusal) {
+  LocalizationConfig c = reduced(ObjectKind::bottle, MaskSource::box);
+  c.grid.distances_m = {1.8, 3.0};
+  c.grid.laterals_m = {-1.5, 0.0, 1.5};
+  const LocalizationRun run = run_localization(c);
+  int planned_far = 0, refused_far = 0;
+  for (const LocalizationMeasurement& m : run.measurements) {
+    if (m.planned) {
+      EXPECT_LT((m.ours_m - m.truth_m).head<2>().norm(), 0.035) << m.distance_m << " " << m.lateral_m;
+    } else {
+      EXPECT_FALSE(m.reason.empty()) << m.status;
+      EXPECT_NE(m.status, "ok");
+    }
+    if (m.distance_m == 1.8) {
+      EXPECT_TRUE(m.planned) << m.lateral_m << ": " << m.reason;
+    } else {
+      ++(m.planned ? planned_far : refused_far);
+    }
+  }
+  EXPECT_GT(planned_far, 0);
+  std::printf("  3 m ahead: %d planned, %d refused\n", planned_far, refused_far);
+  EXPECT_NE(report_text(run, summarise(run)).find("by distance ahead"), std::string::npos);
+}
+
 TEST(Localization, UnreadableMeshIsANamedError) {
   LocalizationConfig c = reduced(ObjectKind::mesh, MaskSource::ideal);
   c.mesh_path = "/nonexistent.ply";
