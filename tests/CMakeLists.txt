@@ -59,10 +59,10 @@ target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>")
 add_dependencies(system_tests swoop swoop-camera)
 swoop_test(vision_tests SOURCES vision/reply_policy_test.cpp vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
-           vision/support_up_test.cpp vision/workspace_test.cpp vision/run_recorder_test.cpp vision/range_test.cpp
+           vision/support_up_test.cpp vision/workspace_test.cpp vision/run_recorder_test.cpp vision/range_test.cpp vision/server_parts_test.cpp
            LIBS swoop_vision swoop_sim)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
 swoop_test(camera_tests SOURCES camera/camera_publisher_test.cpp LIBS swoop_camera swoop_transport)
 swoop_test(sources_tests SOURCES sources/open_frame_source_test.cpp LIBS swoop_sources swoop_io swoop_sim)
-swoop_test(ros2_tests SOURCES ros2/ros_messages_test.cpp ros2/dds_node_test.cpp LIBS swoop_ros2 swoop_core nlohmann_json::nlohmann_json)
+swoop_test(ros2_tests SOURCES ros2/ros_messages_test.cpp ros2/dds_node_test.cpp ros2/pose_topic_test.cpp LIBS swoop_ros2 swoop_core nlohmann_json::nlohmann_json)
 swoop_test(eval_tests SOURCES eval/localization_test.cpp LIBS swoop_eval)

@@ -28,24 +28,25 @@ struct VisionOptions {
 VisionServerConfig server_config(const VisionOptions& o) {
   const SwoopConfig settings = o.config.load();
   VisionServerConfig c;
-  c.frames.protocol = parse_or_fail([&] { return kFrameProtocolNames.parse(o.protocol); });
-  if (!o.endpoint.empty()) c.frames.endpoint = o.endpoint;
-  c.frames.security = frame_link_security(settings.security);
-  c.bridge_endpoint = o.bridge;
-  c.bridge_security = bridge_link_security(settings.security);
-  if (!o.intrinsics.empty()) c.imagezmq_intrinsics = load_intrinsics(o.intrinsics);
+  VisionInputs& in = c.inputs;
+  in.frames.protocol = parse_or_fail([&] { return kFrameProtocolNames.parse(o.protocol); });
+  if (!o.endpoint.empty()) in.frames.endpoint = o.endpoint;
+  in.frames.security = frame_link_security(settings.security);
+  in.bridge_endpoint = o.bridge;
+  in.bridge_security = bridge_link_security(settings.security);
+  if (!o.intrinsics.empty()) in.imagezmq_intrinsics = load_intrinsics(o.intrinsics);
+  in.ros2_camera = {o.ros2_camera, o.ros2_compressed};
+  in.ros2_pose_topic = o.ros2_pose;
+  in.ros2_domain = o.ros2_domain;
   c.perception = perception_config(settings);
   c.serving = settings.serving;
-  c.reply_csv = o.reply_csv;
-  c.latency_csv = o.latency_csv;
-  c.record_mcap = o.record;
-  c.view_endpoint = o.view;
-  c.ros2 = o.ros2;
-  c.ros2_domain = o.ros2_domain;
-  c.ros2_camera = {o.ros2_camera, o.ros2_compressed};
-  c.ros2_pose_topic = o.ros2_pose;
-  c.summary_every_s = o.summary_every_s;
-  c.print_frames = o.verbose;
+  VisionOutputs& out = c.outputs;
+  out.reply_csv = o.reply_csv;
+  out.latency_csv = o.latency_csv;
+  out.observers = {
+      o.record, o.view, o.ros2, o.ros2_domain, {c.perception.planner.mounting, c.perception.planner.pose_convention}};
+  out.summary_every_s = o.summary_every_s;
+  out.print_frames = o.verbose;
   return c;
 }
 
@@ -54,10 +55,10 @@ void run_vision(const VisionOptions& o) {
   stop_after(o.duration_s);
   const VisionServerConfig config = server_config(o);
   VisionServer server(config, std::cout);
-  std::cout << "vision: frames " << kFrameProtocolNames.name(config.frames.protocol) << " on "
-            << server.frame_endpoint() << " (" << describe(config.frames.security) << "), bridge "
-            << config.bridge_endpoint << " (" << describe(config.bridge_security) << "), segmenter "
-            << kSegmenterNames.name(config.perception.segmenter.kind)
+  const VisionInputs& in = config.inputs;
+  std::cout << "vision: frames " << kFrameProtocolNames.name(in.frames.protocol) << " on " << server.frame_endpoint()
+            << " (" << describe(in.frames.security) << "), bridge " << in.bridge_endpoint << " ("
+            << describe(in.bridge_security) << "), segmenter " << kSegmenterNames.name(config.perception.segmenter.kind)
             << (config.perception.segmenter.detect_then_track ? " (detect-then-track)" : "")
             << (config.perception.target.class_name.empty() ? "" : ", target " + config.perception.target.class_name)
             << ", smoothing " << kSmoothingNames.name(config.serving.smoothing.mode) << ", pose at capture "

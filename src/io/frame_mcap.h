@@ -18,15 +18,10 @@
 
 #include "geometry/frames.h"
 #include "io/foxglove_messages.h"
+#include "io/topic_names.h"  // the topics, also the live view's: a file and a socket look the same
 #include "transport/frame_message.h"
 
 namespace swoop {
-
-// The topics, also the live view's (vision/live_view.h), so a file and a socket look the same to a viewer.
-inline constexpr const char* kColorTopic = "/camera/color/compressed";
-inline constexpr const char* kDepthTopic = "/camera/depth/image";
-inline constexpr const char* kNativeTopic = "/swoop/frame";
-inline constexpr const char* kTargetTopic = "/swoop/target";
 
 class McapWriter;
 

@@ -34,7 +34,7 @@ std::vector<FoxgloveChannel> view_channels() {
   c[depth] = protobuf_channel(kDepthTopic, FoxgloveType::raw_image);
   for (ViewChannel v : kViewChannels) c[static_cast<ChannelId>(v)] = protobuf_channel(topic_of(v), type_of(v));
   c[target] = protobuf_channel(kTargetTopic, FoxgloveType::pose_in_frame);
-  c[status] = {"/swoop/status", "json", "swoop.Status", kStatusJsonSchema, "jsonschema"};
+  c[status] = {kStatusTopic, "json", "swoop.Status", kStatusJsonSchema, "jsonschema"};
   return c;
 }
 
@@ -50,14 +50,22 @@ LiveView::LiveView(LiveViewConfig config)
 
 LiveView::~LiveView() = default;
 
-bool LiveView::watched() const {
+bool LiveView::wants_outcomes() const {
   for (ChannelId c = 0; c < kChannels; ++c) {
     if (server_.has_subscribers(c)) return true;
   }
   return false;
 }
 
-void LiveView::offer(ViewedFrame frame) { worker_.offer(std::move(frame)); }
+void LiveView::offer(const PlanOutcome& outcome) { worker_.offer(outcome); }
+
+void LiveView::finish(ServerLog& log) {
+  const FoxgloveServerCounters c = counters();
+  log.say("vision: view: ", c.viewers_connected, " viewer(s), ", c.messages_sent, " messages sent, ",
+          c.messages_dropped, " dropped for slow viewers, ", c.connections_refused, " connection(s) refused, ",
+          c.requests_refused, " request(s) refused, ", c.pages_served, " page(s) served, ", frames_not_shown(),
+          " frame(s) it could not show\n");
+}
 
 void LiveView::note_reply(const Reply& reply) {
   std::lock_guard lock(reply_mutex_);
@@ -68,12 +76,13 @@ std::uint16_t LiveView::port() const { return server_.port(); }
 
 FoxgloveServerCounters LiveView::counters() const { return server_.counters(); }
 
-void LiveView::show(const ViewedFrame& v) {
+void LiveView::show(const PlanOutcome& v) {
   const std::int64_t stamp = v.frame.times.capture_ns;
   const auto when = static_cast<std::uint64_t>(stamp);
   const auto wanted = [&](Channel c) { return server_.has_subscribers(c); };
   if (wanted(color) && !v.frame.color_bgr.empty()) {
-    const std::vector<std::uint8_t> jpeg = v.color_jpeg.empty() ? encode_jpeg_bgr(v.frame.color_bgr, 90) : v.color_jpeg;
+    const bool native = v.payloads && !v.payloads->header.empty();  // imagezmq's colour may be PNG or raw
+    const std::vector<std::uint8_t> jpeg = native ? v.payloads->color : encode_jpeg_bgr(v.frame.color_bgr, 90);
     server_.publish(color, when, compressed_image_message(stamp, kCameraFrameId, jpeg, "jpeg"));
   }
   if (wanted(depth) && !v.frame.depth.empty()) {
@@ -96,7 +105,7 @@ void LiveView::show(const ViewedFrame& v) {
   }
 }
 
-nlohmann::json LiveView::status_json(const ViewedFrame& v) const {
+nlohmann::json LiveView::status_json(const PlanOutcome& v) const {
   const VisionCounters& c = v.counters;
   const FoxgloveServerCounters view = server_.counters();
   nlohmann::json j{

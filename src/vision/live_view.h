@@ -21,27 +21,19 @@
 #include "transport/foxglove_server.h"
 #include "transport/frame_message.h"
 #include "vision/perception.h"
+#include "vision/plan_observer.h"
 #include "vision/reply.h"
 #include "vision/view_messages.h"
 #include "vision/vision_counters.h"
 
 namespace swoop {
 
-// What the view shows of one planned frame; copies share the images.
-struct ViewedFrame {
-  DecodedFrame frame;
-  std::vector<std::uint8_t> color_jpeg;  // as received; empty: encoded from frame.color_bgr when watched
-  PlannedFrame planned;
-  std::optional<FramePerception> perception;  // none: the frame was not segmented (stale, no pose)
-  VisionCounters counters;                    // the server's, when it was planned
-};
-
 struct LiveViewConfig {
   FoxgloveServerConfig server;
   ViewSettings view;
 };
 
-class LiveView {
+class LiveView : public PlanObserver {
  public:
   // Throws FoxgloveServer's errors for an endpoint it cannot listen on.
   explicit LiveView(LiveViewConfig config);
@@ -50,22 +42,23 @@ class LiveView {
   LiveView& operator=(const LiveView&) = delete;
 
   // Whether anyone subscribes to anything: when not, the server need not hand frames over.
-  bool watched() const;
-  void offer(ViewedFrame frame);  // never waits
-  void note_reply(const Reply& reply);
+  bool wants_outcomes() const override;
+  void offer(const PlanOutcome& outcome) override;  // the colour as received (native frames), else encoded
+  void note_reply(const Reply& reply) override;
+  void finish(ServerLog& log) override;  // its counts
   std::uint16_t port() const;
   FoxgloveServerCounters counters() const;
   std::uint64_t frames_not_shown() const { return worker_.failures(); }  // a message that could not be built
 
  private:
-  void show(const ViewedFrame& v);
-  nlohmann::json status_json(const ViewedFrame& v) const;
+  void show(const PlanOutcome& v);
+  nlohmann::json status_json(const PlanOutcome& v) const;
 
   LiveViewConfig config_;
   FoxgloveServer server_;
   mutable std::mutex reply_mutex_;
   std::optional<Reply> last_reply_;
-  LatestWorker<ViewedFrame> worker_{[this](const ViewedFrame& v) { show(v); }};  // last: it uses the rest
+  LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& v) { show(v); }};  // last: it uses the rest
 };
 
 }  // namespace swoop

@@ -16,9 +16,10 @@
 namespace swoop {
 
 // How old a frame may be.
+// Built from the serving settings (freshness_of in vision_config.h), which hold the defaults.
 struct Freshness {
-  double max_age_s = 0.5;   // a frame older than this (since capture) is never used
-  double max_lead_s = 0.2;  // stamped further ahead of this clock: refused (forged, or a camera clock gone wrong)
+  double max_age_s;   // a frame older than this (since capture) is never used
+  double max_lead_s;  // stamped further ahead of this clock: refused (forged, or a camera clock gone wrong)
 
   double age_s(std::int64_t reference_steady_ns, std::int64_t now_steady_ns) const;
   bool stamped_ahead(std::int64_t reference_steady_ns, std::int64_t now_steady_ns) const;

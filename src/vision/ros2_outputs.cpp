@@ -1,6 +1,7 @@
 #include "vision/ros2_outputs.h"
 
 #include "geometry/euler.h"
+#include "io/topic_names.h"
 
 namespace swoop {
 
@@ -11,7 +12,7 @@ ros2::Pose target_pose(const PlannedFrame& p) {
 }
 
 // The target with its class, score and the world-aligned box of its cloud.
-ros2::Detection3D detection_of(const PublishedFrame& f, const ros2::Header& header, const PointCloud& cloud) {
+ros2::Detection3D detection_of(const PlanOutcome& f, const ros2::Header& header, const PointCloud& cloud) {
   ros2::Detection3D d;
   d.header = header;
   d.class_id = f.planned.label;
@@ -30,12 +31,16 @@ ros2::Detection3D detection_of(const PublishedFrame& f, const ros2::Header& head
 Ros2Outputs::Ros2Outputs(Ros2OutputsConfig config)
     : config_(std::move(config)),
       node_(config_.node),
-      target_(node_.publisher("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos)),
-      detections_(node_.publisher("/swoop/detections", ros2::kDetection3DArrayType, ros2::kDefaultQos)),
-      cloud_(node_.publisher("/swoop/object_cloud", ros2::kPointCloud2Type, ros2::kSensorDataQos)),
-      tf_(node_.publisher("/tf", ros2::kTfMessageType, ros2::kDefaultQos)) {}
+      target_(node_.publisher(kRos2TargetTopic, ros2::kPoseStampedType, ros2::kDefaultQos)),
+      detections_(node_.publisher(kRos2DetectionsTopic, ros2::kDetection3DArrayType, ros2::kDefaultQos)),
+      cloud_(node_.publisher(kRos2ObjectCloudTopic, ros2::kPointCloud2Type, ros2::kSensorDataQos)),
+      tf_(node_.publisher(kTfTopic, ros2::kTfMessageType, ros2::kDefaultQos)) {}
 
-void Ros2Outputs::publish(const PublishedFrame& f) {
+void Ros2Outputs::finish(ServerLog& log) {
+  log.say("vision: ROS 2: ", frames_not_published(), " frame(s) that could not be published\n");
+}
+
+void Ros2Outputs::publish(const PlanOutcome& f) {
   const ros2::Header header(f.planned.timeline.captured_ns, kWorldFrameId);
   if (f.perception) {  // perception ran with a pose found for the frame: there is something to place
     std::vector<ros2::TransformStamped> tf;

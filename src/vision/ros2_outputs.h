@@ -16,6 +16,7 @@
 #include "core/latest_worker.h"
 #include "ros2/dds_node.h"
 #include "vision/perception.h"
+#include "vision/plan_observer.h"
 #include "vision/reply.h"
 #include "vision/view_messages.h"
 
@@ -26,25 +27,24 @@ struct Ros2OutputsConfig {
   ViewSettings view;
 };
 
-struct PublishedFrame {
-  PlannedFrame planned;
-  std::optional<FramePerception> perception;
-};
-
-class Ros2Outputs {
+class Ros2Outputs : public PlanObserver {
  public:
   // Throws swoop::Error(socket_error) when Fast DDS refuses the participant or a topic.
   explicit Ros2Outputs(Ros2OutputsConfig config);
-  void offer(PublishedFrame frame) { worker_.offer(std::move(frame)); }
+  // Frames planned on: a stale one has nothing to publish.
+  void offer(const PlanOutcome& outcome) override {
+    if (!outcome.stale) worker_.offer(outcome);
+  }
+  void finish(ServerLog& log) override;
   std::uint64_t frames_not_published() const { return worker_.failures(); }
 
  private:
-  void publish(const PublishedFrame& f);
+  void publish(const PlanOutcome& f);
 
   Ros2OutputsConfig config_;
   ros2::DdsNode node_;
   std::unique_ptr<ros2::DdsPublisher> target_, detections_, cloud_, tf_;
-  LatestWorker<PublishedFrame> worker_{[this](const PublishedFrame& f) { publish(f); }};  // last: it uses the rest
+  LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& f) { publish(f); }};  // last: it uses the rest
 };
 
 }  // namespace swoop

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "io/mcap_writer.h"
+#include "io/topic_names.h"
 #include "vision/plan_json.h"
 
 namespace swoop {
@@ -14,13 +15,14 @@ std::uint16_t add_plan_channel(McapWriter& mcap) {
   const std::string_view schema(kPlanJsonSchema);
   const std::uint16_t id = mcap.add_schema("swoop.Plan", "jsonschema",
                                            {reinterpret_cast<const std::uint8_t*>(schema.data()), schema.size()});
-  return mcap.add_channel({id, "/swoop/plan", "json", {}});
+  return mcap.add_channel({id, kPlanTopic, "json", {}});
 }
 
 }  // namespace
 
 RunRecorder::RunRecorder(const std::string& path, const ViewSettings& view, std::size_t queue_capacity)
-    : writer_(path),
+    : path_(path),
+      writer_(path),
       view_(view),
       plan_channel_(add_plan_channel(writer_.mcap())),
       capacity_(std::max<std::size_t>(1, queue_capacity)) {
@@ -38,7 +40,7 @@ RunRecorder::~RunRecorder() {
   }
 }
 
-void RunRecorder::offer(Entry entry) {
+void RunRecorder::offer(const PlanOutcome& entry) {
   {
     const std::lock_guard lock(mutex_);
     if (closing_ || failure_) return;
@@ -46,13 +48,13 @@ void RunRecorder::offer(Entry entry) {
       queue_.pop_front();
       ++dropped_;
     }
-    queue_.push_back(std::move(entry));
+    queue_.push_back(entry);
   }
   changed_.notify_one();
 }
 
 // Logged at the plan's end, published at the capture, as the targets.
-void RunRecorder::write_plan(const Entry& e) {
+void RunRecorder::write_plan(const PlanOutcome& e) {
   const PlannedFrame& p = e.planned;
   const auto sequence = static_cast<std::uint32_t>(e.frame.sequence);
   const auto log_ns = static_cast<std::uint64_t>(std::max(p.timeline.planned_ns, e.received_ns));
@@ -73,11 +75,11 @@ void RunRecorder::write_queued() {
   while (true) {
     changed_.wait(lock, [this] { return closing_ || !queue_.empty(); });
     if (queue_.empty()) return;  // closing, and all written
-    Entry e = std::move(queue_.front());
+    PlanOutcome e = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();
     try {
-      writer_.write(e.payloads, e.frame, e.received_ns);
+      writer_.write(e.payloads ? *e.payloads : FrameMessage{}, e.frame, e.received_ns);
       const PlannedFrame& p = e.planned;
       if (p.target_world) {
         writer_.write_target(e.frame.sequence, e.frame.times.capture_ns, p.timeline.planned_ns, *p.target_world,
@@ -92,6 +94,16 @@ void RunRecorder::write_queued() {
       queue_.clear();
       return;
     }
+  }
+}
+
+void RunRecorder::finish(ServerLog& log) {
+  try {
+    close();
+    log.say("vision: recorded ", written(), " frames to ", path_,
+            dropped() ? ", " + std::to_string(dropped()) + " dropped (the disk fell behind)" : std::string(), "\n");
+  } catch (const Error& e) {
+    log.say("vision: ", e.what(), "\n");
   }
 }
 

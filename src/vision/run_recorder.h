@@ -18,38 +18,33 @@
 
 #include "geometry/frames.h"
 #include "io/frame_mcap.h"
+#include "vision/plan_observer.h"
 #include "vision/reply.h"
 #include "vision/view_messages.h"
 
 namespace swoop {
 
-class RunRecorder {
+class RunRecorder : public PlanObserver {
  public:
-  struct Entry {
-    FrameMessage payloads;  // as received
-    DecodedFrame frame;
-    std::int64_t received_ns = 0;
-    PlannedFrame planned;                       // its target, or the reason there is none; its stage times
-    std::optional<FramePerception> perception;  // none: the frame was not segmented
-  };
-
   // Throws swoop::Error(unreadable_file) when the file cannot be created.
   RunRecorder(const std::string& path, const ViewSettings& view, std::size_t queue_capacity = 4);
   ~RunRecorder();  // as close(), errors unreported
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
 
-  void offer(Entry entry);
+  void offer(const PlanOutcome& outcome) override;
   // Writes what is queued and closes the file. Throws swoop::Error(unreadable_file) if a write failed.
   void close();
+  void finish(ServerLog& log) override;  // close(), and what it wrote, dropped, or why it failed
 
   std::uint64_t written() const;
   std::uint64_t dropped() const;
 
  private:
   void write_queued();
-  void write_plan(const Entry& e);
+  void write_plan(const PlanOutcome& e);
 
+  std::string path_;
   FrameMcapWriter writer_;
   ViewSettings view_;
   std::uint16_t plan_channel_;
@@ -57,7 +52,7 @@ class RunRecorder {
   std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<Entry> queue_;
+  std::deque<PlanOutcome> queue_;
   bool closing_ = false;
   std::uint64_t written_ = 0, dropped_ = 0;
   std::optional<std::string> failure_;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "codec/jpeg_codec.h"
+#include "io/topic_names.h"
 #include "vision/overlay.h"
 
 namespace swoop {
@@ -71,11 +72,10 @@ struct ChannelInfo {
   const char* topic;
   FoxgloveType type;
 };
-constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{
-    {{"/swoop/overlay/compressed", FoxgloveType::compressed_image},
-     {"/swoop/cloud", FoxgloveType::point_cloud},
-     {"/swoop/scene", FoxgloveType::scene_update},
-     {"/tf", FoxgloveType::frame_transforms}}};
+constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{{{kOverlayTopic, FoxgloveType::compressed_image},
+                                                                      {kCloudTopic, FoxgloveType::point_cloud},
+                                                                      {kSceneTopic, FoxgloveType::scene_update},
+                                                                      {kTfTopic, FoxgloveType::frame_transforms}}};
 
 }  // namespace
 

@@ -14,6 +14,7 @@
 #include "transport/link_security.h"
 #include "vision/perception.h"
 #include "vision/pose_history.h"
+#include "vision/reply_policy.h"
 #include "vision/target_smoother.h"
 #include "vision/workspace.h"
 
@@ -33,6 +34,8 @@ struct ServingConfig {
   SmoothingConfig smoothing;
   Workspace workspace;  // poses and targets outside it are refused with the reason
 };
+
+inline Freshness freshness_of(const ServingConfig& s) { return {s.max_frame_age_s, s.max_capture_lead_s}; }
 
 struct SwoopConfig {
   PlannerConfig planner;         // "cloud", "grasp", "mounting", "pose_convention"

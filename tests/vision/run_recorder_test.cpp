@@ -12,10 +12,11 @@
 namespace swoop {
 namespace {
 
-RunRecorder::Entry entry_numbered(std::uint64_t n) {
+PlanOutcome entry_numbered(std::uint64_t n) {
   static const SyntheticFrame f = render_bottle_scene();
-  RunRecorder::Entry e;
-  e.payloads = encode_frame(f.color_bgr, f.depth, f.intrinsics, n, {1000 + static_cast<std::int64_t>(n), 0});
+  PlanOutcome e;
+  e.payloads = std::make_shared<const FrameMessage>(
+      encode_frame(f.color_bgr, f.depth, f.intrinsics, n, {1000 + static_cast<std::int64_t>(n), 0}));
   e.frame.sequence = n;
   e.frame.times.capture_ns = 1000 + static_cast<std::int64_t>(n);
   e.frame.depth = f.depth;

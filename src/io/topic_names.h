@@ -1,0 +1,25 @@
+#pragma once
+// Every topic and channel name swoop publishes, once: the live view, the
+// recordings and the ROS 2 topics share them, so one target has one name
+// wherever a user looks for it.
+
+namespace swoop {
+
+// The camera's frames (the live view, recordings).
+inline constexpr const char* kColorTopic = "/camera/color/compressed";
+inline constexpr const char* kDepthTopic = "/camera/depth/image";
+inline constexpr const char* kNativeTopic = "/swoop/frame";  // swoop's own frame bytes, for a bit-exact replay
+// What was planned (the live view, recordings, ROS 2).
+inline constexpr const char* kTargetTopic = "/swoop/target";
+inline constexpr const char* kPlanTopic = "/swoop/plan";
+inline constexpr const char* kStatusTopic = "/swoop/status";
+inline constexpr const char* kOverlayTopic = "/swoop/overlay/compressed";
+inline constexpr const char* kCloudTopic = "/swoop/cloud";
+inline constexpr const char* kSceneTopic = "/swoop/scene";
+inline constexpr const char* kTfTopic = "/tf";
+// ROS 2's own shapes of the plan.
+inline constexpr const char* kRos2TargetTopic = kTargetTopic;
+inline constexpr const char* kRos2DetectionsTopic = "/swoop/detections";
+inline constexpr const char* kRos2ObjectCloudTopic = "/swoop/object_cloud";
+
+}  // namespace swoop

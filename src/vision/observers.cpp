@@ -1,0 +1,51 @@
+#include "vision/observers.h"
+
+#include "io/topic_names.h"
+#include "vision/live_view.h"
+#include "vision/ros2_outputs.h"
+#include "vision/run_recorder.h"
+
+namespace swoop {
+
+namespace {
+
+std::unique_ptr<PlanObserver> open_view(const ObserverConfig& config, ServerLog& log) {
+  LiveViewConfig v;
+  v.server.endpoint = config.view_endpoint;
+  v.server.name = "swoop vision";
+  v.server.log = [&log](const std::string& line) { log.say(line, "\n"); };
+  v.view = config.view;
+  auto opened = std::make_unique<LiveView>(std::move(v));
+  // The port as bound: 0 in the endpoint picks a free one.
+  const std::string at =
+      config.view_endpoint.substr(0, config.view_endpoint.rfind(':') + 1) + std::to_string(opened->port());
+  log.say("vision: live view on ws://", at, " (Foxglove WebSocket) and its page at http://", at, "/\n");
+  return opened;
+}
+
+std::unique_ptr<PlanObserver> open_ros2(const ObserverConfig& config, ServerLog& log) {
+  Ros2OutputsConfig r;
+  r.node.domain_id = config.ros2_domain;
+  r.node.name = "swoop_vision";
+  r.view = config.view;
+  auto opened = std::make_unique<Ros2Outputs>(std::move(r));
+  log.say("vision: ROS 2 topics ", kRos2TargetTopic, ", ", kRos2DetectionsTopic, ", ", kRos2ObjectCloudTopic, " and ",
+          kTfTopic, " on DDS domain ", config.ros2_domain, " (Fast DDS)\n");
+  return opened;
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<PlanObserver>> open_observers(const ObserverConfig& config, ServerLog& log) {
+  std::vector<std::unique_ptr<PlanObserver>> out;
+  if (!config.record_mcap.empty()) out.push_back(std::make_unique<RunRecorder>(config.record_mcap, config.view));
+  if (!config.view_endpoint.empty()) out.push_back(open_view(config, log));
+  if (config.ros2) out.push_back(open_ros2(config, log));
+  return out;
+}
+
+bool observers_keep_payloads(const ObserverConfig& config) {
+  return !config.record_mcap.empty() || !config.view_endpoint.empty();
+}
+
+}  // namespace swoop
