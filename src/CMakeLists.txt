@@ -47,7 +47,7 @@ target_link_libraries(swoop_wire_proto PUBLIC protobuf::libprotobuf)
 find_library(ZMQ_LIBRARY zmq REQUIRED)
 swoop_library(transport transport/detection_message.cpp transport/frame_message.cpp transport/imagezmq_message.cpp
               transport/zmq_socket.cpp transport/persistent_connection.cpp transport/zmtp_inspector.cpp transport/zmtp_gate.cpp transport/curve_certificate.cpp transport/client_allow_list.cpp transport/link_security.cpp transport/lazy_pirate.cpp transport/bridge_link.cpp transport/frame_link.cpp
-              transport/frame_recording.cpp transport/foxglove_server.cpp)
+              transport/frame_recording.cpp transport/foxglove_server.cpp transport/host_port.cpp)
 # The live view's WebSocket server: Boost.Beast, header-only.
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)

@@ -27,7 +27,7 @@ swoop_test(io_tests SOURCES io/frame_mcap_test.cpp io/mcap_writer_test.cpp io/js
            LIBS swoop_io swoop_sim opencv_imgcodecs Open3D::Open3D)
 swoop_test(codec_tests SOURCES codec/compressed_depth_test.cpp codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
 swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transport/frame_message_test.cpp
-           transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp transport/foxglove_server_test.cpp
+           transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp transport/foxglove_server_test.cpp transport/host_port_test.cpp
            LIBS swoop_transport swoop_wire_proto swoop_sim zmq Boost::headers nlohmann_json::nlohmann_json)
 swoop_test(inference_tests SOURCES inference/network_test.cpp
            LIBS swoop_inference swoop_io onnx_proto protobuf::libprotobuf)

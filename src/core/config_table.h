@@ -3,6 +3,7 @@
 // section onto the struct (unknown keys and values out of bounds are errors naming the key), writes the struct back,
 // and describes every field for `swoop config --defaults` and the help text; a nested section is a table of its
 // own. Each library owns its config struct and its table, so a setting is spelt, and its default given, once.
+// A table lives as long as the program (a function-local static): sections and choices refer to theirs.
 
 #include <cmath>
 #include <cstdint>
@@ -141,6 +142,7 @@ class ConfigTable {
     return add({std::move(key), std::move(write), std::move(describe), std::move(set)});
   }
 
+  // `table` is referred to, not copied: it must outlive this one.
   template <class Access, class Sub>
   ConfigTable& section(std::string key, const ConfigTable<Sub>& table, std::string description, Access access) {
     return add(
@@ -196,6 +198,10 @@ class ConfigTable {
 
  private:
   ConfigTable& add(ConfigField<Config> field) {
+    // Two fields under one key would read the first and write both: a mistake in the table, found when it is built.
+    for (const auto& f : fields_) {
+      if (f.key == field.key) throw std::logic_error("configuration table: key '" + field.key + "' twice");
+    }
     fields_.push_back(std::move(field));
     return *this;
   }

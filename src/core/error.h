@@ -22,7 +22,8 @@ enum class ErrorCode {
   truncated_payload,  // a compressed payload ends before its content does
   corrupt_payload,    // a payload that its decoder cannot make sense of, or whose checksum fails
   oversized_payload,  // a payload that declares more pixels or bytes than the configured limit
-  socket_error,       // ZeroMQ refused an endpoint or an operation (address in use, malformed endpoint)
+  socket_error,       // a network endpoint or operation refused: ZeroMQ's, Fast DDS's, the WebSocket server's
+                      // (address in use, malformed endpoint, a peer's connection that cannot be made)
   peer_timeout,       // a peer did not answer within its deadline
   stale_data,         // a frame or pose older than the configured age
   malformed_message,  // a message with the wrong number of parts, or parts that disagree

@@ -19,14 +19,17 @@ template <class T>
 class LatestWorker {
  public:
   explicit LatestWorker(std::function<void(const T&)> work) : work_(std::move(work)), thread_([this] { run(); }) {}
-  ~LatestWorker() {
-    stop_ = true;
-    thread_.join();
-  }
+  ~LatestWorker() { stop(); }
   LatestWorker(const LatestWorker&) = delete;
   LatestWorker& operator=(const LatestWorker&) = delete;
 
   void offer(T item) { slot_.put(std::move(item)); }
+  // Ends the thread after the item in hand; offers after it are not worked on. An owner whose work uses its
+  // other members calls it first in its destructor.
+  void stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
   std::uint64_t failures() const { return failures_; }
 
  private:

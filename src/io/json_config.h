@@ -1,7 +1,7 @@
 #pragma once
 // JSON files: camera intrinsics (Open3D's PinholeCameraIntrinsic layout or
 // named fields) and drone poses. Every failure is a swoop::Error naming the
-// file and the problem. (The planner's configuration: grasp/planner_config_json.h.)
+// file and the problem. (The planner's settings: each library's table, joined in vision/vision_config.h.)
 
 #include <nlohmann/json.hpp>
 #include <optional>

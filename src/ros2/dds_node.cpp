@@ -129,6 +129,7 @@ struct DdsNode::Impl {
   dds::Topic* topic(const std::string& ros_topic, const RosType& type) {
     const std::string name = dds_topic(ros_topic);
     std::lock_guard lock(mutex);
+    if (!participant) throw Error(ErrorCode::socket_error, "the ROS 2 node is closed: no topic " + ros_topic);
     if (auto found = topics.find(name); found != topics.end()) {
       if (found->second->get_type_name() != type.dds_name) {
         throw Error(ErrorCode::invalid_argument,
@@ -159,12 +160,21 @@ DdsNode::DdsNode(DdsNodeConfig config) : impl_(std::make_unique<Impl>()) {
   }
   impl_->publisher = impl_->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   impl_->subscriber = impl_->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (!impl_->publisher || !impl_->subscriber) throw Error(ErrorCode::socket_error, "Fast DDS refused an endpoint");
+  if (!impl_->publisher || !impl_->subscriber) {
+    close();  // the destructor of a constructor that throws never runs
+    throw Error(ErrorCode::socket_error, "Fast DDS refused an endpoint");
+  }
 }
 
-DdsNode::~DdsNode() {
+DdsNode::~DdsNode() { close(); }
+
+void DdsNode::close() {
+  if (!impl_->participant) return;
   impl_->participant->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+  impl_->participant = nullptr;
+  impl_->publisher = nullptr;
+  impl_->subscriber = nullptr;
 }
 
 std::unique_ptr<DdsPublisher> DdsNode::publisher(const std::string& ros_topic, const RosType& type, Qos qos) {

@@ -50,12 +50,14 @@ class DdsNode {
 
   // Throws swoop::Error(invalid_argument) for a topic that is not /ns/name, socket_error when Fast DDS refuses.
   std::unique_ptr<DdsPublisher> publisher(const std::string& ros_topic, const RosType& type, Qos qos);
+  // Deletes the participant with its readers and writers: no callback runs after it returns. Idempotent; the
+  // destructor calls it, and an owner whose callbacks use its other members calls it first.
+  void close();
   void subscribe(const std::string& ros_topic, const RosType& type, Qos qos, OnMessage on_message);
   DdsNodeCounters counters() const;
 
-  struct Impl;
-
  private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -86,6 +86,10 @@ class RealsenseReceiver : public FrameReceiver {
     node_.subscribe(t.info(), kCameraInfoType, kSensorDataQos, [this](CdrBytes m) { info_arrived(m); });
   }
 
+  ~RealsenseReceiver() override { node_.close(); }  // its callbacks use the other members
+  RealsenseReceiver(const RealsenseReceiver&) = delete;
+  RealsenseReceiver& operator=(const RealsenseReceiver&) = delete;
+
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
     throw_pending_problem();
     std::optional<Pair> pair = pairs_.take(timeout);
@@ -178,7 +182,7 @@ class RealsenseReceiver : public FrameReceiver {
   std::size_t more_problems_ = 0;
   LatestSlot<Pair> pairs_;
   std::uint64_t sequence_ = 0;
-  DdsNode node_;  // last: its threads call into the rest
+  DdsNode node_;  // closed first (destructor): its threads call into the rest
 };
 
 }  // namespace

@@ -17,7 +17,4 @@ struct DetectionPassesConfig {
 // The "segmentation.yolox.passes" section of the configuration.
 const ConfigTable<DetectionPassesConfig>& detection_passes_fields();
 
-// The "segmentation.yolox.passes" section of the configuration.
-const ConfigTable<DetectionPassesConfig>& detection_passes_fields();
-
 }  // namespace swoop

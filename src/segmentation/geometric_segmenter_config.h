@@ -10,7 +10,7 @@
 namespace swoop {
 
 struct GeometricSegmenterConfig {
-  DepthRange depth_range{0.1, 3.0};
+  DepthRange depth_range;  // not a setting of its own: segmenter_config() gives it the cloud's
   int max_planes = 2;
   double plane_threshold_m = 0.012;  // closer to a plane than this (or behind it): support, not object
   double min_plane_fraction = 0.2;   // a plane must hold this share of the sampled depth

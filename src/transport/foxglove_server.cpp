@@ -20,6 +20,7 @@
 
 #include "codec/little_endian.h"
 #include "core/error.h"
+#include "transport/host_port.h"
 
 namespace swoop {
 
@@ -47,19 +48,12 @@ std::chrono::milliseconds duration_of(double seconds) {
 }
 
 std::pair<std::string, std::uint16_t> parse_endpoint(const std::string& endpoint) {
-  const auto colon = endpoint.rfind(':');
-  std::size_t used = 0;
-  int port = -1;
-  try {
-    if (colon != std::string::npos) port = std::stoi(endpoint.substr(colon + 1), &used);
-  } catch (const std::exception&) {
-    port = -1;
-  }
-  if (colon == std::string::npos || colon == 0 || used != endpoint.size() - colon - 1 || port < 0 || port > 65535) {
+  const std::optional<HostPort> at = parse_host_port(endpoint);
+  if (!at) {
     throw Error(ErrorCode::invalid_argument,
                 "view endpoint '" + endpoint + "': expected host:port, e.g. " + std::string(kDefaultViewEndpoint));
   }
-  return {endpoint.substr(0, colon), static_cast<std::uint16_t>(port)};
+  return {at->host, static_cast<std::uint16_t>(at->port)};
 }
 
 bool offers_foxglove(const http::request<http::string_body>& request) {

@@ -57,7 +57,8 @@ class ZmqSocket {
   std::optional<Multipart> receive(Milliseconds timeout);
 
   SocketType type() const { return type_; }
-  // Publishes the socket's connection events (ZMQ_EVENT_* bits) on an inproc PAIR endpoint (socket_monitor.h).
+  // Publishes the socket's connection events (ZMQ_EVENT_* bits) on an inproc PAIR endpoint, which
+  // persistent_connection.h reads to see a link lost.
   void publish_events(const std::string& inproc_endpoint, int events);
 
  private:

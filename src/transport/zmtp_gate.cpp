@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "transport/host_port.h"
 
 namespace swoop {
 
@@ -33,25 +34,25 @@ constexpr int kPollMs = 50;
   throw Error(ErrorCode::socket_error, what + ": " + std::strerror(error));
 }
 
-void set_nonblocking(int fd) { ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK); }
+// False when the descriptor refuses (it is then useless: the caller closes it).
+bool set_nonblocking(int fd) {
+  const int flags = ::fcntl(fd, F_GETFL);
+  return flags >= 0 && ::fcntl(fd, F_SETFL, flags | O_NONBLOCK) == 0;
+}
+
+// A socket, or a named error: out of descriptors is the usual reason.
+int open_socket(int family, const std::string& what) {
+  const int fd = ::socket(family, SOCK_STREAM, 0);
+  if (fd < 0) throw Error(ErrorCode::socket_error, what + ": no socket: " + std::strerror(errno));
+  return fd;
+}
 
 // "tcp://HOST:PORT" with HOST "*", an IPv4 address or a name, PORT a number or "*" (any free one).
-std::pair<std::string, int> split_tcp(const std::string& endpoint) {
+HostPort split_tcp(const std::string& endpoint) {
   const std::string scheme = "tcp://";
-  const auto colon = endpoint.rfind(':');
-  if (!endpoint.starts_with(scheme) || colon == std::string::npos || colon < scheme.size()) {
-    throw Error(ErrorCode::socket_error, "not a tcp://HOST:PORT endpoint: " + endpoint);
-  }
-  const std::string host = endpoint.substr(scheme.size(), colon - scheme.size());
-  const std::string port = endpoint.substr(colon + 1);
-  if (port == "*") return {host, 0};
-  try {
-    std::size_t used = 0;
-    const int number = std::stoi(port, &used);
-    if (used == port.size() && number > 0 && number < 65536) return {host, number};
-  } catch (const std::exception&) {
-  }
-  throw Error(ErrorCode::socket_error, "not a port in " + endpoint);
+  const auto parsed = endpoint.starts_with(scheme) ? parse_host_port(endpoint.substr(scheme.size())) : std::nullopt;
+  if (!parsed) throw Error(ErrorCode::socket_error, "not a tcp://HOST:PORT endpoint: " + endpoint);
+  return *parsed;
 }
 
 sockaddr_in ipv4_address(const std::string& host, int port) {
@@ -78,8 +79,9 @@ sockaddr_in ipv4_address(const std::string& host, int port) {
 std::pair<sockaddr_un, socklen_t> unix_address(const std::string& name) {
   sockaddr_un address{};
   address.sun_family = AF_UNIX;
-  std::memcpy(address.sun_path + 1, name.data(), std::min(name.size(), sizeof address.sun_path - 2));
-  return {address, static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + name.size())};
+  const std::size_t length = std::min(name.size(), sizeof address.sun_path - 2);  // what fits is the name
+  std::memcpy(address.sun_path + 1, name.data(), length);
+  return {address, static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + length)};
 }
 
 std::string unique_name() {
@@ -182,10 +184,12 @@ MessageBounds frame_message_bounds(std::size_t parts, int max_width_px, int max_
 
 ZmtpGate::ZmtpGate(Side side, const std::string& tcp_endpoint, const GateConfig& config)
     : side_(side), config_(config), internal_name_(unique_name()), internal_endpoint_("ipc://@" + internal_name_) {
-  std::tie(host_, port_) = split_tcp(tcp_endpoint);
+  const HostPort at = split_tcp(tcp_endpoint);
+  host_ = at.host;
+  port_ = at.port;
   if (side == Side::listen) {
     const sockaddr_in address = ipv4_address(host_, port_);
-    listener_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    listener_ = open_socket(AF_INET, "cannot bind " + tcp_endpoint);
     const int yes = 1;
     ::setsockopt(listener_, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
     if (::bind(listener_, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0 ||
@@ -196,12 +200,12 @@ ZmtpGate::ZmtpGate(Side side, const std::string& tcp_endpoint, const GateConfig&
     if (port_ == 0) throw Error(ErrorCode::socket_error, "cannot connect to a port '*': " + tcp_endpoint);
     far_end_ = ipv4_address(host_, port_);  // a name that does not resolve fails here, not silently later
     const auto [address, size] = unix_address(internal_name_);
-    listener_ = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    listener_ = open_socket(AF_UNIX, "cannot open the gate's inside for " + tcp_endpoint);
     if (::bind(listener_, reinterpret_cast<const sockaddr*>(&address), size) != 0 || ::listen(listener_, 16) != 0) {
       close_and_fail(listener_, "cannot open the gate's inside for " + tcp_endpoint);
     }
   }
-  set_nonblocking(listener_);
+  if (!set_nonblocking(listener_)) close_and_fail(listener_, "cannot make the gate's listener non-blocking");
   thread_ = std::thread([this] { serve(); });
 }
 
@@ -259,7 +263,10 @@ void ZmtpGate::admit() {
     if (errno == EMFILE || errno == ENFILE) std::this_thread::sleep_for(std::chrono::milliseconds(kPollMs));
     return;
   }
-  set_nonblocking(fd);
+  if (!set_nonblocking(fd)) {
+    ::close(fd);
+    return;
+  }
   if (static_cast<int>(connections_.size()) >= config_.max_connections) evict_the_idlest();
   const auto open = static_cast<int>(connections_.size());
   if (open >= config_.max_connections) {
@@ -273,7 +280,7 @@ void ZmtpGate::admit() {
     c.peer = peer_of(fd);
     const auto [address, size] = unix_address(internal_name_);
     c.inside = ::socket(AF_UNIX, SOCK_STREAM, 0);
-    if (::connect(c.inside, reinterpret_cast<const sockaddr*>(&address), size) != 0) {
+    if (c.inside < 0 || ::connect(c.inside, reinterpret_cast<const sockaddr*>(&address), size) != 0) {
       drop(c, "the ZeroMQ socket behind the gate is not open");
       return;
     }
@@ -281,7 +288,10 @@ void ZmtpGate::admit() {
     c.inside = fd;
     c.peer = host_ + ":" + std::to_string(port_);
     c.outside = ::socket(AF_INET, SOCK_STREAM, 0);
-    set_nonblocking(c.outside);
+    if (c.outside < 0 || !set_nonblocking(c.outside)) {
+      c.close();  // out of descriptors: libzmq tries again
+      return;
+    }
     if (::connect(c.outside, reinterpret_cast<const sockaddr*>(&far_end_), sizeof far_end_) != 0 &&
         errno != EINPROGRESS) {
       c.close();  // nobody listens: libzmq tries again, as it would without the gate
@@ -289,7 +299,10 @@ void ZmtpGate::admit() {
     }
     c.reaching_out = true;
   }
-  set_nonblocking(c.inside);
+  if (!set_nonblocking(c.inside)) {
+    drop(c, "the gate's inside refused non-blocking mode");
+    return;
+  }
   connections_.push_back(std::move(c));
 }
 

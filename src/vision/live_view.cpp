@@ -48,7 +48,7 @@ FoxgloveServerConfig with_page(FoxgloveServerConfig config) {
 LiveView::LiveView(LiveViewConfig config)
     : config_(std::move(config)), server_(with_page(config_.server), view_channels()) {}
 
-LiveView::~LiveView() = default;
+LiveView::~LiveView() { worker_.stop(); }  // its work uses the server and the settings
 
 bool LiveView::wants_outcomes() const {
   for (ChannelId c = 0; c < kChannels; ++c) {

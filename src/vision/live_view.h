@@ -58,7 +58,7 @@ class LiveView : public PlanObserver {
   FoxgloveServer server_;
   mutable std::mutex reply_mutex_;
   std::optional<Reply> last_reply_;
-  LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& v) { show(v); }};  // last: it uses the rest
+  LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& v) { show(v); }};  // stopped first (destructor)
 };
 
 }  // namespace swoop

@@ -1,6 +1,7 @@
 #include "vision/observers.h"
 
 #include "io/topic_names.h"
+#include "transport/host_port.h"
 #include "vision/live_view.h"
 #include "vision/ros2_outputs.h"
 #include "vision/run_recorder.h"
@@ -16,9 +17,8 @@ std::unique_ptr<PlanObserver> open_view(const ObserverConfig& config, ServerLog&
   v.server.log = [&log](const std::string& line) { log.say(line, "\n"); };
   v.view = config.view;
   auto opened = std::make_unique<LiveView>(std::move(v));
-  // The port as bound: 0 in the endpoint picks a free one.
-  const std::string at =
-      config.view_endpoint.substr(0, config.view_endpoint.rfind(':') + 1) + std::to_string(opened->port());
+  // The port as bound: 0 in the endpoint picks a free one (the server has read the endpoint already).
+  const std::string at = HostPort{parse_host_port(config.view_endpoint)->host, opened->port()}.text();
   log.say("vision: live view on ws://", at, " (Foxglove WebSocket) and its page at http://", at, "/\n");
   return opened;
 }

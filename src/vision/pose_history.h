@@ -23,11 +23,12 @@ inline constexpr EnumNames<PoseAtCapture, 2> kPoseAtCaptureNames{
 
 class PoseHistory {
  public:
-  // `tolerance_s`: how far before the oldest or after the newest pose a time may lie and still get it.
+  // `tolerance_s`: how far before the oldest or after the newest pose a time may lie and still get it (the
+  // server gives its serving.max_pose_gap_s).
   // `keep_s`: poses older than this (behind the newest) are dropped.
   // `after_newest`: extrapolate, or hold the newest pose (interpolate).
   static constexpr double kDefaultKeep_s = 5.0;
-  explicit PoseHistory(double tolerance_s = 0.1, double keep_s = kDefaultKeep_s,
+  explicit PoseHistory(double tolerance_s, double keep_s = kDefaultKeep_s,
                        PoseAtCapture after_newest = PoseAtCapture::interpolate);
 
   void add(const DronePose& pose, std::int64_t time_ns);  // out-of-order times are ignored

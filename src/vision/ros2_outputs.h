@@ -31,6 +31,9 @@ class Ros2Outputs : public PlanObserver {
  public:
   // Throws swoop::Error(socket_error) when Fast DDS refuses the participant or a topic.
   explicit Ros2Outputs(Ros2OutputsConfig config);
+  ~Ros2Outputs() override { worker_.stop(); }  // its work uses the publishers
+  Ros2Outputs(const Ros2Outputs&) = delete;
+  Ros2Outputs& operator=(const Ros2Outputs&) = delete;
   // Frames planned on: a stale one has nothing to publish.
   void offer(const PlanOutcome& outcome) override {
     if (!outcome.stale) worker_.offer(outcome);
@@ -44,7 +47,7 @@ class Ros2Outputs : public PlanObserver {
   Ros2OutputsConfig config_;
   ros2::DdsNode node_;
   std::unique_ptr<ros2::DdsPublisher> target_, detections_, cloud_, tf_;
-  LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& f) { publish(f); }};  // last: it uses the rest
+  LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& f) { publish(f); }};  // stopped first (destructor)
 };
 
 }  // namespace swoop

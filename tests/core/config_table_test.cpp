@@ -119,5 +119,12 @@ TEST(ConfigTable, SettingsAreFoundByTheirDottedPath) {
   EXPECT_EQ(find_setting(described, ""), nullptr);
 }
 
+TEST(ConfigTable, AKeyTwiceIsRefusedWhenTheTableIsBuilt) {
+  ConfigTable<Settings> t;
+  t.value("length_m", "m", "how long", &Settings::length_m);
+  EXPECT_THROW(t.value("length_m", "m", "again", &Settings::length_m), std::logic_error);
+  EXPECT_THROW(t.section("length_m", inner_fields(), "a section", &Settings::inner), std::logic_error);
+}
+
 }  // namespace
 }  // namespace swoop

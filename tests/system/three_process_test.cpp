@@ -210,9 +210,16 @@ TEST(ThreeProcesses, PromptedMasksRunOnTheirOwnThreadAndTargetsComeMeanwhile) {
   if (!prompted_masks_available({}, why_not)) GTEST_SKIP() << why_not;
   const System sys("system_prompted");
   auto bridge = sys.bridge("bridge.csv");
-  auto vision = sys.vision("replies.csv", {"--masks", "prompted"});
+  auto vision = sys.vision("replies.csv", {"--masks", "prompted", "--latency-csv", (sys.dir / "latency.csv").string()});
   auto camera = sys.camera("camera.log");
   ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 40)) << vision->log() << camera->log();
+  // Targets come before the first masks do (a loaded machine takes seconds over the model): then a frame that
+  // used them.
+  const auto used_masks = [&] {
+    const auto rows = sys.rows("latency.csv");
+    return std::any_of(rows.begin(), rows.end(), [](const CsvRow& r) { return std::stod(r.at("detect_ms")) >= 0.0; });
+  };
+  ASSERT_TRUE(test::eventually(used_masks, 60.0)) << vision->log();
   vision->signal(SIGTERM);
   EXPECT_EQ(vision->wait(20), 0) << vision->log();
   EXPECT_NE(vision->log().find("prompted masks: onnxruntime"), std::string::npos) << vision->log();

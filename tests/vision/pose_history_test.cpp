@@ -22,7 +22,7 @@ TEST(PoseHistory, InterpolatesBetweenTheBracketingPoses) {
 }
 
 TEST(PoseHistory, YawInterpolatesTheShorterWayAcrossPi) {
-  PoseHistory h;
+  PoseHistory h(0.1);
   h.add({{0, 0, 0}, {0, 0, std::numbers::pi - 0.1}}, 0);
   h.add({{0, 0, 0}, {0, 0, -std::numbers::pi + 0.1}}, 100 * kMs);
   const double yaw = h.at(50 * kMs)->attitude.yaw_rad;
