@@ -1,5 +1,5 @@
-# One library per pipeline stage; a frame flows geometry -> io -> cloud -> grasp.
-swoop_library(core core/error.cpp core/memory.cpp core/config_table.cpp)
+# One library per concept (README, "Layout"); cmake/layers.cmake holds their layers.
+swoop_library(core core/error.cpp core/memory.cpp core/config_table.cpp core/host_port.cpp)
 target_link_libraries(swoop_core PUBLIC nlohmann_json::nlohmann_json)
 
 find_library(ZSTD_LIBRARY zstd REQUIRED)  # the depth codec and MCAP chunks
@@ -9,19 +9,10 @@ find_package(Protobuf REQUIRED)
 swoop_library(geometry geometry/camera_intrinsics.cpp geometry/euler.cpp geometry/mounting.cpp geometry/ray_table.cpp)
 target_link_libraries(swoop_geometry PUBLIC swoop_core Eigen3::Eigen)
 
-# The Foxglove and swoop message types of MCAP recordings.
-protobuf_generate_cpp(RECORDING_PROTO_SRCS RECORDING_PROTO_HDRS io/proto/CompressedImage.proto io/proto/RawImage.proto
-                      io/proto/NativeFrame.proto io/proto/PoseInFrame.proto io/proto/PointCloud.proto
-                      io/proto/SceneUpdate.proto io/proto/FrameTransforms.proto)
-add_library(swoop_recording_proto STATIC ${RECORDING_PROTO_SRCS})
-target_include_directories(swoop_recording_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(swoop_recording_proto PUBLIC protobuf::libprotobuf)
-
-swoop_library(io io/frame_mcap.cpp io/foxglove_messages.cpp io/mcap_writer.cpp io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
+swoop_library(io io/json_config.cpp io/image_io.cpp io/cloud_io.cpp io/pcd_file.cpp io/ply_file.cpp io/mesh_io.cpp
               io/real_data.cpp)
-target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud nlohmann_json::nlohmann_json
-                      opencv_core swoop_transport PRIVATE swoop_codec swoop_recording_proto TIFF::TIFF opencv_imgproc
-                      ${ZSTD_LIBRARY} ZLIB::ZLIB)
+target_link_libraries(swoop_io PUBLIC swoop_geometry swoop_cloud nlohmann_json::nlohmann_json opencv_core
+                      PRIVATE swoop_codec TIFF::TIFF opencv_imgproc)
 target_compile_definitions(swoop_io PRIVATE SWOOP_DEFAULT_DATA_DIR="${SWOOP_DATA_DIR}")
 
 swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud.cpp cloud/voxel_downsample.cpp cloud/radius_outlier_removal.cpp
@@ -38,21 +29,50 @@ find_package(TIFF REQUIRED)
 swoop_library(codec codec/image_header.cpp codec/depth_codec.cpp codec/compressed_depth.cpp codec/color_codec.cpp codec/jpeg_codec.cpp codec/png_codec.cpp codec/decode_limits.cpp)
 target_link_libraries(swoop_codec PUBLIC swoop_core opencv_core PRIVATE PNG::PNG JPEG::JPEG ${ZSTD_LIBRARY})
 
-# The links to the other processes: the bridge's Vision.Detection, byte-compatible with the original.
-protobuf_generate_cpp(WIRE_PROTO_SRCS WIRE_PROTO_HDRS transport/proto/vision_detection.proto
-                      transport/proto/frame_header.proto)
+# The bytes on each wire, without a socket: the bridge's Vision.Detection (byte-compatible with the original),
+# swoop's native frames, imagezmq's messages; and the receiver interface every frame transport implements.
+protobuf_generate_cpp(WIRE_PROTO_SRCS WIRE_PROTO_HDRS wire/proto/vision_detection.proto wire/proto/frame_header.proto)
 add_library(swoop_wire_proto STATIC ${WIRE_PROTO_SRCS})
 target_include_directories(swoop_wire_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(swoop_wire_proto PUBLIC protobuf::libprotobuf)
+swoop_library(wire wire/detection_message.cpp wire/frame_message.cpp wire/imagezmq_message.cpp)
+target_link_libraries(swoop_wire PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto nlohmann_json::nlohmann_json)
+
+# ZeroMQ sockets with every wait bounded, the ZMTP gate in front of them, reconnecting links, lazy pirate.
 find_library(ZMQ_LIBRARY zmq REQUIRED)
-swoop_library(transport transport/detection_message.cpp transport/frame_message.cpp transport/imagezmq_message.cpp
-              transport/zmq_socket.cpp transport/persistent_connection.cpp transport/zmtp_inspector.cpp transport/zmtp_gate.cpp transport/curve_certificate.cpp transport/client_allow_list.cpp transport/link_security.cpp transport/lazy_pirate.cpp transport/bridge_link.cpp transport/frame_link.cpp
-              transport/frame_recording.cpp transport/foxglove_server.cpp transport/host_port.cpp)
-# The live view's WebSocket server: Boost.Beast, header-only.
-find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(swoop_transport PUBLIC swoop_geometry swoop_codec PRIVATE swoop_wire_proto ${ZMQ_LIBRARY}
+swoop_library(zmq zmq/zmq_socket.cpp zmq/persistent_connection.cpp zmq/zmtp_inspector.cpp zmq/zmtp_gate.cpp
+              zmq/lazy_pirate.cpp)
+target_link_libraries(swoop_zmq PUBLIC swoop_core PRIVATE ${ZMQ_LIBRARY} Threads::Threads)
+
+# CurveZMQ: certificates, the allow-lists of a server's clients (ZAP), each link's security.
+swoop_library(curve curve/curve_certificate.cpp curve/client_allow_list.cpp curve/link_security.cpp)
+target_link_libraries(swoop_curve PUBLIC swoop_zmq PRIVATE ${ZMQ_LIBRARY} Threads::Threads)
+
+# The links between swoop's processes: camera -> vision frames, vision <-> bridge.
+swoop_library(transport transport/bridge_link.cpp transport/frame_link.cpp)
+target_link_libraries(swoop_transport PUBLIC swoop_wire swoop_zmq swoop_curve PRIVATE swoop_codec)
+
+# The Foxglove WebSocket server (Boost.Beast, header-only) and the Foxglove message types it and MCAP carry.
+find_package(Boost 1.74 REQUIRED)
+protobuf_generate_cpp(FOXGLOVE_PROTO_SRCS FOXGLOVE_PROTO_HDRS foxglove/proto/CompressedImage.proto
+                      foxglove/proto/RawImage.proto foxglove/proto/PoseInFrame.proto foxglove/proto/PointCloud.proto
+                      foxglove/proto/SceneUpdate.proto foxglove/proto/FrameTransforms.proto)
+add_library(swoop_foxglove_proto STATIC ${FOXGLOVE_PROTO_SRCS})
+target_include_directories(swoop_foxglove_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(swoop_foxglove_proto PUBLIC protobuf::libprotobuf)
+swoop_library(foxglove foxglove/foxglove_protocol.cpp foxglove/foxglove_server.cpp foxglove/foxglove_messages.cpp)
+target_link_libraries(swoop_foxglove PUBLIC swoop_cloud PRIVATE swoop_codec swoop_foxglove_proto
                       nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
+
+# Recordings: swoop's frame files and MCAP (chunks, Foxglove channels, the native frames).
+protobuf_generate_cpp(RECORDING_PROTO_SRCS RECORDING_PROTO_HDRS recording/proto/NativeFrame.proto)
+add_library(swoop_recording_proto STATIC ${RECORDING_PROTO_SRCS})
+target_include_directories(swoop_recording_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(swoop_recording_proto PUBLIC protobuf::libprotobuf)
+swoop_library(recording recording/frame_recording.cpp recording/mcap_writer.cpp recording/frame_mcap.cpp)
+target_link_libraries(swoop_recording PUBLIC swoop_wire swoop_foxglove swoop_geometry PRIVATE swoop_recording_proto
+                      ${ZSTD_LIBRARY} ZLIB::ZLIB)
 
 # Neural networks from ONNX files, on ONNX Runtime (loaded when first needed) or OpenCV DNN.
 if(SWOOP_HAVE_ONNXRUNTIME)
@@ -77,7 +97,7 @@ target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry swoop
 
 # The onboard publisher: frame sources, encoding, sending.
 swoop_library(camera camera/camera_publisher.cpp)
-target_link_libraries(swoop_camera PUBLIC swoop_transport)
+target_link_libraries(swoop_camera PUBLIC swoop_transport swoop_recording)
 
 # What the camera sends when no RealSense is attached: built by the executables, handed to the publisher.
 swoop_library(sources sources/open_frame_source.cpp)
@@ -90,16 +110,16 @@ target_link_libraries(swoop_bridge PUBLIC swoop_transport)
 # ROS 2 topics without ROS: CDR messages with ROS 2's names and QoS over Fast DDS (Debian's libfastrtps-dev).
 find_package(fastrtps REQUIRED)
 swoop_library(ros2 ros2/cdr.cpp ros2/ros_messages.cpp ros2/dds_node.cpp ros2/realsense_receiver.cpp ros2/pose_topic.cpp)
-target_link_libraries(swoop_ros2 PUBLIC swoop_cloud swoop_transport Eigen3::Eigen PRIVATE swoop_core swoop_codec opencv_imgproc fastrtps)
+target_link_libraries(swoop_ros2 PUBLIC swoop_cloud swoop_wire Eigen3::Eigen PRIVATE swoop_core swoop_codec opencv_imgproc fastrtps)
 
 # The offboard server: frames and poses in, targets out.
-swoop_library(vision vision/vision_config.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/ros2_outputs.cpp vision/server_log.cpp vision/shared_poses.cpp vision/observers.cpp vision/frame_intake.cpp vision/frame_planner.cpp vision/bridge_responder.cpp vision/vision_server.cpp)
+swoop_library(vision vision/vision_config.cpp vision/server_keys.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/ros2_outputs.cpp vision/server_log.cpp vision/shared_poses.cpp vision/observers.cpp vision/frame_intake.cpp vision/frame_planner.cpp vision/bridge_responder.cpp vision/vision_server.cpp)
 # The live view's page, built in from its HTML.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/vision/view_page.html VIEW_PAGE_HTML)
 configure_file(vision/view_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS vision/view_page.html)
 target_sources(swoop_vision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp)
-target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_io swoop_ros2 PRIVATE swoop_codec
+target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_recording swoop_foxglove swoop_io swoop_ros2 PRIVATE swoop_codec
                       opencv_imgproc)
 
 swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model.cpp sim/mask_model.cpp
@@ -122,7 +142,7 @@ target_include_directories(swoop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(swoop swoop-full swoop-vision)
 
 add_executable(swoop-full app/main.cpp app/reporting.cpp app/plan_command.cpp app/demo_command.cpp
-               app/segmenter_options.cpp app/security_options.cpp app/stop_signal.cpp
+               app/segmenter_options.cpp app/peer_key_options.cpp app/server_key_options.cpp app/stop_signal.cpp
                app/camera_command.cpp app/keys_command.cpp app/bridge_command.cpp
                app/record_command.cpp app/eval_command.cpp app/config_options.cpp app/config_command.cpp)
 swoop_warnings(swoop-full)
@@ -135,13 +155,13 @@ target_link_options(swoop-full PRIVATE -Wl,--as-needed)
 
 # The vision server alone: the one command that loads Fast DDS (ROS 2 topics).
 add_executable(swoop-vision app/vision_main.cpp app/reporting.cpp app/vision_command.cpp app/segmenter_options.cpp
-               app/security_options.cpp app/stop_signal.cpp app/config_options.cpp)
+               app/server_key_options.cpp app/stop_signal.cpp app/config_options.cpp)
 swoop_warnings(swoop-vision)
 target_include_directories(swoop-vision PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-vision PRIVATE swoop_vision swoop_segmentation swoop_io CLI11::CLI11)
 
 # The camera side alone, for the drone's companion computer: no segmentation, no DNN runtime.
-add_executable(swoop-camera app/camera_main.cpp app/reporting.cpp app/camera_command.cpp app/security_options.cpp
+add_executable(swoop-camera app/camera_main.cpp app/reporting.cpp app/camera_command.cpp app/peer_key_options.cpp
                app/stop_signal.cpp)
 swoop_warnings(swoop-camera)
 target_include_directories(swoop-camera PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -15,7 +15,8 @@ function(swoop_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-swoop_test(core_tests SOURCES core/clock_test.cpp core/latest_slot_test.cpp core/config_table_test.cpp LIBS swoop_core)
+swoop_test(core_tests SOURCES core/clock_test.cpp core/latest_slot_test.cpp core/config_table_test.cpp core/host_port_test.cpp
+           LIBS swoop_core)
 swoop_test(geometry_tests SOURCES geometry/camera_intrinsics_test.cpp geometry/frames_test.cpp
            LIBS swoop_geometry)
 swoop_test(cloud_tests SOURCES cloud/point_cloud_test.cpp cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
@@ -23,12 +24,18 @@ swoop_test(cloud_tests SOURCES cloud/point_cloud_test.cpp cloud/rgbd_to_cloud_te
            LIBS swoop_cloud swoop_io swoop_reference)
 swoop_test(grasp_tests SOURCES grasp/centre_estimate_test.cpp grasp/grasp_steps_test.cpp grasp/grasp_planner_test.cpp grasp/real_data_plan_test.cpp
            LIBS swoop_grasp swoop_io swoop_sim swoop_reference)
-swoop_test(io_tests SOURCES io/frame_mcap_test.cpp io/mcap_writer_test.cpp io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
+swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
            LIBS swoop_io swoop_sim opencv_imgcodecs Open3D::Open3D)
 swoop_test(codec_tests SOURCES codec/compressed_depth_test.cpp codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
-swoop_test(transport_tests SOURCES transport/detection_message_test.cpp transport/frame_message_test.cpp
-           transport/imagezmq_message_test.cpp transport/zmq_link_test.cpp transport/zmtp_inspector_test.cpp transport/curve_certificate_test.cpp transport/link_security_test.cpp transport/frame_recording_test.cpp transport/foxglove_server_test.cpp transport/host_port_test.cpp
-           LIBS swoop_transport swoop_wire_proto swoop_sim zmq Boost::headers nlohmann_json::nlohmann_json)
+swoop_test(wire_tests SOURCES wire/detection_message_test.cpp wire/frame_message_test.cpp wire/imagezmq_message_test.cpp
+           LIBS swoop_wire swoop_wire_proto swoop_sim nlohmann_json::nlohmann_json)
+swoop_test(zmq_tests SOURCES zmq/zmq_socket_test.cpp zmq/zmtp_inspector_test.cpp LIBS swoop_zmq swoop_cloud zmq)
+swoop_test(curve_tests SOURCES curve/curve_certificate_test.cpp curve/link_security_test.cpp LIBS swoop_curve swoop_cloud zmq)
+swoop_test(transport_tests SOURCES transport/links_test.cpp LIBS swoop_transport swoop_sim zmq)
+swoop_test(foxglove_tests SOURCES foxglove/foxglove_protocol_test.cpp foxglove/foxglove_server_test.cpp
+           LIBS swoop_foxglove Boost::headers nlohmann_json::nlohmann_json)
+swoop_test(recording_tests SOURCES recording/frame_recording_test.cpp recording/frame_mcap_test.cpp
+           recording/mcap_writer_test.cpp LIBS swoop_recording swoop_io swoop_sim)
 swoop_test(inference_tests SOURCES inference/network_test.cpp
            LIBS swoop_inference swoop_io onnx_proto protobuf::libprotobuf)
 target_compile_definitions(inference_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)

@@ -12,9 +12,9 @@
 #include "app/bench_support.h"
 #include "core/clock.h"
 #include "core/error.h"
+#include "curve/link_security.h"
 #include "sources/open_frame_source.h"
 #include "transport/frame_link.h"
-#include "transport/link_security.h"
 
 namespace swoop::app {
 

@@ -4,7 +4,7 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "app/security_options.h"
+#include "app/peer_key_options.h"
 #include "app/stop_signal.h"
 #include "camera/camera_publisher.h"
 #include "core/error.h"

@@ -6,7 +6,7 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "transport/curve_certificate.h"
+#include "curve/curve_certificate.h"
 
 namespace swoop::app {
 

@@ -5,12 +5,12 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "app/security_options.h"
+#include "app/server_key_options.h"
 #include "app/stop_signal.h"
 #include "core/error.h"
-#include "io/frame_mcap.h"
+#include "recording/frame_mcap.h"
+#include "recording/frame_recording.h"
 #include "transport/frame_link.h"
-#include "transport/frame_recording.h"
 
 namespace swoop::app {
 

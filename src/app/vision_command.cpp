@@ -4,7 +4,7 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "app/security_options.h"
+#include "app/server_key_options.h"
 #include "app/segmenter_options.h"
 #include "app/stop_signal.h"
 #include "core/error.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "geometry/camera_intrinsics.h"
-#include "transport/frame_message.h"
+#include "wire/frame_message.h"
 
 namespace swoop {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "camera/frame_source.h"
-#include "transport/frame_recording.h"
+#include "recording/frame_recording.h"
 
 namespace swoop {
 

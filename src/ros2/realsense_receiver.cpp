@@ -90,7 +90,7 @@ class RealsenseReceiver : public FrameReceiver {
   RealsenseReceiver(const RealsenseReceiver&) = delete;
   RealsenseReceiver& operator=(const RealsenseReceiver&) = delete;
 
-  std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
+  std::optional<ReceivedFrame> receive(std::chrono::milliseconds timeout) override {
     throw_pending_problem();
     std::optional<Pair> pair = pairs_.take(timeout);
     if (!pair) return std::nullopt;

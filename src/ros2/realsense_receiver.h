@@ -12,7 +12,7 @@
 
 #include "codec/decode_limits.h"
 #include "ros2/dds_node.h"
-#include "transport/frame_link.h"
+#include "wire/frame_receiver.h"
 
 namespace swoop::ros2 {
 

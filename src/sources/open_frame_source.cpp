@@ -6,10 +6,10 @@
 
 #include "camera/recording_source.h"
 #include "core/error.h"
-#include "io/frame_mcap.h"
 #include "io/image_io.h"
 #include "io/json_config.h"
 #include "io/real_data.h"
+#include "recording/frame_mcap.h"
 #include "sim/synthetic_scene.h"
 
 namespace swoop {

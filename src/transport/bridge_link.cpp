@@ -13,8 +13,7 @@ constexpr std::size_t kMaxDetectionBytes = 1024;
 SocketOptions socket_options(std::size_t max_message_bytes, const LinkSecurity& security) {
   SocketOptions options;
   options.max_message_bytes = max_message_bytes;
-  options.security = security;
-  return options;
+  return secured(options, security);
 }
 
 }  // namespace

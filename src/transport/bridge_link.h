@@ -8,11 +8,12 @@
 #include <optional>
 
 #include "core/clock.h"
+#include "core/endpoints.h"
 #include "geometry/mounting.h"
-#include "transport/detection_message.h"
-#include "transport/endpoints.h"
-#include "transport/lazy_pirate.h"
-#include "transport/persistent_connection.h"
+#include "wire/detection_message.h"
+#include "curve/link_security.h"
+#include "zmq/lazy_pirate.h"
+#include "zmq/persistent_connection.h"
 
 namespace swoop {
 

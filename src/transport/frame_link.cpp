@@ -3,21 +3,15 @@
 #include "codec/color_codec.h"
 #include "core/clock.h"
 #include "core/error.h"
-#include "transport/imagezmq_message.h"
-#include "transport/persistent_connection.h"
-#include "transport/zmtp_gate.h"
+#include "wire/imagezmq_message.h"
+#include "zmq/persistent_connection.h"
+#include "zmq/zmtp_gate.h"
 
 namespace swoop {
 
 namespace {
 
 std::string as_string(const std::vector<std::uint8_t>& bytes) { return {bytes.begin(), bytes.end()}; }
-
-SocketOptions secured(const LinkSecurity& security) {
-  SocketOptions options;
-  options.security = security;
-  return options;
-}
 
 std::string error_reply(const Error& e) {
   return std::string("ERROR ") + kErrorCodeNames.name(e.code()) + ": " + e.what();
@@ -33,7 +27,7 @@ SendOutcome outcome_of(const std::optional<Multipart>& reply) {
 class NativeSender : public FrameSender {
  public:
   explicit NativeSender(const FrameLinkConfig& c)
-      : options_(c.encoding), client_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured(c.security)) {}
+      : options_(c.encoding), client_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured({}, c.security)) {}
 
   SendOutcome send(const FrameMessage& frame) override {
     return outcome_of(client_.request({frame.header, as_string(frame.color), as_string(frame.depth)}));
@@ -61,8 +55,8 @@ class ImagezmqReqSender : public FrameSender {
   explicit ImagezmqReqSender(const FrameLinkConfig& c)
       : name_(c.sender_name),
         jpeg_quality_(c.encoding.jpeg_quality),
-        color_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured(c.security)),
-        depth_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured(c.security)) {}
+        color_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured({}, c.security)),
+        depth_({c.endpoint, EndpointRole::connect}, c.reply_timeout, secured({}, c.security)) {}
 
   SendOutcome send(const FrameMessage& frame) override {
     ++frames_;
@@ -87,7 +81,9 @@ class ImagezmqReqSender : public FrameSender {
 class ImagezmqPubSender : public FrameSender {
  public:
   explicit ImagezmqPubSender(const FrameLinkConfig& c)
-      : name_(c.sender_name), jpeg_quality_(c.encoding.jpeg_quality), socket_(SocketType::pub, secured(c.security)) {
+      : name_(c.sender_name),
+        jpeg_quality_(c.encoding.jpeg_quality),
+        socket_(SocketType::pub, secured({}, c.security)) {
     socket_.bind(c.endpoint);
   }
   SendOutcome send(const FrameMessage& frame) override {
@@ -126,7 +122,7 @@ class NativeReceiver : public FrameReceiver {
   explicit NativeReceiver(const FrameLinkConfig& c)
       : limits_(c.limits),
         keep_payloads_(c.keep_payloads),
-        listener_(SocketType::rep, c.endpoint, native_gate(c.limits), secured(c.security)) {}
+        listener_(SocketType::rep, c.endpoint, native_gate(c.limits), secured({}, c.security)) {}
 
   std::optional<ReceivedFrame> receive(Milliseconds timeout) override {
     auto message = listener_.socket().receive(timeout);
@@ -167,9 +163,9 @@ class HubSocket {
  public:
   HubSocket(const FrameLinkConfig& c, const CameraIntrinsics& k) {
     if (c.protocol == FrameProtocol::imagezmq) {
-      rep_.emplace(SocketType::rep, c.endpoint, imagezmq_gate(k, kReqEnvelopeParts), secured(c.security));
+      rep_.emplace(SocketType::rep, c.endpoint, imagezmq_gate(k, kReqEnvelopeParts), secured({}, c.security));
     } else {
-      sub_.emplace(SocketType::sub, c.endpoint, secured(c.security), imagezmq_gate(k, 0));
+      sub_.emplace(SocketType::sub, c.endpoint, secured({}, c.security), imagezmq_gate(k, 0));
     }
   }
   std::optional<Multipart> receive(Milliseconds timeout) {

@@ -14,10 +14,12 @@
 #include <vector>
 
 #include "core/clock.h"
+#include "core/endpoints.h"
 #include "core/enum_names.h"
-#include "transport/endpoints.h"
-#include "transport/frame_message.h"
-#include "transport/lazy_pirate.h"
+#include "curve/link_security.h"
+#include "wire/frame_message.h"
+#include "wire/frame_receiver.h"
+#include "zmq/lazy_pirate.h"
 
 namespace swoop {
 
@@ -26,11 +28,6 @@ inline constexpr EnumNames<FrameProtocol, 3> kFrameProtocolNames{{{{FrameProtoco
                                                                    {FrameProtocol::imagezmq, "imagezmq"},
                                                                    {FrameProtocol::imagezmq_pub, "imagezmq_pub"}}},
                                                                  "frame protocol"};
-
-// 1920 x 1200 covers the colour streams of the D400 series (1920 x 1080) and Kinect-class cameras; a frame of the
-// codecs' 4096 x 4096 would cost seconds of segmentation.
-constexpr int kLargestReceivedWidthPx = 1920;
-constexpr int kLargestReceivedHeightPx = 1200;
 
 struct FrameLinkConfig {
   FrameProtocol protocol = FrameProtocol::native;
@@ -64,27 +61,6 @@ class FrameSender {
 
 // Throws swoop::Error(socket_error) for an endpoint that cannot be used.
 std::unique_ptr<FrameSender> make_frame_sender(const FrameLinkConfig& config);
-
-struct ReceivedFrame {
-  DecodedFrame frame;
-  bool has_capture_time = false;  // imagezmq carries none: capture and send times are the receipt time
-  Instant received;  // on both clocks: the wall one to compare with the camera's stamps, the steady one for ages
-  std::int64_t decoded_ns = 0;
-  FrameMessage payloads;  // the message bytes as received, when the link keeps them
-};
-
-class FrameReceiver {
- public:
-  virtual ~FrameReceiver() = default;
-  // The next whole frame pair, or nothing within `timeout`. A message that is not a valid frame is refused
-  // (the REP peer is answered "ERROR ...", so it is never left waiting) and thrown as swoop::Error.
-  virtual std::optional<ReceivedFrame> receive(Milliseconds timeout) = 0;
-  virtual std::string endpoint() const = 0;
-  // A receiver that connects out (imagezmq_pub's SUB) reopens its link whenever it is lost
-  // (persistent_connection.h); on TCP every receiver drops a connection over its message bounds
-  // (zmtp_gate.h): one line for each, since the last call.
-  virtual std::vector<std::string> take_link_resets() { return {}; }
-};
 
 // imagezmq carries no intrinsics: `intrinsics` (the receiver's configuration) are used for its frames.
 std::unique_ptr<FrameReceiver> make_frame_receiver(const FrameLinkConfig& config, const CameraIntrinsics& intrinsics);

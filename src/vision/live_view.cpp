@@ -4,9 +4,9 @@
 
 #include "codec/jpeg_codec.h"
 #include "core/base64.h"
+#include "foxglove/foxglove_messages.h"
 #include "geometry/euler.h"
-#include "io/foxglove_messages.h"
-#include "io/frame_mcap.h"
+#include "recording/frame_mcap.h"
 #include "vision/plan_json.h"
 #include "vision/view_messages.h"
 #include "vision/view_page.h"

@@ -1,6 +1,6 @@
 #pragma once
 // `swoop vision --view HOST:PORT`: what the server sees and plans, live, over
-// the Foxglove WebSocket protocol (transport/foxglove_server.h), in Foxglove's
+// the Foxglove WebSocket protocol (foxglove/foxglove_server.h), in Foxglove's
 // own schemas, for Foxglove, Lichtblick or the built-in page (GET /):
 //   /camera/color/compressed   CompressedImage: the JPEG as received (encoded only for imagezmq frames)
 //   /camera/depth/image        RawImage 16UC1
@@ -18,13 +18,13 @@
 #include <string>
 
 #include "core/latest_worker.h"
-#include "transport/foxglove_server.h"
-#include "transport/frame_message.h"
+#include "foxglove/foxglove_server.h"
 #include "vision/perception.h"
 #include "vision/plan_observer.h"
 #include "vision/reply.h"
 #include "vision/view_messages.h"
 #include "vision/vision_counters.h"
+#include "wire/frame_message.h"
 
 namespace swoop {
 

@@ -1,7 +1,7 @@
 #include "vision/observers.h"
 
-#include "io/topic_names.h"
-#include "transport/host_port.h"
+#include "core/host_port.h"
+#include "core/topic_names.h"
 #include "vision/live_view.h"
 #include "vision/ros2_outputs.h"
 #include "vision/run_recorder.h"

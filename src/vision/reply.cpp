@@ -3,7 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "transport/detection_message.h"
+#include "wire/detection_message.h"
 
 namespace swoop {
 

@@ -47,7 +47,7 @@ struct Reply {
 
 // A reply about one planned frame: which frame, its pose and, when it has a target, what the target is.
 Reply reply_about(const PlannedFrame& p, ReplyKind kind);
-// The Detection bytes the bridge gets (transport/detection_message.h).
+// The Detection bytes the bridge gets (wire/detection_message.h).
 std::string encode(const Reply& r);
 // "437": seconds as whole milliseconds, for reasons and log lines.
 std::string milliseconds(double seconds);

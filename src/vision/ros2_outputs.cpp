@@ -1,7 +1,7 @@
 #include "vision/ros2_outputs.h"
 
+#include "core/topic_names.h"
 #include "geometry/euler.h"
-#include "io/topic_names.h"
 
 namespace swoop {
 

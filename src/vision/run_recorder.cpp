@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "io/mcap_writer.h"
-#include "io/topic_names.h"
+#include "core/topic_names.h"
+#include "recording/mcap_writer.h"
 #include "vision/plan_json.h"
 
 namespace swoop {

@@ -1,6 +1,6 @@
 #pragma once
 // `swoop vision --record FILE`: what the server received and what it planned
-// from it, in MCAP (io/frame_mcap.h), written on a thread of its own through a
+// from it, in MCAP (recording/frame_mcap.h), written on a thread of its own through a
 // short queue, so a slow disk never delays a plan or a reply: when the queue is
 // full the oldest waiting frame is dropped, and counted. Each frame's plan goes
 // to /swoop/plan as JSON: sequence, target (x, y, z in metres, yaw in degrees,
@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "geometry/frames.h"
-#include "io/frame_mcap.h"
+#include "recording/frame_mcap.h"
 #include "vision/plan_observer.h"
 #include "vision/reply.h"
 #include "vision/view_messages.h"

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "codec/jpeg_codec.h"
-#include "io/topic_names.h"
+#include "core/topic_names.h"
 #include "vision/overlay.h"
 
 namespace swoop {

@@ -1,6 +1,6 @@
 #pragma once
 // What a viewer is shown of one planned frame beyond the camera's images, in
-// Foxglove's schemas (io/foxglove_messages.h): the live view publishes these
+// Foxglove's schemas (foxglove/foxglove_messages.h): the live view publishes these
 // and the run recorder writes them, so a file and a socket show the same.
 //   overlay     /swoop/overlay/compressed  masks, labels, contacts and target drawn on the frame (JPEG)
 //   cloud       /swoop/cloud               the object cloud in "world" (overlay.h's colours)
@@ -10,11 +10,11 @@
 #include <array>
 #include <optional>
 
+#include "foxglove/foxglove_messages.h"
 #include "geometry/mounting.h"
-#include "io/foxglove_messages.h"
-#include "transport/frame_message.h"
 #include "vision/perception.h"
 #include "vision/reply.h"
+#include "wire/frame_message.h"
 
 namespace swoop {
 

@@ -11,10 +11,10 @@
 #include "core/config_table.h"
 #include "grasp/grasp_planner.h"
 #include "segmentation/segmenter.h"
-#include "transport/link_security.h"
 #include "vision/perception.h"
 #include "vision/pose_history.h"
 #include "vision/reply_policy.h"
+#include "vision/server_keys.h"
 #include "vision/target_smoother.h"
 #include "vision/workspace.h"
 

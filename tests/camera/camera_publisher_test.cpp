@@ -13,8 +13,8 @@
 #include "camera/recording_source.h"
 #include "core/clock.h"
 #include "core/error.h"
+#include "recording/frame_recording.h"
 #include "support/test_data.h"
-#include "transport/frame_recording.h"
 
 namespace swoop {
 namespace {

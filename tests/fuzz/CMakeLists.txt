@@ -6,6 +6,6 @@ foreach(target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_re
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${target} PRIVATE swoop_codec)
 endforeach()
-target_link_libraries(fuzz_wire_messages PRIVATE swoop_transport)
-target_link_libraries(fuzz_recordings PRIVATE swoop_io swoop_transport)
+target_link_libraries(fuzz_wire_messages PRIVATE swoop_wire)
+target_link_libraries(fuzz_recordings PRIVATE swoop_recording)
 target_link_libraries(fuzz_ros2_messages PRIVATE swoop_ros2)

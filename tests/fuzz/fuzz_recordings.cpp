@@ -9,8 +9,8 @@
 #include <string>
 
 #include "core/error.h"
-#include "io/frame_mcap.h"
-#include "transport/frame_recording.h"
+#include "recording/frame_mcap.h"
+#include "recording/frame_recording.h"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <span>
 
 #include "core/error.h"
-#include "transport/detection_message.h"
-#include "transport/frame_message.h"
-#include "transport/imagezmq_message.h"
+#include "wire/detection_message.h"
+#include "wire/frame_message.h"
+#include "wire/imagezmq_message.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> all(data, size);

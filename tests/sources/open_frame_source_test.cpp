@@ -6,9 +6,9 @@
 
 #include "io/image_io.h"
 #include "io/json_config.h"
+#include "recording/frame_recording.h"
 #include "sim/synthetic_scene.h"
 #include "support/test_data.h"
-#include "transport/frame_recording.h"
 
 namespace swoop {
 namespace {

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "curve/curve_certificate.h"
+#include "curve/link_security.h"
 #include "support/csv.h"
 #include "support/process.h"
 #include "support/test_data.h"
-#include "transport/curve_certificate.h"
-#include "transport/link_security.h"
 
 namespace swoop::test {
 

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "curve/link_security.h"
+#include "recording/frame_recording.h"
 #include "segmentation/prompted_fusion.h"
 #include "sources/open_frame_source.h"
 #include "support/csv.h"
@@ -23,10 +25,8 @@
 #include "support/zmtp_flood.h"
 #include "transport/bridge_link.h"
 #include "transport/frame_link.h"
-#include "transport/frame_message.h"
-#include "transport/frame_recording.h"
-#include "transport/link_security.h"
 #include "vision/perception.h"
+#include "wire/frame_message.h"
 
 namespace swoop {
 namespace {

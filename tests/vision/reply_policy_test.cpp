@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "transport/detection_message.h"
+#include "wire/detection_message.h"
 
 namespace swoop {
 namespace {

@@ -9,12 +9,12 @@
 
 #include "sim/synthetic_scene.h"
 #include "support/test_data.h"
-#include "transport/detection_message.h"
 #include "vision/bridge_responder.h"
 #include "vision/frame_intake.h"
 #include "vision/frame_planner.h"
 #include "vision/server_log.h"
 #include "vision/shared_poses.h"
+#include "wire/detection_message.h"
 
 namespace swoop {
 namespace {

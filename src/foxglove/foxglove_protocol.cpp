@@ -1,0 +1,138 @@
+#include "foxglove/foxglove_protocol.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+
+#include "codec/little_endian.h"
+
+namespace swoop {
+
+using Json = nlohmann::json;
+
+namespace {
+
+constexpr std::uint8_t kMessageDataOpcode = 0x01;
+
+}  // namespace
+
+std::string server_info_message(const std::string& name, const std::string& session_id) {
+  return Json{{"op", "serverInfo"},
+              {"name", name},
+              {"capabilities", Json::array()},
+              {"metadata", Json::object()},
+              {"sessionId", session_id}}
+      .dump();
+}
+
+std::string advertise_message(const std::vector<FoxgloveChannel>& channels) {
+  Json list = Json::array();
+  for (std::size_t id = 0; id < channels.size(); ++id) {
+    const FoxgloveChannel& c = channels[id];
+    list.push_back({{"id", id},
+                    {"topic", c.topic},
+                    {"encoding", c.encoding},
+                    {"schemaName", c.schema_name},
+                    {"schema", c.schema},
+                    {"schemaEncoding", c.schema_encoding}});
+  }
+  return Json{{"op", "advertise"}, {"channels", list}}.dump();
+}
+
+std::string error_status_message(const std::string& text) {
+  return Json{{"op", "status"}, {"level", 2}, {"message", text}}.dump();
+}
+
+std::string message_data_head(std::uint32_t subscription_id, std::uint64_t timestamp_ns) {
+  std::string head(13, '\0');
+  head[0] = static_cast<char>(kMessageDataOpcode);
+  put_u32(reinterpret_cast<std::uint8_t*>(head.data()) + 1, subscription_id);
+  put_u64(reinterpret_cast<std::uint8_t*>(head.data()) + 5, timestamp_ns);
+  return head;
+}
+
+bool offers_foxglove_subprotocol(std::string_view offered) {
+  std::size_t start = 0;
+  while (start <= offered.size()) {
+    const std::size_t end = std::min(offered.find(',', start), offered.size());
+    std::string item(offered.substr(start, end - start));
+    std::erase(item, ' ');
+    if (item == kFoxgloveSubprotocol) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+std::vector<std::string> FoxgloveSubscriptions::apply(const std::string& text, const OnChange& changed) {
+  std::vector<std::string> refused;
+  const Json request = Json::parse(text, nullptr, false);
+  if (!request.is_object() || !request.contains("op") || !request["op"].is_string()) {
+    return {"not a JSON object with an \"op\""};
+  }
+  const std::string op = request["op"];
+  if (op == "subscribe") {
+    subscribe(request.value("subscriptions", Json::array()), changed, refused);
+  } else if (op == "unsubscribe") {
+    unsubscribe(request.value("subscriptionIds", Json::array()), changed, refused);
+  } else {
+    refused.push_back("unsupported op \"" + op + "\"");
+  }
+  return refused;
+}
+
+void FoxgloveSubscriptions::subscribe(const Json& subscriptions, const OnChange& changed,
+                                      std::vector<std::string>& refused) {
+  if (!subscriptions.is_array()) return refused.push_back("subscribe: \"subscriptions\" is not an array");
+  for (const Json& s : subscriptions) {
+    if (!s.is_object() || !s.contains("id") || !s["id"].is_number_unsigned() || !s.contains("channelId") ||
+        !s["channelId"].is_number_unsigned()) {
+      refused.push_back("subscribe: each subscription needs unsigned \"id\" and \"channelId\"");
+      continue;
+    }
+    const auto id = s["id"].get<std::uint64_t>(), channel = s["channelId"].get<std::uint64_t>();
+    if (channel >= channel_count_ || id > UINT32_MAX) {
+      refused.push_back("subscribe: no channel " + std::to_string(channel));
+    } else if (channel_of_.contains(static_cast<std::uint32_t>(id))) {
+      refused.push_back("subscribe: subscription id " + std::to_string(id) + " is in use");
+    } else if (subscribes(static_cast<ChannelId>(channel))) {
+      refused.push_back("subscribe: already subscribed to channel " + std::to_string(channel));
+    } else {
+      channel_of_[static_cast<std::uint32_t>(id)] = static_cast<ChannelId>(channel);
+      changed(static_cast<ChannelId>(channel), +1);
+    }
+  }
+}
+
+void FoxgloveSubscriptions::unsubscribe(const Json& ids, const OnChange& changed, std::vector<std::string>& refused) {
+  if (!ids.is_array()) return refused.push_back("unsubscribe: \"subscriptionIds\" is not an array");
+  for (const Json& id : ids) {
+    const auto found = id.is_number_unsigned() && id.get<std::uint64_t>() <= UINT32_MAX
+                           ? channel_of_.find(static_cast<std::uint32_t>(id.get<std::uint64_t>()))
+                           : channel_of_.end();
+    if (found == channel_of_.end()) {
+      refused.push_back("unsubscribe: no subscription " + id.dump());
+      continue;
+    }
+    changed(found->second, -1);
+    channel_of_.erase(found);
+  }
+}
+
+std::vector<std::uint32_t> FoxgloveSubscriptions::ids_of(ChannelId channel) const {
+  std::vector<std::uint32_t> ids;
+  for (const auto& [id, subscribed] : channel_of_) {
+    if (subscribed == channel) ids.push_back(id);
+  }
+  return ids;
+}
+
+void FoxgloveSubscriptions::clear(const OnChange& changed) {
+  for (const auto& [id, channel] : channel_of_) changed(channel, -1);
+  channel_of_.clear();
+}
+
+bool FoxgloveSubscriptions::subscribes(ChannelId channel) const {
+  return std::any_of(channel_of_.begin(), channel_of_.end(), [&](const auto& s) { return s.second == channel; });
+}
+
+}  // namespace swoop

@@ -1,0 +1,428 @@
+#include "foxglove/foxglove_server.h"
+
+#include <array>
+#include <atomic>
+// clang-format off
+#include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange without it
+#include <boost/asio.hpp>
+// clang-format on
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <chrono>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <thread>
+
+#include "core/error.h"
+#include "core/host_port.h"
+
+namespace swoop {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+using tcp = asio::ip::tcp;
+using Payload = FoxgloveServer::Payload;
+
+namespace {
+
+constexpr std::size_t kMaxHttpHeaderBytes = 8 * 1024;
+// Messages handed over but not yet queued: the server's thread drains them at once, so this is reached
+// only when it is starved; then publish() drops rather than let memory grow.
+constexpr int kMaxPendingPublishes = 256;
+// Replies to a viewer's requests (status, advertise) are never dropped; a viewer that keeps asking
+// without reading them is closed when this many wait.
+constexpr std::size_t kMaxQueuedReplies = 64;
+
+std::chrono::milliseconds duration_of(double seconds) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(seconds * 1000.0));
+}
+
+std::pair<std::string, std::uint16_t> parse_endpoint(const std::string& endpoint) {
+  const std::optional<HostPort> at = parse_host_port(endpoint);
+  if (!at) {
+    throw Error(ErrorCode::invalid_argument,
+                "view endpoint '" + endpoint + "': expected host:port, e.g. " + std::string(kDefaultViewEndpoint));
+  }
+  return {at->host, static_cast<std::uint16_t>(at->port)};
+}
+
+struct Outgoing {
+  bool text = true;
+  bool droppable = false;  // message data; replies to requests are not
+  std::string head;
+  std::shared_ptr<const Payload> body;
+};
+
+class Viewer;
+
+// What a connection needs of its server; the server's Impl implements it, so connections see nothing else of it.
+// Every call comes on the server's thread.
+class ConnectionHost {
+ public:
+  virtual const FoxgloveServerConfig& config() const = 0;
+  virtual std::size_t channel_count() const = 0;
+  virtual void say(const std::string& line) const = 0;
+  virtual void count(void (*change)(FoxgloveServerCounters&)) = 0;
+  virtual std::vector<std::string> greeting() const = 0;  // serverInfo, then advertise
+  virtual void subscribers_changed(ChannelId channel, int change) = 0;
+  virtual void viewer_opened(const std::shared_ptr<Viewer>& viewer) = 0;
+  virtual void viewer_closed(const std::shared_ptr<Viewer>& viewer) = 0;
+  virtual void connection_closed() = 0;  // a page request's or a viewer's
+
+ protected:
+  ~ConnectionHost() = default;
+};
+
+}  // namespace
+
+struct FoxgloveServer::Impl final : ConnectionHost {
+  FoxgloveServerConfig settings;
+  std::vector<FoxgloveChannel> channels;
+  asio::io_context io;
+  tcp::acceptor acceptor{io};
+  std::set<std::shared_ptr<Viewer>> viewers;  // the server's thread only
+  std::size_t connections = 0;                // the server's thread only: page requests and viewers
+  std::unique_ptr<std::atomic<int>[]> subscribers;
+  std::atomic<int> pending_publishes{0};
+  std::uint16_t port = 0;
+  mutable std::mutex counters_mutex;
+  FoxgloveServerCounters counters;
+  std::thread thread;
+
+  const FoxgloveServerConfig& config() const override { return settings; }
+  std::size_t channel_count() const override { return channels.size(); }
+  void say(const std::string& line) const override {
+    if (settings.log) settings.log(line);
+  }
+  void count(void (*change)(FoxgloveServerCounters&)) override {
+    std::lock_guard lock(counters_mutex);
+    change(counters);
+  }
+  std::vector<std::string> greeting() const override;
+  void subscribers_changed(ChannelId channel, int change) override { subscribers[channel] += change; }
+  void viewer_opened(const std::shared_ptr<Viewer>& viewer) override;
+  void viewer_closed(const std::shared_ptr<Viewer>& viewer) override;
+  void connection_closed() override { --connections; }
+  void accept_next();
+  void publish(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const Payload>& payload);
+};
+
+namespace {
+
+// One WebSocket connection after the handshake: its subscriptions, its queue of messages to write.
+class Viewer : public std::enable_shared_from_this<Viewer> {
+ public:
+  Viewer(ConnectionHost& server, tcp::socket socket, std::string peer)
+      : server_(server), ws_(std::move(socket)), peer_(std::move(peer)) {}
+
+  void accept(http::request<http::string_body> request) {
+    websocket::stream_base::timeout timeout{};
+    timeout.handshake_timeout = duration_of(server_.config().handshake_timeout_s);
+    timeout.idle_timeout = duration_of(server_.config().idle_timeout_s);
+    timeout.keep_alive_pings = true;
+    ws_.set_option(timeout);
+    ws_.read_message_max(server_.config().max_request_bytes);
+    ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& response) {
+      response.set(http::field::sec_websocket_protocol, kFoxgloveSubprotocol);
+      response.set(http::field::server, "swoop");
+    }));
+    ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) { self->on_accept(ec); });
+  }
+
+  void send_data(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const Payload>& payload) {
+    for (const std::uint32_t id : subscriptions_.ids_of(channel)) {
+      enqueue({false, true, message_data_head(id, timestamp_ns), payload});
+    }
+  }
+
+  void close_now() {
+    beast::error_code ignored;
+    beast::get_lowest_layer(ws_).socket().close(ignored);
+  }
+
+ private:
+  void on_accept(beast::error_code ec) {
+    if (ec) {
+      server_.count([](auto& c) { ++c.connections_refused; });
+      server_.say("view: handshake with " + peer_ + " failed: " + ec.message());
+      return finish();
+    }
+    server_.viewer_opened(shared_from_this());
+    server_.say("view: viewer " + peer_ + " connected");
+    for (std::string& message : server_.greeting()) reply(std::move(message));
+    read_next();
+  }
+
+  void read_next() {
+    ws_.async_read(in_, [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
+  }
+
+  void on_read(beast::error_code ec) {
+    if (ec) {
+      server_.say("view: viewer " + peer_ + " gone (" + ec.message() + ")");
+      return finish();
+    }
+    if (ws_.got_text()) {
+      handle(beast::buffers_to_string(in_.data()));
+    } else {
+      refuse("binary messages are not accepted: this server advertises no clientPublish");
+    }
+    in_.consume(in_.size());
+    read_next();
+  }
+
+  void handle(const std::string& text) {
+    for (const std::string& why : subscriptions_.apply(text, changed())) refuse(why);
+  }
+
+  FoxgloveSubscriptions::OnChange changed() {
+    return [this](ChannelId channel, int change) { server_.subscribers_changed(channel, change); };
+  }
+
+  void refuse(const std::string& why) {
+    server_.count([](auto& c) { ++c.requests_refused; });
+    reply(error_status_message(why));
+  }
+
+  void reply(std::string text) { enqueue({true, false, std::move(text), nullptr}); }
+
+  void enqueue(Outgoing message) {
+    if (closed_) return;
+    if (message.droppable && drop_oldest_data_if_full()) server_.count([](auto& c) { ++c.messages_dropped; });
+    if (!message.droppable && ++replies_queued_ > kMaxQueuedReplies) {
+      server_.say("view: viewer " + peer_ + " sends requests faster than it reads the answers: closed");
+      return close_now();
+    }
+    queue_.push_back(std::move(message));
+    if (!writing_) write_next();
+  }
+
+  // The message being written (the front, while writing) stays.
+  bool drop_oldest_data_if_full() {
+    const auto data = std::count_if(queue_.begin(), queue_.end(), [](const Outgoing& m) { return m.droppable; });
+    if (static_cast<std::size_t>(data) < server_.config().queue_messages) return false;
+    const auto oldest =
+        std::find_if(queue_.begin() + (writing_ ? 1 : 0), queue_.end(), [](const Outgoing& m) { return m.droppable; });
+    if (oldest == queue_.end()) return false;
+    queue_.erase(oldest);
+    return true;
+  }
+
+  void write_next() {
+    writing_ = true;
+    const Outgoing& m = queue_.front();
+    ws_.text(m.text);
+    std::array<asio::const_buffer, 2> buffers{asio::buffer(m.head),
+                                              m.body ? asio::buffer(*m.body) : asio::const_buffer()};
+    ws_.async_write(buffers, [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_write(ec); });
+  }
+
+  void on_write(beast::error_code ec) {
+    const Outgoing& m = queue_.front();
+    if (m.droppable) {
+      server_.count([](auto& c) { ++c.messages_sent; });
+    } else {
+      --replies_queued_;
+    }
+    queue_.pop_front();
+    writing_ = false;
+    if (ec || closed_) {
+      queue_.clear();
+      return finish();  // the read side says why
+    }
+    if (!queue_.empty()) write_next();
+  }
+
+  // The message being written stays queued until its write returns: Beast reads its bytes until then.
+  void finish() {
+    queue_.erase(queue_.begin() + (writing_ ? 1 : 0), queue_.end());
+    if (closed_) return;
+    closed_ = true;
+    subscriptions_.clear(changed());
+    close_now();
+    server_.viewer_closed(shared_from_this());
+  }
+
+  ConnectionHost& server_;
+  websocket::stream<beast::tcp_stream> ws_;
+  std::string peer_;
+  beast::flat_buffer in_;
+  FoxgloveSubscriptions subscriptions_{server_.channel_count()};
+  std::deque<Outgoing> queue_;
+  std::size_t replies_queued_ = 0;
+  bool writing_ = false, closed_ = false;
+};
+
+// A connection before it is a viewer: one HTTP request, the page, a refusal, or the WebSocket upgrade.
+class HttpRequest : public std::enable_shared_from_this<HttpRequest> {
+ public:
+  HttpRequest(ConnectionHost& server, tcp::socket socket, std::string peer)
+      : server_(server), stream_(std::move(socket)), peer_(std::move(peer)) {}
+
+  void read() {
+    parser_.header_limit(kMaxHttpHeaderBytes);
+    parser_.body_limit(0);
+    stream_.expires_after(duration_of(server_.config().handshake_timeout_s));
+    http::async_read(stream_, buffer_, parser_,
+                     [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
+  }
+
+ private:
+  void on_read(beast::error_code ec) {
+    if (ec) {
+      server_.count([](auto& c) { ++c.connections_refused; });
+      server_.say("view: no usable HTTP request from " + peer_ + " (" + ec.message() + ")");
+      return done();
+    }
+    http::request<http::string_body> request = parser_.release();
+    const bool foxglove = offers_foxglove_subprotocol(std::string(request[http::field::sec_websocket_protocol]));
+    if (websocket::is_upgrade(request) && foxglove) {
+      stream_.expires_never();
+      std::make_shared<Viewer>(server_, stream_.release_socket(), peer_)->accept(std::move(request));
+      return;
+    }
+    if (websocket::is_upgrade(request)) {
+      server_.count([](auto& c) { ++c.connections_refused; });
+      return respond(http::status::bad_request, "text/plain",
+                     std::string("a WebSocket here speaks the subprotocol ") + kFoxgloveSubprotocol + " only\n");
+    }
+    if (request.method() == http::verb::get && request.target() == "/" && !server_.config().page_html.empty()) {
+      server_.count([](auto& c) { ++c.pages_served; });
+      return respond(http::status::ok, "text/html; charset=utf-8", server_.config().page_html);
+    }
+    respond(http::status::not_found, "text/plain", "not found\n");
+  }
+
+  void respond(http::status status, const char* type, std::string body) {
+    auto response = std::make_shared<http::response<http::string_body>>(status, 11);
+    response->set(http::field::server, "swoop");
+    response->set(http::field::content_type, type);
+    response->set(http::field::cache_control, "no-store");
+    response->keep_alive(false);
+    response->body() = std::move(body);
+    response->prepare_payload();
+    http::async_write(stream_, *response,
+                      [self = shared_from_this(), response](beast::error_code, std::size_t) { self->done(); });
+  }
+
+  void done() {
+    beast::error_code ignored;
+    stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
+    stream_.close();
+    server_.connection_closed();
+  }
+
+  ConnectionHost& server_;
+  beast::tcp_stream stream_;
+  std::string peer_;
+  beast::flat_buffer buffer_;
+  http::request_parser<http::string_body> parser_;
+};
+
+std::string peer_of(const tcp::socket& socket) {
+  beast::error_code ec;
+  const auto remote = socket.remote_endpoint(ec);
+  return ec ? std::string("an unknown peer") : remote.address().to_string() + ":" + std::to_string(remote.port());
+}
+
+}  // namespace
+
+std::vector<std::string> FoxgloveServer::Impl::greeting() const {
+  const auto session = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
+  return {server_info_message(settings.name, session), advertise_message(channels)};
+}
+
+void FoxgloveServer::Impl::viewer_opened(const std::shared_ptr<Viewer>& viewer) {
+  viewers.insert(viewer);
+  count([](auto& c) {
+    ++c.viewers_connected;
+    ++c.viewers_now;
+  });
+}
+
+void FoxgloveServer::Impl::viewer_closed(const std::shared_ptr<Viewer>& viewer) {
+  --connections;
+  if (viewers.erase(viewer) > 0) count([](auto& c) { --c.viewers_now; });
+}
+
+void FoxgloveServer::Impl::accept_next() {
+  acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
+    if (ec == asio::error::operation_aborted) return;
+    if (!ec) {
+      const std::string peer = peer_of(socket);
+      if (connections >= settings.max_connections) {
+        count([](auto& c) { ++c.connections_refused; });
+        say("view: refused " + peer + ": already " + std::to_string(connections) + " connections");
+        beast::error_code ignored;
+        socket.close(ignored);
+      } else {
+        ++connections;
+        std::make_shared<HttpRequest>(*this, std::move(socket), peer)->read();
+      }
+    }
+    accept_next();
+  });
+}
+
+void FoxgloveServer::Impl::publish(ChannelId channel, std::uint64_t timestamp_ns,
+                                   const std::shared_ptr<const Payload>& payload) {
+  for (const auto& viewer : viewers) viewer->send_data(channel, timestamp_ns, payload);
+}
+
+FoxgloveServer::FoxgloveServer(FoxgloveServerConfig config, std::vector<FoxgloveChannel> channels)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->settings = std::move(config);
+  impl_->channels = std::move(channels);
+  impl_->subscribers = std::make_unique<std::atomic<int>[]>(impl_->channels.size());
+  const auto [host, port] = parse_endpoint(impl_->settings.endpoint);
+  try {
+    const tcp::endpoint at(asio::ip::make_address(host), port);
+    impl_->acceptor.open(at.protocol());
+    impl_->acceptor.set_option(asio::socket_base::reuse_address(true));
+    impl_->acceptor.bind(at);
+    impl_->acceptor.listen();
+    impl_->port = impl_->acceptor.local_endpoint().port();
+  } catch (const boost::system::system_error& e) {
+    throw Error(ErrorCode::socket_error, "view endpoint " + impl_->settings.endpoint + ": " + e.code().message());
+  }
+  impl_->accept_next();
+  impl_->thread = std::thread([impl = impl_.get()] { impl->io.run(); });
+}
+
+// The connections close as the io_context goes, with the handlers that hold them.
+FoxgloveServer::~FoxgloveServer() {
+  impl_->io.stop();
+  impl_->thread.join();
+}
+
+std::uint16_t FoxgloveServer::port() const { return impl_->port; }
+
+bool FoxgloveServer::has_subscribers(ChannelId channel) const {
+  return channel < impl_->channels.size() && impl_->subscribers[channel].load() > 0;
+}
+
+void FoxgloveServer::publish(ChannelId channel, std::uint64_t timestamp_ns, Payload payload) {
+  if (!has_subscribers(channel)) return;
+  if (impl_->pending_publishes.fetch_add(1) >= kMaxPendingPublishes) {
+    impl_->pending_publishes.fetch_sub(1);
+    impl_->count([](auto& c) { ++c.messages_dropped; });
+    return;
+  }
+  auto shared = std::make_shared<const Payload>(std::move(payload));
+  asio::post(impl_->io, [impl = impl_.get(), channel, timestamp_ns, shared] {
+    impl->pending_publishes.fetch_sub(1);
+    impl->publish(channel, timestamp_ns, shared);
+  });
+}
+
+FoxgloveServerCounters FoxgloveServer::counters() const {
+  std::lock_guard lock(impl_->counters_mutex);
+  return impl_->counters;
+}
+
+}  // namespace swoop

@@ -1,0 +1,76 @@
+#pragma once
+// Camera frames in MCAP: what `swoop record --mcap` writes and `swoop camera
+// --source recording:FILE.mcap` replays. Three channels, each frame on all:
+//   /camera/color/compressed  foxglove.CompressedImage: the JPEG as received (no re-encode)
+//   /camera/depth/image       foxglove.RawImage 16UC1: the depth, decoded (viewers cannot read RVL)
+//   /swoop/frame              swoop.recording.NativeFrame: header and payloads byte for byte
+// and, from `swoop vision --record`, the plans:
+//   /swoop/target             foxglove.PoseInFrame in "world": the target, the grasp yaw as orientation
+//   /swoop/plan               JSON (vision/run_recorder.h): every planned frame's outcome and stage times
+// Log time is the receipt (the plan's end for targets), publish time and timestamps the capture.
+
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/topic_names.h"  // the topics, also the live view's: a file and a socket look the same
+#include "foxglove/foxglove_messages.h"
+#include "geometry/frames.h"
+#include "wire/frame_message.h"
+
+namespace swoop {
+
+class McapWriter;
+
+// A channel of protobuf messages of this schema, its schema added with it.
+std::uint16_t add_protobuf_channel(McapWriter& mcap, const MessageSchema& schema, const std::string& topic);
+
+class FrameMcapWriter {
+ public:
+  explicit FrameMcapWriter(const std::string& path);  // throws swoop::Error(unreadable_file)
+  ~FrameMcapWriter();
+  // `payloads`: the message as received; `frame`: it decoded. Throws swoop::Error(unreadable_file).
+  void write(const FrameMessage& payloads, const DecodedFrame& frame, std::int64_t received_ns);
+  // The target planned from frame `sequence` (captured at capture_ns), at planned_ns.
+  void write_target(std::uint64_t sequence, std::int64_t capture_ns, std::int64_t planned_ns,
+                    const Position<WorldFrame>& target, double yaw_rad);
+  void close();  // the summary and footer; throws swoop::Error(unreadable_file)
+  std::size_t frames_written() const { return frames_; }
+  McapWriter& mcap() { return *mcap_; }  // for a caller's channels of its own
+
+ private:
+  std::unique_ptr<McapWriter> mcap_;
+  std::uint16_t color_ = 0, depth_ = 0, native_ = 0, target_ = 0;
+  std::size_t frames_ = 0;
+};
+
+// The native frames of such a file, in order, read chunk by chunk from the start (no index needed, so a file
+// whose recorder was killed replays up to its last whole chunk).
+class FrameMcapReader {
+ public:
+  // Throws swoop::Error: file_not_found, unsupported_format (not an MCAP file).
+  explicit FrameMcapReader(const std::string& path);
+  ~FrameMcapReader();
+  // The next frame; nothing at the end. Throws swoop::Error: corrupt_payload (a record or chunk that does not
+  // parse, a chunk failing its CRC), oversized_payload (a record or chunk beyond 64 MiB).
+  std::optional<FrameMessage> next();
+  void rewind();
+  // After the end: bytes after the last whole record (a recording cut short), 0 for a file closed properly.
+  std::uint64_t bytes_lost() const { return bytes_lost_; }
+
+ private:
+  bool load_next_chunk();
+  void take_record(std::uint8_t opcode, const std::uint8_t* data, std::size_t size);
+
+  std::string path_;
+  std::ifstream in_;
+  std::uint64_t size_ = 0, bytes_lost_ = 0;
+  std::optional<std::uint16_t> native_channel_;
+  std::vector<FrameMessage> pending_;  // frames of the chunk being read
+  std::size_t next_pending_ = 0;
+};
+
+}  // namespace swoop

@@ -1,0 +1,159 @@
+// CurveZMQ on swoop's sockets: an admitted client is served through the gate, and each way in for anyone
+// else (a key not on the list, a plain-text peer, a client that trusts another server key) is shut and said;
+// the gate reads CURVE's framing and still bounds what an admitted client may send.
+
+#include "curve/link_security.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "support/test_data.h"
+#include "support/zmtp_bytes.h"
+#include "zmq/lazy_pirate.h"
+#include "zmq/zmtp_gate.h"
+
+namespace swoop {
+namespace {
+
+using namespace std::chrono_literals;
+using test::Bytes;
+using test::zmtp_frame;
+using test::zmtp_greeting;
+using test::operator+;
+namespace fs = std::filesystem;
+
+const MessageBounds kBounds{3, 1000, 300};
+
+std::size_t passed_curve(const Bytes& stream) {
+  ZmtpInspector inspector(kBounds, ZmtpMechanism::curve);
+  return inspector.accept(stream);
+}
+
+const Bytes kCurveHandshake = zmtp_greeting("CURVE") + zmtp_frame(0x04, "\x05HELLO" + std::string(194, 'h')) +
+                              zmtp_frame(0x04, "\x08INITIATE" + std::string(250, 'i'));
+
+TEST(ZmtpInspectorCurve, HandshakeCommandsThenBoxesUpToTheMessageBound) {
+  const Bytes boxes = zmtp_frame(0x00, std::string(1000 + kCurveMessageOverhead, 'm')) + zmtp_frame(0x04, "boxed");
+  EXPECT_EQ(passed_curve(kCurveHandshake + boxes), kCurveHandshake.size() + boxes.size());
+
+  const Bytes over = zmtp_frame(0x00, std::string(1001 + kCurveMessageOverhead, 'm'));
+  ZmtpInspector inspector(kBounds, ZmtpMechanism::curve);
+  EXPECT_EQ(inspector.accept(kCurveHandshake + over), kCurveHandshake.size() + 8);
+  EXPECT_EQ(inspector.violation(), "CURVE message box of 1034 bytes (at most 1033)");
+}
+
+TEST(ZmtpInspectorCurve, WhatBreaksCurvesFramingIsStopped) {
+  EXPECT_EQ(passed_curve(zmtp_greeting("NULL")), 12u);  // a plain-text peer at a CURVE socket
+  const Bytes greeting = zmtp_greeting("CURVE");
+  EXPECT_EQ(passed_curve(greeting + zmtp_frame(0x00, "data first")), greeting.size() + 1);
+  const Bytes big_hello = zmtp_frame(0x04, "\x05HELLO" + std::string(400, 'h'));
+  EXPECT_EQ(passed_curve(greeting + big_hello), greeting.size() + 8);
+  EXPECT_EQ(passed_curve(kCurveHandshake + zmtp_frame(0x01, "more")), kCurveHandshake.size() + 1);
+  ZmtpInspector plain(kBounds);
+  EXPECT_EQ(plain.accept(zmtp_greeting("CURVE")), 12u);
+  EXPECT_EQ(plain.violation(), "ZMTP mechanism is not NULL");
+}
+
+// A vision-side REP, CURVE server behind a gate, its allow-list made of the certificates in a folder.
+struct CurveRep {
+  fs::path dir;
+  CurveServer server;
+  GuardedListener listener;
+  CurveRep(const fs::path& keys_dir, const GateConfig& gate = {})
+      : dir(keys_dir),
+        server(curve_server_from_files((dir / "vision.key_secret").string(), (dir / "clients").string())),
+        listener(SocketType::rep, "tcp://127.0.0.1:*", gate, options()) {}
+  SocketOptions options() const { return secured({}, server); }
+  // Serves one request within `wait`; true when one came.
+  bool serve_one(Milliseconds wait) {
+    const auto request = listener.socket().receive(wait);
+    if (request) listener.socket().send({"OK"});
+    return request.has_value();
+  }
+};
+
+fs::path keys_for(const std::string& name) {
+  const fs::path dir = test::temp_dir(name);
+  fs::create_directories(dir / "clients");
+  write_curve_certificates(dir.string(), "vision", generate_curve_keys());
+  write_curve_certificates((dir / "clients").string(), "camera", generate_curve_keys());
+  write_curve_certificates((dir / "clients").string(), "bridge", generate_curve_keys());
+  fs::rename(dir / "clients" / "camera.key_secret", dir / "camera.key_secret");  // secrets stay with their owner
+  fs::rename(dir / "clients" / "bridge.key_secret", dir / "bridge.key_secret");
+  write_curve_certificates(dir.string(), "stranger", generate_curve_keys());
+  return dir;
+}
+
+// One request from a REQ with this security; true when it was answered.
+bool answered(CurveRep& rep, const LinkSecurity& security, const Multipart& request = {"frame"}) {
+  LazyPirateClient client({rep.listener.endpoint(), EndpointRole::connect}, 1500ms, secured({}, security));
+  std::optional<Multipart> reply;
+  std::thread sender([&] { reply = client.request(request); });
+  rep.serve_one(2000ms);
+  sender.join();
+  return reply.has_value();
+}
+
+TEST(LinkSecurity, AnAdmittedClientIsServedThroughTheGateAndEveryoneElseIsKeptOut) {
+  const fs::path dir = keys_for("curve_links");
+  CurveRep rep(dir);
+  EXPECT_EQ(describe(LinkSecurity{rep.server}), "CURVE server (2 allowed clients)");
+  const std::string vision_key = (dir / "vision.key").string();
+  const CurveClient camera = curve_client_from_files((dir / "camera.key_secret").string(), vision_key);
+  EXPECT_TRUE(answered(rep, camera));
+  EXPECT_TRUE(answered(rep, curve_client_from_files((dir / "bridge.key_secret").string(), vision_key)));
+  EXPECT_TRUE(rep.server.clients->take_refusals().empty());
+
+  const CurveClient stranger = curve_client_from_files((dir / "stranger.key_secret").string(), vision_key);
+  EXPECT_FALSE(answered(rep, stranger));
+  const auto refusals = rep.server.clients->take_refusals();
+  ASSERT_FALSE(refusals.empty());
+  EXPECT_EQ(refusals.front(), "CURVE client " + stranger.keys.public_key + " refused: not among the 2 allowed keys");
+
+  EXPECT_FALSE(answered(rep, PlainText{}));
+  const auto drops = rep.listener.take_drops();
+  ASSERT_FALSE(drops.empty());
+  EXPECT_NE(drops.front().find("ZMTP mechanism is not CURVE"), std::string::npos) << drops.front();
+
+  CurveClient fooled = camera;  // trusts a server key the vision side does not hold: never talks to it
+  fooled.server_public_key = generate_curve_keys().public_key;
+  EXPECT_FALSE(answered(rep, fooled));
+  EXPECT_TRUE(answered(rep, camera));  // and the server goes on serving
+}
+
+TEST(LinkSecurity, TheGateBoundsWhatAnAdmittedClientSends) {
+  const fs::path dir = keys_for("curve_bounds");
+  GateConfig gate;
+  gate.bounds = MessageBounds{4, 64u << 10, 4096};
+  CurveRep rep(dir, gate);
+  const CurveClient camera =
+      curve_client_from_files((dir / "camera.key_secret").string(), (dir / "vision.key").string());
+  EXPECT_TRUE(answered(rep, camera, {std::string(60u << 10, 'f')}));
+  EXPECT_FALSE(answered(rep, camera, {std::string(65u << 10, 'f')}));
+  const auto drops = rep.listener.take_drops();
+  ASSERT_FALSE(drops.empty());
+  EXPECT_NE(drops.front().find("CURVE message box of"), std::string::npos) << drops.front();
+}
+
+TEST(LinkSecurity, KeysThatCannotServeAreNamedErrors) {
+  const fs::path dir = keys_for("curve_config");
+  const std::string clients = (dir / "clients").string();
+  EXPECT_EQ(test::error_code_of([&] { curve_server_from_files((dir / "vision.key").string(), clients); }),
+            ErrorCode::invalid_config);  // a public certificate proves nothing
+  EXPECT_EQ(test::error_code_of(
+                [&] { curve_server_from_files((dir / "vision.key_secret").string(), (dir / "none").string()); }),
+            ErrorCode::file_not_found);
+  fs::create_directories(dir / "empty");
+  std::ofstream(dir / "empty" / "README") << "no certificates here";
+  EXPECT_EQ(test::error_code_of(
+                [&] { curve_server_from_files((dir / "vision.key_secret").string(), (dir / "empty").string()); }),
+            ErrorCode::invalid_config);
+  const SocketOptions unlisted = secured({}, CurveServer{generate_curve_keys(), nullptr});
+  EXPECT_EQ(test::error_code_of([&] { ZmqSocket socket(SocketType::rep, unlisted); }), ErrorCode::socket_error);
+}
+
+}  // namespace
+}  // namespace swoop

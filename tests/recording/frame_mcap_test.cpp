@@ -1,0 +1,155 @@
+// Camera frames in MCAP: what the official readers decode from our file with the
+// schemas it carries, what our own reader replays from it, whole and cut short.
+
+#include "recording/frame_mcap.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "sim/synthetic_scene.h"
+#include "support/npm_tools.h"
+#include "support/test_data.h"
+
+namespace swoop {
+namespace {
+
+constexpr int kFrames = 12;
+
+struct Recorded {
+  std::vector<FrameMessage> payloads;
+  std::vector<DecodedFrame> frames;
+};
+
+// Twelve synthetic frames (about 0.8 MB each in the file: several 4 MiB chunks), written and closed.
+Recorded record_frames(const std::string& path) {
+  Recorded r;
+  FrameMcapWriter mcap(path);
+  for (int i = 0; i < kFrames; ++i) {
+    SyntheticSceneConfig scene;
+    scene.seed = static_cast<std::uint32_t>(i + 1);
+    scene.depth_noise_m = 0.001;
+    const SyntheticFrame f = render_bottle_scene(scene);
+    const std::int64_t captured = 1'700'000'000'000'000'000 + i * 66'000'000;
+    r.payloads.push_back(encode_frame(f.color_bgr, f.depth, f.intrinsics, static_cast<std::uint64_t>(i + 1),
+                                      {captured, captured + 1'000'000}));
+    const FrameMessage& m = r.payloads.back();
+    r.frames.push_back(decode_frame(std::span(reinterpret_cast<const std::uint8_t*>(m.header.data()), m.header.size()),
+                                    m.color, m.depth));
+    mcap.write(m, r.frames.back(), captured + 5'000'000);
+  }
+  mcap.close();
+  return r;
+}
+
+nlohmann::json checksum(std::span<const std::uint8_t> bytes) {
+  std::uint64_t sum = 0;
+  for (std::uint8_t b : bytes) sum = (sum + b) % 65521;
+  return {bytes.size(), sum};
+}
+
+std::span<const std::uint8_t> bytes_of(const std::string& s) {
+  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+
+TEST(FrameMcap, FoxgloveSchemasDecodeInTheOfficialReaderToWhatWasRecorded) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const std::string path = (test::temp_dir("frame_mcap_official") / "frames.mcap").string();
+  const Recorded r = record_frames(path);
+  const test::CommandResult result = test::run_node("mcap_frames.mjs", {path});
+  ASSERT_EQ(result.status, 0) << "the official reader or the file's own schemas refused it";
+  const nlohmann::json topics = nlohmann::json::parse(result.output);
+  const auto& color = topics["/camera/color/compressed"];
+  const auto& depth = topics["/camera/depth/image"];
+  const auto& native = topics["/swoop/frame"];
+  EXPECT_EQ(color["schema"], "foxglove.CompressedImage");
+  EXPECT_EQ(depth["schema"], "foxglove.RawImage");
+  EXPECT_EQ(native["schema"], "swoop.recording.NativeFrame");
+  ASSERT_EQ(color["messages"].size(), kFrames);
+  ASSERT_EQ(depth["messages"].size(), kFrames);
+  ASSERT_EQ(native["messages"].size(), kFrames);
+  for (int i = 0; i < kFrames; ++i) {
+    SCOPED_TRACE("frame " + std::to_string(i));
+    const DecodedFrame& f = r.frames[static_cast<std::size_t>(i)];
+    const auto& c = color["messages"][static_cast<std::size_t>(i)];
+    EXPECT_EQ(c["format"], "jpeg");
+    EXPECT_EQ(c["frame_id"], "camera");
+    EXPECT_EQ(c["data"], checksum(r.payloads[static_cast<std::size_t>(i)].color));  // the JPEG as received
+    EXPECT_EQ(c["timestamp"], nlohmann::json({f.times.capture_ns / 1'000'000'000, f.times.capture_ns % 1'000'000'000}));
+    EXPECT_EQ(c["publishTime"], std::to_string(f.times.capture_ns));
+    EXPECT_EQ(c["logTime"], std::to_string(f.times.capture_ns + 5'000'000));
+    const auto& d = depth["messages"][static_cast<std::size_t>(i)];
+    EXPECT_EQ(d["width"], f.depth.cols);
+    EXPECT_EQ(d["height"], f.depth.rows);
+    EXPECT_EQ(d["encoding"], "16UC1");
+    EXPECT_EQ(d["step"], f.depth.cols * 2);
+    EXPECT_EQ(d["data"], checksum({f.depth.data, f.depth.total() * 2}));
+    const auto& n = native["messages"][static_cast<std::size_t>(i)];
+    EXPECT_EQ(n["header"], checksum(bytes_of(r.payloads[static_cast<std::size_t>(i)].header)));
+    EXPECT_EQ(n["depth"], checksum(r.payloads[static_cast<std::size_t>(i)].depth));
+  }
+}
+
+void expect_same(const FrameMessage& a, const FrameMessage& b) {
+  EXPECT_EQ(a.header, b.header);
+  EXPECT_EQ(a.color, b.color);
+  EXPECT_EQ(a.depth, b.depth);
+}
+
+TEST(FrameMcap, ReplaysTheNativeFramesByteForByteAndStartsOver) {
+  const std::string path = (test::temp_dir("frame_mcap_replay") / "frames.mcap").string();
+  const Recorded r = record_frames(path);
+  FrameMcapReader reader(path);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const FrameMessage& expected : r.payloads) {
+      const auto got = reader.next();
+      ASSERT_TRUE(got.has_value());
+      expect_same(*got, expected);
+    }
+    EXPECT_FALSE(reader.next().has_value());
+    EXPECT_EQ(reader.bytes_lost(), 0u);
+    reader.rewind();
+  }
+}
+
+TEST(FrameMcap, ARecordingCutShortReplaysUpToItsLastWholeChunkAndSaysWhatWasLost) {
+  const auto dir = test::temp_dir("frame_mcap_cut");
+  const std::string path = (dir / "frames.mcap").string(), cut = (dir / "cut.mcap").string();
+  const Recorded r = record_frames(path);
+  const auto size = std::filesystem::file_size(path);
+  std::filesystem::copy_file(path, cut);
+  std::filesystem::resize_file(cut, size * 7 / 10);  // the recorder killed mid-write
+  FrameMcapReader reader(cut);
+  std::size_t replayed = 0;
+  while (const auto frame = reader.next()) expect_same(*frame, r.payloads[replayed++]);
+  EXPECT_GT(replayed, 0u);
+  EXPECT_LT(replayed, static_cast<std::size_t>(kFrames));
+  EXPECT_GT(reader.bytes_lost(), 0u);
+  EXPECT_LT(reader.bytes_lost(), size);
+}
+
+TEST(FrameMcap, BadFilesAreNamedErrors) {
+  const auto dir = test::temp_dir("frame_mcap_bad");
+  EXPECT_EQ(test::error_code_of([&] { FrameMcapReader((dir / "none.mcap").string()); }), ErrorCode::file_not_found);
+  const std::string text = (dir / "text.mcap").string();
+  std::ofstream(text) << "not an mcap file at all";
+  EXPECT_EQ(test::error_code_of([&] { FrameMcapReader{text}; }), ErrorCode::unsupported_format);
+  const std::string path = (dir / "frames.mcap").string();
+  record_frames(path);
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(2000);  // inside the first chunk's compressed records
+  f.put('\x5A');
+  f.close();
+  EXPECT_EQ(test::error_code_of([&] {
+              FrameMcapReader reader(path);
+              while (reader.next()) {
+              }
+            }),
+            ErrorCode::corrupt_payload);
+}
+
+}  // namespace
+}  // namespace swoop

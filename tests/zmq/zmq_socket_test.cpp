@@ -1,0 +1,151 @@
+// Real ZeroMQ sockets over loopback: bounded waits, signals, lazy-pirate recovery, the gate's connection limit.
+
+#include <gtest/gtest.h>
+#include <pthread.h>
+
+#include <csignal>
+#include <thread>
+
+#include "support/test_data.h"
+#include "zmq/lazy_pirate.h"
+#include "zmq/zmtp_gate.h"
+
+namespace swoop {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A REP socket on a free loopback port and the endpoint a peer connects to.
+struct BoundRep {
+  ZmqSocket socket{SocketType::rep};
+  std::string endpoint;
+  BoundRep() {
+    socket.bind("tcp://127.0.0.1:*");
+    endpoint = socket.last_endpoint();
+  }
+};
+
+TEST(ZmqSocket, ReceiveReturnsNothingWhenNoMessageArrives) {
+  BoundRep rep;
+  EXPECT_FALSE(rep.socket.receive(20ms).has_value());
+}
+
+TEST(ZmqSocket, MultipartRoundTripOverLoopback) {
+  BoundRep rep;
+  ZmqSocket req(SocketType::req);
+  req.connect(rep.endpoint);
+  req.send({"a", std::string("\0b", 2), ""});
+  const auto got = rep.socket.receive(2000ms);
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(*got, (Multipart{"a", std::string("\0b", 2), ""}));
+}
+
+TEST(ZmqSocket, PortInUseAndMalformedEndpointAreSocketErrors) {
+  BoundRep rep;
+  ZmqSocket other(SocketType::rep);
+  EXPECT_EQ(test::error_code_of([&] { other.bind(rep.endpoint); }), ErrorCode::socket_error);
+  EXPECT_EQ(test::error_code_of([&] { other.connect("not an endpoint"); }), ErrorCode::socket_error);
+}
+
+TEST(ZmqSocket, OversizedMessageIsDroppedNotDelivered) {
+  SocketOptions small;
+  small.max_message_bytes = 100;
+  ZmqSocket rep(SocketType::rep, small);
+  rep.bind("tcp://127.0.0.1:*");
+  ZmqSocket req(SocketType::req);
+  req.connect(rep.last_endpoint());
+  req.send({std::string(1000, 'x')});
+  EXPECT_FALSE(rep.receive(200ms).has_value());
+}
+
+// SIGTERM reaching a camera blocked in a send to a server that never completes a handshake: the send goes on to its
+// timeout (a named peer_timeout the camera counts), never a socket_error that ends the process with an error.
+TEST(ZmqSocket, ASignalDuringABlockedSendIsNotAnError) {
+  struct sigaction interrupt {};
+  interrupt.sa_handler = [](int) {};  // no SA_RESTART: the blocked call returns EINTR
+  struct sigaction before {};
+  ASSERT_EQ(sigaction(SIGUSR1, &interrupt, &before), 0);
+  SocketOptions options;
+  options.send_timeout = 600ms;
+  ZmqSocket req(SocketType::req, options);
+  req.bind("tcp://127.0.0.1:*");  // a bound REQ without a peer blocks in send
+  const pthread_t sender = pthread_self();
+  std::thread signaller([sender] {
+    std::this_thread::sleep_for(100ms);
+    pthread_kill(sender, SIGUSR1);
+  });
+  const auto code = test::error_code_of([&] { req.send({"to nobody"}); });
+  signaller.join();
+  sigaction(SIGUSR1, &before, nullptr);
+  EXPECT_EQ(code, ErrorCode::peer_timeout);
+}
+
+TEST(ZmqSocket, LocalEndpointOfAWildcardBind) {
+  EXPECT_EQ(local_endpoint("tcp://*:2222"), "tcp://127.0.0.1:2222");
+  EXPECT_EQ(local_endpoint("tcp://10.0.0.2:5555"), "tcp://10.0.0.2:5555");
+}
+
+TEST(LazyPirate, SilentPeerTimesOutThenTheReopenedSocketReachesAPeerThatAnswers) {
+  BoundRep rep;
+  LazyPirateClient client({rep.endpoint, EndpointRole::connect}, 100ms);
+  EXPECT_FALSE(client.request({"first"}).has_value());  // the peer takes it but never answers
+  EXPECT_EQ(client.reopen_count(), 1);
+  ASSERT_TRUE(rep.socket.receive(1000ms).has_value());
+  rep.socket.send({"late reply to a closed socket"});
+
+  std::thread answer([&] {
+    const auto request = rep.socket.receive(2000ms);
+    if (request) rep.socket.send({"re: " + request->front()});
+  });
+  const auto reply = client.request({"second"});
+  answer.join();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->front(), "re: second");  // never the stale reply to "first"
+}
+
+TEST(LazyPirate, BoundRequesterKeepsItsPortAndDropsTheLateReply) {
+  LazyPirateClient client({"tcp://127.0.0.1:*", EndpointRole::bind}, 400ms);
+  const std::string endpoint = client.endpoint();
+  EXPECT_FALSE(client.request({"nobody"}).has_value());
+  EXPECT_EQ(client.endpoint(), endpoint);
+
+  ZmqSocket rep(SocketType::rep);
+  rep.connect(endpoint);
+  std::thread slow_then_prompt([&] {
+    const auto first = rep.receive(2000ms);
+    if (!first) return;
+    std::this_thread::sleep_for(600ms);  // past the client's deadline, well within the next request's
+    rep.send({"re: " + first->front()});
+    const auto second = rep.receive(2000ms);
+    if (second) rep.send({"re: " + second->front()});
+  });
+  EXPECT_FALSE(client.request({"first"}).has_value());
+  const auto reply = client.request({"second"});
+  slow_then_prompt.join();
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->front(), "re: second");
+}
+
+// Four idle ZeroMQ peers (they answer heartbeats, so nothing else would end them) hold every connection the gate
+// allows; a camera that connects next is still served: the idlest makes room for it.
+TEST(ZmtpGate, IdlePeersAtTheConnectionLimitMakeRoomForANewOne) {
+  GuardedListener rep(SocketType::rep, "tcp://127.0.0.1:*", GateConfig{});
+  std::vector<LazyPirateClient> idle;
+  for (int i = 0; i < GateConfig{}.max_connections; ++i) {
+    idle.emplace_back(PeerEndpoint{rep.endpoint(), EndpointRole::connect}, 1000ms);
+  }
+  std::this_thread::sleep_for(1500ms);  // connected, handshaken, idle past the eviction limit
+  LazyPirateClient camera({rep.endpoint(), EndpointRole::connect}, 2000ms);
+  std::optional<Multipart> reply;
+  std::thread sender([&] { reply = camera.request({"frame"}); });
+  const auto request = rep.socket().receive(3000ms);
+  if (request) rep.socket().send({"OK"});
+  sender.join();
+  ASSERT_TRUE(reply.has_value());
+  const auto drops = rep.take_drops();
+  ASSERT_FALSE(drops.empty());
+  EXPECT_NE(drops.front().find("closed to admit a new connection"), std::string::npos) << drops.front();
+}
+
+}  // namespace
+}  // namespace swoop
