@@ -74,9 +74,11 @@ phase "camera killed, restarted" fg restart_camera
 phase "bridge stopped 4 s, resumed" fg pause_bridge
 phase "bridge killed, restarted" fg restart_bridge
 phase "endless message on the frame port" bg "$flood" flood "$frame" 1024
-phase "20 stalled connections on the frame port" bg "$flood" stall "$frame" 20 16
+# The gate admits max_connections (4) at a time and closes the idlest for a newcomer: most of the 20 are closed
+# at once, and swoop_zmtp_flood says how many it held stalled.
+phase "20 connections that stall, tried on the frame port" bg "$flood" stall "$frame" 20 16
 phase "after the faults" fg true
 kill -TERM "$vision"
 wait "$vision" || true
-grep -E "links:|frames \(" "$out/vision.log" | tail -2
+grep -E "links \(|frames \(" "$out/vision.log" | tail -2
 exit "$failed"

@@ -176,8 +176,14 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
     read_next();
   }
 
+  // One status for a request however many of its parts are refused: a request of thousands of bad parts costs one
+  // answer and one count, never one each.
   void handle(const std::string& text) {
-    for (const std::string& why : subscriptions_.apply(text, changed())) refuse(why);
+    const std::vector<std::string> refused = subscriptions_.apply(text, changed());
+    if (refused.empty()) return;
+    const std::string more =
+        refused.size() > 1 ? " (and " + std::to_string(refused.size() - 1) + " more refused in this request)" : "";
+    refuse(refused.front() + more);
   }
 
   FoxgloveSubscriptions::OnChange changed() {
@@ -192,10 +198,11 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
   void reply(std::string text) { enqueue({true, false, std::move(text), nullptr}); }
 
   void enqueue(Outgoing message) {
-    if (closed_) return;
+    if (closed_ || closing_) return;
     if (message.droppable && drop_oldest_data_if_full()) server_.count([](auto& c) { ++c.messages_dropped; });
     if (!message.droppable && ++replies_queued_ > kMaxQueuedReplies) {
       server_.say("view: viewer " + peer_ + " sends requests faster than it reads the answers: closed");
+      closing_ = true;  // said once: the read side finishes the viewer
       return close_now();
     }
     queue_.push_back(std::move(message));
@@ -255,7 +262,7 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
   FoxgloveSubscriptions subscriptions_{server_.channel_count()};
   std::deque<Outgoing> queue_;
   std::size_t replies_queued_ = 0;
-  bool writing_ = false, closed_ = false;
+  bool writing_ = false, closed_ = false, closing_ = false;
 };
 
 // A connection before it is a viewer: one HTTP request, the page, a refusal, or the WebSocket upgrade.

@@ -157,8 +157,10 @@ std::optional<FrameMessage> FrameMcapReader::next() {
   return std::move(pending_[next_pending_++]);
 }
 
-// What one record adds: a channel (the native one's id), a native frame, or a chunk's records.
-void FrameMcapReader::take_record(std::uint8_t opcode, const std::uint8_t* data, std::size_t size) {
+// What one record adds: a channel (the native one's id), a native frame, or a chunk's records. MCAP forbids a
+// chunk in a chunk: refused, so that one record decompresses to at most one chunk's 64 MiB (a nested file of 3 KB
+// would otherwise expand by 64 MiB a level).
+void FrameMcapReader::take_record(std::uint8_t opcode, const std::uint8_t* data, std::size_t size, bool in_chunk) {
   Cursor body(data, size);
   if (opcode == kChannelOpcode) {
     const auto id = static_cast<std::uint16_t>(body.uint(2));
@@ -177,13 +179,14 @@ void FrameMcapReader::take_record(std::uint8_t opcode, const std::uint8_t* data,
                         {native.color().begin(), native.color().end()},
                         {native.depth().begin(), native.depth().end()}});
   } else if (opcode == kChunkOpcode) {
+    if (in_chunk) throw Error(ErrorCode::corrupt_payload, path_ + ": an MCAP chunk inside a chunk");
     const std::vector<std::uint8_t> records = chunk_records(body);
     Cursor inner(records.data(), records.size());
     while (inner.remaining() > 0) {
       const auto inner_opcode = static_cast<std::uint8_t>(inner.uint(1));
       const std::uint64_t length = inner.uint(8);
       const std::uint8_t* inner_body = inner.take(length);
-      take_record(inner_opcode, inner_body, static_cast<std::size_t>(length));
+      take_record(inner_opcode, inner_body, static_cast<std::size_t>(length), true);
     }
   }
 }
@@ -211,7 +214,7 @@ bool FrameMcapReader::load_next_chunk() {
     if (opcode == kDataEndOpcode) return false;
     std::vector<std::uint8_t> body(static_cast<std::size_t>(length));
     in_.read(reinterpret_cast<char*>(body.data()), static_cast<std::streamsize>(body.size()));
-    take_record(opcode, body.data(), body.size());
+    take_record(opcode, body.data(), body.size(), false);
     if (!pending_.empty()) return true;
   }
 }

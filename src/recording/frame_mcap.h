@@ -55,7 +55,7 @@ class FrameMcapReader {
   explicit FrameMcapReader(const std::string& path);
   ~FrameMcapReader();
   // The next frame; nothing at the end. Throws swoop::Error: corrupt_payload (a record or chunk that does not
-  // parse, a chunk failing its CRC), oversized_payload (a record or chunk beyond 64 MiB).
+  // parse, a chunk failing its CRC, a chunk inside a chunk), oversized_payload (a record or chunk beyond 64 MiB).
   std::optional<FrameMessage> next();
   void rewind();
   // After the end: bytes after the last whole record (a recording cut short), 0 for a file closed properly.
@@ -63,7 +63,7 @@ class FrameMcapReader {
 
  private:
   bool load_next_chunk();
-  void take_record(std::uint8_t opcode, const std::uint8_t* data, std::size_t size);
+  void take_record(std::uint8_t opcode, const std::uint8_t* data, std::size_t size, bool in_chunk);
 
   std::string path_;
   std::ifstream in_;

@@ -101,6 +101,16 @@ class RealsenseReceiver : public FrameReceiver {
     return "ros2:" + config_.topics.camera + " (DDS domain " + std::to_string(config_.node.domain_id) + ")";
   }
 
+  // Samples over the size cap that the node dropped since the last call, in one line: the server logs and counts it
+  // with the link's other events.
+  std::vector<std::string> take_link_resets() override {
+    const std::uint64_t refused = node_.counters().refused;
+    if (refused == reported_refused_) return {};
+    const std::uint64_t since = refused - std::exchange(reported_refused_, refused);
+    return {std::to_string(since) + " sample(s) over the " + std::to_string(config_.node.max_message_bytes) +
+            "-byte cap dropped"};
+  }
+
  private:
   // Fast DDS's thread: decode the CDR (cheap), keep the newest of each, pair them.
   void arrived(CdrBytes message, bool color) {
@@ -175,6 +185,7 @@ class RealsenseReceiver : public FrameReceiver {
   }
 
   RealsenseReceiverConfig config_;
+  std::uint64_t reported_refused_ = 0;  // the receiving thread's
   std::mutex mutex_;
   std::optional<Arrived> color_, depth_;
   std::optional<CameraIntrinsics> intrinsics_;

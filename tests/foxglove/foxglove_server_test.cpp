@@ -10,6 +10,7 @@
 #include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange without it
 #include <boost/asio.hpp>
 // clang-format on
+#include <atomic>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
@@ -197,6 +198,26 @@ TEST(FoxgloveServer, RefusedRequestsGetAnErrorStatusAndTheViewerIsStillServed) {
   EXPECT_FALSE(server.has_subscribers(1)) << "no refused subscription took effect";
   server.publish(0, 5, bytes("still served"));
   EXPECT_EQ(std::get<2>(viewer.read_data()), "still served");
+}
+
+// 2,000 bad parts in one request (65 KB): one status, one count, no log line, and the viewer is still served.
+TEST(FoxgloveServer, ARequestOfThousandsOfBadPartsCostsOneAnswerAndNoLogLines) {
+  std::atomic<int> lines{0};
+  FoxgloveServerConfig config = loopback();
+  config.log = [&lines](const std::string&) { ++lines; };
+  FoxgloveServer server(config, two_channels());
+  Greeted viewer(server.port());
+  const int connected_lines = lines;
+  Json many = Json::array();
+  for (int i = 0; i < 2000; ++i) many.push_back({{"id", i}, {"channelId", 9}});
+  viewer.send_json(Json{{"op", "subscribe"}, {"subscriptions", many}});
+  const Json status = viewer.read_json();
+  EXPECT_EQ(status["message"], "subscribe: no channel 9 (and 1999 more refused in this request)");
+  EXPECT_EQ(server.counters().requests_refused, 1u);
+  EXPECT_EQ(lines - connected_lines, 0);
+  server.publish(0, 5, bytes("still served"));  // nothing subscribed: nothing comes
+  viewer.subscribe(1, 0);
+  EXPECT_TRUE(eventually([&] { return server.has_subscribers(0); }));
 }
 
 TEST(FoxgloveServer, AHandshakeWithoutTheFoxgloveSubprotocolIsRefused) {

@@ -151,5 +151,38 @@ TEST(FrameMcap, BadFilesAreNamedErrors) {
             ErrorCode::corrupt_payload);
 }
 
+// MCAP's records by hand: opcode, length, body.
+std::string mcap_record(std::uint8_t opcode, const std::string& body) {
+  std::string out(1, static_cast<char>(opcode));
+  for (int i = 0; i < 8; ++i) out += static_cast<char>((body.size() >> (8 * i)) & 0xFF);
+  return out + body;
+}
+
+// A chunk holding `records` uncompressed, CRC 0 (not computed).
+std::string uncompressed_chunk(const std::string& records) {
+  std::string body(16, '\0');  // message start and end times
+  for (int i = 0; i < 8; ++i) body += static_cast<char>((records.size() >> (8 * i)) & 0xFF);
+  body += std::string(4, '\0') + std::string(4, '\0');  // CRC, compression ""
+  for (int i = 0; i < 8; ++i) body += static_cast<char>((records.size() >> (8 * i)) & 0xFF);
+  return mcap_record(0x06, body + records);
+}
+
+// A chunk in a chunk in a chunk: MCAP forbids it, and each level could expand by a chunk's 64 MiB.
+TEST(FrameMcap, AChunkInsideAChunkIsRefused) {
+  const auto path = (test::temp_dir("frame_mcap_nested") / "nested.mcap").string();
+  std::ofstream(path, std::ios::binary) << std::string("\x89MCAP0\r\n", 8)
+                                        << uncompressed_chunk(uncompressed_chunk(uncompressed_chunk("")));
+  std::string message;
+  EXPECT_EQ(test::error_code_of(
+                [&] {
+                  FrameMcapReader reader(path);
+                  while (reader.next()) {
+                  }
+                },
+                &message),
+            ErrorCode::corrupt_payload);
+  EXPECT_NE(message.find("chunk inside a chunk"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace swoop

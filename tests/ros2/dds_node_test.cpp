@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "ros2/realsense_receiver.h"
 #include "support/ros2_tools.h"
 
 namespace swoop::ros2 {
@@ -86,6 +87,30 @@ TEST(DdsNode, AMessageOverTheReceiversCapIsDroppedAndCounted) {
   const CdrBytes fits = encode(CompressedImage{{2, "c"}, "jpeg", std::vector<std::uint8_t>(10)});
   ASSERT_TRUE(delivered(*publisher, fits, heard, "m")) << "still served after the refusal";
   EXPECT_EQ(heard.of("m").back(), fits);
+}
+
+// The vision server prints what the node drops (its summary's link events): a camera's samples over the cap.
+TEST(RealsenseReceiver, SamplesOverTheCapAreSaidAsLinkEvents) {
+  RealsenseReceiverConfig config;
+  config.node = on_domain("swoop_test_vision");
+  config.node.max_message_bytes = 1000;
+  const auto receiver = make_realsense_receiver(config);
+  DdsNode camera(on_domain("swoop_test_camera"));
+  auto publisher = camera.publisher(config.topics.color(), kImageType, kSensorDataQos);
+  ASSERT_TRUE(within_10s([&] { return publisher->matched() > 0; }));
+  Image image;
+  image.header = {1, "camera_color_optical_frame"};
+  image.height = image.width = 40;
+  image.encoding = "rgb8";
+  image.step = 120;
+  image.data.resize(40 * 120);
+  std::vector<std::string> said;
+  ASSERT_TRUE(within_10s([&] {
+    publisher->publish(encode(image));
+    said = receiver->take_link_resets();
+    return !said.empty();
+  }));
+  EXPECT_NE(said.front().find("over the 1000-byte cap dropped"), std::string::npos) << said.front();
 }
 
 TEST(DdsNode, ATopicKeepsOneTypeAndNamesMustBeRosTopics) {
