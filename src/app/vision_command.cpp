@@ -4,8 +4,8 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
-#include "app/server_key_options.h"
 #include "app/segmenter_options.h"
+#include "app/server_key_options.h"
 #include "app/stop_signal.h"
 #include "core/error.h"
 #include "io/json_config.h"
@@ -18,6 +18,7 @@ namespace {
 struct VisionOptions {
   std::string protocol = "native", endpoint, bridge = kDefaultBridgeEndpoint, intrinsics;
   std::string reply_csv, latency_csv, record, view;
+  std::vector<std::string> view_origins;
   ConfigOptions config;
   double summary_every_s = 5.0, duration_s = 0.0;
   bool verbose = false, ros2 = false, ros2_compressed = false;
@@ -43,8 +44,8 @@ VisionServerConfig server_config(const VisionOptions& o) {
   VisionOutputs& out = c.outputs;
   out.reply_csv = o.reply_csv;
   out.latency_csv = o.latency_csv;
-  out.observers = {
-      o.record, o.view, o.ros2, o.ros2_domain, {c.perception.planner.mounting, c.perception.planner.pose_convention}};
+  out.observers = {o.record, o.view,        o.view_origins,
+                   o.ros2,   o.ros2_domain, {c.perception.planner.mounting, c.perception.planner.pose_convention}};
   out.summary_every_s = o.summary_every_s;
   out.print_frames = o.verbose;
   return c;
@@ -119,6 +120,9 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--view", o->view,
                   "serve a live view on HOST:PORT (e.g. 127.0.0.1:8765, port 0: any free one): the Foxglove WebSocket "
                   "protocol for Foxglove and Lichtblick, and a page of its own at http://HOST:PORT/");
+  cmd->add_option("--view-origin", o->view_origins,
+                  "a web origin whose pages may connect to the live view besides its own page, e.g. "
+                  "https://app.foxglove.dev (repeatable); a browser page of any other origin is refused");
   cmd->add_option("--summary-every", o->summary_every_s, "seconds between latency summaries (0: at the end only)")
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: at SIGINT/SIGTERM)");

@@ -17,4 +17,8 @@ std::optional<HostPort> parse_host_port(std::string_view text) {
   return out;
 }
 
+bool is_loopback_host(std::string_view host) {
+  return host.starts_with("127.") || host == "::1" || host == "[::1]" || host == "localhost";
+}
+
 }  // namespace swoop

@@ -18,4 +18,7 @@ struct HostPort {
 // nullopt when `text` is not HOST:PORT (no colon, an empty host, a port that is not a number in range).
 std::optional<HostPort> parse_host_port(std::string_view text);
 
+// 127.x.x.x, ::1 or localhost: a socket bound there is reached from this machine only.
+bool is_loopback_host(std::string_view host);
+
 }  // namespace swoop

@@ -63,6 +63,24 @@ bool offers_foxglove_subprotocol(std::string_view offered) {
   return false;
 }
 
+namespace {
+
+// An IPv4 or bracketed IPv6 literal, or localhost, with an optional port: a Host no DNS name can stand for.
+bool is_address_host(std::string_view host) {
+  if (host.starts_with('[')) return host.find(']') != std::string_view::npos;
+  const std::string_view name = host.substr(0, host.find(':'));
+  if (name == "localhost") return true;
+  return !name.empty() && name.find_first_not_of("0123456789.") == std::string_view::npos;
+}
+
+}  // namespace
+
+bool origin_may_connect(std::string_view origin, std::string_view host, const std::vector<std::string>& allowed) {
+  if (origin.empty()) return true;
+  if (is_address_host(host) && origin.starts_with("http://") && origin.substr(7) == host) return true;
+  return std::find(allowed.begin(), allowed.end(), origin) != allowed.end();
+}
+
 std::vector<std::string> FoxgloveSubscriptions::apply(const std::string& text, const OnChange& changed) {
   std::vector<std::string> refused;
   const Json request = Json::parse(text, nullptr, false);

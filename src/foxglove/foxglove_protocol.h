@@ -39,6 +39,13 @@ std::string message_data_head(std::uint32_t subscription_id, std::uint64_t times
 // Whether a Sec-WebSocket-Protocol header's comma-separated list offers kFoxgloveSubprotocol.
 bool offers_foxglove_subprotocol(std::string_view offered);
 
+// Whether a WebSocket upgrade with this Origin header may be served. A browser always sends Origin, and a page from
+// another site must not read the camera through a viewer's browser: allowed are no Origin (not a browser's page:
+// Foxglove's desktop app, WebSocket libraries), the server's own page (Origin "http://" + Host, with Host an IP
+// address or localhost, so that a name rebound to this machine's address is not its own), and `allowed` (exact
+// origins, e.g. "https://app.foxglove.dev").
+bool origin_may_connect(std::string_view origin, std::string_view host, const std::vector<std::string>& allowed);
+
 // One viewer's subscriptions, by the ids the viewer chose. A viewer subscribes to a channel at most once.
 class FoxgloveSubscriptions {
  public:

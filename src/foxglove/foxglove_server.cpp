@@ -11,6 +11,7 @@
 #include <boost/beast/websocket.hpp>
 #include <chrono>
 #include <deque>
+#include <list>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -27,6 +28,7 @@ namespace http = beast::http;
 namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 using Payload = FoxgloveServer::Payload;
+using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -60,6 +62,16 @@ struct Outgoing {
 
 class Viewer;
 
+// A connection before it is a viewer, its HTTP request or WebSocket handshake in progress. When every handshake slot
+// is taken, the oldest is dropped for a newcomer: slow handshakes cannot keep a viewer out, they only churn.
+class Handshake {
+ public:
+  virtual void drop() = 0;
+
+ protected:
+  ~Handshake() = default;
+};
+
 // What a connection needs of its server; the server's Impl implements it, so connections see nothing else of it.
 // Every call comes on the server's thread.
 class ConnectionHost {
@@ -67,12 +79,17 @@ class ConnectionHost {
   virtual const FoxgloveServerConfig& config() const = 0;
   virtual std::size_t channel_count() const = 0;
   virtual void say(const std::string& line) const = 0;
+  // The first line of its kind only: a refusal a peer can repeat at will is counted, not said each time.
+  virtual void say_once(const std::string& kind, const std::string& line) = 0;
   virtual void count(void (*change)(FoxgloveServerCounters&)) = 0;
   virtual std::vector<std::string> greeting() const = 0;  // serverInfo, then advertise
   virtual void subscribers_changed(ChannelId channel, int change) = 0;
+  virtual void handshake_started(Handshake* handshake) = 0;
+  virtual void handshake_ended(Handshake* handshake) = 0;  // also for one dropped
+  // Whether one more viewer may join: there is a slot, or the idlest viewer that subscribes to nothing gave its up.
+  virtual bool make_room_for_viewer() = 0;
   virtual void viewer_opened(const std::shared_ptr<Viewer>& viewer) = 0;
   virtual void viewer_closed(const std::shared_ptr<Viewer>& viewer) = 0;
-  virtual void connection_closed() = 0;  // a page request's or a viewer's
 
  protected:
   ~ConnectionHost() = default;
@@ -86,12 +103,13 @@ struct FoxgloveServer::Impl final : ConnectionHost {
   asio::io_context io;
   tcp::acceptor acceptor{io};
   std::set<std::shared_ptr<Viewer>> viewers;  // the server's thread only
-  std::size_t connections = 0;                // the server's thread only: page requests and viewers
+  std::list<Handshake*> handshakes;           // the server's thread only, oldest first; each removes itself
   std::unique_ptr<std::atomic<int>[]> subscribers;
   std::atomic<int> pending_publishes{0};
   std::uint16_t port = 0;
   mutable std::mutex counters_mutex;
   FoxgloveServerCounters counters;
+  std::set<std::string> said_once;  // the server's thread only
   std::thread thread;
 
   const FoxgloveServerConfig& config() const override { return settings; }
@@ -99,15 +117,21 @@ struct FoxgloveServer::Impl final : ConnectionHost {
   void say(const std::string& line) const override {
     if (settings.log) settings.log(line);
   }
+  void say_once(const std::string& kind, const std::string& line) override {
+    if (said_once.insert(kind).second) say(line);
+  }
   void count(void (*change)(FoxgloveServerCounters&)) override {
     std::lock_guard lock(counters_mutex);
     change(counters);
   }
   std::vector<std::string> greeting() const override;
   void subscribers_changed(ChannelId channel, int change) override { subscribers[channel] += change; }
+  void handshake_started(Handshake* handshake) override { handshakes.push_back(handshake); }
+  void handshake_ended(Handshake* handshake) override { handshakes.remove(handshake); }
+  bool make_room_for_viewer() override;
   void viewer_opened(const std::shared_ptr<Viewer>& viewer) override;
   void viewer_closed(const std::shared_ptr<Viewer>& viewer) override;
-  void connection_closed() override { --connections; }
+  void drop_oldest_handshake();
   void accept_next();
   void publish(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const Payload>& payload);
 };
@@ -115,7 +139,7 @@ struct FoxgloveServer::Impl final : ConnectionHost {
 namespace {
 
 // One WebSocket connection after the handshake: its subscriptions, its queue of messages to write.
-class Viewer : public std::enable_shared_from_this<Viewer> {
+class Viewer final : public std::enable_shared_from_this<Viewer>, public Handshake {
  public:
   Viewer(ConnectionHost& server, tcp::socket socket, std::string peer)
       : server_(server), ws_(std::move(socket)), peer_(std::move(peer)) {}
@@ -131,7 +155,19 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
       response.set(http::field::sec_websocket_protocol, kFoxgloveSubprotocol);
       response.set(http::field::server, "swoop");
     }));
+    server_.handshake_started(this);
     ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) { self->on_accept(ec); });
+  }
+
+  void drop() override { close_now(); }
+  bool subscribes_nothing() const { return subscriptions_.size() == 0; }
+  Clock::time_point last_heard() const { return last_heard_; }
+  // Gives its slot to a newcomer at once.
+  void make_way() {
+    server_.say_once(
+        "made way", "view: viewer " + peer_ +
+                        " (subscribed to nothing, the idlest) closed to admit a new one; more such closes are counted");
+    finish();
   }
 
   void send_data(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const Payload>& payload) {
@@ -147,9 +183,12 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
 
  private:
   void on_accept(beast::error_code ec) {
+    server_.handshake_ended(this);
+    last_heard_ = Clock::now();
     if (ec) {
       server_.count([](auto& c) { ++c.connections_refused; });
-      server_.say("view: handshake with " + peer_ + " failed: " + ec.message());
+      server_.say_once("handshake", "view: WebSocket handshake with " + peer_ + " failed: " + ec.message() +
+                                        "; more such failures are counted, not said");
       return finish();
     }
     server_.viewer_opened(shared_from_this());
@@ -167,6 +206,7 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
       server_.say("view: viewer " + peer_ + " gone (" + ec.message() + ")");
       return finish();
     }
+    last_heard_ = Clock::now();
     if (ws_.got_text()) {
       handle(beast::buffers_to_string(in_.data()));
     } else {
@@ -263,15 +303,22 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
   std::deque<Outgoing> queue_;
   std::size_t replies_queued_ = 0;
   bool writing_ = false, closed_ = false, closing_ = false;
+  Clock::time_point last_heard_;
 };
 
 // A connection before it is a viewer: one HTTP request, the page, a refusal, or the WebSocket upgrade.
-class HttpRequest : public std::enable_shared_from_this<HttpRequest> {
+class HttpRequest final : public std::enable_shared_from_this<HttpRequest>, public Handshake {
  public:
   HttpRequest(ConnectionHost& server, tcp::socket socket, std::string peer)
       : server_(server), stream_(std::move(socket)), peer_(std::move(peer)) {}
 
+  void drop() override {
+    beast::error_code ignored;
+    stream_.socket().close(ignored);
+  }
+
   void read() {
+    server_.handshake_started(this);
     parser_.header_limit(kMaxHttpHeaderBytes);
     parser_.body_limit(0);
     stream_.expires_after(duration_of(server_.config().handshake_timeout_s));
@@ -283,13 +330,30 @@ class HttpRequest : public std::enable_shared_from_this<HttpRequest> {
   void on_read(beast::error_code ec) {
     if (ec) {
       server_.count([](auto& c) { ++c.connections_refused; });
-      server_.say("view: no usable HTTP request from " + peer_ + " (" + ec.message() + ")");
+      server_.say_once("http", "view: no usable HTTP request from " + peer_ + " (" + ec.message() +
+                                   "); more such connections are counted, not said");
       return done();
     }
     http::request<http::string_body> request = parser_.release();
     const bool foxglove = offers_foxglove_subprotocol(std::string(request[http::field::sec_websocket_protocol]));
+    const std::string origin(request[http::field::origin]);
+    if (websocket::is_upgrade(request) &&
+        !origin_may_connect(origin, std::string(request[http::field::host]), server_.config().allowed_origins)) {
+      server_.count([](auto& c) { ++c.connections_refused; });
+      server_.say_once("origin", "view: refused a viewer from the page of " + origin +
+                                     " (not this server's own, nor allowed); more such refusals are counted, not said");
+      return respond(http::status::forbidden, "text/plain", "a page of another origin may not read this view\n");
+    }
+    if (websocket::is_upgrade(request) && foxglove && !server_.make_room_for_viewer()) {
+      server_.count([](auto& c) { ++c.connections_refused; });
+      server_.say_once("slots",
+                       "view: refused a viewer from " + peer_ +
+                           ": every viewer slot is held by a viewer that subscribes; more such refusals are counted");
+      return respond(http::status::service_unavailable, "text/plain", "every viewer slot is taken\n");
+    }
     if (websocket::is_upgrade(request) && foxglove) {
       stream_.expires_never();
+      server_.handshake_ended(this);
       std::make_shared<Viewer>(server_, stream_.release_socket(), peer_)->accept(std::move(request));
       return;
     }
@@ -321,7 +385,7 @@ class HttpRequest : public std::enable_shared_from_this<HttpRequest> {
     beast::error_code ignored;
     stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
     stream_.close();
-    server_.connection_closed();
+    server_.handshake_ended(this);
   }
 
   ConnectionHost& server_;
@@ -352,8 +416,28 @@ void FoxgloveServer::Impl::viewer_opened(const std::shared_ptr<Viewer>& viewer) 
   });
 }
 
+bool FoxgloveServer::Impl::make_room_for_viewer() {
+  if (viewers.size() < settings.max_viewers) return true;
+  Viewer* idlest = nullptr;
+  for (const auto& v : viewers) {
+    if (v->subscribes_nothing() && (!idlest || v->last_heard() < idlest->last_heard())) idlest = v.get();
+  }
+  if (idlest == nullptr) return false;
+  count([](auto& c) { ++c.connections_refused; });
+  idlest->make_way();
+  return true;
+}
+
+void FoxgloveServer::Impl::drop_oldest_handshake() {
+  Handshake* oldest = handshakes.front();
+  handshakes.pop_front();
+  count([](auto& c) { ++c.connections_refused; });
+  say_once("handshakes", "view: a connection still in its handshake closed to admit a newer one (" +
+                             std::to_string(settings.max_handshakes) + " at most); more such closes are counted");
+  oldest->drop();
+}
+
 void FoxgloveServer::Impl::viewer_closed(const std::shared_ptr<Viewer>& viewer) {
-  --connections;
   if (viewers.erase(viewer) > 0) count([](auto& c) { --c.viewers_now; });
 }
 
@@ -361,16 +445,9 @@ void FoxgloveServer::Impl::accept_next() {
   acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
     if (ec == asio::error::operation_aborted) return;
     if (!ec) {
+      if (handshakes.size() >= settings.max_handshakes) drop_oldest_handshake();
       const std::string peer = peer_of(socket);
-      if (connections >= settings.max_connections) {
-        count([](auto& c) { ++c.connections_refused; });
-        say("view: refused " + peer + ": already " + std::to_string(connections) + " connections");
-        beast::error_code ignored;
-        socket.close(ignored);
-      } else {
-        ++connections;
-        std::make_shared<HttpRequest>(*this, std::move(socket), peer)->read();
-      }
+      std::make_shared<HttpRequest>(*this, std::move(socket), peer)->read();
     }
     accept_next();
   });

@@ -9,7 +9,8 @@
 // viewer does reaches the caller's threads: publish() only hands the message
 // over; each viewer has a bounded queue (the oldest message dropped, counted),
 // its requests are capped in size, a silent viewer is closed after pings go
-// unanswered, and the number of connections is capped.
+// unanswered, and viewers and handshakes are capped apart (slow handshakes
+// cannot keep a viewer out; an idle viewer makes way for a new one).
 
 #include <cstdint>
 #include <functional>
@@ -26,7 +27,13 @@ struct FoxgloveServerConfig {
   std::string endpoint = kDefaultViewEndpoint;  // host:port; port 0 picks a free one
   std::string name = "swoop";                   // serverInfo's name
   std::string page_html;                        // served at GET /; empty: 404
-  std::size_t max_connections = 8;              // viewers and page requests together; more are closed at once
+  // Origins whose pages may connect besides the server's own (origin_may_connect): "https://app.foxglove.dev".
+  std::vector<std::string> allowed_origins;
+  // Viewers after their handshake; at the cap the idlest viewer that subscribes to nothing makes room for a new one,
+  // else the new one is refused (HTTP 503).
+  std::size_t max_viewers = 8;
+  // Connections before they are viewers (an HTTP request, a WebSocket handshake); at the cap the oldest is closed.
+  std::size_t max_handshakes = 8;
   std::size_t queue_messages = 8;               // per viewer, messages waiting to be written; then the oldest goes
   std::size_t max_request_bytes = 64 * 1024;    // a viewer's text message; a longer one closes its connection
   double handshake_timeout_s = 5.0;             // HTTP request and WebSocket handshake
@@ -35,12 +42,13 @@ struct FoxgloveServerConfig {
 };
 
 struct FoxgloveServerCounters {
-  std::uint64_t viewers_connected = 0;    // WebSocket handshakes completed
-  std::uint64_t viewers_now = 0;          // open now
-  std::uint64_t connections_refused = 0;  // over max_connections, wrong subprotocol, bad HTTP
-  std::uint64_t requests_refused = 0;     // viewer messages answered with an error status
-  std::uint64_t messages_sent = 0;        // message data written to viewers
-  std::uint64_t messages_dropped = 0;     // message data dropped: a viewer's queue was full
+  std::uint64_t viewers_connected = 0;  // WebSocket handshakes completed
+  std::uint64_t viewers_now = 0;        // open now
+  // over a cap (or closed to make room), wrong subprotocol, foreign origin, bad HTTP
+  std::uint64_t connections_refused = 0;
+  std::uint64_t requests_refused = 0;  // viewer messages answered with an error status
+  std::uint64_t messages_sent = 0;     // message data written to viewers
+  std::uint64_t messages_dropped = 0;  // message data dropped: a viewer's queue was full
   std::uint64_t pages_served = 0;
 };
 

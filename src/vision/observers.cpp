@@ -13,6 +13,7 @@ namespace {
 std::unique_ptr<PlanObserver> open_view(const ObserverConfig& config, ServerLog& log) {
   LiveViewConfig v;
   v.server.endpoint = config.view_endpoint;
+  v.server.allowed_origins = config.view_origins;
   v.server.name = "swoop vision";
   v.server.log = [&log](const std::string& line) { log.say(line, "\n"); };
   v.view = config.view;
@@ -20,6 +21,11 @@ std::unique_ptr<PlanObserver> open_view(const ObserverConfig& config, ServerLog&
   // The port as bound: 0 in the endpoint picks a free one (the server has read the endpoint already).
   const std::string at = HostPort{parse_host_port(config.view_endpoint)->host, opened->port()}.text();
   log.say("vision: live view on ws://", at, " (Foxglove WebSocket) and its page at http://", at, "/\n");
+  if (!is_loopback_host(parse_host_port(config.view_endpoint)->host)) {
+    log.say("WARNING: the live view listens beyond this machine (", at,
+            "): anyone who reaches the port sees the camera and the plans; bind it to 127.0.0.1 and tunnel to it "
+            "(ssh -L) unless the network is yours alone\n");
+  }
   return opened;
 }
 

@@ -15,9 +15,10 @@ namespace swoop {
 struct ObserverConfig {
   std::string record_mcap;    // every frame the planner takes and its plan, in MCAP (run_recorder.h); empty: none
   std::string view_endpoint;  // host:port of the live view (live_view.h); empty: none
-  bool ros2 = false;          // each plan's outcome as ROS 2 topics (ros2_outputs.h)
-  int ros2_domain = 0;        // their DDS domain (ROS_DOMAIN_ID)
-  ViewSettings view;          // how the drone carries the camera, for what they place in the world
+  std::vector<std::string> view_origins;  // pages of these origins may connect to it, besides its own (Foxglove's)
+  bool ros2 = false;                      // each plan's outcome as ROS 2 topics (ros2_outputs.h)
+  int ros2_domain = 0;                    // their DDS domain (ROS_DOMAIN_ID)
+  ViewSettings view;                      // how the drone carries the camera, for what they place in the world
 };
 
 // The observers asked for, each announced on the log as it opens. Throws their own errors (a file that cannot be

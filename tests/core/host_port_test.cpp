@@ -41,5 +41,13 @@ TEST(ParseHostPort, RefusesWhatIsNotHostColonPort) {
   }
 }
 
+TEST(IsLoopbackHost, OnlyAddressesOfThisMachineAlone) {
+  for (const char* local : {"127.0.0.1", "127.1.2.3", "::1", "[::1]", "localhost"})
+    EXPECT_TRUE(is_loopback_host(local));
+  for (const char* wide : {"*", "0.0.0.0", "192.168.1.20", "10.0.0.2", "128.0.0.1", "localhost.evil"}) {
+    EXPECT_FALSE(is_loopback_host(wide)) << wide;
+  }
+}
+
 }  // namespace
 }  // namespace swoop

@@ -101,5 +101,19 @@ TEST(FoxgloveSubscriptions, RequestsThatAreNotTheProtocolAreRefusedWhole) {
   EXPECT_TRUE(changes.seen.empty());
 }
 
+TEST(FoxgloveProtocol, OnlyTheServersOwnPageAndAllowedOriginsMayConnect) {
+  const std::vector<std::string> allowed{"https://app.foxglove.dev"};
+  EXPECT_TRUE(origin_may_connect("", "127.0.0.1:8765", allowed));  // not a browser's page
+  EXPECT_TRUE(origin_may_connect("http://127.0.0.1:8765", "127.0.0.1:8765", allowed));
+  EXPECT_TRUE(origin_may_connect("http://localhost:8765", "localhost:8765", allowed));
+  EXPECT_TRUE(origin_may_connect("http://[::1]:8765", "[::1]:8765", allowed));
+  EXPECT_TRUE(origin_may_connect("https://app.foxglove.dev", "127.0.0.1:8765", allowed));
+  EXPECT_FALSE(origin_may_connect("http://evil.example", "127.0.0.1:8765", allowed));
+  EXPECT_FALSE(origin_may_connect("http://127.0.0.1:9999", "127.0.0.1:8765", allowed));  // another port's page
+  EXPECT_FALSE(origin_may_connect("https://app.foxglove.dev.evil", "127.0.0.1:8765", allowed));
+  // A name rebound to this machine's address: Origin and Host agree, and it is still not the server's own page.
+  EXPECT_FALSE(origin_may_connect("http://evil.example:8765", "evil.example:8765", allowed));
+}
+
 }  // namespace
 }  // namespace swoop

@@ -47,12 +47,16 @@ FoxgloveServerConfig loopback(FoxgloveServerConfig c = {}) {
 // A viewer whose every wait ends within a few seconds (async operations run for a bounded time).
 class Viewer {
  public:
-  explicit Viewer(std::uint16_t port, const std::string& subprotocol = kFoxgloveSubprotocol) {
+  // `origin`: the page a browser would say it comes from (none: not a browser); the Host is 127.0.0.1:PORT.
+  explicit Viewer(std::uint16_t port, const std::string& subprotocol = kFoxgloveSubprotocol,
+                  const std::string& origin = "") {
     ws_.next_layer().connect({asio::ip::make_address("127.0.0.1"), port});
-    ws_.set_option(websocket::stream_base::decorator(
-        [subprotocol](websocket::request_type& r) { r.set(http::field::sec_websocket_protocol, subprotocol); }));
+    ws_.set_option(websocket::stream_base::decorator([subprotocol, origin](websocket::request_type& r) {
+      r.set(http::field::sec_websocket_protocol, subprotocol);
+      if (!origin.empty()) r.set(http::field::origin, origin);
+    }));
     websocket::response_type response;
-    ws_.handshake(response, "127.0.0.1", "/", error_);
+    ws_.handshake(response, "127.0.0.1:" + std::to_string(port), "/", error_);
     accepted_subprotocol_ = std::string(response[http::field::sec_websocket_protocol]);
   }
 
@@ -220,6 +224,30 @@ TEST(FoxgloveServer, ARequestOfThousandsOfBadPartsCostsOneAnswerAndNoLogLines) {
   EXPECT_TRUE(eventually([&] { return server.has_subscribers(0); }));
 }
 
+// Any web page open in a browser on the ground station could otherwise read the camera through ws://127.0.0.1.
+TEST(FoxgloveServer, APageOfAnotherOriginIsRefusedAndSaidOnce) {
+  std::atomic<int> refusals_said{0};
+  FoxgloveServerConfig config = loopback();
+  config.allowed_origins = {"https://app.foxglove.dev"};
+  config.log = [&](const std::string& line) {
+    refusals_said += line.find("refused a viewer from") != std::string::npos;
+  };
+  FoxgloveServer server(config, two_channels());
+  const std::string port = std::to_string(server.port());
+  for (int i = 0; i < 3; ++i) {
+    Viewer evil(server.port(), kFoxgloveSubprotocol, "http://evil.example");
+    EXPECT_TRUE(evil.error()) << "a foreign page's handshake must fail";
+  }
+  EXPECT_EQ(server.counters().connections_refused, 3u);
+  EXPECT_EQ(server.counters().viewers_connected, 0u);
+  for (const std::string& origin :
+       {std::string(""), "http://127.0.0.1:" + port, std::string("https://app.foxglove.dev")}) {
+    Viewer viewer(server.port(), kFoxgloveSubprotocol, origin);
+    EXPECT_FALSE(viewer.error()) << origin << ": " << viewer.error().message();
+  }
+  EXPECT_EQ(refusals_said, 1);
+}
+
 TEST(FoxgloveServer, AHandshakeWithoutTheFoxgloveSubprotocolIsRefused) {
   FoxgloveServer server(loopback(), two_channels());
   Viewer viewer(server.port(), "some.other.protocol");
@@ -241,15 +269,50 @@ TEST(FoxgloveServer, AnOversizedRequestClosesThatViewerOnly) {
   EXPECT_EQ(std::get<2>(other.read_data()), "{}");
 }
 
-TEST(FoxgloveServer, ConnectionsBeyondTheCapAreClosedAtOnce) {
+TEST(FoxgloveServer, AViewerBeyondTheCapOfSubscribingViewersIsRefused) {
   FoxgloveServerConfig config = loopback();
-  config.max_connections = 2;
+  config.max_viewers = 2;
   FoxgloveServer server(config, two_channels());
   Greeted first(server.port()), second(server.port());
+  first.subscribe_now(1, 0);
+  second.subscribe_now(1, 1);
   Viewer third(server.port());
   EXPECT_TRUE(third.error());
   EXPECT_EQ(server.counters().viewers_now, 2u);
   EXPECT_GE(server.counters().connections_refused, 1u);
+}
+
+// Eight viewers that answer pings and never subscribe held every slot for good.
+TEST(FoxgloveServer, AtTheCapTheIdlestViewerThatSubscribesToNothingMakesRoom) {
+  FoxgloveServerConfig config = loopback();
+  config.max_viewers = 2;
+  FoxgloveServer server(config, two_channels());
+  Greeted idle(server.port()), busy(server.port());
+  busy.subscribe_now(1, 0);
+  Greeted newcomer(server.port());
+  EXPECT_FALSE(newcomer.error()) << newcomer.error().message();
+  EXPECT_FALSE(idle.read(2s).has_value()) << "the idle viewer's connection ends";
+  server.publish(0, 5, bytes("to the subscriber"));
+  EXPECT_EQ(std::get<2>(busy.read_data()), "to the subscriber");
+}
+
+// Eight connections that send an upgrade a byte at a time held every slot: a real viewer got in 0 of 30 tries.
+TEST(FoxgloveServer, SlowHandshakesCannotKeepAViewerOut) {
+  FoxgloveServer server(loopback(), two_channels());
+  asio::io_context io;
+  std::vector<tcp::socket> slow;
+  for (std::size_t i = 0; i < FoxgloveServerConfig{}.max_handshakes; ++i) {
+    slow.emplace_back(io).connect({asio::ip::make_address("127.0.0.1"), server.port()});
+    asio::write(slow.back(), asio::buffer(std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n")));  // never ends
+  }
+  std::this_thread::sleep_for(200ms);  // all of them in their handshake
+  Greeted viewer(server.port());
+  EXPECT_FALSE(viewer.error()) << viewer.error().message();
+  EXPECT_EQ(server.counters().viewers_now, 1u);
+  char byte = 0;
+  beast::error_code ec;
+  slow.front().read_some(asio::buffer(&byte, 1), ec);
+  EXPECT_TRUE(ec == asio::error::eof || ec == asio::error::connection_reset) << "the oldest handshake made room";
 }
 
 TEST(FoxgloveServer, AViewerThatStopsReadingLosesItsOldestMessagesAndNobodyElseWaits) {
@@ -317,7 +380,7 @@ TEST(FoxgloveServer, ThePageIsServedAtTheRootAndNothingElse) {
 TEST(FoxgloveServer, AConnectionThatSendsNothingIsClosedAfterTheHandshakeTimeout) {
   FoxgloveServerConfig config = loopback();
   config.handshake_timeout_s = 0.2;
-  config.max_connections = 1;
+  config.max_handshakes = 1;
   FoxgloveServer server(config, two_channels());
   asio::io_context io;
   tcp::socket silent(io);
