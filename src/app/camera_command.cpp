@@ -46,8 +46,12 @@ void run_camera(const CameraOptions& o) {
   const CameraConfig config = camera_config(o);
   CameraPublisher camera(config, std::cerr);
   std::cerr << "camera: " << o.source << " -> " << kFrameProtocolNames.name(config.link.protocol) << " "
-            << config.link.endpoint << " (" << describe(config.link.security) << ") at " << o.fps << " fps"
-            << std::endl;
+            << config.link.endpoint << " (" << describe(config.link.security) << ") ";
+  if (o.recorded_rate) {
+    std::cerr << "at the recording's own rate" << std::endl;
+  } else {
+    std::cerr << "at " << o.fps << " fps" << std::endl;
+  }
   const std::string warning = plain_text_warning("frame", config.link.endpoint, config.link.security,
                                                  "anyone on the way can read the frames, and any listener take them");
   if (!warning.empty()) std::cerr << "camera: " << warning << std::endl;

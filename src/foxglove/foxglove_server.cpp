@@ -366,6 +366,10 @@ class HttpRequest final : public std::enable_shared_from_this<HttpRequest>, publ
       server_.count([](auto& c) { ++c.pages_served; });
       return respond(http::status::ok, "text/html; charset=utf-8", server_.config().page_html);
     }
+    // A browser asks for the page's icon on every load: none, and no error in its console.
+    if (request.method() == http::verb::get && request.target() == "/favicon.ico") {
+      return respond(http::status::no_content, "image/x-icon", "");
+    }
     respond(http::status::not_found, "text/plain", "not found\n");
   }
 

@@ -374,6 +374,7 @@ TEST(FoxgloveServer, ThePageIsServedAtTheRootAndNothingElse) {
   EXPECT_EQ(page.body(), "<html>swoop</html>");
   EXPECT_EQ(page[http::field::content_type], "text/html; charset=utf-8");
   EXPECT_EQ(get("/etc/passwd").result(), http::status::not_found);
+  EXPECT_EQ(get("/favicon.ico").result(), http::status::no_content);  // no console error on every load
   EXPECT_EQ(server.counters().pages_served, 1u);
 }
 
