@@ -10,7 +10,9 @@ inline constexpr const char* kColorTopic = "/camera/color/compressed";
 inline constexpr const char* kDepthTopic = "/camera/depth/image";
 inline constexpr const char* kNativeTopic = "/swoop/frame";  // swoop's own frame bytes, for a bit-exact replay
 // What was planned (the live view, recordings, ROS 2).
+// The target the bridge was sent (smoothed, at each reply), and each frame's own estimate of it.
 inline constexpr const char* kTargetTopic = "/swoop/target";
+inline constexpr const char* kEstimateTopic = "/swoop/estimate";
 inline constexpr const char* kPlanTopic = "/swoop/plan";
 inline constexpr const char* kStatusTopic = "/swoop/status";
 inline constexpr const char* kOverlayTopic = "/swoop/overlay/compressed";
@@ -19,6 +21,7 @@ inline constexpr const char* kSceneTopic = "/swoop/scene";
 inline constexpr const char* kTfTopic = "/tf";
 // ROS 2's own shapes of the plan.
 inline constexpr const char* kRos2TargetTopic = kTargetTopic;
+inline constexpr const char* kRos2EstimateTopic = kEstimateTopic;
 inline constexpr const char* kRos2DetectionsTopic = "/swoop/detections";
 inline constexpr const char* kRos2ObjectCloudTopic = "/swoop/object_cloud";
 

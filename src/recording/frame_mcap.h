@@ -5,7 +5,9 @@
 //   /camera/depth/image       foxglove.RawImage 16UC1: the depth, decoded (viewers cannot read RVL)
 //   /swoop/frame              swoop.recording.NativeFrame: header and payloads byte for byte
 // and, from `swoop vision --record`, the plans:
-//   /swoop/target             foxglove.PoseInFrame in "world": the target, the grasp yaw as orientation
+//   /swoop/target             foxglove.PoseInFrame in "world": the target each reply sent the bridge (logged when
+//                             sent), the grasp yaw as orientation
+//   /swoop/estimate           the same type: each planned frame's own estimate (vision/run_recorder.h)
 //   /swoop/plan               JSON (vision/run_recorder.h): every planned frame's outcome and stage times
 // Log time is the receipt (the plan's end for targets), publish time and timestamps the capture.
 
@@ -34,8 +36,8 @@ class FrameMcapWriter {
   ~FrameMcapWriter();
   // `payloads`: the message as received; `frame`: it decoded. Throws swoop::Error(unreadable_file).
   void write(const FrameMessage& payloads, const DecodedFrame& frame, std::int64_t received_ns);
-  // The target planned from frame `sequence` (captured at capture_ns), at planned_ns.
-  void write_target(std::uint64_t sequence, std::int64_t capture_ns, std::int64_t planned_ns,
+  // A target about frame `sequence` (captured at capture_ns), logged at log_ns.
+  void write_target(std::uint64_t sequence, std::int64_t capture_ns, std::int64_t log_ns,
                     const Position<WorldFrame>& target, double yaw_rad);
   void close();  // the summary and footer; throws swoop::Error(unreadable_file)
   std::size_t frames_written() const { return frames_; }

@@ -54,9 +54,10 @@ void BridgeResponder::close(const PoseRequest& request) {
   log_.say("vision: sent closing to the bridge\n");
 }
 
-void BridgeResponder::send(const Reply& r) {
+void BridgeResponder::send(Reply r) {
   send_(encode(r));
-  replies_.add(r, now_ns());
+  r.sent_ns = now_ns();
+  replies_.add(r, r.sent_ns);
   for (const auto& o : observers_) o->note_reply(r);
   log_.count([&](VisionCounters& c) {
     c.targets += r.kind == ReplyKind::target;

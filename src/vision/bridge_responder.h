@@ -32,7 +32,7 @@ class BridgeResponder {
   void close(const PoseRequest& request);
 
  private:
-  void send(const Reply& reply);
+  void send(Reply reply);  // stamped as it leaves
   void say_nothing(const Reply& reply);
   void print(const Reply& reply);
 

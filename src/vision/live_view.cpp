@@ -16,7 +16,7 @@ namespace swoop {
 namespace {
 
 // The view's messages first, so that a ViewChannel is its channel's id.
-enum Channel : ChannelId { overlay, cloud, scene, transforms, color, depth, target, status, kChannels };
+enum Channel : ChannelId { overlay, cloud, scene, transforms, color, depth, target, status, estimate, kChannels };
 static_assert(static_cast<ChannelId>(ViewChannel::transforms) == transforms);
 
 constexpr char kStatusJsonSchema[] = R"({"title": "swoop.Status", "type": "object", "properties": {
@@ -34,6 +34,7 @@ std::vector<FoxgloveChannel> view_channels() {
   c[depth] = protobuf_channel(kDepthTopic, FoxgloveType::raw_image);
   for (ViewChannel v : kViewChannels) c[static_cast<ChannelId>(v)] = protobuf_channel(topic_of(v), type_of(v));
   c[target] = protobuf_channel(kTargetTopic, FoxgloveType::pose_in_frame);
+  c[estimate] = protobuf_channel(kEstimateTopic, FoxgloveType::pose_in_frame);
   c[status] = {kStatusTopic, "json", "swoop.Status", kStatusJsonSchema, "jsonschema"};
   return c;
 }
@@ -67,9 +68,16 @@ void LiveView::finish(ServerLog& log) {
           " frame(s) it could not show\n");
 }
 
+// The target as the bridge got it, stamped with its frame's capture; publish() only hands it over.
 void LiveView::note_reply(const Reply& reply) {
-  std::lock_guard lock(reply_mutex_);
-  last_reply_ = reply;
+  {
+    std::lock_guard lock(reply_mutex_);
+    last_reply_ = reply;
+  }
+  if (!carries_target(reply) || !server_.has_subscribers(target)) return;
+  server_.publish(target, static_cast<std::uint64_t>(reply.frame_reference_ns),
+                  pose_message(reply.frame_reference_ns, kWorldFrameId, reply.sent->metres,
+                               yaw_rotation(degrees_to_radians(reply.yaw_deg))));
 }
 
 std::uint16_t LiveView::port() const { return server_.port(); }
@@ -94,8 +102,8 @@ void LiveView::show(const PlanOutcome& v) {
     if (auto m = view_message(c, v.frame, v.planned, v.perception, config_.view))
       server_.publish(channel, when, std::move(*m));
   }
-  if (wanted(target) && v.planned.target_world) {
-    server_.publish(target, when,
+  if (wanted(estimate) && v.planned.target_world) {
+    server_.publish(estimate, when,
                     pose_message(stamp, kWorldFrameId, v.planned.target_world->metres,
                                  yaw_rotation(degrees_to_radians(v.planned.yaw_deg))));
   }

@@ -5,7 +5,9 @@
 //   /camera/color/compressed   CompressedImage: the JPEG as received (encoded only for imagezmq frames)
 //   /camera/depth/image        RawImage 16UC1
 //   the overlay, the object cloud, the scene and /tf         (view_messages.h)
-//   /swoop/target              PoseInFrame in "world": the target, the grasp yaw as orientation
+//   /swoop/target              PoseInFrame in "world": the target each reply sent the bridge, the grasp yaw as
+//                              orientation, stamped with its frame's capture
+//   /swoop/estimate            PoseInFrame: each planned frame's own estimate, before smoothing
 //   /swoop/status              JSON: the plan (plan_json.h), frame age, counts, the last reply to the bridge
 // Every message is stamped with the frame's capture time. Its own thread builds
 // them from the newest planned frame only (a slower view skips frames, the

@@ -15,6 +15,11 @@
 
 namespace swoop {
 
+// Whether a reply carries a target the bridge flies to (a new one or the last one repeated).
+inline bool carries_target(const Reply& r) {
+  return (r.kind == ReplyKind::target || r.kind == ReplyKind::repeat) && r.sent.has_value();
+}
+
 // One frame the planner took and what became of it. Copies share the images and the payloads.
 struct PlanOutcome {
   DecodedFrame frame;
@@ -32,6 +37,7 @@ class PlanObserver {
   // Whether it would take an outcome now: none is built while no observer would (a view nobody watches).
   virtual bool wants_outcomes() const { return true; }
   virtual void offer(const PlanOutcome& outcome) = 0;
+  // Each reply the bridge was sent, on the bridge's thread: what the drone flies to. Never waits.
   virtual void note_reply(const Reply& reply) { (void)reply; }
   // At the end, after the last offer: files closed, and the counts its own thread kept to itself said.
   virtual void finish(ServerLog& log) = 0;

@@ -40,6 +40,7 @@ struct Reply {
   std::int64_t frame_reference_ns = 0;  // wall clock
   DronePose pose;                       // the pose the target was placed with (the request's otherwise)
   std::optional<Position<WorldFrame>> raw, sent;
+  std::int64_t sent_ns = 0;  // wall clock, when it left for the bridge
   double yaw_deg = 0.0;
   std::string label;
   float confidence = 0.0f;

@@ -32,9 +32,16 @@ Ros2Outputs::Ros2Outputs(Ros2OutputsConfig config)
     : config_(std::move(config)),
       node_(config_.node),
       target_(node_.publisher(kRos2TargetTopic, ros2::kPoseStampedType, ros2::kDefaultQos)),
+      estimate_(node_.publisher(kRos2EstimateTopic, ros2::kPoseStampedType, ros2::kDefaultQos)),
       detections_(node_.publisher(kRos2DetectionsTopic, ros2::kDetection3DArrayType, ros2::kDefaultQos)),
       cloud_(node_.publisher(kRos2ObjectCloudTopic, ros2::kPointCloud2Type, ros2::kSensorDataQos)),
       tf_(node_.publisher(kTfTopic, ros2::kTfMessageType, ros2::kDefaultQos)) {}
+
+void Ros2Outputs::publish_target(const Reply& r) {
+  const ros2::Header header(r.frame_reference_ns, kWorldFrameId);
+  target_->publish(
+      ros2::encode(ros2::PoseStamped{header, {r.sent->metres, yaw_rotation(degrees_to_radians(r.yaw_deg))}}));
+}
 
 void Ros2Outputs::finish(ServerLog& log) {
   log.say("vision: ROS 2: ", frames_not_published(), " frame(s) that could not be published\n");
@@ -54,7 +61,7 @@ void Ros2Outputs::publish(const PlanOutcome& f) {
     return;
   }
   const PointCloud cloud = object_cloud_in_world(*f.perception, f.planned.pose, config_.view);
-  target_->publish(ros2::encode(ros2::PoseStamped{header, target_pose(f.planned)}));
+  estimate_->publish(ros2::encode(ros2::PoseStamped{header, target_pose(f.planned)}));
   detections_->publish(ros2::encode_detections(header, {detection_of(f, header, cloud)}));
   cloud_->publish(ros2::encode_point_cloud(header, cloud));
 }

@@ -1,7 +1,9 @@
 #pragma once
 // `swoop vision --ros2`: each planned frame's outcome as ROS 2 topics, over
 // Fast DDS without ROS (ros2/), for a robot whose flight stack listens there:
-//   /swoop/target        geometry_msgs/PoseStamped in "world": the target, the grasp yaw as orientation
+//   /swoop/target        geometry_msgs/PoseStamped in "world": the target each reply sent the bridge (smoothed),
+//                        the grasp yaw as orientation, stamped with its frame's capture
+//   /swoop/estimate      the same type: each planned frame's own estimate, before smoothing
 //   /swoop/detections    vision_msgs/Detection3DArray: the target's class, score and box in "world";
 //                        empty for a frame without a target
 //   /swoop/object_cloud  sensor_msgs/PointCloud2 in "world": the object cloud (sensor-data QoS)
@@ -31,23 +33,32 @@ class Ros2Outputs : public PlanObserver {
  public:
   // Throws swoop::Error(socket_error) when Fast DDS refuses the participant or a topic.
   explicit Ros2Outputs(Ros2OutputsConfig config);
-  ~Ros2Outputs() override { worker_.stop(); }  // its work uses the publishers
+  ~Ros2Outputs() override {  // their work uses the publishers
+    worker_.stop();
+    replies_.stop();
+  }
   Ros2Outputs(const Ros2Outputs&) = delete;
   Ros2Outputs& operator=(const Ros2Outputs&) = delete;
   // Frames planned on: a stale one has nothing to publish.
   void offer(const PlanOutcome& outcome) override {
     if (!outcome.stale) worker_.offer(outcome);
   }
+  // The target the bridge was sent, on /swoop/target: published on a thread of its own (a reliable write may wait).
+  void note_reply(const Reply& reply) override {
+    if (carries_target(reply)) replies_.offer(reply);
+  }
   void finish(ServerLog& log) override;
-  std::uint64_t frames_not_published() const { return worker_.failures(); }
+  std::uint64_t frames_not_published() const { return worker_.failures() + replies_.failures(); }
 
  private:
   void publish(const PlanOutcome& f);
 
   Ros2OutputsConfig config_;
   ros2::DdsNode node_;
-  std::unique_ptr<ros2::DdsPublisher> target_, detections_, cloud_, tf_;
+  std::unique_ptr<ros2::DdsPublisher> target_, estimate_, detections_, cloud_, tf_;
   LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& f) { publish(f); }};  // stopped first (destructor)
+  LatestWorker<Reply> replies_{[this](const Reply& r) { publish_target(r); }};      // so is this
+  void publish_target(const Reply& r);
 };
 
 }  // namespace swoop

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/topic_names.h"
+#include "geometry/euler.h"
 #include "recording/mcap_writer.h"
 #include "vision/plan_json.h"
 
@@ -25,6 +26,7 @@ RunRecorder::RunRecorder(const std::string& path, const ViewSettings& view, std:
       writer_(path),
       view_(view),
       plan_channel_(add_plan_channel(writer_.mcap())),
+      estimate_channel_(add_protobuf_channel(writer_.mcap(), schema_of(FoxgloveType::pose_in_frame), kEstimateTopic)),
       capacity_(std::max<std::size_t>(1, queue_capacity)) {
   for (ViewChannel c : kViewChannels) {
     view_channels_[static_cast<std::size_t>(c)] =
@@ -53,6 +55,28 @@ void RunRecorder::offer(const PlanOutcome& entry) {
   changed_.notify_one();
 }
 
+void RunRecorder::note_reply(const Reply& reply) {
+  if (!carries_target(reply)) return;
+  {
+    const std::lock_guard lock(mutex_);
+    if (closing_ || failure_) return;
+    if (replies_.size() == kMaxQueuedReplies) replies_.pop_front();
+    replies_.push_back(reply);
+  }
+  changed_.notify_one();
+}
+
+// Called and returns with the lock held; writes without it.
+void RunRecorder::write_replies(std::unique_lock<std::mutex>& lock) {
+  std::deque<Reply> replies;
+  replies.swap(replies_);
+  lock.unlock();
+  for (const Reply& r : replies) {
+    writer_.write_target(r.frame_sequence, r.frame_reference_ns, r.sent_ns, *r.sent, r.yaw_deg * M_PI / 180.0);
+  }
+  lock.lock();
+}
+
 // Logged at the plan's end, published at the capture, as the targets.
 void RunRecorder::write_plan(const PlanOutcome& e) {
   const PlannedFrame& p = e.planned;
@@ -73,8 +97,18 @@ void RunRecorder::write_plan(const PlanOutcome& e) {
 void RunRecorder::write_queued() {
   std::unique_lock lock(mutex_);
   while (true) {
-    changed_.wait(lock, [this] { return closing_ || !queue_.empty(); });
-    if (queue_.empty()) return;  // closing, and all written
+    changed_.wait(lock, [this] { return closing_ || !queue_.empty() || !replies_.empty(); });
+    try {
+      write_replies(lock);
+    } catch (const Error& error) {
+      failure_ = error.what();
+      queue_.clear();
+      return;
+    }
+    if (queue_.empty()) {
+      if (closing_) return;  // all written
+      continue;
+    }
     PlanOutcome e = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();
@@ -82,8 +116,11 @@ void RunRecorder::write_queued() {
       writer_.write(e.payloads ? *e.payloads : FrameMessage{}, e.frame, e.received_ns);
       const PlannedFrame& p = e.planned;
       if (p.target_world) {
-        writer_.write_target(e.frame.sequence, e.frame.times.capture_ns, p.timeline.planned_ns, *p.target_world,
-                             p.yaw_deg * M_PI / 180.0);
+        writer_.mcap().write(estimate_channel_, static_cast<std::uint32_t>(e.frame.sequence),
+                             static_cast<std::uint64_t>(p.timeline.planned_ns),
+                             static_cast<std::uint64_t>(e.frame.times.capture_ns),
+                             pose_message(e.frame.times.capture_ns, kWorldFrameId, p.target_world->metres,
+                                          yaw_rotation(p.yaw_deg * M_PI / 180.0)));
       }
       write_plan(e);
       lock.lock();

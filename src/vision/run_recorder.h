@@ -33,6 +33,8 @@ class RunRecorder : public PlanObserver {
   RunRecorder& operator=(const RunRecorder&) = delete;
 
   void offer(const PlanOutcome& outcome) override;
+  // The targets the bridge was sent go to /swoop/target (each frame's own estimate to /swoop/estimate).
+  void note_reply(const Reply& reply) override;
   // Writes what is queued and closes the file. Throws swoop::Error(unreadable_file) if a write failed.
   void close();
   void finish(ServerLog& log) override;  // close(), and what it wrote, dropped, or why it failed
@@ -43,16 +45,19 @@ class RunRecorder : public PlanObserver {
  private:
   void write_queued();
   void write_plan(const PlanOutcome& e);
+  void write_replies(std::unique_lock<std::mutex>& lock);
 
   std::string path_;
   FrameMcapWriter writer_;
   ViewSettings view_;
-  std::uint16_t plan_channel_;
+  std::uint16_t plan_channel_, estimate_channel_;
   std::array<std::uint16_t, kViewChannels.size()> view_channels_{};
   std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<PlanOutcome> queue_;
+  std::deque<Reply> replies_;  // a few a frame, small: kept to kMaxQueuedReplies, the oldest dropped
+  static constexpr std::size_t kMaxQueuedReplies = 64;
   bool closing_ = false;
   std::uint64_t written_ = 0, dropped_ = 0;
   std::optional<std::string> failure_;

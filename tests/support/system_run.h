@@ -3,9 +3,12 @@
 // keys (or plain text, as with the original peers), the real executables started
 // with them, and its reply CSV read back.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +19,28 @@
 #include "support/test_data.h"
 
 namespace swoop::test {
+
+// Every target the bridge was sent (new and repeated, as sent: smoothed), by the reply CSV's `key` column
+// (frame_sequence, frame_captured_ns).
+inline std::map<std::string, std::vector<Eigen::Vector3d>> targets_sent_by(const std::vector<CsvRow>& replies,
+                                                                           const std::string& key) {
+  std::map<std::string, std::vector<Eigen::Vector3d>> out;
+  for (const auto& r : replies) {
+    if (r.at("kind") != "target" && r.at("kind") != "repeat") continue;
+    out[r.at(key)].emplace_back(std::stod(r.at("sent_x_m")), std::stod(r.at("sent_y_m")), std::stod(r.at("sent_z_m")));
+  }
+  return out;
+}
+
+// Whether `shown` is one of the targets sent under `key`; nullopt when none was sent under it (a frame the bridge
+// was not answered about in time).
+inline std::optional<bool> is_a_target_sent(const std::map<std::string, std::vector<Eigen::Vector3d>>& sent,
+                                            const std::string& key, const Eigen::Vector3d& shown) {
+  const auto found = sent.find(key);
+  if (found == sent.end()) return std::nullopt;
+  return std::any_of(found->second.begin(), found->second.end(),
+                     [&](const Eigen::Vector3d& s) { return (s - shown).norm() < 1e-9; });
+}
 
 inline std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());

@@ -25,6 +25,7 @@ const std::map<std::string, std::string> kChannels{{"/camera/color/compressed", 
                                                    {"/swoop/scene", "foxglove.SceneUpdate"},
                                                    {"/tf", "foxglove.FrameTransforms"},
                                                    {"/swoop/target", "foxglove.PoseInFrame"},
+                                                   {"/swoop/estimate", "foxglove.PoseInFrame"},
                                                    {"/swoop/status", "swoop.Status"}};
 
 // Frame sequence -> the target the bridge was sent for it (as sent, before smoothing: the plan's own).
@@ -98,9 +99,21 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
     ++checked[topic];
     return &found->second;
   };
+  // The target is what the bridge was sent about its frame (stamped with the frame's capture), as sent.
+  const auto sent_by_capture = test::targets_sent_by(run.sys.rows("replies.csv"), "frame_captured_ns");
+  std::size_t targets_checked = 0;
   for (const auto& m : t["/swoop/target"]["messages"]) {
     EXPECT_EQ(m["frame_id"], "world");
-    if (const Eigen::Vector3d* target = status_of(m, "target")) {
+    const std::optional<bool> was_sent =
+        test::is_a_target_sent(sent_by_capture, m["receiveTime"].get<std::string>(), xyz(m["pose"]["position"]));
+    if (!was_sent) continue;
+    EXPECT_TRUE(*was_sent) << "a target the bridge was never sent: " << m.dump();
+    ++targets_checked;
+  }
+  EXPECT_GE(targets_checked, 1u);
+  for (const auto& m : t["/swoop/estimate"]["messages"]) {
+    EXPECT_EQ(m["frame_id"], "world");
+    if (const Eigen::Vector3d* target = status_of(m, "estimate")) {
       EXPECT_LT((xyz(m["pose"]["position"]) - *target).norm(), 1e-9);
     }
   }
@@ -124,7 +137,7 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
     mean /= static_cast<double>(m["points"].size());
     EXPECT_LT((mean - *target).norm(), 0.1) << "the object's cloud, in world, around its target";
   }
-  for (const char* topic : {"target", "scene", "cloud"}) EXPECT_GE(checked[topic], 1u) << topic;
+  for (const char* topic : {"estimate", "scene", "cloud"}) EXPECT_GE(checked[topic], 1u) << topic;
   for (const char* image : {"/camera/color/compressed", "/swoop/overlay/compressed"}) {
     for (const auto& m : t[image]["messages"]) {
       EXPECT_EQ(m["format"], "jpeg");

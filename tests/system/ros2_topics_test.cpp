@@ -40,6 +40,7 @@ TEST(Ros2Outputs, TheTargetsOnTheRos2TopicsAreTheBridgesAndDecodeWithTheOfficial
   ros2::DdsNode listener(node);
   test::Heard heard;
   listener.subscribe("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
+  listener.subscribe("/swoop/estimate", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("estimate"));
   listener.subscribe("/swoop/detections", ros2::kDetection3DArrayType, ros2::kDefaultQos, heard.on("detections"));
   listener.subscribe("/swoop/object_cloud", ros2::kPointCloud2Type, ros2::kSensorDataQos, heard.on("cloud"));
   listener.subscribe("/tf", ros2::kTfMessageType, ros2::kDefaultQos, heard.on("tf"));
@@ -59,23 +60,20 @@ TEST(Ros2Outputs, TheTargetsOnTheRos2TopicsAreTheBridgesAndDecodeWithTheOfficial
   for (auto* p : {camera.get(), vision.get(), bridge.get()}) p->wait(10);
   EXPECT_NE(vision->log().find("ROS 2 topics"), std::string::npos);
 
-  // Each target, found by its capture stamp, is the one the bridge was sent for that frame.
-  std::map<std::int64_t, Eigen::Vector3d> sent;
-  for (const auto& r : sys.rows("replies.csv")) {
-    if (r.at("kind") != "target") continue;
-    sent[std::stoll(r.at("frame_captured_ns"))] = {std::stod(r.at("raw_x_m")), std::stod(r.at("raw_y_m")),
-                                                   std::stod(r.at("raw_z_m"))};
-  }
+  // Each target, found by its frame's capture stamp, is one the bridge was sent about that frame, as sent.
+  const auto sent = test::targets_sent_by(sys.rows("replies.csv"), "frame_captured_ns");
   std::size_t compared = 0;
   for (const auto& bytes : heard.of("target")) {
     const ros2::PoseStamped pose = ros2::decode_pose_stamped(bytes);
     EXPECT_EQ(pose.header.frame_id, "world");
-    const auto found = sent.find(pose.header.stamp_ns);
-    if (found == sent.end()) continue;  // a plan the bridge was not asked for in time
-    EXPECT_LT((pose.pose.position_m - found->second).norm(), 1e-3);
+    const std::optional<bool> was_sent =
+        test::is_a_target_sent(sent, std::to_string(pose.header.stamp_ns), pose.pose.position_m);
+    if (!was_sent) continue;  // the CSV not yet flushed for it
+    EXPECT_TRUE(*was_sent) << "a target the bridge was never sent, frame captured at " << pose.header.stamp_ns;
     ++compared;
   }
   EXPECT_GE(compared, 3u);
+  EXPECT_FALSE(heard.of("estimate").empty()) << "each frame's own estimate, apart";
 
   const Json target = test::official_reading(ros2::kPoseStampedType, heard.of("target").back(), test::kRtpsPadding);
   EXPECT_EQ(target["header"]["frame_id"], "world");
@@ -207,7 +205,8 @@ void expect_library_targets(const std::vector<SourceFrame>& frames, bool compres
   node.name = "swoop_test_listener";
   ros2::DdsNode listener(node);
   test::Heard heard;
-  listener.subscribe("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
+  // Each frame's own estimate: the library's plan of that frame (the target topic carries the smoothed one).
+  listener.subscribe("/swoop/estimate", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
   RealsenseRosStandIn camera(domain, compressed, frames);
 
   System sys(name, test::Links::plain);

@@ -569,6 +569,10 @@ TEST(ThreeProcesses, AnMcapRecordingReplaysTheBytesItRecorded) {
   }
 }
 
+Eigen::Vector3d xyz_of(const nlohmann::json& p) {
+  return {p["x"].get<double>(), p["y"].get<double>(), p["z"].get<double>()};
+}
+
 // swoop vision --record: the official reader decodes, with the file's own schemas, the frames the server
 // planned and a target for each, the very target the bridge was sent for that frame.
 TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
@@ -590,11 +594,24 @@ TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
   ASSERT_EQ(result.status, 0) << "the official reader refused " << mcap;
   const nlohmann::json topics = nlohmann::json::parse(result.output);
   EXPECT_EQ(topics["/swoop/target"]["schema"], "foxglove.PoseInFrame");
-  std::map<std::uint64_t, Eigen::Vector3d> recorded;
+  // /swoop/target: what the bridge was sent about each frame, as sent.
+  const auto sent_about = test::targets_sent_by(sys.rows("replies.csv"), "frame_sequence");
+  std::size_t sent_checked = 0;
   for (const auto& m : topics["/swoop/target"]["messages"]) {
     EXPECT_EQ(m["frame_id"], "world");
+    const std::optional<bool> was_sent = test::is_a_target_sent(
+        sent_about, std::to_string(m["sequence"].get<std::uint64_t>()), xyz_of(m["pose"]["position"]));
+    if (!was_sent) continue;
+    EXPECT_TRUE(*was_sent) << "a recorded target the bridge was never sent: " << m.dump();
+    ++sent_checked;
+  }
+  EXPECT_GE(sent_checked, 5u);
+  // /swoop/estimate: each frame's own, the reply's raw target for that frame.
+  std::map<std::uint64_t, Eigen::Vector3d> recorded;
+  for (const auto& m : topics["/swoop/estimate"]["messages"]) {
+    EXPECT_EQ(m["frame_id"], "world");
     const auto& p = m["pose"]["position"];
-    recorded[m["sequence"].get<std::uint64_t>()] = {p["x"].get<double>(), p["y"].get<double>(), p["z"].get<double>()};
+    recorded[m["sequence"].get<std::uint64_t>()] = xyz_of(p);
   }
   EXPECT_GE(topics["/camera/color/compressed"]["messages"].size(), recorded.size());
   std::size_t compared = 0;

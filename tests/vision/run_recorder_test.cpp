@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "sim/synthetic_scene.h"
+#include "support/npm_tools.h"
 #include "support/test_data.h"
 
 namespace swoop {
@@ -55,6 +56,42 @@ TEST(RunRecorder, WritesOrDropsEveryOfferedFrameAndWhatItWroteReplaysInOrder) {
 TEST(RunRecorder, AFileThatCannotBeCreatedIsANamedError) {
   EXPECT_EQ(test::error_code_of([] { RunRecorder("/nonexistent/dir/run.mcap", ViewSettings{}); }),
             ErrorCode::unreadable_file);
+}
+
+// The drone flies to the smoothed target, not each frame's estimate: where the two are centimetres apart, the file's
+// /swoop/target holds what the bridge was sent, logged when sent, and /swoop/estimate the frame's own.
+TEST(RunRecorder, TargetsAreWhatTheBridgeWasSentAndEachFramesEstimateIsApart) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const std::string path = (test::temp_dir("run_recorder_sent") / "run.mcap").string();
+  const PlanOutcome e = entry_numbered(2);  // estimated at (0.2, 0, 1)
+  {
+    RunRecorder recorder(path, ViewSettings{}, 8);
+    recorder.offer(e);
+    Reply sent;
+    sent.kind = ReplyKind::target;
+    sent.frame_sequence = 2;
+    sent.frame_reference_ns = e.frame.times.capture_ns;
+    sent.sent_ns = 9000;
+    sent.raw = e.planned.target_world;
+    sent.sent = Position<WorldFrame>{{0.25, 0.03, 1.0}};  // 5.8 cm from the estimate
+    recorder.note_reply(sent);
+    Reply nothing;  // no target: nothing recorded
+    recorder.note_reply(nothing);
+    recorder.close();
+  }
+  const test::CommandResult result = test::run_node("mcap_frames.mjs", {path});
+  ASSERT_EQ(result.status, 0) << result.output;
+  const nlohmann::json topics = nlohmann::json::parse(result.output);
+  const auto position = [](const nlohmann::json& m) {
+    const auto& p = m["pose"]["position"];
+    return Eigen::Vector3d(p["x"].get<double>(), p["y"].get<double>(), p["z"].get<double>());
+  };
+  ASSERT_EQ(topics["/swoop/target"]["messages"].size(), 1u);
+  const auto& target = topics["/swoop/target"]["messages"][0];
+  EXPECT_EQ(target["sequence"], 2);
+  EXPECT_LT((position(target) - Eigen::Vector3d(0.25, 0.03, 1.0)).norm(), 1e-12);
+  ASSERT_EQ(topics["/swoop/estimate"]["messages"].size(), 1u);
+  EXPECT_LT((position(topics["/swoop/estimate"]["messages"][0]) - Eigen::Vector3d(0.2, 0.0, 1.0)).norm(), 1e-12);
 }
 
 }  // namespace
