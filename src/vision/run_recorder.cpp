@@ -71,8 +71,13 @@ void RunRecorder::write_replies(std::unique_lock<std::mutex>& lock) {
   std::deque<Reply> replies;
   replies.swap(replies_);
   lock.unlock();
-  for (const Reply& r : replies) {
-    writer_.write_target(r.frame_sequence, r.frame_reference_ns, r.sent_ns, *r.sent, r.yaw_deg * M_PI / 180.0);
+  try {
+    for (const Reply& r : replies) {
+      writer_.write_target(r.frame_sequence, r.frame_reference_ns, r.sent_ns, *r.sent, r.yaw_deg * M_PI / 180.0);
+    }
+  } catch (const Error&) {
+    lock.lock();  // the caller notes the failure under the lock
+    throw;
   }
   lock.lock();
 }
