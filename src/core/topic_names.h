@@ -8,6 +8,7 @@ namespace swoop {
 // The camera's frames (the live view, recordings).
 inline constexpr const char* kColorTopic = "/camera/color/compressed";
 inline constexpr const char* kDepthTopic = "/camera/depth/image";
+inline constexpr const char* kCalibrationTopic = "/camera/color/camera_info";  // the colour camera's model
 inline constexpr const char* kNativeTopic = "/swoop/frame";  // swoop's own frame bytes, for a bit-exact replay
 // What was planned (the live view, recordings, ROS 2).
 // The target the bridge was sent (smoothed, at each reply), and each frame's own estimate of it.

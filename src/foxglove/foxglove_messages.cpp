@@ -7,6 +7,7 @@
 #include <functional>
 #include <set>
 
+#include "CameraCalibration.pb.h"
 #include "CompressedImage.pb.h"
 #include "FrameTransforms.pb.h"
 #include "PointCloud.pb.h"
@@ -139,6 +140,8 @@ MessageSchema schema_of(FoxgloveType type) {
       return schema_of(foxglove::FrameTransforms::descriptor());
     case FoxgloveType::pose_in_frame:
       return schema_of(foxglove::PoseInFrame::descriptor());
+    case FoxgloveType::camera_calibration:
+      return schema_of(foxglove::CameraCalibration::descriptor());
   }
   throw Error(ErrorCode::invalid_argument, "no such Foxglove type");
 }
@@ -173,6 +176,20 @@ MessageBytes pose_message(std::int64_t stamp_ns, const std::string& frame_id, co
   set_time(*m.mutable_timestamp(), stamp_ns);
   m.set_frame_id(frame_id);
   set_pose(*m.mutable_pose(), position_m, orientation);
+  return serialised(m);
+}
+
+MessageBytes camera_calibration_message(std::int64_t stamp_ns, const std::string& frame_id, const CameraIntrinsics& k) {
+  foxglove::CameraCalibration m;
+  set_time(*m.mutable_timestamp(), stamp_ns);
+  m.set_frame_id(frame_id);
+  m.set_width(static_cast<std::uint32_t>(k.width_px));
+  m.set_height(static_cast<std::uint32_t>(k.height_px));
+  m.set_distortion_model("plumb_bob");
+  for (double c : k.coeffs) m.add_d(k.distortion == Distortion::none ? 0.0 : c);
+  for (double v : {k.fx_px, 0.0, k.cx_px, 0.0, k.fy_px, k.cy_px, 0.0, 0.0, 1.0}) m.add_k(v);
+  for (double v : {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}) m.add_r(v);
+  for (double v : {k.fx_px, 0.0, k.cx_px, 0.0, 0.0, k.fy_px, k.cy_px, 0.0, 0.0, 0.0, 1.0, 0.0}) m.add_p(v);
   return serialised(m);
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cloud/point_cloud.h"
+#include "geometry/camera_intrinsics.h"
 
 namespace google::protobuf {
 class Descriptor;
@@ -21,7 +22,15 @@ class MessageLite;
 
 namespace swoop {
 
-enum class FoxgloveType { compressed_image, raw_image, point_cloud, scene_update, frame_transforms, pose_in_frame };
+enum class FoxgloveType {
+  compressed_image,
+  raw_image,
+  point_cloud,
+  scene_update,
+  frame_transforms,
+  pose_in_frame,
+  camera_calibration
+};
 
 struct MessageSchema {
   std::string name;                          // "foxglove.CompressedImage"
@@ -39,6 +48,11 @@ MessageBytes compressed_image_message(std::int64_t stamp_ns, const std::string& 
 MessageBytes depth_image_message(std::int64_t stamp_ns, const std::string& frame_id, const cv::Mat& depth);
 MessageBytes pose_message(std::int64_t stamp_ns, const std::string& frame_id, const Eigen::Vector3d& position_m,
                           const Eigen::Quaterniond& orientation);
+// The camera model as Foxglove's 3D panel takes it: K and P from the focal lengths and principal point, R the
+// identity, "plumb_bob" with swoop's k1, k2, p1, p2, k3 (zeros without distortion; the inverse Brown-Conrady of a
+// D4xx colour stream given as realsense-ros gives it, its coefficients under plumb_bob).
+MessageBytes camera_calibration_message(std::int64_t stamp_ns, const std::string& frame_id,
+                                        const CameraIntrinsics& intrinsics);
 // x, y, z as float32 then red, green, blue, alpha as uint8 (grey for a cloud without colours): 16 bytes a point.
 MessageBytes point_cloud_message(std::int64_t stamp_ns, const std::string& frame_id, const PointCloud& cloud);
 

@@ -88,6 +88,7 @@ FrameMcapWriter::FrameMcapWriter(const std::string& path) : mcap_(std::make_uniq
   color_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::compressed_image), kColorTopic);
   depth_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::raw_image), kDepthTopic);
   native_ = add_protobuf_channel(*mcap_, schema_of(recording::NativeFrame::descriptor()), kNativeTopic);
+  calibration_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::camera_calibration), kCalibrationTopic);
   target_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::pose_in_frame), kTargetTopic);
 }
 
@@ -106,6 +107,8 @@ void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& fr
 
   mcap_->write(depth_, sequence, log_ns, capture_ns,
                depth_image_message(frame.times.capture_ns, kCameraFrameId, frame.depth));
+  mcap_->write(calibration_, sequence, log_ns, capture_ns,
+               camera_calibration_message(frame.times.capture_ns, kCameraFrameId, frame.intrinsics));
 
   if (!native_bytes) {
     ++frames_;

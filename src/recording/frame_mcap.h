@@ -1,9 +1,10 @@
 #pragma once
 // Camera frames in MCAP: what `swoop record --mcap` writes and `swoop camera
-// --source recording:FILE.mcap` replays. Three channels, each frame on all:
+// --source recording:FILE.mcap` replays. Four channels, each frame on all:
 //   /camera/color/compressed  foxglove.CompressedImage: the JPEG as received (no re-encode)
 //   /camera/depth/image       foxglove.RawImage 16UC1: the depth, decoded (viewers cannot read RVL)
 //   /swoop/frame              swoop.recording.NativeFrame: header and payloads byte for byte
+//   /camera/color/camera_info foxglove.CameraCalibration: the frame's intrinsics (the 3D panel's camera)
 // and, from `swoop vision --record`, the plans:
 //   /swoop/target             foxglove.PoseInFrame in "world": the target each reply sent the bridge (logged when
 //                             sent), the grasp yaw as orientation
@@ -45,7 +46,7 @@ class FrameMcapWriter {
 
  private:
   std::unique_ptr<McapWriter> mcap_;
-  std::uint16_t color_ = 0, depth_ = 0, native_ = 0, target_ = 0;
+  std::uint16_t color_ = 0, depth_ = 0, native_ = 0, calibration_ = 0, target_ = 0;
   std::size_t frames_ = 0;
 };
 

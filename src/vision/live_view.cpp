@@ -16,7 +16,19 @@ namespace swoop {
 namespace {
 
 // The view's messages first, so that a ViewChannel is its channel's id.
-enum Channel : ChannelId { overlay, cloud, scene, transforms, color, depth, target, status, estimate, kChannels };
+enum Channel : ChannelId {
+  overlay,
+  cloud,
+  scene,
+  transforms,
+  color,
+  depth,
+  target,
+  status,
+  estimate,
+  calibration,
+  kChannels
+};
 static_assert(static_cast<ChannelId>(ViewChannel::transforms) == transforms);
 
 constexpr char kStatusJsonSchema[] = R"({"title": "swoop.Status", "type": "object", "properties": {
@@ -35,6 +47,7 @@ std::vector<FoxgloveChannel> view_channels() {
   for (ViewChannel v : kViewChannels) c[static_cast<ChannelId>(v)] = protobuf_channel(topic_of(v), type_of(v));
   c[target] = protobuf_channel(kTargetTopic, FoxgloveType::pose_in_frame);
   c[estimate] = protobuf_channel(kEstimateTopic, FoxgloveType::pose_in_frame);
+  c[calibration] = protobuf_channel(kCalibrationTopic, FoxgloveType::camera_calibration);
   c[status] = {kStatusTopic, "json", "swoop.Status", kStatusJsonSchema, "jsonschema"};
   return c;
 }
@@ -92,6 +105,9 @@ void LiveView::show(const PlanOutcome& v) {
     const bool native = v.payloads && !v.payloads->header.empty();  // imagezmq's colour may be PNG or raw
     const std::vector<std::uint8_t> jpeg = native ? v.payloads->color : encode_jpeg_bgr(v.frame.color_bgr, 90);
     server_.publish(color, when, compressed_image_message(stamp, kCameraFrameId, jpeg, "jpeg"));
+  }
+  if (wanted(calibration)) {
+    server_.publish(calibration, when, camera_calibration_message(stamp, kCameraFrameId, v.frame.intrinsics));
   }
   if (wanted(depth) && !v.frame.depth.empty()) {
     server_.publish(depth, when, depth_image_message(stamp, kCameraFrameId, v.frame.depth));

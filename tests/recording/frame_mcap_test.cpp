@@ -65,9 +65,12 @@ TEST(FrameMcap, FoxgloveSchemasDecodeInTheOfficialReaderToWhatWasRecorded) {
   const auto& color = topics["/camera/color/compressed"];
   const auto& depth = topics["/camera/depth/image"];
   const auto& native = topics["/swoop/frame"];
+  const auto& calibration = topics["/camera/color/camera_info"];
   EXPECT_EQ(color["schema"], "foxglove.CompressedImage");
   EXPECT_EQ(depth["schema"], "foxglove.RawImage");
   EXPECT_EQ(native["schema"], "swoop.recording.NativeFrame");
+  EXPECT_EQ(calibration["schema"], "foxglove.CameraCalibration");
+  ASSERT_EQ(calibration["messages"].size(), kFrames);
   ASSERT_EQ(color["messages"].size(), kFrames);
   ASSERT_EQ(depth["messages"].size(), kFrames);
   ASSERT_EQ(native["messages"].size(), kFrames);
@@ -90,6 +93,16 @@ TEST(FrameMcap, FoxgloveSchemasDecodeInTheOfficialReaderToWhatWasRecorded) {
     const auto& n = native["messages"][static_cast<std::size_t>(i)];
     EXPECT_EQ(n["header"], checksum(bytes_of(r.payloads[static_cast<std::size_t>(i)].header)));
     EXPECT_EQ(n["depth"], checksum(r.payloads[static_cast<std::size_t>(i)].depth));
+    const auto& k = calibration["messages"][static_cast<std::size_t>(i)];
+    EXPECT_EQ(k["frame_id"], "camera");
+    EXPECT_EQ(k["width"], f.intrinsics.width_px);
+    EXPECT_EQ(k["height"], f.intrinsics.height_px);
+    EXPECT_EQ(k["distortion_model"], "plumb_bob");
+    EXPECT_EQ(k["K"], nlohmann::json({f.intrinsics.fx_px, 0.0, f.intrinsics.cx_px, 0.0, f.intrinsics.fy_px,
+                                      f.intrinsics.cy_px, 0.0, 0.0, 1.0}));
+    ASSERT_EQ(k["P"].size(), 12u);
+    EXPECT_EQ(k["P"][2], f.intrinsics.cx_px);
+    EXPECT_EQ(k["R"][4], 1.0);
   }
 }
 

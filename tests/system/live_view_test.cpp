@@ -26,6 +26,7 @@ const std::map<std::string, std::string> kChannels{{"/camera/color/compressed", 
                                                    {"/tf", "foxglove.FrameTransforms"},
                                                    {"/swoop/target", "foxglove.PoseInFrame"},
                                                    {"/swoop/estimate", "foxglove.PoseInFrame"},
+                                                   {"/camera/color/camera_info", "foxglove.CameraCalibration"},
                                                    {"/swoop/status", "swoop.Status"}};
 
 // Frame sequence -> the target the bridge was sent for it (as sent, before smoothing: the plan's own).
