@@ -149,10 +149,26 @@ struct DdsNode::Impl {
   }
 };
 
+namespace {
+
+// A user's Fast DDS XML profile (FASTRTPS_DEFAULT_PROFILES_FILE, or DEFAULT_FASTRTPS_PROFILES.xml in the working
+// directory) is where the participant starts: interfaces, transports, buffers are theirs to choose. On top, unless the
+// profile sets one, a receive buffer that holds a raw camera frame's burst of UDP fragments: with the OS default
+// (212 KB) best effort loses most 640 x 480 images crossing a network (the kernel caps it at net.core.rmem_max).
+dds::DomainParticipantQos participant_qos(const std::string& name) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  factory->load_profiles();
+  dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  qos.name(name);
+  if (qos.transport().listen_socket_buffer_size == 0) qos.transport().listen_socket_buffer_size = kReceiveBufferBytes;
+  return qos;
+}
+
+}  // namespace
+
 DdsNode::DdsNode(DdsNodeConfig config) : impl_(std::make_unique<Impl>()) {
   impl_->config = std::move(config);
-  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
-  qos.name(impl_->config.name);
+  const dds::DomainParticipantQos qos = participant_qos(impl_->config.name);
   impl_->participant = dds::DomainParticipantFactory::get_instance()->create_participant(impl_->config.domain_id, qos);
   if (!impl_->participant) {
     throw Error(ErrorCode::socket_error,

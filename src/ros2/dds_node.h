@@ -21,6 +21,10 @@ struct Qos {
 inline constexpr Qos kSensorDataQos{false, 5};  // rmw_qos_profile_sensor_data: best effort, volatile, keep last 5
 inline constexpr Qos kDefaultQos{true, 10};     // rmw_qos_profile_default: reliable, volatile, keep last 10
 
+// The receive buffer a participant asks for unless the user's Fast DDS profile sets one: a raw 640 x 480 image's
+// fragments arrive as one burst.
+inline constexpr std::uint32_t kReceiveBufferBytes = 4u << 20;
+
 struct DdsNodeConfig {
   int domain_id = 0;                          // ROS_DOMAIN_ID
   std::string name = "swoop";                 // the participant's name, as DDS tools show it

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -127,6 +128,42 @@ ros2::Image image_of(const cv::Mat& m, const char* encoding, const ros2::Header&
 }
 
 // realsense-ros's topics, from the synthetic frames, with a mocap-like pose topic beside.
+// A user's Fast DDS profile is where vision's participants start: here its default participant ignores every other
+// process, so a listener beside it hears nothing while vision plans (a profile ignored, it heard them at once).
+TEST(Ros2Outputs, TheUsersFastDdsProfileIsWhereTheParticipantsStart) {
+  const int domain = test::exclusive_domain();
+  ros2::DdsNodeConfig node;
+  node.domain_id = domain;
+  node.name = "swoop_test_listener";
+  ros2::DdsNode listener(node);
+  test::Heard heard;
+  listener.subscribe("/swoop/estimate", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("estimate"));
+
+  System sys("system_ros2_profile", test::Links::plain);
+  const std::string profile = (sys.dir / "profile.xml").string();
+  std::ofstream(profile) << R"(<?xml version="1.0" encoding="UTF-8" ?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <participant profile_name="alone" is_default_profile="true">
+    <rtps>
+      <builtin>
+        <discovery_config>
+          <ignoreParticipantFlags>FILTER_DIFFERENT_PROCESS</ignoreParticipantFlags>
+        </discovery_config>
+      </builtin>
+    </rtps>
+  </participant>
+</profiles>
+)";
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--ros2", "--ros2-domain", std::to_string(domain)}, "vision",
+                           {"FASTRTPS_DEFAULT_PROFILES_FILE=" + profile});
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 30)) << vision->log();  // two seconds of plans
+  EXPECT_TRUE(heard.of("estimate").empty()) << "the profile's participant heard from another process";
+  for (auto* p : {camera.get(), vision.get(), bridge.get()}) p->signal(SIGTERM);
+  for (auto* p : {camera.get(), vision.get(), bridge.get()}) p->wait(10);
+}
+
 class RealsenseRosStandIn {
  public:
   RealsenseRosStandIn(int domain, bool compressed, std::vector<SourceFrame> frames)
