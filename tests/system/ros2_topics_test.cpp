@@ -32,13 +32,18 @@ namespace {
 using test::System;
 using Json = nlohmann::json;
 
-TEST(Ros2Outputs, TheTargetsOnTheRos2TopicsAreTheBridgesAndDecodeWithTheOfficialDefinitions) {
-  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
-  const int domain = test::exclusive_domain();
+// The test's own participant, listening to vision's topics.
+ros2::DdsNodeConfig listener_on(int domain) {
   ros2::DdsNodeConfig node;
   node.domain_id = domain;
   node.name = "swoop_test_listener";
-  ros2::DdsNode listener(node);
+  return node;
+}
+
+TEST(Ros2Outputs, TheTargetsOnTheRos2TopicsAreTheBridgesAndDecodeWithTheOfficialDefinitions) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const int domain = test::exclusive_domain();
+  ros2::DdsNode listener(listener_on(domain));
   test::Heard heard;
   listener.subscribe("/swoop/target", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
   listener.subscribe("/swoop/estimate", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("estimate"));
@@ -132,10 +137,7 @@ ros2::Image image_of(const cv::Mat& m, const char* encoding, const ros2::Header&
 // process, so a listener beside it hears nothing while vision plans (a profile ignored, it heard them at once).
 TEST(Ros2Outputs, TheUsersFastDdsProfileIsWhereTheParticipantsStart) {
   const int domain = test::exclusive_domain();
-  ros2::DdsNodeConfig node;
-  node.domain_id = domain;
-  node.name = "swoop_test_listener";
-  ros2::DdsNode listener(node);
+  ros2::DdsNode listener(listener_on(domain));
   test::Heard heard;
   listener.subscribe("/swoop/estimate", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("estimate"));
 
@@ -237,10 +239,7 @@ class RealsenseRosStandIn {
 // stamp, with the intrinsics vision read from the CameraInfo.
 void expect_library_targets(const std::vector<SourceFrame>& frames, bool compressed, int domain,
                             const std::string& name, std::size_t at_least) {
-  ros2::DdsNodeConfig node;
-  node.domain_id = domain;
-  node.name = "swoop_test_listener";
-  ros2::DdsNode listener(node);
+  ros2::DdsNode listener(listener_on(domain));
   test::Heard heard;
   // Each frame's own estimate: the library's plan of that frame (the target topic carries the smoothed one).
   listener.subscribe("/swoop/estimate", ros2::kPoseStampedType, ros2::kDefaultQos, heard.on("target"));
