@@ -112,7 +112,7 @@ void FoxgloveSubscriptions::subscribe(const Json& subscriptions, const OnChange&
       refused.push_back("subscribe: no channel " + std::to_string(channel));
     } else if (channel_of_.contains(static_cast<std::uint32_t>(id))) {
       refused.push_back("subscribe: subscription id " + std::to_string(id) + " is in use");
-    } else if (subscribes(static_cast<ChannelId>(channel))) {
+    } else if (id_of(static_cast<ChannelId>(channel))) {
       refused.push_back("subscribe: already subscribed to channel " + std::to_string(channel));
     } else {
       channel_of_[static_cast<std::uint32_t>(id)] = static_cast<ChannelId>(channel);
@@ -136,21 +136,16 @@ void FoxgloveSubscriptions::unsubscribe(const Json& ids, const OnChange& changed
   }
 }
 
-std::vector<std::uint32_t> FoxgloveSubscriptions::ids_of(ChannelId channel) const {
-  std::vector<std::uint32_t> ids;
+std::optional<std::uint32_t> FoxgloveSubscriptions::id_of(ChannelId channel) const {
   for (const auto& [id, subscribed] : channel_of_) {
-    if (subscribed == channel) ids.push_back(id);
+    if (subscribed == channel) return id;
   }
-  return ids;
+  return std::nullopt;
 }
 
 void FoxgloveSubscriptions::clear(const OnChange& changed) {
   for (const auto& [id, channel] : channel_of_) changed(channel, -1);
   channel_of_.clear();
-}
-
-bool FoxgloveSubscriptions::subscribes(ChannelId channel) const {
-  return std::any_of(channel_of_.begin(), channel_of_.end(), [&](const auto& s) { return s.second == channel; });
 }
 
 }  // namespace swoop

@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,8 +59,8 @@ class FoxgloveSubscriptions {
   // with a status): not JSON, an unknown op, a malformed subscription, an unknown channel, an id in use, a
   // second subscription to a channel, an id that is not subscribed. The parts that are valid take effect.
   std::vector<std::string> apply(const std::string& request, const OnChange& changed);
-  // The subscription ids that get the channel's messages (none or one).
-  std::vector<std::uint32_t> ids_of(ChannelId channel) const;
+  // The subscription id that gets the channel's messages, if any (a viewer subscribes to a channel once).
+  std::optional<std::uint32_t> id_of(ChannelId channel) const;
   // Ends every subscription: the viewer is gone.
   void clear(const OnChange& changed);
   std::size_t size() const { return channel_of_.size(); }
@@ -67,7 +68,6 @@ class FoxgloveSubscriptions {
  private:
   void subscribe(const nlohmann::json& subscriptions, const OnChange& changed, std::vector<std::string>& refused);
   void unsubscribe(const nlohmann::json& ids, const OnChange& changed, std::vector<std::string>& refused);
-  bool subscribes(ChannelId channel) const;
 
   std::size_t channel_count_;
   std::map<std::uint32_t, ChannelId> channel_of_;

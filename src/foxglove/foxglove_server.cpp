@@ -82,7 +82,7 @@ class ConnectionHost {
   // The first line of its kind only: a refusal a peer can repeat at will is counted, not said each time.
   virtual void say_once(const std::string& kind, const std::string& line) = 0;
   virtual void count(void (*change)(FoxgloveServerCounters&)) = 0;
-  virtual std::vector<std::string> greeting() const = 0;  // serverInfo, then advertise
+  virtual const std::vector<std::string>& greeting() const = 0;  // serverInfo, then advertise
   virtual void subscribers_changed(ChannelId channel, int change) = 0;
   virtual void handshake_started(Handshake* handshake) = 0;
   virtual void handshake_ended(Handshake* handshake) = 0;  // also for one dropped
@@ -124,7 +124,8 @@ struct FoxgloveServer::Impl final : ConnectionHost {
     std::lock_guard lock(counters_mutex);
     change(counters);
   }
-  std::vector<std::string> greeting() const override;
+  std::vector<std::string> greeting_messages;  // the same for every viewer: the channels never change
+  const std::vector<std::string>& greeting() const override { return greeting_messages; }
   void subscribers_changed(ChannelId channel, int change) override { subscribers[channel] += change; }
   void handshake_started(Handshake* handshake) override { handshakes.push_back(handshake); }
   void handshake_ended(Handshake* handshake) override { handshakes.remove(handshake); }
@@ -171,9 +172,8 @@ class Viewer final : public std::enable_shared_from_this<Viewer>, public Handsha
   }
 
   void send_data(ChannelId channel, std::uint64_t timestamp_ns, const std::shared_ptr<const Payload>& payload) {
-    for (const std::uint32_t id : subscriptions_.ids_of(channel)) {
-      enqueue({false, true, message_data_head(id, timestamp_ns), payload});
-    }
+    if (const auto id = subscriptions_.id_of(channel))
+      enqueue({false, true, message_data_head(*id, timestamp_ns), payload});
   }
 
   void close_now() {
@@ -193,7 +193,7 @@ class Viewer final : public std::enable_shared_from_this<Viewer>, public Handsha
     }
     server_.viewer_opened(shared_from_this());
     server_.say("view: viewer " + peer_ + " connected");
-    for (std::string& message : server_.greeting()) reply(std::move(message));
+    for (const std::string& message : server_.greeting()) reply(message);
     read_next();
   }
 
@@ -335,33 +335,7 @@ class HttpRequest final : public std::enable_shared_from_this<HttpRequest>, publ
       return done();
     }
     http::request<http::string_body> request = parser_.release();
-    const bool foxglove = offers_foxglove_subprotocol(std::string(request[http::field::sec_websocket_protocol]));
-    const std::string origin(request[http::field::origin]);
-    if (websocket::is_upgrade(request) &&
-        !origin_may_connect(origin, std::string(request[http::field::host]), server_.config().allowed_origins)) {
-      server_.count([](auto& c) { ++c.connections_refused; });
-      server_.say_once("origin", "view: refused a viewer from the page of " + origin +
-                                     " (not this server's own, nor allowed); more such refusals are counted, not said");
-      return respond(http::status::forbidden, "text/plain", "a page of another origin may not read this view\n");
-    }
-    if (websocket::is_upgrade(request) && foxglove && !server_.make_room_for_viewer()) {
-      server_.count([](auto& c) { ++c.connections_refused; });
-      server_.say_once("slots",
-                       "view: refused a viewer from " + peer_ +
-                           ": every viewer slot is held by a viewer that subscribes; more such refusals are counted");
-      return respond(http::status::service_unavailable, "text/plain", "every viewer slot is taken\n");
-    }
-    if (websocket::is_upgrade(request) && foxglove) {
-      stream_.expires_never();
-      server_.handshake_ended(this);
-      std::make_shared<Viewer>(server_, stream_.release_socket(), peer_)->accept(std::move(request));
-      return;
-    }
-    if (websocket::is_upgrade(request)) {
-      server_.count([](auto& c) { ++c.connections_refused; });
-      return respond(http::status::bad_request, "text/plain",
-                     std::string("a WebSocket here speaks the subprotocol ") + kFoxgloveSubprotocol + " only\n");
-    }
+    if (websocket::is_upgrade(request)) return upgrade(std::move(request));
     if (request.method() == http::verb::get && request.target() == "/" && !server_.config().page_html.empty()) {
       server_.count([](auto& c) { ++c.pages_served; });
       return respond(http::status::ok, "text/html; charset=utf-8", server_.config().page_html);
@@ -371,6 +345,35 @@ class HttpRequest final : public std::enable_shared_from_this<HttpRequest>, publ
       return respond(http::status::no_content, "image/x-icon", "");
     }
     respond(http::status::not_found, "text/plain", "not found\n");
+  }
+
+  // A foreign page, another subprotocol, or every viewer slot held by a subscriber: refused with an HTTP status;
+  // else the connection becomes a viewer.
+  void upgrade(http::request<http::string_body> request) {
+    const std::string origin(request[http::field::origin]);
+    if (!origin_may_connect(origin, std::string(request[http::field::host]), server_.config().allowed_origins)) {
+      server_.say_once("origin", "view: refused a viewer from the page of " + origin +
+                                     " (not this server's own, nor allowed); more such refusals are counted, not said");
+      return refuse(http::status::forbidden, "a page of another origin may not read this view\n");
+    }
+    if (!offers_foxglove_subprotocol(std::string(request[http::field::sec_websocket_protocol]))) {
+      return refuse(http::status::bad_request,
+                    std::string("a WebSocket here speaks the subprotocol ") + kFoxgloveSubprotocol + " only\n");
+    }
+    if (!server_.make_room_for_viewer()) {
+      server_.say_once("slots",
+                       "view: refused a viewer from " + peer_ +
+                           ": every viewer slot is held by a viewer that subscribes; more such refusals are counted");
+      return refuse(http::status::service_unavailable, "every viewer slot is taken\n");
+    }
+    stream_.expires_never();
+    server_.handshake_ended(this);
+    std::make_shared<Viewer>(server_, stream_.release_socket(), peer_)->accept(std::move(request));
+  }
+
+  void refuse(http::status status, std::string why) {
+    server_.count([](auto& c) { ++c.connections_refused; });
+    respond(status, "text/plain", std::move(why));
   }
 
   void respond(http::status status, const char* type, std::string body) {
@@ -406,11 +409,6 @@ std::string peer_of(const tcp::socket& socket) {
 }
 
 }  // namespace
-
-std::vector<std::string> FoxgloveServer::Impl::greeting() const {
-  const auto session = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
-  return {server_info_message(settings.name, session), advertise_message(channels)};
-}
 
 void FoxgloveServer::Impl::viewer_opened(const std::shared_ptr<Viewer>& viewer) {
   viewers.insert(viewer);
@@ -467,6 +465,9 @@ FoxgloveServer::FoxgloveServer(FoxgloveServerConfig config, std::vector<Foxglove
   impl_->settings = std::move(config);
   impl_->channels = std::move(channels);
   impl_->subscribers = std::make_unique<std::atomic<int>[]>(impl_->channels.size());
+  // The session id names this server's run: a viewer that sees it change knows the server restarted.
+  const auto session = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
+  impl_->greeting_messages = {server_info_message(impl_->settings.name, session), advertise_message(impl_->channels)};
   const auto [host, port] = parse_endpoint(impl_->settings.endpoint);
   try {
     const tcp::endpoint at(asio::ip::make_address(host), port);

@@ -124,7 +124,12 @@ void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& fr
 
 void FrameMcapWriter::write_target(std::uint64_t sequence, std::int64_t capture_ns, std::int64_t log_ns,
                                    const Position<WorldFrame>& target, double yaw_rad) {
-  mcap_->write(target_, static_cast<std::uint32_t>(sequence), static_cast<std::uint64_t>(log_ns),
+  write_pose(target_, sequence, capture_ns, log_ns, target, yaw_rad);
+}
+
+void FrameMcapWriter::write_pose(std::uint16_t channel, std::uint64_t sequence, std::int64_t capture_ns,
+                                 std::int64_t log_ns, const Position<WorldFrame>& target, double yaw_rad) {
+  mcap_->write(channel, static_cast<std::uint32_t>(sequence), static_cast<std::uint64_t>(log_ns),
                static_cast<std::uint64_t>(capture_ns),
                pose_message(capture_ns, kWorldFrameId, target.metres, yaw_rotation(yaw_rad)));
 }

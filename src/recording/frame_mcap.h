@@ -37,9 +37,12 @@ class FrameMcapWriter {
   ~FrameMcapWriter();
   // `payloads`: the message as received; `frame`: it decoded. Throws swoop::Error(unreadable_file).
   void write(const FrameMessage& payloads, const DecodedFrame& frame, std::int64_t received_ns);
-  // A target about frame `sequence` (captured at capture_ns), logged at log_ns.
+  // A target about frame `sequence` (captured at capture_ns), logged at log_ns, on /swoop/target or on a pose
+  // channel of the caller's (PoseInFrame in "world", stamped and published at the capture).
   void write_target(std::uint64_t sequence, std::int64_t capture_ns, std::int64_t log_ns,
                     const Position<WorldFrame>& target, double yaw_rad);
+  void write_pose(std::uint16_t channel, std::uint64_t sequence, std::int64_t capture_ns, std::int64_t log_ns,
+                  const Position<WorldFrame>& target, double yaw_rad);
   void close();  // the summary and footer; throws swoop::Error(unreadable_file)
   std::size_t frames_written() const { return frames_; }
   McapWriter& mcap() { return *mcap_; }  // for a caller's channels of its own

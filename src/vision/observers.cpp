@@ -19,9 +19,10 @@ std::unique_ptr<PlanObserver> open_view(const ObserverConfig& config, ServerLog&
   v.view = config.view;
   auto opened = std::make_unique<LiveView>(std::move(v));
   // The port as bound: 0 in the endpoint picks a free one (the server has read the endpoint already).
-  const std::string at = HostPort{parse_host_port(config.view_endpoint)->host, opened->port()}.text();
+  const std::string host = parse_host_port(config.view_endpoint)->host;
+  const std::string at = HostPort{host, opened->port()}.text();
   log.say("vision: live view on ws://", at, " (Foxglove WebSocket) and its page at http://", at, "/\n");
-  if (!is_loopback_host(parse_host_port(config.view_endpoint)->host)) {
+  if (!is_loopback_host(host)) {
     log.say("WARNING: the live view listens beyond this machine (", at,
             "): anyone who reaches the port sees the camera and the plans; bind it to 127.0.0.1 and tunnel to it "
             "(ssh -L) unless the network is yours alone\n");

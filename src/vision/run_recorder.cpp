@@ -1,7 +1,5 @@
 #include "vision/run_recorder.h"
 
-#include <cmath>
-
 #include "core/error.h"
 #include "core/topic_names.h"
 #include "geometry/euler.h"
@@ -60,7 +58,10 @@ void RunRecorder::note_reply(const Reply& reply) {
   {
     const std::lock_guard lock(mutex_);
     if (closing_ || failure_) return;
-    if (replies_.size() == kMaxQueuedReplies) replies_.pop_front();
+    if (replies_.size() == kMaxQueuedReplies) {
+      replies_.pop_front();
+      ++replies_dropped_;
+    }
     replies_.push_back(reply);
   }
   changed_.notify_one();
@@ -73,7 +74,7 @@ void RunRecorder::write_replies(std::unique_lock<std::mutex>& lock) {
   lock.unlock();
   try {
     for (const Reply& r : replies) {
-      writer_.write_target(r.frame_sequence, r.frame_reference_ns, r.sent_ns, *r.sent, r.yaw_deg * M_PI / 180.0);
+      writer_.write_target(r.frame_sequence, r.frame_reference_ns, r.sent_ns, *r.sent, degrees_to_radians(r.yaw_deg));
     }
   } catch (const Error&) {
     lock.lock();  // the caller notes the failure under the lock
@@ -121,11 +122,8 @@ void RunRecorder::write_queued() {
       writer_.write(e.payloads ? *e.payloads : FrameMessage{}, e.frame, e.received_ns);
       const PlannedFrame& p = e.planned;
       if (p.target_world) {
-        writer_.mcap().write(estimate_channel_, static_cast<std::uint32_t>(e.frame.sequence),
-                             static_cast<std::uint64_t>(p.timeline.planned_ns),
-                             static_cast<std::uint64_t>(e.frame.times.capture_ns),
-                             pose_message(e.frame.times.capture_ns, kWorldFrameId, p.target_world->metres,
-                                          yaw_rotation(p.yaw_deg * M_PI / 180.0)));
+        writer_.write_pose(estimate_channel_, e.frame.sequence, e.frame.times.capture_ns, p.timeline.planned_ns,
+                           *p.target_world, degrees_to_radians(p.yaw_deg));
       }
       write_plan(e);
       lock.lock();
@@ -142,8 +140,13 @@ void RunRecorder::write_queued() {
 void RunRecorder::finish(ServerLog& log) {
   try {
     close();
+    const std::uint64_t replies_lost = [this] {
+      const std::lock_guard lock(mutex_);
+      return replies_dropped_;
+    }();
     log.say("vision: recorded ", written(), " frames to ", path_,
-            dropped() ? ", " + std::to_string(dropped()) + " dropped (the disk fell behind)" : std::string(), "\n");
+            dropped() ? ", " + std::to_string(dropped()) + " dropped (the disk fell behind)" : std::string(),
+            replies_lost ? ", " + std::to_string(replies_lost) + " targets sent not recorded" : std::string(), "\n");
   } catch (const Error& e) {
     log.say("vision: ", e.what(), "\n");
   }

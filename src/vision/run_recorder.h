@@ -59,7 +59,7 @@ class RunRecorder : public PlanObserver {
   std::deque<Reply> replies_;  // a few a frame, small: kept to kMaxQueuedReplies, the oldest dropped
   static constexpr std::size_t kMaxQueuedReplies = 64;
   bool closing_ = false;
-  std::uint64_t written_ = 0, dropped_ = 0;
+  std::uint64_t written_ = 0, dropped_ = 0, replies_dropped_ = 0;
   std::optional<std::string> failure_;
   std::thread thread_;
 };

@@ -59,10 +59,10 @@ TEST(FoxgloveSubscriptions, SubscribeRoutesAChannelToItsIdAndUnsubscribeEndsIt) 
   EXPECT_TRUE(
       s.apply(R"({"op":"subscribe","subscriptions":[{"id":7,"channelId":1},{"id":9,"channelId":0}]})", changes.hook())
           .empty());
-  EXPECT_EQ(s.ids_of(1), std::vector<std::uint32_t>{7});
-  EXPECT_EQ(s.ids_of(0), std::vector<std::uint32_t>{9});
+  EXPECT_EQ(s.id_of(1), 7u);
+  EXPECT_EQ(s.id_of(0), 9u);
   EXPECT_TRUE(s.apply(R"({"op":"unsubscribe","subscriptionIds":[7]})", changes.hook()).empty());
-  EXPECT_TRUE(s.ids_of(1).empty());
+  EXPECT_FALSE(s.id_of(1));
   s.clear(changes.hook());
   EXPECT_EQ(s.size(), 0u);
   EXPECT_EQ(changes.seen, (std::vector<std::pair<ChannelId, int>>{{1, +1}, {0, +1}, {1, -1}, {0, -1}}));
@@ -81,7 +81,7 @@ TEST(FoxgloveSubscriptions, EachBadPartIsRefusedAndTheGoodOnesTakeEffect) {
   EXPECT_EQ(refused[2], "subscribe: subscription id 2 is in use");
   EXPECT_EQ(refused[3], "subscribe: already subscribed to channel 0");
   EXPECT_EQ(refused[4], "subscribe: no channel 1");  // an id over 32 bits
-  EXPECT_EQ(s.ids_of(0), std::vector<std::uint32_t>{2});
+  EXPECT_EQ(s.id_of(0), 2u);
   EXPECT_EQ(changes.seen.size(), 1u);
   EXPECT_EQ(s.apply(R"({"op":"unsubscribe","subscriptionIds":[8, "x"]})", changes.hook()),
             (std::vector<std::string>{"unsubscribe: no subscription 8", "unsubscribe: no subscription \"x\""}));

@@ -219,9 +219,9 @@ TEST(FoxgloveServer, ARequestOfThousandsOfBadPartsCostsOneAnswerAndNoLogLines) {
   EXPECT_EQ(status["message"], "subscribe: no channel 9 (and 1999 more refused in this request)");
   EXPECT_EQ(server.counters().requests_refused, 1u);
   EXPECT_EQ(lines - connected_lines, 0);
-  server.publish(0, 5, bytes("still served"));  // nothing subscribed: nothing comes
-  viewer.subscribe(1, 0);
-  EXPECT_TRUE(eventually([&] { return server.has_subscribers(0); }));
+  viewer.subscribe_now(1, 0);
+  server.publish(0, 5, bytes("still served"));
+  EXPECT_EQ(std::get<2>(viewer.read_data()), "still served");
 }
 
 // Any web page open in a browser on the ground station could otherwise read the camera through ws://127.0.0.1.

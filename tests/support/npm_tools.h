@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,11 @@ inline std::filesystem::path npm_tools_dir() { return std::filesystem::path(SWOO
                    << "/node_modules (scripts/test.sh installs them: npm ci there)";                \
     }                                                                                               \
   } while (false)
+
+// A position as the official readers print it: {"x", "y", "z"}, metres.
+inline Eigen::Vector3d xyz_of(const nlohmann::json& p) {
+  return {p["x"].get<double>(), p["y"].get<double>(), p["z"].get<double>()};
+}
 
 struct CommandResult {
   int status = -1;

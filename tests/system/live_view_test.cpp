@@ -40,10 +40,6 @@ std::map<std::uint64_t, Eigen::Vector3d> targets_sent(const System& sys, const s
   return out;
 }
 
-Eigen::Vector3d xyz(const nlohmann::json& j) {
-  return {j["x"].get<double>(), j["y"].get<double>(), j["z"].get<double>()};
-}
-
 struct ViewedRun {
   System sys{"system_live_view", test::Links::plain};
   int view_port = test::free_port();
@@ -105,8 +101,8 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
   std::size_t targets_checked = 0;
   for (const auto& m : t["/swoop/target"]["messages"]) {
     EXPECT_EQ(m["frame_id"], "world");
-    const std::optional<bool> was_sent =
-        test::is_a_target_sent(sent_by_capture, m["receiveTime"].get<std::string>(), xyz(m["pose"]["position"]));
+    const std::optional<bool> was_sent = test::is_a_target_sent(sent_by_capture, m["receiveTime"].get<std::string>(),
+                                                                test::xyz_of(m["pose"]["position"]));
     if (!was_sent) continue;
     EXPECT_TRUE(*was_sent) << "a target the bridge was never sent: " << m.dump();
     ++targets_checked;
@@ -115,7 +111,7 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
   for (const auto& m : t["/swoop/estimate"]["messages"]) {
     EXPECT_EQ(m["frame_id"], "world");
     if (const Eigen::Vector3d* target = status_of(m, "estimate")) {
-      EXPECT_LT((xyz(m["pose"]["position"]) - *target).norm(), 1e-9);
+      EXPECT_LT((test::xyz_of(m["pose"]["position"]) - *target).norm(), 1e-9);
     }
   }
   for (const auto& m : t["/swoop/scene"]["messages"]) {
@@ -124,7 +120,7 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
     const Eigen::Vector3d* target = status_of(m, "scene");
     if (!target) continue;
     ASSERT_GE(entity["spheres"].size(), 3u) << "target and two contacts";
-    EXPECT_LT((xyz(entity["spheres"][0]["pose"]["position"]) - *target).norm(), 1e-9);
+    EXPECT_LT((test::xyz_of(entity["spheres"][0]["pose"]["position"]) - *target).norm(), 1e-9);
     EXPECT_NE(entity["texts"][0]["text"].get<std::string>().find("opening"), std::string::npos);
   }
   for (const auto& m : t["/swoop/cloud"]["messages"]) {

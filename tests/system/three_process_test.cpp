@@ -569,10 +569,6 @@ TEST(ThreeProcesses, AnMcapRecordingReplaysTheBytesItRecorded) {
   }
 }
 
-Eigen::Vector3d xyz_of(const nlohmann::json& p) {
-  return {p["x"].get<double>(), p["y"].get<double>(), p["z"].get<double>()};
-}
-
 // swoop vision --record: the official reader decodes, with the file's own schemas, the frames the server
 // planned and a target for each, the very target the bridge was sent for that frame.
 TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
@@ -600,7 +596,7 @@ TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
   for (const auto& m : topics["/swoop/target"]["messages"]) {
     EXPECT_EQ(m["frame_id"], "world");
     const std::optional<bool> was_sent = test::is_a_target_sent(
-        sent_about, std::to_string(m["sequence"].get<std::uint64_t>()), xyz_of(m["pose"]["position"]));
+        sent_about, std::to_string(m["sequence"].get<std::uint64_t>()), test::xyz_of(m["pose"]["position"]));
     if (!was_sent) continue;
     EXPECT_TRUE(*was_sent) << "a recorded target the bridge was never sent: " << m.dump();
     ++sent_checked;
@@ -611,7 +607,7 @@ TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
   for (const auto& m : topics["/swoop/estimate"]["messages"]) {
     EXPECT_EQ(m["frame_id"], "world");
     const auto& p = m["pose"]["position"];
-    recorded[m["sequence"].get<std::uint64_t>()] = xyz_of(p);
+    recorded[m["sequence"].get<std::uint64_t>()] = test::xyz_of(p);
   }
   EXPECT_GE(topics["/camera/color/compressed"]["messages"].size(), recorded.size());
   std::size_t compared = 0;

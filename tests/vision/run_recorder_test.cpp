@@ -82,10 +82,7 @@ TEST(RunRecorder, TargetsAreWhatTheBridgeWasSentAndEachFramesEstimateIsApart) {
   const test::CommandResult result = test::run_node("mcap_frames.mjs", {path});
   ASSERT_EQ(result.status, 0) << result.output;
   const nlohmann::json topics = nlohmann::json::parse(result.output);
-  const auto position = [](const nlohmann::json& m) {
-    const auto& p = m["pose"]["position"];
-    return Eigen::Vector3d(p["x"].get<double>(), p["y"].get<double>(), p["z"].get<double>());
-  };
+  const auto position = [](const nlohmann::json& m) { return test::xyz_of(m["pose"]["position"]); };
   ASSERT_EQ(topics["/swoop/target"]["messages"].size(), 1u);
   const auto& target = topics["/swoop/target"]["messages"][0];
   EXPECT_EQ(target["sequence"], 2);
