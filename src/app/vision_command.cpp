@@ -102,9 +102,10 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--record", o->record,
                   "record every frame planned and its target to this MCAP file (Foxglove, Lichtblick, Rerun; "
                   "replays with swoop camera --source recording:FILE)");
-  cmd->add_flag("--ros2", o->ros2,
-                "publish each plan's outcome as ROS 2 topics over Fast DDS (no ROS needed): /swoop/target, "
-                "/swoop/detections, /swoop/object_cloud, /tf");
+  cmd->add_flag(
+      "--ros2", o->ros2,
+      "publish each plan's outcome as ROS 2 topics over Fast DDS (no ROS needed): /swoop/target (what "
+      "the bridge was sent), /swoop/estimate (each frame's own), /swoop/detections, /swoop/object_cloud, /tf");
   cmd->add_option("--ros2-camera", o->ros2_camera,
                   "take frames from realsense-ros under this namespace (e.g. /camera/camera: its color/image_raw, "
                   "aligned_depth_to_color/image_raw and color/camera_info) instead of --protocol");
