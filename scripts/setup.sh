@@ -11,6 +11,7 @@ packages=(
   libopencv-dev libjpeg62-turbo-dev libpng-dev libtiff-dev
   libopen3d-dev
   nlohmann-json3-dev libcli11-dev libzstd-dev libzmq3-dev libboost-dev libfastrtps-dev
+  cyclonedds-dev cyclonedds-tools
   libprotobuf-dev protobuf-compiler libonnx-dev
   libgtest-dev libgmock-dev libbenchmark-dev faketime
   clang libclang-rt-14-dev

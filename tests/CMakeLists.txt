@@ -58,13 +58,23 @@ target_compile_definitions(app_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>" SWOOP_BENCH_EXE="$<TARGET_FILE:swoop-bench>")
 add_dependencies(app_tests swoop swoop-camera swoop-bench swoop-vision)
 
+# A second DDS implementation for the ROS 2 tests: Debian's Cyclone DDS (the DDS under rmw_cyclonedds), with the
+# ROS 2 message types as rosidl writes them for DDS.
+find_package(CycloneDDS REQUIRED)
+enable_language(C)
+idlc_generate(TARGET swoop_test_ros2_idl FILES cyclone/ros2_messages.idl DEFAULT_EXTENSIBILITY final)
+add_executable(swoop-test-cyclone-peer cyclone/cyclone_peer.cpp)
+target_link_libraries(swoop-test-cyclone-peer PRIVATE swoop_test_ros2_idl CycloneDDS::ddsc nlohmann_json::nlohmann_json)
+
 # The three processes (camera, vision, bridge) started for real and talking over loopback.
 swoop_test(system_tests SOURCES system/three_process_test.cpp system/live_view_test.cpp system/ros2_topics_test.cpp
+           system/ros2_cyclone_test.cpp
            LIBS swoop_camera swoop_sources swoop_vision swoop_transport swoop_wire_proto onnx_proto protobuf::libprotobuf)
 target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
-                           SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>")
-add_dependencies(system_tests swoop swoop-camera)
+                           SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>"
+                           SWOOP_CYCLONE_PEER_EXE="$<TARGET_FILE:swoop-test-cyclone-peer>")
+add_dependencies(system_tests swoop swoop-camera swoop-test-cyclone-peer)
 swoop_test(vision_tests SOURCES vision/reply_policy_test.cpp vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
            vision/support_up_test.cpp vision/workspace_test.cpp vision/run_recorder_test.cpp vision/range_test.cpp vision/server_parts_test.cpp
            LIBS swoop_vision swoop_sim)

@@ -1,6 +1,10 @@
 #include "ros2/dds_node.h"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
 #include <atomic>
+#include <cstdlib>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -21,6 +25,7 @@ namespace swoop::ros2 {
 
 namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
+namespace transport = eprosima::fastdds::rtps;
 
 namespace {
 
@@ -151,24 +156,71 @@ struct DdsNode::Impl {
 
 namespace {
 
+// What rmw_fastrtps does for each range. Localhost: UDP on the loopback interface only, so that the participant
+// announces 127.0.0.1 (a peer bound to loopback, as rmw_cyclonedds is in that mode, can answer nothing else),
+// and shared memory beside it. Off: no participant but this one.
+void limit_discovery(dds::DomainParticipantQos& qos, DiscoveryRange range) {
+  if (range == DiscoveryRange::localhost) {
+    auto udp = std::make_shared<transport::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    udp->receiveBufferSize = qos.transport().listen_socket_buffer_size;
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports.push_back(udp);
+    qos.transport().user_transports.push_back(std::make_shared<transport::SharedMemTransportDescriptor>());
+  } else if (range == DiscoveryRange::off) {
+    qos.allocation().participants.initial = 1;
+    qos.allocation().participants.maximum = 1;
+    qos.allocation().participants.increment = 0;
+    qos.wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
+    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(rtps::Locator_t());
+  }
+}
+
 // A user's Fast DDS XML profile (FASTRTPS_DEFAULT_PROFILES_FILE, or DEFAULT_FASTRTPS_PROFILES.xml in the working
 // directory) is where the participant starts: interfaces, transports, buffers are theirs to choose. On top, unless the
 // profile sets one, a receive buffer that holds a raw camera frame's burst of UDP fragments: with the OS default
 // (212 KB) best effort loses most 640 x 480 images crossing a network (the kernel caps it at net.core.rmem_max).
-dds::DomainParticipantQos participant_qos(const std::string& name) {
+dds::DomainParticipantQos participant_qos(const DdsNodeConfig& config) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   factory->load_profiles();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
-  qos.name(name);
+  qos.name(config.name);
   if (qos.transport().listen_socket_buffer_size == 0) qos.transport().listen_socket_buffer_size = kReceiveBufferBytes;
+  limit_discovery(qos, config.discovery.range);
   return qos;
 }
 
 }  // namespace
 
+Discovery discovery_from(const char* localhost_only, const char* automatic_discovery_range) {
+  if (localhost_only && std::string(localhost_only) == "1") {
+    return {DiscoveryRange::localhost, "ROS_LOCALHOST_ONLY=1"};
+  }
+  const std::string range = automatic_discovery_range ? automatic_discovery_range : "";
+  if (range.empty()) return {};
+  const std::string said = "ROS_AUTOMATIC_DISCOVERY_RANGE=" + range;
+  if (range == "SUBNET" || range == "SYSTEM_DEFAULT") return {DiscoveryRange::subnet, said};
+  if (range == "LOCALHOST") return {DiscoveryRange::localhost, said};
+  if (range == "OFF") return {DiscoveryRange::off, said};
+  return {DiscoveryRange::localhost,
+          said + " is not OFF, LOCALHOST, SUBNET or SYSTEM_DEFAULT: localhost, as ROS 2 does"};
+}
+
+Discovery discovery_from_environment() {
+  return discovery_from(std::getenv("ROS_LOCALHOST_ONLY"), std::getenv("ROS_AUTOMATIC_DISCOVERY_RANGE"));
+}
+
+std::string describe(const Discovery& discovery) {
+  static constexpr const char* kRanges[] = {"discovery on the subnet", "discovery on this machine only",
+                                            "discovery off: no other participant"};
+  std::string text = kRanges[static_cast<int>(discovery.range)];
+  if (!discovery.said.empty()) text += " (" + discovery.said + ")";
+  return text;
+}
+
 DdsNode::DdsNode(DdsNodeConfig config) : impl_(std::make_unique<Impl>()) {
   impl_->config = std::move(config);
-  const dds::DomainParticipantQos qos = participant_qos(impl_->config.name);
+  const dds::DomainParticipantQos qos = participant_qos(impl_->config);
   impl_->participant = dds::DomainParticipantFactory::get_instance()->create_participant(impl_->config.domain_id, qos);
   if (!impl_->participant) {
     throw Error(ErrorCode::socket_error,

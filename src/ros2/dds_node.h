@@ -25,10 +25,24 @@ inline constexpr Qos kDefaultQos{true, 10};     // rmw_qos_profile_default: reli
 // fragments arrive as one burst.
 inline constexpr std::uint32_t kReceiveBufferBytes = 4u << 20;
 
+// How far a participant looks for others, as ROS 2 says it: ROS_AUTOMATIC_DISCOVERY_RANGE (Iron and later; its
+// SYSTEM_DEFAULT is subnet here: the user's Fast DDS profile decides), and ROS_LOCALHOST_ONLY=1 (Humble), which wins.
+enum class DiscoveryRange { subnet, localhost, off };
+struct Discovery {
+  DiscoveryRange range = DiscoveryRange::subnet;
+  std::string said;  // which variable chose it, or why a value was not understood; empty for the default
+};
+// As rcl reads the two variables (each may be null): an unknown range is localhost, as rcl falls back.
+Discovery discovery_from(const char* localhost_only, const char* automatic_discovery_range);
+Discovery discovery_from_environment();
+// "discovery on this machine only (ROS_LOCALHOST_ONLY=1)", for a process's start line.
+std::string describe(const Discovery& discovery);
+
 struct DdsNodeConfig {
   int domain_id = 0;                          // ROS_DOMAIN_ID
   std::string name = "swoop";                 // the participant's name, as DDS tools show it
   std::size_t max_message_bytes = 64u << 20;  // a received message over this is dropped, and counted
+  Discovery discovery = discovery_from_environment();
 };
 
 class DdsPublisher {

@@ -1,6 +1,7 @@
 #include "ros2/realsense_receiver.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
@@ -101,6 +102,12 @@ class RealsenseReceiver : public FrameReceiver {
     return "ros2:" + config_.topics.camera + " (DDS domain " + std::to_string(config_.node.domain_id) + ")";
   }
 
+  std::string tally() const override {
+    return "ROS 2 camera: " + std::to_string(colors_) + " colour, " + std::to_string(depths_) + " depth, " +
+           std::to_string(infos_) + " camera_info message(s), " + std::to_string(pairs_made_) + " frame pair(s); " +
+           std::to_string(node_.counters().refused) + " over the size cap";
+  }
+
   // Samples over the size cap that the node dropped since the last call, in one line: the server logs and counts it
   // with the link's other events.
   std::vector<std::string> take_link_resets() override {
@@ -114,6 +121,7 @@ class RealsenseReceiver : public FrameReceiver {
  private:
   // Fast DDS's thread: decode the CDR (cheap), keep the newest of each, pair them.
   void arrived(CdrBytes message, bool color) {
+    ++(color ? colors_ : depths_);
     try {
       Arrived a = arrival(message, config_.topics.compressed);
       std::lock_guard lock(mutex_);
@@ -122,6 +130,7 @@ class RealsenseReceiver : public FrameReceiver {
       const double gap_s = std::abs(static_cast<double>(color_->stamp_ns - depth_->stamp_ns)) * 1e-9;
       if (gap_s > config_.max_pair_gap_s) return;  // wait for the other's next
       pairs_.put({std::move(*color_), std::move(*depth_), Instant::now()});
+      ++pairs_made_;
       color_.reset();
       depth_.reset();
     } catch (const Error& e) {
@@ -130,6 +139,7 @@ class RealsenseReceiver : public FrameReceiver {
   }
 
   void info_arrived(const CdrBytes& message) {
+    ++infos_;
     try {
       const CameraIntrinsics k = intrinsics_of(decode_camera_info(message));
       std::lock_guard lock(mutex_);
@@ -186,6 +196,7 @@ class RealsenseReceiver : public FrameReceiver {
 
   RealsenseReceiverConfig config_;
   std::uint64_t reported_refused_ = 0;  // the receiving thread's
+  std::atomic<std::uint64_t> colors_{0}, depths_{0}, infos_{0}, pairs_made_{0};
   std::mutex mutex_;
   std::optional<Arrived> color_, depth_;
   std::optional<CameraIntrinsics> intrinsics_;

@@ -35,9 +35,10 @@ std::unique_ptr<PlanObserver> open_ros2(const ObserverConfig& config, ServerLog&
   r.node.domain_id = config.ros2_domain;
   r.node.name = "swoop_vision";
   r.view = config.view;
+  const std::string discovery = ros2::describe(r.node.discovery);
   auto opened = std::make_unique<Ros2Outputs>(std::move(r));
   log.say("vision: ROS 2 topics ", kRos2TargetTopic, ", ", kRos2DetectionsTopic, ", ", kRos2ObjectCloudTopic, " and ",
-          kTfTopic, " on DDS domain ", config.ros2_domain, " (Fast DDS)\n");
+          kTfTopic, " on DDS domain ", config.ros2_domain, " (Fast DDS; ", discovery, ")\n");
   return opened;
 }
 

@@ -168,6 +168,7 @@ struct VisionServer::State {
          << c.bridge_link_resets << ", frames " << c.frame_link_resets << "; CURVE clients refused "
          << c.clients_refused << "; refused " << c.poses_refused << " request(s), " << c.frames_refused << " frame(s), "
          << c.frames_from_future << " stamped ahead; unexpected errors " << c.unexpected_errors << "\n";
+    if (const std::string tally = receiver->tally(); !tally.empty()) text << "  " << tally << "\n";
     return text.str();
   }
 };

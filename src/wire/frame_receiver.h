@@ -38,6 +38,9 @@ class FrameReceiver {
   // (persistent_connection.h); on TCP every receiver drops a connection over its message bounds
   // (zmtp_gate.h): one line for each, since the last call.
   virtual std::vector<std::string> take_link_resets() { return {}; }
+  // What arrived since the start, for the server's summary, when the receiver counts more than frames (a ROS 2
+  // camera's messages per topic); empty otherwise.
+  virtual std::string tally() const { return {}; }
 };
 
 }  // namespace swoop

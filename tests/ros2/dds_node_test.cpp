@@ -121,5 +121,40 @@ TEST(DdsNode, ATopicKeepsOneTypeAndNamesMustBeRosTopics) {
   EXPECT_EQ(pose->matched(), 0u);
 }
 
+// ROS 2's two variables as rcl reads them: ROS_LOCALHOST_ONLY=1 wins, an unknown range is localhost.
+TEST(Discovery, TheEnvironmentSaysHowFarParticipantsLookAsRos2ReadsIt) {
+  EXPECT_EQ(discovery_from(nullptr, nullptr).range, DiscoveryRange::subnet);
+  EXPECT_TRUE(discovery_from(nullptr, "").said.empty());
+  EXPECT_EQ(discovery_from("0", nullptr).range, DiscoveryRange::subnet);
+  EXPECT_EQ(discovery_from("1", nullptr).range, DiscoveryRange::localhost);
+  EXPECT_EQ(discovery_from("1", "SUBNET").range, DiscoveryRange::localhost);
+  EXPECT_EQ(discovery_from(nullptr, "LOCALHOST").range, DiscoveryRange::localhost);
+  EXPECT_EQ(discovery_from(nullptr, "OFF").range, DiscoveryRange::off);
+  EXPECT_EQ(discovery_from(nullptr, "SUBNET").range, DiscoveryRange::subnet);
+  EXPECT_EQ(discovery_from(nullptr, "SYSTEM_DEFAULT").range, DiscoveryRange::subnet);
+  const Discovery odd = discovery_from("", "subnet");
+  EXPECT_EQ(odd.range, DiscoveryRange::localhost);
+  EXPECT_NE(describe(odd).find("is not OFF, LOCALHOST"), std::string::npos) << describe(odd);
+  EXPECT_EQ(describe(discovery_from("1", nullptr)), "discovery on this machine only (ROS_LOCALHOST_ONLY=1)");
+}
+
+// Off: a participant hears no other, even in its own process; localhost: it still hears one beside it.
+TEST(Discovery, OffHearsNobodyAndLocalhostHearsThisMachine) {
+  for (const DiscoveryRange range : {DiscoveryRange::off, DiscoveryRange::localhost}) {
+    DdsNodeConfig a = on_domain("discovery_a"), b = on_domain("discovery_b");
+    a.discovery.range = range;
+    DdsNode sender(a), receiver(b);
+    test::Heard heard;
+    receiver.subscribe("/swoop/target", kPoseStampedType, kDefaultQos, heard.on("t"));
+    auto publisher = sender.publisher("/swoop/target", kPoseStampedType, kDefaultQos);
+    if (range == DiscoveryRange::localhost) {
+      EXPECT_TRUE(within_10s([&] { return publisher->matched() > 0; })) << describe(a.discovery);
+    } else {
+      std::this_thread::sleep_for(3s);  // two of Fast DDS's announcement periods and more
+      EXPECT_EQ(publisher->matched(), 0u) << describe(a.discovery);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swoop::ros2

@@ -21,6 +21,7 @@
 #include "ros2/realsense_receiver.h"
 #include "sources/open_frame_source.h"
 #include "support/npm_tools.h"
+#include "support/ros2_frames.h"
 #include "support/ros2_tools.h"
 #include "support/system_run.h"
 #include "support/test_data.h"
@@ -107,19 +108,6 @@ TEST(Ros2Outputs, TheTargetsOnTheRos2TopicsAreTheBridgesAndDecodeWithTheOfficial
   EXPECT_EQ(tf["transforms"][0]["child_frame_id"], "body");
 }
 
-ros2::CameraInfo camera_info_of(const CameraIntrinsics& k, const ros2::Header& header) {
-  ros2::CameraInfo info;
-  info.header = header;
-  info.width = static_cast<std::uint32_t>(k.width_px);
-  info.height = static_cast<std::uint32_t>(k.height_px);
-  info.distortion_model = "plumb_bob";  // as realsense-ros says it for a D4xx colour stream
-  info.d.assign(k.coeffs.begin(), k.coeffs.end());
-  info.k = {k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1};
-  info.r = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  info.p = {k.fx_px, 0, k.cx_px, 0, 0, k.fy_px, k.cy_px, 0, 0, 0, 1, 0};
-  return info;
-}
-
 ros2::Image image_of(const cv::Mat& m, const char* encoding, const ros2::Header& header) {
   ros2::Image i;
   i.header = header;
@@ -188,7 +176,6 @@ class RealsenseRosStandIn {
     const auto found = published_.find(stamp_ns);
     return found == published_.end() ? nullptr : &frames_[found->second];
   }
-  static DronePose pose() { return {{0.0, 0.0, 0.85}, {}}; }
 
  private:
   static ros2::DdsNodeConfig config(int domain) {
@@ -207,9 +194,9 @@ class RealsenseRosStandIn {
         published_[stamp] = n % frames_.size();
       }
       const ros2::Header color_header(stamp, "camera_color_optical_frame");
-      pose_->publish(
-          ros2::encode(ros2::PoseStamped{{stamp, "world"}, {pose().position_m, Eigen::Quaterniond::Identity()}}));
-      info_->publish(ros2::encode(camera_info_of(f.intrinsics, color_header)));
+      pose_->publish(ros2::encode(
+          ros2::PoseStamped{{stamp, "world"}, {test::stand_in_pose().position_m, Eigen::Quaterniond::Identity()}}));
+      info_->publish(ros2::encode(test::camera_info_of(f.intrinsics, color_header)));
       if (compressed_) {
         const auto depth = encode_compressed_depth(f.depth, {CompressedDepthCodec::rvl});
         color_->publish(ros2::encode(
@@ -262,11 +249,8 @@ void expect_library_targets(const std::vector<SourceFrame>& frames, bool compres
     const ros2::PoseStamped target = ros2::decode_pose_stamped(bytes);
     const SourceFrame* f = camera.frame_at(target.header.stamp_ns);
     ASSERT_NE(f, nullptr) << "a target stamped with no published frame's stamp";
-    const CameraIntrinsics as_read = ros2::intrinsics_of(camera_info_of(f->intrinsics, {}));
-    const FramePerception want = library.run(f->color_bgr, f->depth, as_read, RealsenseRosStandIn::pose());
-    ASSERT_TRUE(want.usable()) << f->name << ": vision planned a frame the library cannot: " << want.reason;
     // Raw images arrive bit for bit; JPEG colour moves the geometric segmenter's mask by a pixel here and there.
-    EXPECT_LT((target.pose.position_m - want.plan.target_world.metres).norm(), compressed ? 5e-3 : 1e-6) << f->name;
+    EXPECT_LT((target.pose.position_m - test::library_target(library, *f)).norm(), compressed ? 5e-3 : 1e-6) << f->name;
     ++compared;
   }
   EXPECT_GE(compared, at_least);
