@@ -5,8 +5,8 @@ set(SWOOP_LAYERS
     core=0
     geometry=1 codec=1 inference=1 zmq=1
     cloud=2 wire=2 curve=2
-    io=3 segmentation=3 transport=3 foxglove=3 ros2=3 reference=3
-    recording=4 bridge=4 grasp=4 sim=4
+    io=3 segmentation=3 transport=3 foxglove=3 rosmsg=3 reference=3
+    recording=4 bridge=4 grasp=4 sim=4 ros2=4
     camera=5 vision=5 eval=5
     sources=6)
 

@@ -72,7 +72,7 @@ add_library(swoop_recording_proto STATIC ${RECORDING_PROTO_SRCS})
 target_include_directories(swoop_recording_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(swoop_recording_proto PUBLIC protobuf::libprotobuf)
 swoop_library(recording recording/frame_recording.cpp recording/mcap_writer.cpp recording/frame_mcap.cpp)
-target_link_libraries(swoop_recording PUBLIC swoop_wire swoop_foxglove swoop_geometry PRIVATE swoop_recording_proto
+target_link_libraries(swoop_recording PUBLIC swoop_wire swoop_foxglove swoop_rosmsg swoop_geometry PRIVATE swoop_recording_proto
                       ${ZSTD_LIBRARY} ZLIB::ZLIB)
 
 # Neural networks from ONNX files, on ONNX Runtime (loaded when first needed) or OpenCV DNN.
@@ -108,13 +108,17 @@ target_link_libraries(swoop_sources PUBLIC swoop_camera PRIVATE swoop_io swoop_s
 swoop_library(bridge bridge/pose_script.cpp bridge/bridge_standin.cpp)
 target_link_libraries(swoop_bridge PUBLIC swoop_transport)
 
-# ROS 2 topics without ROS: CDR messages with ROS 2's names and QoS over Fast DDS (Debian's libfastrtps-dev).
+# ROS 2 messages without ROS or DDS: CDR field for field as published, and their definitions as rosbag2 stores them.
+swoop_library(rosmsg rosmsg/cdr.cpp rosmsg/ros_messages.cpp rosmsg/message_definitions.cpp)
+target_link_libraries(swoop_rosmsg PUBLIC swoop_cloud swoop_geometry Eigen3::Eigen PRIVATE swoop_core)
+
+# ROS 2 topics without ROS: those messages with ROS 2's names and QoS over Fast DDS (Debian's libfastrtps-dev).
 find_package(fastrtps REQUIRED)
-swoop_library(ros2 ros2/cdr.cpp ros2/ros_messages.cpp ros2/dds_node.cpp ros2/realsense_receiver.cpp ros2/pose_topic.cpp)
-target_link_libraries(swoop_ros2 PUBLIC swoop_cloud swoop_wire Eigen3::Eigen PRIVATE swoop_core swoop_codec opencv_imgproc fastrtps)
+swoop_library(ros2 ros2/dds_node.cpp ros2/realsense_receiver.cpp ros2/pose_topic.cpp)
+target_link_libraries(swoop_ros2 PUBLIC swoop_rosmsg swoop_cloud swoop_wire Eigen3::Eigen PRIVATE swoop_core swoop_codec opencv_imgproc fastrtps)
 
 # The offboard server: frames and poses in, targets out.
-swoop_library(vision vision/vision_config.cpp vision/server_keys.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/ros2_outputs.cpp vision/server_log.cpp vision/shared_poses.cpp vision/observers.cpp vision/frame_intake.cpp vision/frame_planner.cpp vision/bridge_responder.cpp vision/vision_server.cpp)
+swoop_library(vision vision/vision_config.cpp vision/server_keys.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/ros2_plan_messages.cpp vision/ros2_outputs.cpp vision/server_log.cpp vision/shared_poses.cpp vision/observers.cpp vision/frame_intake.cpp vision/frame_planner.cpp vision/bridge_responder.cpp vision/vision_server.cpp)
 # The live view's page, built in from its HTML.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/vision/view_page.html VIEW_PAGE_HTML)
 configure_file(vision/view_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp @ONLY)

@@ -5,6 +5,7 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
+#include "app/record_profile_option.h"
 #include "app/server_key_options.h"
 #include "app/stop_signal.h"
 #include "core/error.h"
@@ -17,7 +18,7 @@ namespace swoop::app {
 namespace {
 
 struct RecordOptions {
-  std::string endpoint = kDefaultFrameEndpoint, output, mcap;
+  std::string endpoint = kDefaultFrameEndpoint, output, mcap, mcap_profile = "foxglove";
   LinkKeys keys;
   std::uint64_t frames = 0;
   double duration_s = 0.0;
@@ -29,7 +30,7 @@ class Recorders {
   explicit Recorders(const RecordOptions& o) {
     if (o.output.empty() && o.mcap.empty()) throw Error(ErrorCode::invalid_argument, "record: give --output or --mcap");
     if (!o.output.empty()) native_.emplace(o.output);
-    if (!o.mcap.empty()) mcap_.emplace(o.mcap);
+    if (!o.mcap.empty()) mcap_.emplace(o.mcap, record_profile_named(o.mcap_profile));
   }
   void write(const ReceivedFrame& f) {
     if (native_) native_->write(f.payloads);
@@ -82,6 +83,7 @@ void add_record_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mcap", o->mcap,
                   "also or instead an MCAP file: colour as foxglove.CompressedImage, depth as foxglove.RawImage, "
                   "and the native frames for replay (opens in Foxglove, Lichtblick, Rerun)");
+  add_record_profile_option(cmd, o->mcap_profile);
   cmd->add_option("--frames", o->frames, "stop after this many frames (0: at SIGINT/SIGTERM)");
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: never)");
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors("record", [&] { run_record(*o); }); });

@@ -4,6 +4,7 @@
 
 #include "app/command_list.h"
 #include "app/commands.h"
+#include "app/record_profile_option.h"
 #include "app/segmenter_options.h"
 #include "app/server_key_options.h"
 #include "app/stop_signal.h"
@@ -17,7 +18,7 @@ namespace {
 
 struct VisionOptions {
   std::string protocol = "native", endpoint, bridge = kDefaultBridgeEndpoint, intrinsics;
-  std::string reply_csv, latency_csv, record, view;
+  std::string reply_csv, latency_csv, record, record_profile = "foxglove", view;
   std::vector<std::string> view_origins;
   ConfigOptions config;
   double summary_every_s = 5.0, duration_s = 0.0;
@@ -44,8 +45,13 @@ VisionServerConfig server_config(const VisionOptions& o) {
   VisionOutputs& out = c.outputs;
   out.reply_csv = o.reply_csv;
   out.latency_csv = o.latency_csv;
-  out.observers = {o.record, o.view,        o.view_origins,
-                   o.ros2,   o.ros2_domain, {c.perception.planner.mounting, c.perception.planner.pose_convention}};
+  out.observers = {o.record,
+                   record_profile_named(o.record_profile),
+                   o.view,
+                   o.view_origins,
+                   o.ros2,
+                   o.ros2_domain,
+                   {c.perception.planner.mounting, c.perception.planner.pose_convention}};
   out.summary_every_s = o.summary_every_s;
   out.print_frames = o.verbose;
   return c;
@@ -102,6 +108,7 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--record", o->record,
                   "record every frame planned and its target to this MCAP file (Foxglove, Lichtblick, Rerun; "
                   "replays with swoop camera --source recording:FILE)");
+  add_record_profile_option(cmd, o->record_profile);
   cmd->add_flag(
       "--ros2", o->ros2,
       "publish each plan's outcome as ROS 2 topics over Fast DDS (no ROS needed): /swoop/target (what "

@@ -10,6 +10,9 @@ inline constexpr const char* kColorTopic = "/camera/color/compressed";
 inline constexpr const char* kDepthTopic = "/camera/depth/image";
 inline constexpr const char* kCalibrationTopic = "/camera/color/camera_info";  // the colour camera's model
 inline constexpr const char* kNativeTopic = "/swoop/frame";  // swoop's own frame bytes, for a bit-exact replay
+// The same in ROS 2's messages (recordings of the ROS 2 profile), as realsense-ros and image_transport name them.
+inline constexpr const char* kRos2ColorTopic = "/camera/color/image_raw/compressed";
+inline constexpr const char* kRos2DepthTopic = "/camera/aligned_depth_to_color/image_raw";
 // What was planned (the live view, recordings, ROS 2).
 // The target the bridge was sent (smoothed, at each reply), and each frame's own estimate of it.
 inline constexpr const char* kTargetTopic = "/swoop/target";

@@ -11,6 +11,7 @@
 #include "foxglove/foxglove_messages.h"
 #include "geometry/euler.h"
 #include "recording/mcap_writer.h"
+#include "rosmsg/message_definitions.h"
 
 namespace swoop {
 
@@ -84,12 +85,69 @@ std::uint16_t add_protobuf_channel(McapWriter& mcap, const MessageSchema& schema
   return mcap.add_channel({mcap.add_schema(schema.name, "protobuf", schema.descriptor_set), topic, "protobuf", {}});
 }
 
-FrameMcapWriter::FrameMcapWriter(const std::string& path) : mcap_(std::make_unique<McapWriter>(path)) {
+RecordProfile record_profile_named(const std::string& name) {
+  if (name == "foxglove") return RecordProfile::foxglove;
+  if (name == "ros2") return RecordProfile::ros2;
+  throw Error(ErrorCode::invalid_argument, "record profile '" + name + "': foxglove or ros2");
+}
+
+std::uint16_t add_ros2_channel(McapWriter& mcap, const ros2::RosType& type, const std::string& topic) {
+  const std::string definition = ros2::message_definition(type);
+  const std::uint16_t schema = mcap.add_schema(
+      type.ros_name, "ros2msg", {reinterpret_cast<const std::uint8_t*>(definition.data()), definition.size()});
+  return mcap.add_channel({schema, topic, "cdr", {}});
+}
+
+FrameMcapWriter::FrameMcapWriter(const std::string& path, RecordProfile profile)
+    : profile_(profile), mcap_(std::make_unique<McapWriter>(path, profile == RecordProfile::ros2 ? "ros2" : "")) {
+  if (profile_ == RecordProfile::ros2) {
+    color_ = add_ros2_channel(*mcap_, ros2::kCompressedImageType, kRos2ColorTopic);
+    depth_ = add_ros2_channel(*mcap_, ros2::kImageType, kRos2DepthTopic);
+    calibration_ = add_ros2_channel(*mcap_, ros2::kCameraInfoType, kCalibrationTopic);
+    target_ = add_pose_channel(kTargetTopic);
+    return;
+  }
   color_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::compressed_image), kColorTopic);
   depth_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::raw_image), kDepthTopic);
   native_ = add_protobuf_channel(*mcap_, schema_of(recording::NativeFrame::descriptor()), kNativeTopic);
   calibration_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::camera_calibration), kCalibrationTopic);
-  target_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::pose_in_frame), kTargetTopic);
+  target_ = add_pose_channel(kTargetTopic);
+}
+
+std::uint16_t FrameMcapWriter::add_pose_channel(const std::string& topic) {
+  if (profile_ == RecordProfile::ros2) return add_ros2_channel(*mcap_, ros2::kPoseStampedType, topic);
+  return add_protobuf_channel(*mcap_, schema_of(FoxgloveType::pose_in_frame), topic);
+}
+
+namespace {
+
+ros2::Image depth_image_of(const cv::Mat& depth, const ros2::Header& header) {
+  ros2::Image i;
+  i.header = header;
+  i.height = static_cast<std::uint32_t>(depth.rows);
+  i.width = static_cast<std::uint32_t>(depth.cols);
+  i.encoding = "16UC1";
+  i.step = static_cast<std::uint32_t>(depth.cols * 2);
+  const cv::Mat packed = depth.isContinuous() ? depth : depth.clone();
+  i.data.assign(packed.data, packed.data + packed.total() * 2);
+  return i;
+}
+
+}  // namespace
+
+// The same frame in ROS 2's messages, as realsense-ros and image_transport publish them.
+void FrameMcapWriter::write_ros2(const FrameMessage& payloads, const DecodedFrame& frame, std::uint64_t log_ns) {
+  const auto sequence = static_cast<std::uint32_t>(frame.sequence);
+  const auto capture_ns = static_cast<std::uint64_t>(frame.times.capture_ns);
+  const ros2::Header header(frame.times.capture_ns, kCameraFrameId);
+  if (!payloads.header.empty()) {  // imagezmq frames keep no JPEG
+    mcap_->write(color_, sequence, log_ns, capture_ns,
+                 ros2::encode(ros2::CompressedImage{header, "bgr8; jpeg compressed bgr8", payloads.color}));
+  }
+  mcap_->write(depth_, sequence, log_ns, capture_ns, ros2::encode(depth_image_of(frame.depth, header)));
+  mcap_->write(calibration_, sequence, log_ns, capture_ns,
+               ros2::encode(ros2::camera_info_of(frame.intrinsics, header)));
+  ++frames_;
 }
 
 FrameMcapWriter::~FrameMcapWriter() = default;
@@ -98,6 +156,7 @@ void FrameMcapWriter::write(const FrameMessage& payloads, const DecodedFrame& fr
   const auto sequence = static_cast<std::uint32_t>(frame.sequence);
   const auto log_ns = static_cast<std::uint64_t>(received_ns);
   const auto capture_ns = static_cast<std::uint64_t>(frame.times.capture_ns);
+  if (profile_ == RecordProfile::ros2) return write_ros2(payloads, frame, log_ns);
 
   const bool native_bytes = !payloads.header.empty();  // imagezmq frames keep none: depth and targets only
   if (native_bytes) {
@@ -129,9 +188,12 @@ void FrameMcapWriter::write_target(std::uint64_t sequence, std::int64_t capture_
 
 void FrameMcapWriter::write_pose(std::uint16_t channel, std::uint64_t sequence, std::int64_t capture_ns,
                                  std::int64_t log_ns, const Position<WorldFrame>& target, double yaw_rad) {
+  const MessageBytes pose =
+      profile_ == RecordProfile::ros2
+          ? ros2::encode(ros2::PoseStamped{{capture_ns, kWorldFrameId}, {target.metres, yaw_rotation(yaw_rad)}})
+          : pose_message(capture_ns, kWorldFrameId, target.metres, yaw_rotation(yaw_rad));
   mcap_->write(channel, static_cast<std::uint32_t>(sequence), static_cast<std::uint64_t>(log_ns),
-               static_cast<std::uint64_t>(capture_ns),
-               pose_message(capture_ns, kWorldFrameId, target.metres, yaw_rotation(yaw_rad)));
+               static_cast<std::uint64_t>(capture_ns), pose);
 }
 
 void FrameMcapWriter::close() { mcap_->close(); }
@@ -160,7 +222,13 @@ void FrameMcapReader::rewind() {
 
 std::optional<FrameMessage> FrameMcapReader::next() {
   while (next_pending_ == pending_.size()) {
-    if (!load_next_chunk()) return std::nullopt;
+    if (load_next_chunk()) continue;
+    if (!native_channel_) {
+      throw Error(ErrorCode::unsupported_format, path_ + ": no " + std::string(kNativeTopic) +
+                                                     " channel, so no frames to replay (a file of the ROS 2 "
+                                                     "profile is for ROS 2 tools: record with the default one)");
+    }
+    return std::nullopt;
   }
   return std::move(pending_[next_pending_++]);
 }

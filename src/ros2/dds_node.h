@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "ros2/ros_messages.h"
+#include "rosmsg/ros_messages.h"
 
 namespace swoop::ros2 {
 

@@ -1,7 +1,7 @@
 #include "ros2/pose_topic.h"
 
 #include "core/error.h"
-#include "ros2/ros_messages.h"
+#include "rosmsg/ros_messages.h"
 
 namespace swoop::ros2 {
 

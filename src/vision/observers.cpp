@@ -46,7 +46,8 @@ std::unique_ptr<PlanObserver> open_ros2(const ObserverConfig& config, ServerLog&
 
 std::vector<std::unique_ptr<PlanObserver>> open_observers(const ObserverConfig& config, ServerLog& log) {
   std::vector<std::unique_ptr<PlanObserver>> out;
-  if (!config.record_mcap.empty()) out.push_back(std::make_unique<RunRecorder>(config.record_mcap, config.view));
+  if (!config.record_mcap.empty())
+    out.push_back(std::make_unique<RunRecorder>(config.record_mcap, config.view, config.record_profile));
   if (!config.view_endpoint.empty()) out.push_back(open_view(config, log));
   if (config.ros2) out.push_back(open_ros2(config, log));
   return out;

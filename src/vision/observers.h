@@ -7,14 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "recording/frame_mcap.h"
 #include "vision/plan_observer.h"
 #include "vision/view_messages.h"
 
 namespace swoop {
 
 struct ObserverConfig {
-  std::string record_mcap;    // every frame the planner takes and its plan, in MCAP (run_recorder.h); empty: none
-  std::string view_endpoint;  // host:port of the live view (live_view.h); empty: none
+  std::string record_mcap;  // every frame the planner takes and its plan, in MCAP (run_recorder.h); empty: none
+  RecordProfile record_profile = RecordProfile::foxglove;  // its channels: Foxglove's schemas, or ROS 2's
+  std::string view_endpoint;                               // host:port of the live view (live_view.h); empty: none
   std::vector<std::string> view_origins;  // pages of these origins may connect to it, besides its own (Foxglove's)
   bool ros2 = false;                      // each plan's outcome as ROS 2 topics (ros2_outputs.h)
   int ros2_domain = 0;                    // their DDS domain (ROS_DOMAIN_ID)

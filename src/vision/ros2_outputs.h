@@ -12,6 +12,7 @@
 // Stamped with the frame's capture; reliable, keep last 10, except the cloud. Its own thread publishes the
 // newest planned frame only: a slow network never holds up the planner.
 
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -55,7 +56,8 @@ class Ros2Outputs : public PlanObserver {
 
   Ros2OutputsConfig config_;
   ros2::DdsNode node_;
-  std::unique_ptr<ros2::DdsPublisher> target_, estimate_, detections_, cloud_, tf_;
+  std::unique_ptr<ros2::DdsPublisher> target_;
+  std::array<std::unique_ptr<ros2::DdsPublisher>, 4> plan_;  // kRos2PlanTopics' (ros2_plan_messages.h)
   LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& f) { publish(f); }};  // stopped first (destructor)
   LatestWorker<Reply> replies_{[this](const Reply& r) { publish_target(r); }};      // so is this
   void publish_target(const Reply& r);

@@ -5,30 +5,92 @@
 #include "geometry/euler.h"
 #include "recording/mcap_writer.h"
 #include "vision/plan_json.h"
+#include "vision/ros2_plan_messages.h"
 
 namespace swoop {
 
-namespace {
+class RunRecorder::PlanChannels {
+ public:
+  virtual ~PlanChannels() = default;
+  // Logged at the plan's end (or the receipt, if later), published at the capture, as the targets.
+  virtual void write(const PlanOutcome& e, std::uint32_t sequence, std::uint64_t log_ns, std::uint64_t capture_ns) = 0;
+};
 
-std::uint16_t add_plan_channel(McapWriter& mcap) {
-  const std::string_view schema(kPlanJsonSchema);
-  const std::uint16_t id = mcap.add_schema("swoop.Plan", "jsonschema",
-                                           {reinterpret_cast<const std::uint8_t*>(schema.data()), schema.size()});
-  return mcap.add_channel({id, kPlanTopic, "json", {}});
-}
+// Foxglove's schemas: the frame's estimate, the plan as JSON and what the live view shows of it.
+class RunRecorder::FoxglovePlanChannels : public PlanChannels {
+ public:
+  FoxglovePlanChannels(FrameMcapWriter& writer, const ViewSettings& view) : writer_(writer), view_(view) {
+    const std::string_view schema(kPlanJsonSchema);
+    plan_ = writer.mcap().add_channel(
+        {writer.mcap().add_schema("swoop.Plan", "jsonschema",
+                                  {reinterpret_cast<const std::uint8_t*>(schema.data()), schema.size()}),
+         kPlanTopic,
+         "json",
+         {}});
+    estimate_ = writer.add_pose_channel(kEstimateTopic);
+    for (ViewChannel c : kViewChannels) {
+      view_channels_[static_cast<std::size_t>(c)] =
+          add_protobuf_channel(writer.mcap(), schema_of(type_of(c)), topic_of(c));
+    }
+  }
 
-}  // namespace
+  void write(const PlanOutcome& e, std::uint32_t sequence, std::uint64_t log_ns, std::uint64_t capture_ns) override {
+    const PlannedFrame& p = e.planned;
+    if (p.target_world) {
+      writer_.write_pose(estimate_, e.frame.sequence, e.frame.times.capture_ns, p.timeline.planned_ns, *p.target_world,
+                         degrees_to_radians(p.yaw_deg));
+    }
+    const std::string json = plan_json(p).dump();
+    McapWriter& mcap = writer_.mcap();
+    mcap.write(plan_, sequence, log_ns, capture_ns, {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+    for (ViewChannel c : kViewChannels) {
+      if (auto m = view_message(c, e.frame, p, e.perception, view_)) {
+        mcap.write(view_channels_[static_cast<std::size_t>(c)], sequence, log_ns, capture_ns, *m);
+      }
+    }
+  }
 
-RunRecorder::RunRecorder(const std::string& path, const ViewSettings& view, std::size_t queue_capacity)
-    : path_(path),
-      writer_(path),
-      view_(view),
-      plan_channel_(add_plan_channel(writer_.mcap())),
-      estimate_channel_(add_protobuf_channel(writer_.mcap(), schema_of(FoxgloveType::pose_in_frame), kEstimateTopic)),
-      capacity_(std::max<std::size_t>(1, queue_capacity)) {
-  for (ViewChannel c : kViewChannels) {
-    view_channels_[static_cast<std::size_t>(c)] =
-        add_protobuf_channel(writer_.mcap(), schema_of(type_of(c)), topic_of(c));
+ private:
+  FrameMcapWriter& writer_;
+  ViewSettings view_;
+  std::uint16_t plan_ = 0, estimate_ = 0;
+  std::array<std::uint16_t, kViewChannels.size()> view_channels_{};
+};
+
+// ROS 2's messages: what the ROS 2 topics carry of the plan, and the overlay.
+class RunRecorder::Ros2PlanChannels : public PlanChannels {
+ public:
+  Ros2PlanChannels(McapWriter& mcap, const ViewSettings& view)
+      : mcap_(mcap), view_(view), overlay_(add_ros2_channel(mcap, ros2::kCompressedImageType, kOverlayTopic)) {
+    for (std::size_t c = 0; c < kRos2PlanTopics.size(); ++c) {
+      channels_[c] = add_ros2_channel(mcap, *kRos2PlanTopics[c].type, kRos2PlanTopics[c].topic);
+    }
+  }
+
+  void write(const PlanOutcome& e, std::uint32_t sequence, std::uint64_t log_ns, std::uint64_t capture_ns) override {
+    for (const Ros2PlanMessage& m : ros2_plan_messages(e, view_)) {
+      mcap_.write(channels_[m.channel], sequence, log_ns, capture_ns, m.cdr);
+    }
+    if (!e.perception) return;
+    const ros2::Header header(e.frame.times.capture_ns, kCameraFrameId);
+    mcap_.write(overlay_, sequence, log_ns, capture_ns,
+                ros2::encode(ros2::CompressedImage{header, "jpeg", overlay_jpeg(e.frame, *e.perception, view_)}));
+  }
+
+ private:
+  McapWriter& mcap_;
+  ViewSettings view_;
+  std::uint16_t overlay_;
+  std::array<std::uint16_t, kRos2PlanTopics.size()> channels_{};
+};
+
+RunRecorder::RunRecorder(const std::string& path, const ViewSettings& view, RecordProfile profile,
+                         std::size_t queue_capacity)
+    : path_(path), writer_(path, profile), capacity_(std::max<std::size_t>(1, queue_capacity)) {
+  if (profile == RecordProfile::ros2) {
+    plan_channels_ = std::make_unique<Ros2PlanChannels>(writer_.mcap(), view);
+  } else {
+    plan_channels_ = std::make_unique<FoxglovePlanChannels>(writer_, view);
   }
   thread_ = std::thread([this] { write_queued(); });
 }
@@ -83,23 +145,6 @@ void RunRecorder::write_replies(std::unique_lock<std::mutex>& lock) {
   lock.lock();
 }
 
-// Logged at the plan's end, published at the capture, as the targets.
-void RunRecorder::write_plan(const PlanOutcome& e) {
-  const PlannedFrame& p = e.planned;
-  const auto sequence = static_cast<std::uint32_t>(e.frame.sequence);
-  const auto log_ns = static_cast<std::uint64_t>(std::max(p.timeline.planned_ns, e.received_ns));
-  const auto capture_ns = static_cast<std::uint64_t>(e.frame.times.capture_ns);
-  const std::string json = plan_json(p).dump();
-  McapWriter& mcap = writer_.mcap();
-  mcap.write(plan_channel_, sequence, log_ns, capture_ns,
-             {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
-  for (ViewChannel c : kViewChannels) {
-    if (auto m = view_message(c, e.frame, p, e.perception, view_)) {
-      mcap.write(view_channels_[static_cast<std::size_t>(c)], sequence, log_ns, capture_ns, *m);
-    }
-  }
-}
-
 void RunRecorder::write_queued() {
   std::unique_lock lock(mutex_);
   while (true) {
@@ -120,12 +165,9 @@ void RunRecorder::write_queued() {
     lock.unlock();
     try {
       writer_.write(e.payloads ? *e.payloads : FrameMessage{}, e.frame, e.received_ns);
-      const PlannedFrame& p = e.planned;
-      if (p.target_world) {
-        writer_.write_pose(estimate_channel_, e.frame.sequence, e.frame.times.capture_ns, p.timeline.planned_ns,
-                           *p.target_world, degrees_to_radians(p.yaw_deg));
-      }
-      write_plan(e);
+      const auto log_ns = static_cast<std::uint64_t>(std::max(e.planned.timeline.planned_ns, e.received_ns));
+      plan_channels_->write(e, static_cast<std::uint32_t>(e.frame.sequence), log_ns,
+                            static_cast<std::uint64_t>(e.frame.times.capture_ns));
       lock.lock();
       ++written_;
     } catch (const Error& error) {

@@ -6,11 +6,14 @@
 // to /swoop/plan as JSON: sequence, target (x, y, z in metres, yaw in degrees,
 // label, confidence) or reason, and the stage times of latency.h in ms; and
 // what the live view shows of it (view_messages.h: overlay, cloud, scene, /tf).
+// With the ROS 2 profile (recording/frame_mcap.h), the plans go as the ROS 2
+// topics carry them (ros2_plan_messages.h) and the overlay as a
+// sensor_msgs/CompressedImage; there is no /swoop/plan (JSON is not CDR).
 
-#include <array>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -27,7 +30,8 @@ namespace swoop {
 class RunRecorder : public PlanObserver {
  public:
   // Throws swoop::Error(unreadable_file) when the file cannot be created.
-  RunRecorder(const std::string& path, const ViewSettings& view, std::size_t queue_capacity = 4);
+  RunRecorder(const std::string& path, const ViewSettings& view, RecordProfile profile = RecordProfile::foxglove,
+              std::size_t queue_capacity = 4);
   ~RunRecorder();  // as close(), errors unreported
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
@@ -43,15 +47,16 @@ class RunRecorder : public PlanObserver {
   std::uint64_t dropped() const;
 
  private:
+  class PlanChannels;  // where a plan goes, in the file's profile
+  class FoxglovePlanChannels;
+  class Ros2PlanChannels;
+
   void write_queued();
-  void write_plan(const PlanOutcome& e);
   void write_replies(std::unique_lock<std::mutex>& lock);
 
   std::string path_;
   FrameMcapWriter writer_;
-  ViewSettings view_;
-  std::uint16_t plan_channel_, estimate_channel_;
-  std::array<std::uint16_t, kViewChannels.size()> view_channels_{};
+  std::unique_ptr<PlanChannels> plan_channels_;
   std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;

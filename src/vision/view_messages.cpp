@@ -59,15 +59,6 @@ Scene scene_of(const PlannedFrame& planned, const std::optional<FramePerception>
   return s;
 }
 
-MessageBytes overlay_message(const DecodedFrame& frame, const FramePerception& p, const ViewSettings& settings) {
-  const cv::Mat mask = p.target_instance() ? p.target_instance()->mask : cv::Mat();
-  const cv::Mat drawn =
-      draw_overlay(frame.color_bgr, frame.depth, mask.empty() ? cv::Mat::zeros(frame.depth.size(), CV_8UC1) : mask,
-                   p.plan, frame.intrinsics, p.instances);
-  return compressed_image_message(frame.times.capture_ns, kCameraFrameId,
-                                  encode_jpeg_bgr(drawn, settings.overlay_jpeg_quality), "jpeg");
-}
-
 struct ChannelInfo {
   const char* topic;
   FoxgloveType type;
@@ -78,6 +69,15 @@ constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{{{kOverlayT
                                                                       {kTfTopic, FoxgloveType::frame_transforms}}};
 
 }  // namespace
+
+std::vector<std::uint8_t> overlay_jpeg(const DecodedFrame& frame, const FramePerception& p,
+                                       const ViewSettings& settings) {
+  const cv::Mat mask = p.target_instance() ? p.target_instance()->mask : cv::Mat();
+  const cv::Mat drawn =
+      draw_overlay(frame.color_bgr, frame.depth, mask.empty() ? cv::Mat::zeros(frame.depth.size(), CV_8UC1) : mask,
+                   p.plan, frame.intrinsics, p.instances);
+  return encode_jpeg_bgr(drawn, settings.overlay_jpeg_quality);
+}
 
 const char* topic_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].topic; }
 FoxgloveType type_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].type; }
@@ -113,7 +113,7 @@ std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame
   switch (channel) {
     case ViewChannel::overlay:
       if (!perception) return std::nullopt;
-      return overlay_message(frame, *perception, settings);
+      return compressed_image_message(stamp, kCameraFrameId, overlay_jpeg(frame, *perception, settings), "jpeg");
     case ViewChannel::cloud:
       if (!perception || !planned.target_world) return std::nullopt;
       return point_cloud_message(stamp, kWorldFrameId, object_cloud_in_world(*perception, planned.pose, settings));

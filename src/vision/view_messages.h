@@ -37,6 +37,9 @@ std::vector<NamedTransform> world_transforms(const DronePose& pose, const ViewSe
 PointCloud object_cloud_in_world(const FramePerception& perception, const DronePose& pose,
                                  const ViewSettings& settings);
 
+// The overlay picture of a perceived frame (overlay.h), as JPEG.
+std::vector<std::uint8_t> overlay_jpeg(const DecodedFrame& frame, const FramePerception& perception,
+                                       const ViewSettings& settings);
 // The channel's message for the frame stamped with its capture, or nothing when it has none (a frame that was
 // not segmented (no pose for it, or too old) has no overlay and no transforms; one without a target, no cloud;
 // the scene of a frame without a target is empty, so that the last target goes).

@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "ros2/realsense_receiver.h"
-#include "ros2/ros_messages.h"
+#include "rosmsg/ros_messages.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> all(data, size);

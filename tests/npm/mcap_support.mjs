@@ -1,5 +1,6 @@
-// What both MCAP checks need: zstd for the chunks, a file as @mcap/core's
-// readable, and the checksum the C++ tests compute the same way.
+// What the MCAP and CDR checks share: zstd for the chunks, a file as @mcap/core's
+// readable, the checksum the C++ tests compute the same way, and decoded
+// messages as plain JSON.
 
 import { decompress } from "fzstd";
 
@@ -17,4 +18,14 @@ export function checksum(bytes) {
   let sum = 0;
   for (const byte of bytes) sum = (sum + byte) % 65521;
   return [bytes.length, sum];
+}
+
+// A decoded message as JSON: byte fields as checksums, other typed arrays as arrays, 64-bit integers as strings.
+export function plain(value) {
+  if (value instanceof Uint8Array) return checksum(value);
+  if (ArrayBuffer.isView(value)) return Array.from(value);
+  if (typeof value === "bigint") return value.toString();
+  if (Array.isArray(value)) return value.map(plain);
+  if (value && typeof value === "object") return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, plain(v)]));
+  return value;
 }

@@ -4,12 +4,14 @@
 // by @foxglove/rosmsg from its published .msg files, below).
 // Usage: node ros2_cdr.mjs decode TYPE FILE      prints the message as JSON
 //        node ros2_cdr.mjs encode TYPE JSON OUT  writes the CDR of the JSON message
+//        node ros2_cdr.mjs decode-with DEFINITION FILE
+//            the same as decode, with the definitions parsed from a ros2msg text (an MCAP schema's) instead
 
 import { readFileSync, writeFileSync } from "node:fs";
 import msgs from "@foxglove/rosmsg-msgs-common";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader, MessageWriter } from "@foxglove/rosmsg2-serialization";
-import { checksum } from "./mcap_support.mjs";
+import { plain } from "./mcap_support.mjs";
 
 // vision_msgs 4.1 (github.com/ros-perception/vision_msgs, ros2 branch), names made absolute.
 const visionMsgs = `
@@ -43,15 +45,6 @@ function definitionsOf(type) {
   return [root, ...common];
 }
 
-function plain(value) {
-  if (value instanceof Uint8Array) return checksum(value);
-  if (ArrayBuffer.isView(value)) return Array.from(value);
-  if (typeof value === "bigint") return value.toString();
-  if (Array.isArray(value)) return value.map(plain);
-  if (value && typeof value === "object") return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, plain(v)]));
-  return value;
-}
-
 // uint8[] fields come as arrays of numbers in the JSON.
 function typed(value, key) {
   if (key === "data" && Array.isArray(value)) return Uint8Array.from(value);
@@ -60,17 +53,22 @@ function typed(value, key) {
   return value;
 }
 
-const [mode, type, file, out] = process.argv.slice(2);
-if (mode === "decode") {
-  const reader = new MessageReader(definitionsOf(type));
-  const bytes = readFileSync(file);
+function reading(definitions, bytes) {
+  const reader = new MessageReader(definitions);
   const message = reader.readMessage(bytes);
   // How many bytes the definition did not account for.
-  console.log(JSON.stringify({ message: plain(message), unread: bytes.length - reader.lastReadByteLength() }));
+  return { message: plain(message), unread: bytes.length - reader.lastReadByteLength() };
+}
+
+const [mode, type, file, out] = process.argv.slice(2);
+if (mode === "decode") {
+  console.log(JSON.stringify(reading(definitionsOf(type), readFileSync(file))));
+} else if (mode === "decode-with") {
+  console.log(JSON.stringify(reading(parse(readFileSync(type, "utf8"), { ros2: true }), readFileSync(file))));
 } else if (mode === "encode") {
   const writer = new MessageWriter(definitionsOf(type));
   writeFileSync(out, writer.writeMessage(typed(JSON.parse(readFileSync(file, "utf8")))));
 } else {
-  console.error("usage: node ros2_cdr.mjs decode|encode TYPE FILE [OUT]");
+  console.error("usage: node ros2_cdr.mjs decode|encode|decode-with TYPE|DEFINITION FILE [OUT]");
   process.exit(2);
 }

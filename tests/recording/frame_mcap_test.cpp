@@ -25,9 +25,9 @@ struct Recorded {
 };
 
 // Twelve synthetic frames (about 0.8 MB each in the file: several 4 MiB chunks), written and closed.
-Recorded record_frames(const std::string& path) {
+Recorded record_frames(const std::string& path, RecordProfile profile = RecordProfile::foxglove) {
   Recorded r;
-  FrameMcapWriter mcap(path);
+  FrameMcapWriter mcap(path, profile);
   for (int i = 0; i < kFrames; ++i) {
     SyntheticSceneConfig scene;
     scene.seed = static_cast<std::uint32_t>(i + 1);
@@ -195,6 +195,46 @@ TEST(FrameMcap, AChunkInsideAChunkIsRefused) {
                 &message),
             ErrorCode::corrupt_payload);
   EXPECT_NE(message.find("chunk inside a chunk"), std::string::npos) << message;
+}
+
+// The ROS 2 profile: a reader that knows only the file's own ros2msg schemas decodes every frame as realsense-ros
+// and image_transport would have published it (tests/npm/mcap_ros2.mjs); swoop's replay refuses it by name.
+TEST(FrameMcap, TheRos2ProfileDecodesFromItsOwnSchemasAsRos2MessagesAndIsNotReplayed) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const std::string path = (test::temp_dir("frame_mcap_ros2") / "frames.mcap").string();
+  const Recorded r = record_frames(path, RecordProfile::ros2);
+  const test::CommandResult result = test::run_node("mcap_ros2.mjs", {path});
+  ASSERT_EQ(result.status, 0) << result.output;
+  const nlohmann::json topics = nlohmann::json::parse(result.output)["topics"];
+  EXPECT_EQ(topics.size(), 4u) << topics.dump().substr(0, 400);
+  EXPECT_EQ(topics["/camera/color/image_raw/compressed"]["schema"], "sensor_msgs/msg/CompressedImage");
+  EXPECT_EQ(topics["/swoop/target"]["schema"], "geometry_msgs/msg/PoseStamped");
+  const auto& colors = topics["/camera/color/image_raw/compressed"]["messages"];
+  const auto& depths = topics["/camera/aligned_depth_to_color/image_raw"]["messages"];
+  const auto& infos = topics["/camera/color/camera_info"]["messages"];
+  ASSERT_EQ(colors.size(), static_cast<std::size_t>(kFrames));
+  ASSERT_EQ(depths.size(), static_cast<std::size_t>(kFrames));
+  ASSERT_EQ(infos.size(), static_cast<std::size_t>(kFrames));
+  for (int i = 0; i < kFrames; ++i) {
+    const DecodedFrame& f = r.frames[static_cast<std::size_t>(i)];
+    const nlohmann::json stamp = {{"sec", f.times.capture_ns / 1'000'000'000},
+                                  {"nanosec", f.times.capture_ns % 1'000'000'000}};
+    const auto& color = colors[i]["message"];
+    EXPECT_EQ(color["header"]["stamp"], stamp);
+    EXPECT_EQ(color["header"]["frame_id"], "camera");
+    EXPECT_EQ(color["data"], checksum(r.payloads[static_cast<std::size_t>(i)].color)) << "the JPEG as received";
+    const auto& depth = depths[i]["message"];
+    EXPECT_EQ(depth["encoding"], "16UC1");
+    EXPECT_EQ(depth["width"], f.depth.cols);
+    EXPECT_EQ(depth["step"], f.depth.cols * 2);
+    EXPECT_EQ(depth["data"], checksum({f.depth.data, f.depth.total() * 2})) << "the depth, decoded";
+    const auto& info = infos[i]["message"];
+    EXPECT_EQ(info["k"][0], f.intrinsics.fx_px);
+    EXPECT_EQ(info["k"][5], f.intrinsics.cy_px);
+    EXPECT_EQ(info["p"][6], f.intrinsics.cy_px);
+  }
+  FrameMcapReader replay(path);
+  EXPECT_EQ(test::error_code_of([&] { replay.next(); }), ErrorCode::unsupported_format);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "ros2/ros_messages.h"
+#include "rosmsg/ros_messages.h"
 #include "support/test_data.h"
 
 namespace swoop::ros2 {

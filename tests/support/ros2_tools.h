@@ -1,7 +1,6 @@
 #pragma once
-// What the ROS 2 tests share: a listener that keeps every message heard per
-// topic, and the official reader's view of bytes we wrote (tests/npm/ros2_cdr.mjs:
-// @foxglove/rosmsg2-serialization with the ROS 2 definitions).
+// What the ROS 2 tests over DDS share: a domain of their own, a listener that keeps every message heard per
+// topic; and (rosmsg_tools.h) the official reader's view of bytes we wrote.
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -17,6 +16,7 @@
 
 #include "ros2/dds_node.h"
 #include "support/npm_tools.h"
+#include "support/rosmsg_tools.h"
 #include "support/test_data.h"
 
 namespace swoop::test {
@@ -56,23 +56,5 @@ class Heard {
   std::mutex mutex_;
   std::map<std::string, std::vector<ros2::CdrBytes>> messages_;
 };
-
-inline constexpr std::size_t kRtpsPadding = 3;  // the most a sample off DDS carries beyond its message
-
-// The message as the official reader decodes it (bytes as [length, checksum]); null, with a failure, when it
-// refuses them or leaves more than `padding` bytes unread. What we encode has none; a sample off DDS may carry
-// up to 3, the RTPS writer's alignment of the payload to 4 bytes.
-inline nlohmann::json official_reading(const ros2::RosType& type, const ros2::CdrBytes& bytes,
-                                       std::size_t padding = 0) {
-  const std::string path = (temp_dir("ros2_cdr") / "message.cdr").string();
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  const CommandResult result = run_node("ros2_cdr.mjs", {"decode", type.ros_name, path});
-  EXPECT_EQ(result.status, 0) << "the official reader refused our " << type.ros_name;
-  if (result.status != 0) return nullptr;
-  const nlohmann::json j = nlohmann::json::parse(result.output);
-  EXPECT_LE(j["unread"].get<std::size_t>(), padding) << type.ros_name << ": bytes the official reader did not read";
-  return j["message"];
-}
 
 }  // namespace swoop::test

@@ -196,7 +196,7 @@ class RealsenseRosStandIn {
       const ros2::Header color_header(stamp, "camera_color_optical_frame");
       pose_->publish(ros2::encode(
           ros2::PoseStamped{{stamp, "world"}, {test::stand_in_pose().position_m, Eigen::Quaterniond::Identity()}}));
-      info_->publish(ros2::encode(test::camera_info_of(f.intrinsics, color_header)));
+      info_->publish(ros2::encode(ros2::camera_info_of(f.intrinsics, color_header)));
       if (compressed_) {
         const auto depth = encode_compressed_depth(f.depth, {CompressedDepthCodec::rvl});
         color_->publish(ros2::encode(

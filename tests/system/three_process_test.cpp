@@ -569,14 +569,10 @@ TEST(ThreeProcesses, AnMcapRecordingReplaysTheBytesItRecorded) {
   }
 }
 
-// swoop vision --record: the official reader decodes, with the file's own schemas, the frames the server
-// planned and a target for each, the very target the bridge was sent for that frame.
-TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
-  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
-  const System sys("system_vision_record");
-  const std::string mcap = (sys.dir / "run.mcap").string();
+// Camera, vision (with these flags) and bridge until eight targets were sent; vision says what it recorded.
+void record_a_run(const System& sys, const std::vector<std::string>& vision_flags) {
   auto bridge = sys.bridge("bridge.csv");
-  auto vision = sys.vision("replies.csv", {"--record", mcap});
+  auto vision = sys.vision("replies.csv", vision_flags);
   auto camera = sys.camera("camera.log");
   ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 8)) << vision->log() << camera->log();
   vision->signal(SIGTERM);
@@ -585,6 +581,15 @@ TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
   camera->wait(10);
   bridge->wait(10);
   EXPECT_NE(vision->log().find("vision: recorded "), std::string::npos) << vision->log();
+}
+
+// swoop vision --record: the official reader decodes, with the file's own schemas, the frames the server
+// planned and a target for each, the very target the bridge was sent for that frame.
+TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const System sys("system_vision_record");
+  const std::string mcap = (sys.dir / "run.mcap").string();
+  ASSERT_NO_FATAL_FAILURE(record_a_run(sys, {"--record", mcap}));
 
   const test::CommandResult result = test::run_node("mcap_frames.mjs", {mcap});
   ASSERT_EQ(result.status, 0) << "the official reader refused " << mcap;
@@ -649,6 +654,50 @@ TEST(ThreeProcesses, AVisionRecordingHoldsTheTargetsTheBridgeWasSent) {
     ++scenes;
   }
   EXPECT_EQ(scenes, recorded.size());
+}
+
+// swoop vision --record --record-profile ros2: what a ROS 2 tool reads from the file's own ros2msg schemas, knowing
+// none of the messages (tests/npm/mcap_ros2.mjs): every message decodes; the targets are the bridge's, the
+// estimates, detections, clouds and transforms one per planned frame as the ROS 2 topics carry them.
+TEST(ThreeProcesses, AVisionRecordingOfTheRos2ProfileDecodesAsRos2MessagesWithTheBridgesTargets) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const System sys("system_vision_record_ros2");
+  const std::string mcap = (sys.dir / "run.mcap").string();
+  ASSERT_NO_FATAL_FAILURE(record_a_run(sys, {"--record", mcap, "--record-profile", "ros2"}));
+
+  const test::CommandResult result = test::run_node("mcap_ros2.mjs", {mcap});
+  ASSERT_EQ(result.status, 0) << "a ROS 2 reader refused " << mcap << ": " << result.output;
+  const nlohmann::json topics = nlohmann::json::parse(result.output)["topics"];
+  for (const char* absent : {"/swoop/frame", "/swoop/plan"}) EXPECT_FALSE(topics.contains(absent)) << absent;
+  EXPECT_EQ(topics["/swoop/detections"]["schema"], "vision_msgs/msg/Detection3DArray");
+  EXPECT_EQ(topics["/swoop/object_cloud"]["schema"], "sensor_msgs/msg/PointCloud2");
+  EXPECT_EQ(topics["/tf"]["schema"], "tf2_msgs/msg/TFMessage");
+  const auto ns_of = [](const nlohmann::json& stamp) {
+    return std::to_string(stamp["sec"].get<std::int64_t>() * 1'000'000'000 + stamp["nanosec"].get<std::int64_t>());
+  };
+  const auto sent = test::targets_sent_by(sys.rows("replies.csv"), "frame_captured_ns");
+  std::size_t checked = 0;
+  for (const auto& m : topics["/swoop/target"]["messages"]) {
+    const auto& pose = m["message"];
+    EXPECT_EQ(pose["header"]["frame_id"], "world");
+    const auto was_sent =
+        test::is_a_target_sent(sent, ns_of(pose["header"]["stamp"]), test::xyz_of(pose["pose"]["position"]));
+    if (!was_sent) continue;
+    EXPECT_TRUE(*was_sent) << "a recorded target the bridge was never sent: " << pose.dump();
+    ++checked;
+  }
+  EXPECT_GE(checked, 5u);
+  const std::size_t planned = topics["/camera/aligned_depth_to_color/image_raw"]["messages"].size();
+  const auto& estimates = topics["/swoop/estimate"]["messages"];
+  EXPECT_GE(estimates.size(), 5u);
+  EXPECT_EQ(topics["/swoop/detections"]["messages"].size(), planned) << "one array per planned frame";
+  EXPECT_EQ(topics["/swoop/object_cloud"]["messages"].size(), estimates.size()) << "a cloud for each target";
+  EXPECT_EQ(topics["/swoop/overlay/compressed"]["messages"].size(), planned);
+  EXPECT_EQ(topics["/tf"]["messages"].size(), planned);
+  const auto& cloud = topics["/swoop/object_cloud"]["messages"].back()["message"];
+  EXPECT_EQ(cloud["header"]["frame_id"], "world");
+  EXPECT_GT(cloud["width"].get<int>(), 50);
+  EXPECT_EQ(topics["/tf"]["messages"][0]["message"]["transforms"][0]["child_frame_id"], "body");
 }
 
 // A recording with a minute's gap between its frames, replayed at its recorded rate: a stop ends the wait at once.

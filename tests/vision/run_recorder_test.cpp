@@ -31,7 +31,8 @@ TEST(RunRecorder, WritesOrDropsEveryOfferedFrameAndWhatItWroteReplaysInOrder) {
   const std::string path = (test::temp_dir("run_recorder") / "run.mcap").string();
   constexpr std::uint64_t kOffered = 40;
   {
-    RunRecorder recorder(path, ViewSettings{}, 2);  // a queue of two: offered faster than written, some are dropped
+    RunRecorder recorder(path, ViewSettings{}, RecordProfile::foxglove,
+                         2);  // a queue of two: offered faster than written, some are dropped
     for (std::uint64_t n = 1; n <= kOffered; ++n) recorder.offer(entry_numbered(n));
     recorder.close();
     EXPECT_EQ(recorder.written() + recorder.dropped(), kOffered);
@@ -65,7 +66,7 @@ TEST(RunRecorder, TargetsAreWhatTheBridgeWasSentAndEachFramesEstimateIsApart) {
   const std::string path = (test::temp_dir("run_recorder_sent") / "run.mcap").string();
   const PlanOutcome e = entry_numbered(2);  // estimated at (0.2, 0, 1)
   {
-    RunRecorder recorder(path, ViewSettings{}, 8);
+    RunRecorder recorder(path, ViewSettings{}, RecordProfile::foxglove, 8);
     recorder.offer(e);
     Reply sent;
     sent.kind = ReplyKind::target;

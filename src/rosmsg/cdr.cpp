@@ -1,4 +1,4 @@
-#include "ros2/cdr.h"
+#include "rosmsg/cdr.h"
 
 #include <bit>
 #include <cstring>

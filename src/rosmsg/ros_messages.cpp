@@ -1,10 +1,10 @@
-#include "ros2/ros_messages.h"
+#include "rosmsg/ros_messages.h"
 
 #include <algorithm>
 #include <cstring>
 
 #include "core/error.h"
-#include "ros2/cdr.h"
+#include "rosmsg/cdr.h"
 
 namespace swoop::ros2 {
 
@@ -254,6 +254,19 @@ PoseStamped decode_pose_stamped(std::span<const std::uint8_t> cdr) {
   m.pose = read_pose(r);
   expect_consumed(r, "geometry_msgs/PoseStamped");
   return m;
+}
+
+CameraInfo camera_info_of(const CameraIntrinsics& k, const Header& header) {
+  CameraInfo info;
+  info.header = header;
+  info.width = static_cast<std::uint32_t>(k.width_px);
+  info.height = static_cast<std::uint32_t>(k.height_px);
+  info.distortion_model = "plumb_bob";
+  for (double c : k.coeffs) info.d.push_back(k.distortion == Distortion::none ? 0.0 : c);
+  info.k = {k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1};
+  info.r = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.p = {k.fx_px, 0, k.cx_px, 0, 0, k.fy_px, k.cy_px, 0, 0, 0, 1, 0};
+  return info;
 }
 
 }  // namespace swoop::ros2

@@ -2,7 +2,7 @@
 // directions against the official Foxglove libraries (@foxglove/rosmsg2-
 // serialization with the ROS 2 Humble definitions), and hostile messages.
 
-#include "ros2/ros_messages.h"
+#include "rosmsg/ros_messages.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "ros2/cdr.h"
+#include "rosmsg/cdr.h"
 #include "support/npm_tools.h"
-#include "support/ros2_tools.h"
+#include "support/rosmsg_tools.h"
 #include "support/test_data.h"
 
 namespace swoop::ros2 {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cloud/point_cloud.h"
+#include "geometry/camera_intrinsics.h"
 
 namespace swoop::ros2 {
 
@@ -99,6 +100,10 @@ struct Detection3D {
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
   std::string id;
 };
+
+// A camera's model as realsense-ros fills a D4xx colour stream's: plumb_bob (its five coefficients, zeros for an
+// undistorted camera), k from the focal lengths and principal point, r identity, p = [k | 0].
+CameraInfo camera_info_of(const CameraIntrinsics& k, const Header& header);
 
 CdrBytes encode(const Image& m);
 CdrBytes encode(const CompressedImage& m);
