@@ -58,7 +58,7 @@ find_package(Boost 1.74 REQUIRED)
 protobuf_generate_cpp(FOXGLOVE_PROTO_SRCS FOXGLOVE_PROTO_HDRS foxglove/proto/CompressedImage.proto
                       foxglove/proto/RawImage.proto foxglove/proto/PoseInFrame.proto foxglove/proto/PointCloud.proto
                       foxglove/proto/SceneUpdate.proto foxglove/proto/FrameTransforms.proto
-                      foxglove/proto/CameraCalibration.proto)
+                      foxglove/proto/CameraCalibration.proto foxglove/proto/ImageAnnotations.proto)
 add_library(swoop_foxglove_proto STATIC ${FOXGLOVE_PROTO_SRCS})
 target_include_directories(swoop_foxglove_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(swoop_foxglove_proto PUBLIC protobuf::libprotobuf)

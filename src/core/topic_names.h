@@ -20,6 +20,7 @@ inline constexpr const char* kEstimateTopic = "/swoop/estimate";
 inline constexpr const char* kPlanTopic = "/swoop/plan";
 inline constexpr const char* kStatusTopic = "/swoop/status";
 inline constexpr const char* kOverlayTopic = "/swoop/overlay/compressed";
+inline constexpr const char* kAnnotationsTopic = "/swoop/overlay/annotations";  // its marks, over the camera image
 inline constexpr const char* kCloudTopic = "/swoop/cloud";
 inline constexpr const char* kSceneTopic = "/swoop/scene";
 inline constexpr const char* kTfTopic = "/tf";

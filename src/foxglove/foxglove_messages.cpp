@@ -10,6 +10,7 @@
 #include "CameraCalibration.pb.h"
 #include "CompressedImage.pb.h"
 #include "FrameTransforms.pb.h"
+#include "ImageAnnotations.pb.h"
 #include "PointCloud.pb.h"
 #include "PoseInFrame.pb.h"
 #include "RawImage.pb.h"
@@ -142,6 +143,8 @@ MessageSchema schema_of(FoxgloveType type) {
       return schema_of(foxglove::PoseInFrame::descriptor());
     case FoxgloveType::camera_calibration:
       return schema_of(foxglove::CameraCalibration::descriptor());
+    case FoxgloveType::image_annotations:
+      return schema_of(foxglove::ImageAnnotations::descriptor());
   }
   throw Error(ErrorCode::invalid_argument, "no such Foxglove type");
 }
@@ -238,6 +241,46 @@ MessageBytes frame_transforms_message(std::int64_t stamp_ns, const std::vector<N
     f.set_child_frame_id(t.child_frame);
     set_vector(*f.mutable_translation(), t.translation_m);
     set_quaternion(*f.mutable_rotation(), t.rotation);
+  }
+  return serialised(m);
+}
+
+namespace {
+
+void set_point(foxglove::Point2& out, const ImagePoint& p) {
+  out.set_x(p.x_px);
+  out.set_y(p.y_px);
+}
+
+}  // namespace
+
+MessageBytes image_annotations_message(std::int64_t stamp_ns, const ImageMarks& marks) {
+  foxglove::ImageAnnotations m;
+  for (const ImageCircle& c : marks.circles) {
+    foxglove::CircleAnnotation& a = *m.add_circles();
+    set_time(*a.mutable_timestamp(), stamp_ns);
+    set_point(*a.mutable_position(), c.centre);
+    a.set_diameter(c.diameter_px);
+    a.set_thickness(c.thickness_px);
+    set_color(*a.mutable_outline_color(), c.color);
+    set_color(*a.mutable_fill_color(), {0.0, 0.0, 0.0, 0.0});
+  }
+  for (const ImagePolyline& l : marks.lines) {
+    foxglove::PointsAnnotation& a = *m.add_points();
+    set_time(*a.mutable_timestamp(), stamp_ns);
+    a.set_type(l.closed ? foxglove::PointsAnnotation::LINE_LOOP : foxglove::PointsAnnotation::LINE_STRIP);
+    for (const ImagePoint& p : l.points) set_point(*a.add_points(), p);
+    set_color(*a.mutable_outline_color(), l.color);
+    a.set_thickness(l.thickness_px);
+  }
+  for (const ImageText& t : marks.texts) {
+    foxglove::TextAnnotation& a = *m.add_texts();
+    set_time(*a.mutable_timestamp(), stamp_ns);
+    set_point(*a.mutable_position(), t.position);
+    a.set_text(t.text);
+    a.set_font_size(t.font_size_px);
+    set_color(*a.mutable_text_color(), t.color);
+    set_color(*a.mutable_background_color(), t.background);
   }
   return serialised(m);
 }

@@ -29,7 +29,8 @@ enum class FoxgloveType {
   scene_update,
   frame_transforms,
   pose_in_frame,
-  camera_calibration
+  camera_calibration,
+  image_annotations
 };
 
 struct MessageSchema {
@@ -90,6 +91,35 @@ struct Scene {
   std::vector<SceneText> texts;
 };
 MessageBytes scene_update_message(std::int64_t stamp_ns, const Scene& scene);
+
+// Marks over an image, in its pixels (origin: the top-left corner of the top-left pixel), each toggled apart in
+// Foxglove's image panel.
+struct ImagePoint {
+  double x_px = 0.0, y_px = 0.0;
+};
+struct ImageCircle {
+  ImagePoint centre;
+  double diameter_px = 10.0, thickness_px = 2.0;
+  SceneColor color;
+};
+struct ImagePolyline {
+  std::vector<ImagePoint> points;
+  bool closed = false;  // a loop (an outline) or a strip
+  double thickness_px = 1.0;
+  SceneColor color;
+};
+struct ImageText {
+  ImagePoint position;  // its top-left corner
+  std::string text;
+  double font_size_px = 12.0;
+  SceneColor color, background{0.0, 0.0, 0.0, 0.0};
+};
+struct ImageMarks {
+  std::vector<ImageCircle> circles;
+  std::vector<ImagePolyline> lines;
+  std::vector<ImageText> texts;
+};
+MessageBytes image_annotations_message(std::int64_t stamp_ns, const ImageMarks& marks);
 
 struct NamedTransform {
   std::string parent_frame, child_frame;

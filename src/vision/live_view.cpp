@@ -18,6 +18,7 @@ namespace {
 // The view's messages first, so that a ViewChannel is its channel's id.
 enum Channel : ChannelId {
   overlay,
+  annotations,
   cloud,
   scene,
   transforms,

@@ -1,6 +1,8 @@
 #include "vision/overlay.h"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 namespace swoop {
 
@@ -15,49 +17,89 @@ cv::Mat depth_picture(const cv::Mat& depth) {
   return picture;
 }
 
-void draw_point(cv::Mat& image, const CameraIntrinsics& k, const Eigen::Vector3d& p, const cv::Scalar& colour,
-                int marker) {
-  if (p.z() <= 0.0) return;
+constexpr SceneColor kInstanceColor{1, 0, 1, 1}, kTargetOutlineColor{0, 1, 1, 1}, kTargetColor{1, 0, 0, 1},
+    kContactColor{0, 1, 0, 1}, kTextColor{1, 1, 1, 1}, kTextBackground{0, 0, 0, 0.6};
+
+// OpenCV's pixel (centre at the integer) -> the annotations' (origin at the first pixel's corner), and back.
+ImagePoint image_point(double x, double y) { return {x + 0.5, y + 0.5}; }
+cv::Point cv_point(const ImagePoint& p) {
+  return {static_cast<int>(std::lround(p.x_px - 0.5)), static_cast<int>(std::lround(p.y_px - 0.5))};
+}
+cv::Scalar bgr(const SceneColor& c) { return {c.b * 255.0, c.g * 255.0, c.r * 255.0}; }
+
+std::optional<ImagePoint> projected(const CameraIntrinsics& k, const Eigen::Vector3d& p) {
+  if (p.z() <= 0.0) return std::nullopt;
   const Eigen::Vector2d px = project(k, p);
-  cv::drawMarker(image, cv::Point(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y()))), colour,
-                 marker, 14, 2);
+  return image_point(px.x(), px.y());
 }
 
-void draw_instances(cv::Mat& image, const std::vector<Instance>& instances) {
-  for (const Instance& instance : instances) {
-    std::vector<std::vector<cv::Point>> outline;
-    cv::findContours(instance.mask.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-    cv::drawContours(image, outline, -1, cv::Scalar(255, 0, 255), 1);
-    const std::string label = instance.class_name + " " + std::to_string(instance.score).substr(0, 4);
-    cv::putText(image, label, instance.box_px.tl() + cv::Point(0, -4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                cv::Scalar(255, 0, 255), 1);
+void add_outlines(ImageMarks& marks, const cv::Mat& mask, const SceneColor& color) {
+  if (mask.empty()) return;
+  std::vector<std::vector<cv::Point>> outlines;
+  cv::findContours(mask.clone(), outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  for (const auto& outline : outlines) {
+    ImagePolyline line{{}, true, 1.0, color};
+    for (const cv::Point& p : outline) line.points.push_back(image_point(p.x, p.y));
+    marks.lines.push_back(std::move(line));
+  }
+}
+
+void add_plan(ImageMarks& marks, const GraspPlan& plan, const CameraIntrinsics& k) {
+  if (auto target = projected(k, plan.target_camera.metres))
+    marks.circles.push_back({*target, 12.0, 2.0, kTargetColor});
+  if (!plan.contacts) return;
+  const auto a = projected(k, plan.contacts->first_m), b = projected(k, plan.contacts->second_m);
+  if (a && b) marks.lines.push_back({{*a, *b}, false, 1.0, kContactColor});
+  for (const auto& c : {a, b}) {
+    if (c) marks.circles.push_back({*c, 10.0, 2.0, kContactColor});
+  }
+}
+
+double font_scale(double font_size_px) { return font_size_px / 22.0; }  // FONT_HERSHEY_SIMPLEX's cap height
+
+void draw(cv::Mat& image, const ImageMarks& marks) {
+  for (const ImagePolyline& l : marks.lines) {
+    std::vector<cv::Point> points;
+    for (const ImagePoint& p : l.points) points.push_back(cv_point(p));
+    cv::polylines(image, points, l.closed, bgr(l.color), static_cast<int>(l.thickness_px));
+  }
+  for (const ImageCircle& c : marks.circles) {
+    cv::circle(image, cv_point(c.centre), static_cast<int>(c.diameter_px / 2), bgr(c.color),
+               static_cast<int>(c.thickness_px));
+  }
+  for (const ImageText& t : marks.texts) {
+    const cv::Point at = cv_point(t.position) + cv::Point(0, static_cast<int>(t.font_size_px));
+    if (t.background.a > 0.0) {
+      cv::putText(image, t.text, at, cv::FONT_HERSHEY_SIMPLEX, font_scale(t.font_size_px), bgr(t.background), 3);
+    }
+    cv::putText(image, t.text, at, cv::FONT_HERSHEY_SIMPLEX, font_scale(t.font_size_px), bgr(t.color), 1);
   }
 }
 
 }  // namespace
 
+ImageMarks overlay_marks(const cv::Mat& mask, const GraspPlan& plan, const CameraIntrinsics& k,
+                         const std::vector<Instance>& instances) {
+  ImageMarks marks;
+  for (const Instance& instance : instances) {
+    add_outlines(marks, instance.mask, kInstanceColor);
+    const std::string label = instance.class_name + " " + std::to_string(instance.score).substr(0, 4);
+    const cv::Point corner = instance.box_px.tl();
+    marks.texts.push_back({image_point(corner.x, corner.y - 13), label, 9.0, kInstanceColor});
+  }
+  add_outlines(marks, mask, kTargetOutlineColor);
+  add_plan(marks, plan, k);
+  const std::string status = kPlanStatusNames.name(plan.status) + "  width " +
+                             std::to_string(plan.grasp_width_m * 100).substr(0, 4) + " cm  yaw " +
+                             std::to_string(plan.grasp_yaw_deg).substr(0, 5) + " deg";
+  marks.texts.push_back({image_point(8, 8), status, 12.0, kTextColor, kTextBackground});
+  return marks;
+}
+
 cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const cv::Mat& mask, const GraspPlan& plan,
                      const CameraIntrinsics& k, const std::vector<Instance>& instances) {
   cv::Mat image = color_bgr.empty() ? depth_picture(depth) : color_bgr.clone();
-  draw_instances(image, instances);
-  std::vector<std::vector<cv::Point>> outline;
-  cv::findContours(mask.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  cv::drawContours(image, outline, -1, cv::Scalar(255, 255, 0), 1);
-  draw_point(image, k, plan.target_camera.metres, cv::Scalar(0, 0, 255), cv::MARKER_CROSS);
-  if (plan.contacts) {
-    const auto& c = *plan.contacts;
-    if (c.first_m.z() > 0.0 && c.second_m.z() > 0.0) {
-      const Eigen::Vector2d a = project(k, c.first_m), b = project(k, c.second_m);
-      cv::line(image, cv::Point2d(a.x(), a.y()), cv::Point2d(b.x(), b.y()), cv::Scalar(0, 255, 0), 1);
-    }
-    draw_point(image, k, c.first_m, cv::Scalar(0, 255, 0), cv::MARKER_DIAMOND);
-    draw_point(image, k, c.second_m, cv::Scalar(0, 255, 0), cv::MARKER_DIAMOND);
-  }
-  const std::string label = kPlanStatusNames.name(plan.status) + "  width " +
-                            std::to_string(plan.grasp_width_m * 100).substr(0, 4) + " cm  yaw " +
-                            std::to_string(plan.grasp_yaw_deg).substr(0, 5) + " deg";
-  cv::putText(image, label, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 3);
-  cv::putText(image, label, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1);
+  draw(image, overlay_marks(mask, plan, k, instances));
   return image;
 }
 

@@ -63,19 +63,21 @@ struct ChannelInfo {
   const char* topic;
   FoxgloveType type;
 };
-constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{{{kOverlayTopic, FoxgloveType::compressed_image},
-                                                                      {kCloudTopic, FoxgloveType::point_cloud},
-                                                                      {kSceneTopic, FoxgloveType::scene_update},
-                                                                      {kTfTopic, FoxgloveType::frame_transforms}}};
+constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{
+    {{kOverlayTopic, FoxgloveType::compressed_image},
+     {kAnnotationsTopic, FoxgloveType::image_annotations},
+     {kCloudTopic, FoxgloveType::point_cloud},
+     {kSceneTopic, FoxgloveType::scene_update},
+     {kTfTopic, FoxgloveType::frame_transforms}}};
 
 }  // namespace
 
+cv::Mat target_mask(const FramePerception& p) { return p.target_instance() ? p.target_instance()->mask : cv::Mat(); }
+
 std::vector<std::uint8_t> overlay_jpeg(const DecodedFrame& frame, const FramePerception& p,
                                        const ViewSettings& settings) {
-  const cv::Mat mask = p.target_instance() ? p.target_instance()->mask : cv::Mat();
   const cv::Mat drawn =
-      draw_overlay(frame.color_bgr, frame.depth, mask.empty() ? cv::Mat::zeros(frame.depth.size(), CV_8UC1) : mask,
-                   p.plan, frame.intrinsics, p.instances);
+      draw_overlay(frame.color_bgr, frame.depth, target_mask(p), p.plan, frame.intrinsics, p.instances);
   return encode_jpeg_bgr(drawn, settings.overlay_jpeg_quality);
 }
 
@@ -114,6 +116,10 @@ std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame
     case ViewChannel::overlay:
       if (!perception) return std::nullopt;
       return compressed_image_message(stamp, kCameraFrameId, overlay_jpeg(frame, *perception, settings), "jpeg");
+    case ViewChannel::annotations:
+      if (!perception) return std::nullopt;
+      return image_annotations_message(
+          stamp, overlay_marks(target_mask(*perception), perception->plan, frame.intrinsics, perception->instances));
     case ViewChannel::cloud:
       if (!perception || !planned.target_world) return std::nullopt;
       return point_cloud_message(stamp, kWorldFrameId, object_cloud_in_world(*perception, planned.pose, settings));

@@ -18,9 +18,10 @@
 
 namespace swoop {
 
-enum class ViewChannel { overlay, cloud, scene, transforms };
-inline constexpr std::array<ViewChannel, 4> kViewChannels{ViewChannel::overlay, ViewChannel::cloud, ViewChannel::scene,
-                                                          ViewChannel::transforms};
+// The overlay drawn, and its marks apart (Foxglove's image panel toggles them over /camera/color/compressed).
+enum class ViewChannel { overlay, annotations, cloud, scene, transforms };
+inline constexpr std::array<ViewChannel, 5> kViewChannels{
+    ViewChannel::overlay, ViewChannel::annotations, ViewChannel::cloud, ViewChannel::scene, ViewChannel::transforms};
 const char* topic_of(ViewChannel channel);
 FoxgloveType type_of(ViewChannel channel);
 

@@ -15,17 +15,23 @@ try {
   await page.goto(url);
   await page.waitForFunction(() => document.getElementById("target-x") &&
                              document.getElementById("overlay").naturalWidth > 0, null, { timeout: 30000 });
+  // The picture's frame, named by its stamp: the same as the text's once both of one frame have come.
+  const captioned = await page.waitForFunction(() => {
+    const picture = document.getElementById("overlay-frame").innerText;
+    return picture !== "-" && picture === document.getElementById("frame").innerText;
+  }, null, { timeout: 10000 }).then(() => true, () => false);
   await page.screenshot({ path: screenshot });
   // One read of the whole page: a status arriving between reads would mix two frames.
   const shown = await page.evaluate(() => {
     const text = (id) => document.getElementById(id).innerText;
     const image = document.getElementById("overlay");
-    return { connection: text("connection"), frame: Number(text("frame")),
+    return { connection: text("connection"), frame: Number(text("frame")), picture_frame: text("overlay-frame"),
              target: [Number(text("target-x")), Number(text("target-y")), Number(text("target-z"))],
              image: [image.naturalWidth, image.naturalHeight] };
   });
   console.log(JSON.stringify({
     ...shown,
+    captioned,
     errors,
   }));
 } catch (error) {

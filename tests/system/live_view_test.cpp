@@ -21,6 +21,7 @@ using test::System;
 const std::map<std::string, std::string> kChannels{{"/camera/color/compressed", "foxglove.CompressedImage"},
                                                    {"/camera/depth/image", "foxglove.RawImage"},
                                                    {"/swoop/overlay/compressed", "foxglove.CompressedImage"},
+                                                   {"/swoop/overlay/annotations", "foxglove.ImageAnnotations"},
                                                    {"/swoop/cloud", "foxglove.PointCloud"},
                                                    {"/swoop/scene", "foxglove.SceneUpdate"},
                                                    {"/tf", "foxglove.FrameTransforms"},
@@ -141,6 +142,19 @@ TEST(LiveView, TheOfficialClientDecodesEveryChannelAndItsTargetsAreTheBridges) {
       EXPECT_GT(m["data"][0].get<int>(), 1000);
     }
   }
+  // The overlay's marks apart, in the camera image's pixels: the target and two contacts, outlines, the status.
+  for (const auto& m : t["/swoop/overlay/annotations"]["messages"]) {
+    ASSERT_GE(m["circles"].size(), 3u) << m.dump().substr(0, 300);
+    for (const auto& c : m["circles"]) {
+      EXPECT_GT(c["position"]["x"].get<double>(), 0.0);
+      EXPECT_LT(c["position"]["x"].get<double>(), 640.0);
+      EXPECT_LT(c["position"]["y"].get<double>(), 480.0);
+    }
+    const auto& outline = m["points"][0];
+    EXPECT_EQ(outline["type"], 2) << "LINE_LOOP";
+    EXPECT_GE(outline["points"].size(), 4u);
+    EXPECT_NE(m["texts"].back()["text"].get<std::string>().find("width"), std::string::npos);
+  }
   for (const auto& m : t["/tf"]["messages"]) {
     EXPECT_EQ(m["transforms"][0]["parent_frame_id"], "world");
     EXPECT_EQ(m["transforms"][0]["child_frame_id"], "body");
@@ -173,6 +187,8 @@ TEST(LiveView, ItsOwnPageInChromiumShowsTheFrameAndTheTarget) {
   EXPECT_TRUE(page["errors"].empty()) << page["errors"].dump();
   EXPECT_NE(page["connection"].get<std::string>().find("swoop vision"), std::string::npos);
   EXPECT_EQ(page["image"], nlohmann::json::array({640, 480}));
+  EXPECT_TRUE(page["captioned"].get<bool>()) << "the picture never named the text's frame: " << page.dump();
+  EXPECT_FALSE(page["picture_frame"].get<std::string>().empty());
   ASSERT_NE(found, sent.end()) << "the page's frame " << page["frame"] << " was never sent to the bridge";
   const Eigen::Vector3d shown(page["target"][0].get<double>(), page["target"][1].get<double>(),
                               page["target"][2].get<double>());
