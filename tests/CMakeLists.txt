@@ -68,7 +68,7 @@ target_link_libraries(swoop-test-cyclone-peer PRIVATE swoop_test_ros2_idl Cyclon
 
 # The three processes (camera, vision, bridge) started for real and talking over loopback.
 swoop_test(system_tests SOURCES system/three_process_test.cpp system/live_view_test.cpp system/ros2_topics_test.cpp
-           system/ros2_cyclone_test.cpp
+           system/ros2_cyclone_test.cpp system/wifi_links_test.cpp
            LIBS swoop_camera swoop_sources swoop_vision swoop_transport swoop_wire_proto onnx_proto protobuf::libprotobuf)
 target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"

@@ -3,6 +3,7 @@
 #include <zmq.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 
 #include "core/error.h"
@@ -126,26 +127,44 @@ void ZmqSocket::send(const Multipart& parts) {
   }
 }
 
+// Polling says a message is there, but a REQ may then drop it: a reply that comes late, on the connection of a
+// request it has given up on (after a stall, say), is not an answer to the request it waits on. So the first part
+// is taken without waiting, and the poll goes on until the deadline; a blocking read would wait for ever.
 std::optional<Multipart> ZmqSocket::receive(Milliseconds timeout) {
-  zmq_pollitem_t item{socket_, 0, ZMQ_POLLIN, 0};
-  const int ready = zmq_poll(&item, 1, static_cast<long>(timeout.count()));
-  if (ready < 0 && zmq_errno() != EINTR) fail("zmq_poll");
-  if (ready <= 0) return std::nullopt;
-  Multipart parts;
-  int more = 1;
-  while (more) {
-    zmq_msg_t message;
-    zmq_msg_init(&message);
-    while (zmq_msg_recv(&message, socket_, 0) < 0) {
-      if (zmq_errno() == EINTR) continue;  // the rest of a message is already here
-      zmq_msg_close(&message);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  zmq_msg_t first;
+  zmq_msg_init(&first);
+  while (true) {
+    const auto left = std::chrono::duration_cast<Milliseconds>(deadline - std::chrono::steady_clock::now());
+    zmq_pollitem_t item{socket_, 0, ZMQ_POLLIN, 0};
+    const int ready = zmq_poll(&item, 1, static_cast<long>(std::max<long>(0, left.count())));
+    if (ready < 0 && zmq_errno() != EINTR) fail("zmq_poll");
+    if (ready > 0 && zmq_msg_recv(&first, socket_, ZMQ_DONTWAIT) >= 0) break;
+    if (ready > 0 && zmq_errno() != EAGAIN && zmq_errno() != EINTR) {
+      zmq_msg_close(&first);
       fail("zmq_msg_recv");
     }
-    parts.emplace_back(static_cast<const char*>(zmq_msg_data(&message)), zmq_msg_size(&message));
-    more = zmq_msg_more(&message);
-    zmq_msg_close(&message);
+    if (left.count() <= 0) {
+      zmq_msg_close(&first);
+      return std::nullopt;
+    }
   }
-  return parts;
+  Multipart parts;
+  zmq_msg_t* message = &first;
+  zmq_msg_t next;
+  while (true) {
+    parts.emplace_back(static_cast<const char*>(zmq_msg_data(message)), zmq_msg_size(message));
+    const bool more = zmq_msg_more(message);
+    zmq_msg_close(message);
+    if (!more) return parts;
+    zmq_msg_init(&next);
+    message = &next;
+    while (zmq_msg_recv(message, socket_, 0) < 0) {
+      if (zmq_errno() == EINTR) continue;  // the rest of a message is already here
+      zmq_msg_close(message);
+      fail("zmq_msg_recv");
+    }
+  }
 }
 
 std::string local_endpoint(const std::string& bound) {

@@ -57,6 +57,9 @@ struct System {
   Links links;
   int frame_port = free_port();
   int bridge_port = free_port();
+  // Where the camera sends frames and vision reaches the bridge: those ports, unless a test puts a proxy between.
+  int camera_sends_to = frame_port;
+  int vision_reaches_bridge_at = bridge_port;
 
   explicit System(const std::string& name, Links l = Links::curve) : dir(temp_dir(name)), links(l) {
     if (links == Links::plain) return;
@@ -96,14 +99,14 @@ struct System {
   std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {},
                                   const std::string& who = "vision", const std::vector<std::string>& env = {}) const {
     const std::vector<std::string> args{
-        "vision",      "--endpoint",         loopback(frame_port), "--bridge", loopback(bridge_port),
+        "vision",      "--endpoint",         loopback(frame_port), "--bridge", loopback(vision_reaches_bridge_at),
         "--reply-csv", (dir / csv).string(), "--summary-every",    "0"};
     return start(csv + ".log", args + server_keys(who) + extra, env);
   }
   std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
                                   const std::string& fps = "15", const std::string& who = "camera") const {
     // The drone's own executable; `swoop camera` is the same command (CamerasWithoutAnAdmittedKeyGetNoFrameIn).
-    const std::vector<std::string> args{"--endpoint", loopback(frame_port), "--fps", fps, "--timeout-ms", "300"};
+    const std::vector<std::string> args{"--endpoint", loopback(camera_sends_to), "--fps", fps, "--timeout-ms", "300"};
     return std::make_unique<Process>(SWOOP_CAMERA_EXE, args + client_keys(who) + extra, dir / log);
   }
   std::vector<CsvRow> rows(const std::string& csv) const { return read_csv(dir / csv); }

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <pthread.h>
 
+#include <atomic>
 #include <csignal>
+#include <iostream>
 #include <thread>
 
 #include "support/test_data.h"
@@ -38,6 +40,37 @@ TEST(ZmqSocket, MultipartRoundTripOverLoopback) {
   const auto got = rep.socket.receive(2000ms);
   ASSERT_TRUE(got.has_value());
   EXPECT_EQ(*got, (Multipart{"a", std::string("\0b", 2), ""}));
+}
+
+// A bound REQ (the original bridge's) that gave up on a request and sent the next on another connection: the late
+// reply to the first arrives, polling says a message is there, and the REQ drops it, not being the answer it waits
+// for. The wait must still end at its timeout (it waited for ever, after a Wi-Fi stall, before).
+TEST(ZmqSocket, ALateReplyToAnAbandonedRequestDoesNotMakeTheWaitEndless) {
+  SocketOptions relaxed;
+  relaxed.send_timeout = 500ms;
+  ZmqSocket req(SocketType::req, relaxed);
+  req.bind("tcp://127.0.0.1:*");
+  req.allow_new_request_before_reply();
+  ZmqSocket first(SocketType::rep), second(SocketType::rep);
+  first.connect(req.last_endpoint());
+  second.connect(req.last_endpoint());
+  std::this_thread::sleep_for(200ms);  // both connected: requests go round
+  req.send({"one"});
+  ZmqSocket* got_one = first.receive(1000ms) ? &first : (second.receive(1000ms) ? &second : nullptr);
+  ASSERT_NE(got_one, nullptr);
+  EXPECT_FALSE(req.receive(50ms).has_value());  // given up on
+  req.send({"two"});                            // to the other connection, which never answers
+  got_one->send({"late answer to one"});
+  std::atomic<bool> returned{false};
+  std::thread watchdog([&] {
+    for (int i = 0; i < 100 && !returned; ++i) std::this_thread::sleep_for(50ms);
+    if (returned) return;
+    std::cerr << "receive(300 ms) still waiting after 5 s\n";
+    std::_Exit(1);  // the socket cannot be closed under a thread blocked in it
+  });
+  EXPECT_FALSE(req.receive(300ms).has_value()) << "the late answer is not the answer to two";
+  returned = true;
+  watchdog.join();
 }
 
 TEST(ZmqSocket, PortInUseAndMalformedEndpointAreSocketErrors) {
