@@ -118,7 +118,7 @@ swoop_library(ros2 ros2/dds_node.cpp ros2/realsense_receiver.cpp ros2/pose_topic
 target_link_libraries(swoop_ros2 PUBLIC swoop_rosmsg swoop_cloud swoop_wire Eigen3::Eigen PRIVATE swoop_core swoop_codec opencv_imgproc fastrtps)
 
 # The offboard server: frames and poses in, targets out.
-swoop_library(vision vision/vision_config.cpp vision/server_keys.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/ros2_plan_messages.cpp vision/ros2_outputs.cpp vision/server_log.cpp vision/shared_poses.cpp vision/observers.cpp vision/frame_intake.cpp vision/frame_planner.cpp vision/bridge_responder.cpp vision/vision_server.cpp)
+swoop_library(vision vision/vision_config.cpp vision/server_keys.cpp vision/perception.cpp vision/pose_history.cpp vision/target_smoother.cpp vision/latency.cpp vision/workspace.cpp vision/reply.cpp vision/reply_log.cpp vision/reply_policy.cpp vision/plan_json.cpp vision/run_recorder.cpp vision/overlay.cpp vision/view_messages.cpp vision/live_view.cpp vision/view_token.cpp vision/ros2_plan_messages.cpp vision/ros2_outputs.cpp vision/server_log.cpp vision/shared_poses.cpp vision/observers.cpp vision/frame_intake.cpp vision/frame_planner.cpp vision/bridge_responder.cpp vision/vision_server.cpp)
 # The live view's page, built in from its HTML.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/vision/view_page.html VIEW_PAGE_HTML)
 configure_file(vision/view_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp @ONLY)

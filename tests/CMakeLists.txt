@@ -75,7 +75,7 @@ target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>"
                            SWOOP_CYCLONE_PEER_EXE="$<TARGET_FILE:swoop-test-cyclone-peer>")
 add_dependencies(system_tests swoop swoop-camera swoop-test-cyclone-peer)
-swoop_test(vision_tests SOURCES vision/overlay_test.cpp vision/view_messages_test.cpp vision/reply_policy_test.cpp vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
+swoop_test(vision_tests SOURCES vision/overlay_test.cpp vision/view_messages_test.cpp vision/view_token_test.cpp vision/reply_policy_test.cpp vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
            vision/support_up_test.cpp vision/workspace_test.cpp vision/run_recorder_test.cpp vision/range_test.cpp vision/server_parts_test.cpp
            LIBS swoop_vision swoop_sim)
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)

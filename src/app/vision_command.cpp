@@ -18,7 +18,7 @@ namespace {
 
 struct VisionOptions {
   std::string protocol = "native", endpoint, bridge = kDefaultBridgeEndpoint, intrinsics;
-  std::string reply_csv, latency_csv, record, record_profile = "foxglove", view;
+  std::string reply_csv, latency_csv, record, record_profile = "foxglove", view, view_token_file;
   std::vector<std::string> view_origins;
   ConfigOptions config;
   double summary_every_s = 5.0, duration_s = 0.0;
@@ -49,6 +49,7 @@ VisionServerConfig server_config(const VisionOptions& o) {
                    record_profile_named(o.record_profile),
                    o.view,
                    o.view_origins,
+                   o.view_token_file,
                    o.ros2,
                    o.ros2_domain,
                    {c.perception.planner.mounting, c.perception.planner.pose_convention}};
@@ -131,6 +132,9 @@ void add_vision_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--view-origin", o->view_origins,
                   "a web origin whose pages may connect to the live view besides its own page, e.g. "
                   "https://app.foxglove.dev (repeatable); a browser page of any other origin is refused");
+  cmd->add_option("--view-token-file", o->view_token_file,
+                  "let into the live view only who shows the token in this file (ws://HOST:PORT/?token=..., the "
+                  "page as http://HOST:PORT/?token=...); a missing file gets a new random token");
   cmd->add_option("--summary-every", o->summary_every_s, "seconds between latency summaries (0: at the end only)")
       ->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "stop after this many seconds (0: at SIGINT/SIGTERM)");

@@ -1,10 +1,12 @@
 #include "foxglove/foxglove_protocol.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "codec/little_endian.h"
+#include "core/error.h"
 
 namespace swoop {
 
@@ -79,6 +81,38 @@ bool origin_may_connect(std::string_view origin, std::string_view host, const st
   if (origin.empty()) return true;
   if (is_address_host(host) && origin.starts_with("http://") && origin.substr(7) == host) return true;
   return std::find(allowed.begin(), allowed.end(), origin) != allowed.end();
+}
+
+void check_view_token(std::string_view token) {
+  const bool url_safe = std::all_of(token.begin(), token.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '~';
+  });
+  if (token.size() < 16 || !url_safe) {
+    throw Error(ErrorCode::invalid_config, "a view token is 16 or more characters of A-Z a-z 0-9 - _ . ~ (one of " +
+                                               std::to_string(token.size()) + " characters given" +
+                                               (url_safe ? ")" : ", some of them not those)"));
+  }
+}
+
+std::string_view target_path(std::string_view target) { return target.substr(0, target.find('?')); }
+
+bool carries_view_token(std::string_view target, std::string_view token) {
+  if (token.empty()) return true;
+  const auto query = target.find('?');
+  if (query == std::string_view::npos) return false;
+  for (std::string_view rest = target.substr(query + 1); !rest.empty();) {
+    const auto amp = rest.find('&');
+    const std::string_view pair = rest.substr(0, amp);
+    rest = amp == std::string_view::npos ? std::string_view() : rest.substr(amp + 1);
+    if (!pair.starts_with("token=")) continue;
+    const std::string_view given = pair.substr(6);
+    unsigned char differ = given.size() == token.size() ? 0 : 1;
+    for (std::size_t i = 0; i < token.size(); ++i) {
+      differ |= static_cast<unsigned char>(token[i] ^ (i < given.size() ? given[i] : 0));
+    }
+    return differ == 0;
+  }
+  return false;
 }
 
 std::vector<std::string> FoxgloveSubscriptions::apply(const std::string& text, const OnChange& changed) {

@@ -47,6 +47,16 @@ bool offers_foxglove_subprotocol(std::string_view offered);
 // origins, e.g. "https://app.foxglove.dev").
 bool origin_may_connect(std::string_view origin, std::string_view host, const std::vector<std::string>& allowed);
 
+// A view's token: what a viewer shows to be let in, in the request target's query ("/?token=..."), since a browser
+// cannot add headers to a WebSocket. Its rules, for whoever makes one: 16 or more characters of A-Z a-z 0-9 - _ . ~
+// (nothing a URL must escape). Throws swoop::Error(invalid_config) for one that breaks them.
+void check_view_token(std::string_view token);
+// Whether the request target carries `token` as its query's "token" (compared in time independent of where the two
+// differ); true whenever `token` is empty (no token asked for).
+bool carries_view_token(std::string_view target, std::string_view token);
+// The target without its query: "/?token=x" -> "/".
+std::string_view target_path(std::string_view target);
+
 // One viewer's subscriptions, by the ids the viewer chose. A viewer subscribes to a channel at most once.
 class FoxgloveSubscriptions {
  public:

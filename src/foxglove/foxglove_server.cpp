@@ -336,12 +336,14 @@ class HttpRequest final : public std::enable_shared_from_this<HttpRequest>, publ
     }
     http::request<http::string_body> request = parser_.release();
     if (websocket::is_upgrade(request)) return upgrade(std::move(request));
-    if (request.method() == http::verb::get && request.target() == "/" && !server_.config().page_html.empty()) {
+    const std::string target(request.target());
+    const std::string_view path = target_path(target);
+    if (request.method() == http::verb::get && path == "/" && !server_.config().page_html.empty()) {
       server_.count([](auto& c) { ++c.pages_served; });
       return respond(http::status::ok, "text/html; charset=utf-8", server_.config().page_html);
     }
     // A browser asks for the page's icon on every load: none, and no error in its console.
-    if (request.method() == http::verb::get && request.target() == "/favicon.ico") {
+    if (request.method() == http::verb::get && path == "/favicon.ico") {
       return respond(http::status::no_content, "image/x-icon", "");
     }
     respond(http::status::not_found, "text/plain", "not found\n");
@@ -355,6 +357,11 @@ class HttpRequest final : public std::enable_shared_from_this<HttpRequest>, publ
       server_.say_once("origin", "view: refused a viewer from the page of " + origin +
                                      " (not this server's own, nor allowed); more such refusals are counted, not said");
       return refuse(http::status::forbidden, "a page of another origin may not read this view\n");
+    }
+    if (!carries_view_token(std::string(request.target()), server_.config().token)) {
+      server_.say_once("token", "view: refused a viewer from " + peer_ +
+                                    " without the view's token; more such refusals are counted, not said");
+      return refuse(http::status::unauthorized, "this view needs its token: ws://HOST:PORT/?token=...\n");
     }
     if (!offers_foxglove_subprotocol(std::string(request[http::field::sec_websocket_protocol]))) {
       return refuse(http::status::bad_request,
@@ -462,6 +469,7 @@ void FoxgloveServer::Impl::publish(ChannelId channel, std::uint64_t timestamp_ns
 
 FoxgloveServer::FoxgloveServer(FoxgloveServerConfig config, std::vector<FoxgloveChannel> channels)
     : impl_(std::make_unique<Impl>()) {
+  if (!config.token.empty()) check_view_token(config.token);
   impl_->settings = std::move(config);
   impl_->channels = std::move(channels);
   impl_->subscribers = std::make_unique<std::atomic<int>[]>(impl_->channels.size());

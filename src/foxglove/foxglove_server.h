@@ -29,6 +29,9 @@ struct FoxgloveServerConfig {
   std::string page_html;                        // served at GET /; empty: 404
   // Origins whose pages may connect besides the server's own (origin_may_connect): "https://app.foxglove.dev".
   std::vector<std::string> allowed_origins;
+  // Non-empty: a viewer's upgrade must carry it ("ws://host:port/?token=...", carries_view_token), or is refused
+  // (HTTP 401). The page, which holds no secret, is served to anyone and passes on the token of its own address.
+  std::string token;
   // Viewers after their handshake; at the cap the idlest viewer that subscribes to nothing makes room for a new one,
   // else the new one is refused (HTTP 503).
   std::size_t max_viewers = 8;
@@ -44,7 +47,7 @@ struct FoxgloveServerConfig {
 struct FoxgloveServerCounters {
   std::uint64_t viewers_connected = 0;  // WebSocket handshakes completed
   std::uint64_t viewers_now = 0;        // open now
-  // over a cap (or closed to make room), wrong subprotocol, foreign origin, bad HTTP
+  // over a cap (or closed to make room), wrong subprotocol, foreign origin, no token, bad HTTP
   std::uint64_t connections_refused = 0;
   std::uint64_t requests_refused = 0;  // viewer messages answered with an error status
   std::uint64_t messages_sent = 0;     // message data written to viewers

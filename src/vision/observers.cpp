@@ -5,6 +5,7 @@
 #include "vision/live_view.h"
 #include "vision/ros2_outputs.h"
 #include "vision/run_recorder.h"
+#include "vision/view_token.h"
 
 namespace swoop {
 
@@ -14,6 +15,9 @@ std::unique_ptr<PlanObserver> open_view(const ObserverConfig& config, ServerLog&
   LiveViewConfig v;
   v.server.endpoint = config.view_endpoint;
   v.server.allowed_origins = config.view_origins;
+  const ViewToken token =
+      config.view_token_file.empty() ? ViewToken{} : load_or_make_view_token(config.view_token_file);
+  v.server.token = token.token;
   v.server.name = "swoop vision";
   v.server.log = [&log](const std::string& line) { log.say(line, "\n"); };
   v.view = config.view;
@@ -21,11 +25,16 @@ std::unique_ptr<PlanObserver> open_view(const ObserverConfig& config, ServerLog&
   // The port as bound: 0 in the endpoint picks a free one (the server has read the endpoint already).
   const std::string host = parse_host_port(config.view_endpoint)->host;
   const std::string at = HostPort{host, opened->port()}.text();
-  log.say("vision: live view on ws://", at, " (Foxglove WebSocket) and its page at http://", at, "/\n");
-  if (!is_loopback_host(host)) {
+  const std::string query = token.token.empty() ? "" : "?token=" + token.token;
+  log.say("vision: live view on ws://", at, "/", query, " (Foxglove WebSocket) and its page at http://", at, "/", query,
+          "\n");
+  if (!token.token.empty()) {
+    log.say("vision: the live view lets in only who shows its token (", token.made ? "new, written to " : "from ",
+            config.view_token_file, ")\n");
+  } else if (!is_loopback_host(host)) {
     log.say("WARNING: the live view listens beyond this machine (", at,
-            "): anyone who reaches the port sees the camera and the plans; bind it to 127.0.0.1 and tunnel to it "
-            "(ssh -L) unless the network is yours alone\n");
+            ") without a token: anyone who reaches the port sees the camera and the plans; bind it to 127.0.0.1 and "
+            "tunnel to it (ssh -L), or give it a token (--view-token-file), unless the network is yours alone\n");
   }
   return opened;
 }

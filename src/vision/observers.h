@@ -18,6 +18,7 @@ struct ObserverConfig {
   RecordProfile record_profile = RecordProfile::foxglove;  // its channels: Foxglove's schemas, or ROS 2's
   std::string view_endpoint;                               // host:port of the live view (live_view.h); empty: none
   std::vector<std::string> view_origins;  // pages of these origins may connect to it, besides its own (Foxglove's)
+  std::string view_token_file;            // its token's file (view_token.h), made when missing; empty: no token
   bool ros2 = false;                      // each plan's outcome as ROS 2 topics (ros2_outputs.h)
   int ros2_domain = 0;                    // their DDS domain (ROS_DOMAIN_ID)
   ViewSettings view;                      // how the drone carries the camera, for what they place in the world

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/test_data.h"
+
 namespace swoop {
 namespace {
 
@@ -113,6 +115,24 @@ TEST(FoxgloveProtocol, OnlyTheServersOwnPageAndAllowedOriginsMayConnect) {
   EXPECT_FALSE(origin_may_connect("https://app.foxglove.dev.evil", "127.0.0.1:8765", allowed));
   // A name rebound to this machine's address: Origin and Host agree, and it is still not the server's own page.
   EXPECT_FALSE(origin_may_connect("http://evil.example:8765", "evil.example:8765", allowed));
+}
+
+TEST(FoxgloveProtocol, AViewTokenIsFoundInTheQueryAndOnlyTheWholeTokenLetsIn) {
+  const std::string token = "Abcdefghij-0123456789_.~";
+  EXPECT_TRUE(carries_view_token("/?token=" + token, token));
+  EXPECT_TRUE(carries_view_token("/?x=1&token=" + token + "&y=2", token));
+  EXPECT_FALSE(carries_view_token("/", token));
+  EXPECT_FALSE(carries_view_token("/?token=", token));
+  EXPECT_FALSE(carries_view_token("/?token=" + token.substr(0, 10), token)) << "a prefix";
+  EXPECT_FALSE(carries_view_token("/?token=" + token + "x", token)) << "longer";
+  EXPECT_FALSE(carries_view_token("/?xtoken=" + token, token));
+  EXPECT_TRUE(carries_view_token("/", "")) << "no token asked for";
+  EXPECT_EQ(target_path("/?token=" + token), "/");
+  EXPECT_EQ(target_path("/favicon.ico"), "/favicon.ico");
+  EXPECT_NO_THROW(check_view_token(token));
+  for (const char* weak : {"short", "sixteen chars ok", "with/slash/in/it/long", ""}) {
+    EXPECT_EQ(test::error_code_of([&] { check_view_token(weak); }), ErrorCode::invalid_config) << weak;
+  }
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 
 #include "codec/little_endian.h"
 #include "core/error.h"
+#include "support/test_data.h"
 
 namespace swoop {
 namespace {
@@ -49,14 +50,14 @@ class Viewer {
  public:
   // `origin`: the page a browser would say it comes from (none: not a browser); the Host is 127.0.0.1:PORT.
   explicit Viewer(std::uint16_t port, const std::string& subprotocol = kFoxgloveSubprotocol,
-                  const std::string& origin = "") {
+                  const std::string& origin = "", const std::string& target = "/") {
     ws_.next_layer().connect({asio::ip::make_address("127.0.0.1"), port});
     ws_.set_option(websocket::stream_base::decorator([subprotocol, origin](websocket::request_type& r) {
       r.set(http::field::sec_websocket_protocol, subprotocol);
       if (!origin.empty()) r.set(http::field::origin, origin);
     }));
     websocket::response_type response;
-    ws_.handshake(response, "127.0.0.1:" + std::to_string(port), "/", error_);
+    ws_.handshake(response, "127.0.0.1:" + std::to_string(port), target, error_);
     accepted_subprotocol_ = std::string(response[http::field::sec_websocket_protocol]);
   }
 
@@ -248,6 +249,53 @@ TEST(FoxgloveServer, APageOfAnotherOriginIsRefusedAndSaidOnce) {
   EXPECT_EQ(refusals_said, 1);
 }
 
+// One HTTP request and its response; `upgrade`: a WebSocket upgrade to the Foxglove subprotocol.
+http::response<http::string_body> http_get(std::uint16_t port, const std::string& target, bool upgrade = false) {
+  asio::io_context io;
+  tcp::socket socket(io);
+  socket.connect({asio::ip::make_address("127.0.0.1"), port});
+  http::request<http::empty_body> request(http::verb::get, target, 11);
+  request.set(http::field::host, "127.0.0.1");
+  if (upgrade) {
+    request.set(http::field::connection, "Upgrade");
+    request.set(http::field::upgrade, "websocket");
+    request.set(http::field::sec_websocket_version, "13");
+    request.set(http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+    request.set(http::field::sec_websocket_protocol, kFoxgloveSubprotocol);
+  }
+  http::write(socket, request);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> response;
+  http::read(socket, buffer, response);
+  return response;
+}
+
+// With a token, a viewer gets in only with it in its address (what Foxglove and the page can pass); the page,
+// which holds no secret, is served either way.
+TEST(FoxgloveServer, WithATokenOnlyAViewerThatCarriesItGetsIn) {
+  std::atomic<int> refusals_said{0};
+  FoxgloveServerConfig config = loopback();
+  config.token = "k3Y-of-this-view_0123";
+  config.page_html = "<html>page</html>";
+  config.log = [&](const std::string& line) {
+    refusals_said += line.find("without the view's token") != std::string::npos;
+  };
+  FoxgloveServer server(config, two_channels());
+  for (const std::string target : {"/", "/?token=k3Y-of-this-view_012", "/?token=wrong-token-of-this-view"}) {
+    EXPECT_EQ(http_get(server.port(), target, true).result(), http::status::unauthorized) << target;
+    EXPECT_TRUE(Viewer(server.port(), kFoxgloveSubprotocol, "", target).error()) << target;
+  }
+  EXPECT_EQ(http_get(server.port(), "/").result(), http::status::ok) << "the page, to anyone";
+  EXPECT_EQ(refusals_said, 1);
+  EXPECT_EQ(server.counters().viewers_connected, 0u);
+  EXPECT_EQ(http_get(server.port(), "/?token=k3Y-of-this-view_0123", true).result(), http::status::switching_protocols);
+  Viewer viewer(server.port(), kFoxgloveSubprotocol, "", "/?token=k3Y-of-this-view_0123");
+  EXPECT_FALSE(viewer.error()) << viewer.error().message();
+  EXPECT_TRUE(eventually([&] { return server.counters().viewers_connected == 2; }));
+  config.token = "weak";
+  EXPECT_EQ(test::error_code_of([&] { FoxgloveServer weak(config, two_channels()); }), ErrorCode::invalid_config);
+}
+
 TEST(FoxgloveServer, AHandshakeWithoutTheFoxgloveSubprotocolIsRefused) {
   FoxgloveServer server(loopback(), two_channels());
   Viewer viewer(server.port(), "some.other.protocol");
@@ -357,18 +405,7 @@ TEST(FoxgloveServer, ThePageIsServedAtTheRootAndNothingElse) {
   FoxgloveServerConfig config = loopback();
   config.page_html = "<html>swoop</html>";
   FoxgloveServer server(config, two_channels());
-  const auto get = [&](const char* target) {
-    asio::io_context io;
-    tcp::socket socket(io);
-    socket.connect({asio::ip::make_address("127.0.0.1"), server.port()});
-    http::request<http::empty_body> request(http::verb::get, target, 11);
-    request.set(http::field::host, "127.0.0.1");
-    http::write(socket, request);
-    beast::flat_buffer buffer;
-    http::response<http::string_body> response;
-    http::read(socket, buffer, response);
-    return response;
-  };
+  const auto get = [&](const char* target) { return http_get(server.port(), target); };
   const auto page = get("/");
   EXPECT_EQ(page.result(), http::status::ok);
   EXPECT_EQ(page.body(), "<html>swoop</html>");

@@ -45,9 +45,13 @@ struct ViewedRun {
   System sys{"system_live_view", test::Links::plain};
   int view_port = test::free_port();
   std::unique_ptr<test::Process> bridge = sys.bridge("replies_bridge.csv");
-  std::unique_ptr<test::Process> vision =
-      sys.vision("replies.csv", {"--view", "127.0.0.1:" + std::to_string(view_port)});
-  std::unique_ptr<test::Process> camera = sys.camera("camera.log");
+  std::unique_ptr<test::Process> vision, camera;
+
+  explicit ViewedRun(const std::vector<std::string>& vision_flags = {})
+      : vision(
+            sys.vision("replies.csv", test::operator+
+                       (std::vector<std::string>{"--view", "127.0.0.1:" + std::to_string(view_port)}, vision_flags))),
+        camera(sys.camera("camera.log")) {}
 
   ~ViewedRun() {
     for (auto* p : {camera.get(), vision.get(), bridge.get()}) p->signal(SIGTERM);
@@ -195,6 +199,27 @@ TEST(LiveView, ItsOwnPageInChromiumShowsTheFrameAndTheTarget) {
   // The target the bridge got for that frame, shown rounded to the millimetre.
   EXPECT_LT((found->second - shown).cwiseAbs().maxCoeff(), 0.5e-3 + 1e-6) << page.dump();
   EXPECT_TRUE(std::filesystem::exists(screenshot));
+}
+
+// --view-token-file: a viewer without the token (the official client at the bare address) is refused, one with it
+// gets every channel, and the page opened at its token's address passes it on and shows the target.
+TEST(LiveView, WithATokenFileOnlyWhoShowsTheTokenGetsInAndThePagePassesItOn) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const auto token_file = test::temp_dir("live_view_token") / "view.token";
+  std::filesystem::remove(token_file);
+  ViewedRun run({"--view-token-file", token_file.string()});
+  ASSERT_TRUE(run.sys.more("replies.csv", "kind", "target", 3)) << run.vision->log();
+  EXPECT_NE(run.vision->log().find("lets in only who shows its token (new, written to"), std::string::npos)
+      << run.vision->log();
+  const std::string token = test::read_text(token_file).substr(0, 32);
+  EXPECT_NE(test::run_node("foxglove_view.mjs", {run.url("ws"), "1", "5"}).status, 0) << "in without the token";
+  const test::CommandResult with = test::run_node("foxglove_view.mjs", {run.url("ws") + "?token=" + token, "2"});
+  EXPECT_EQ(with.status, 0) << with.output;
+  if (!std::filesystem::exists("/usr/bin/chromium")) GTEST_SKIP() << "no Chromium at /usr/bin/chromium";
+  const std::string screenshot = (run.sys.dir / "page.png").string();
+  const test::CommandResult page = test::run_node("view_page.mjs", {run.url("http") + "?token=" + token, screenshot});
+  ASSERT_EQ(page.status, 0) << page.output;
+  EXPECT_TRUE(nlohmann::json::parse(page.output)["errors"].empty()) << page.output;
 }
 
 }  // namespace
