@@ -1,4 +1,4 @@
-# The layout's layers (README, "Layout"): a library may link only libraries of lower layers, so a newcomer can
+# The layout's layers (docs/layout.md): a library may link only libraries of lower layers, so a newcomer can
 # trust the table, and the drone's executable cannot pick up the simulator's or the segmenters' dependencies by
 # accident. Checked when CMake configures: a link upwards, or sideways within a layer, stops the build.
 set(SWOOP_LAYERS
@@ -20,7 +20,7 @@ function(swoop_check_layers)
   get_property(libraries GLOBAL PROPERTY SWOOP_LIBRARIES)
   foreach(lib ${libraries})
     if(NOT DEFINED layer_of_${lib})
-      message(FATAL_ERROR "swoop_${lib} has no layer: add it to SWOOP_LAYERS in cmake/layers.cmake and to the README's layout")
+      message(FATAL_ERROR "swoop_${lib} has no layer: add it to SWOOP_LAYERS in cmake/layers.cmake and to the layout in docs/layout.md")
     endif()
     get_target_property(links swoop_${lib} LINK_LIBRARIES)
     foreach(link ${links})

@@ -1,4 +1,4 @@
-# One library per concept (README, "Layout"); cmake/layers.cmake holds their layers.
+# One library per concept (docs/layout.md); cmake/layers.cmake holds their layers.
 swoop_library(core core/error.cpp core/memory.cpp core/config_table.cpp core/host_port.cpp)
 target_link_libraries(swoop_core PUBLIC nlohmann_json::nlohmann_json)
 

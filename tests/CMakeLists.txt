@@ -5,14 +5,18 @@ find_package(Boost 1.74 REQUIRED)  # the Foxglove server tests' own WebSocket cl
 include(GoogleTest)
 
 function(swoop_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   swoop_warnings(${name})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SWOOP_TEST_DATA_DIR="${SWOOP_DATA_DIR}"
                              SWOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(serial "")
+  if(T_SERIAL)
+    set(serial RUN_SERIAL TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${serial})
 endfunction()
 
 swoop_test(core_tests SOURCES core/clock_test.cpp core/latest_slot_test.cpp core/config_table_test.cpp core/host_port_test.cpp
@@ -84,3 +88,9 @@ swoop_test(sources_tests SOURCES sources/open_frame_source_test.cpp LIBS swoop_s
 swoop_test(rosmsg_tests SOURCES rosmsg/ros_messages_test.cpp rosmsg/message_definitions_test.cpp LIBS swoop_rosmsg swoop_core nlohmann_json::nlohmann_json)
 swoop_test(ros2_tests SOURCES ros2/dds_node_test.cpp ros2/pose_topic_test.cpp LIBS swoop_ros2 swoop_core nlohmann_json::nlohmann_json)
 swoop_test(eval_tests SOURCES eval/localization_test.cpp LIBS swoop_eval)
+
+# The documentation's runnable blocks and quoted help, run against this build. The blocks use the default ports
+# (a user's commands): never beside another test.
+swoop_test(docs_tests SERIAL SOURCES docs/docs_test.cpp LIBS swoop_cloud)
+target_compile_definitions(docs_tests PRIVATE SWOOP_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(docs_tests swoop swoop-full swoop-vision swoop-camera)

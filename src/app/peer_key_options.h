@@ -1,5 +1,5 @@
 #pragma once
-// The CurveZMQ flags of swoop's three processes (README, "Keys"). The vision
+// The CurveZMQ flags of swoop's three processes (docs/security.md, "Keys"). The vision
 // server is the CURVE server on both its links (it holds one secret key and
 // admits the camera's and the bridge's keys); the camera and the bridge are its
 // clients, and know it by its public key.

@@ -1,6 +1,6 @@
 #pragma once
 // The CurveZMQ flags and settings of swoop's servers (`swoop vision`, `swoop record`): one secret key, the folder of
-// the admitted clients' keys (README, "Keys"); the clients' in app/peer_key_options.h.
+// the admitted clients' keys (docs/security.md, "Keys"); the clients' in app/peer_key_options.h.
 
 #include <CLI/CLI.hpp>
 

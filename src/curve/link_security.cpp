@@ -43,7 +43,7 @@ std::string plain_text_warning(const std::string& link, const std::string& endpo
                                const std::string& risk) {
   if (!std::holds_alternative<PlainText>(security) || !endpoint.starts_with("tcp://")) return {};
   return "WARNING: the " + link + " link " + endpoint + " is PLAIN TEXT, neither authenticated nor encrypted: " + risk +
-         ". Only the original peers need it; swoop's own speak CURVE (README, \"Keys\").";
+         ". Only the original peers need it; swoop's own speak CURVE (docs/security.md, \"Keys\").";
 }
 
 CurveServer curve_server_from_files(const std::string& own_certificate, const std::string& clients_dir) {

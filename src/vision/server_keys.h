@@ -8,8 +8,8 @@
 
 namespace swoop {
 
-// Where a CURVE server's keys are, as a configuration names them (the vision server's "security" section, README
-// "Keys"). Without curve_key every link is plain text.
+// Where a CURVE server's keys are, as a configuration names them (the vision server's "security" section,
+// docs/security.md "Keys"). Without curve_key every link is plain text.
 struct LinkKeys {
   std::string curve_key;      // this server's secret certificate (swoop keys: NAME.key_secret)
   std::string curve_clients;  // a folder of the public certificates (NAME.key) of the camera and the bridge

@@ -110,7 +110,7 @@ TEST(MaskRcnn, MedianDepthOfEachInstance) {
   EXPECT_DOUBLE_EQ(instances[0].median_depth_m, 1.1);
 }
 
-// The real model, when a user has put it where the README says.
+// The real model, when a user has put it where docs/perception.md says.
 TEST(MaskRcnn, RealModelFindsTheMustardBottle) {
   const std::string dir = test::model_dir();
   MaskRcnnConfig config;

@@ -89,7 +89,7 @@ TEST(YoloSeg, MissingCorruptOrMisconfiguredModelsAreNamedErrors) {
   EXPECT_EQ(test::error_code_of([&] { make_segmenter(none); }), ErrorCode::invalid_argument);
 }
 
-// The real export, when a user has put it where the README says.
+// The real export, when a user has put it where docs/perception.md says.
 TEST(YoloSeg, RealModelFindsTheMustardBottle) {
   YoloSegConfig config;
   config.model_path = test::model_dir() + "/yolov5s-seg.onnx";

@@ -148,7 +148,7 @@ TEST(Ros2Outputs, TheUsersFastDdsProfileIsWhereTheParticipantsStart) {
   auto vision = sys.vision("replies.csv", {"--ros2", "--ros2-domain", std::to_string(domain)}, "vision",
                            {"FASTRTPS_DEFAULT_PROFILES_FILE=" + profile});
   auto camera = sys.camera("camera.log");
-  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 30)) << vision->log();  // two seconds of plans
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 30, 45.0)) << vision->log();  // two seconds of plans, unloaded
   EXPECT_TRUE(heard.of("estimate").empty()) << "the profile's participant heard from another process";
   for (auto* p : {camera.get(), vision.get(), bridge.get()}) p->signal(SIGTERM);
   for (auto* p : {camera.get(), vision.get(), bridge.get()}) p->wait(10);
