@@ -8,4 +8,4 @@ foreach(target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_re
 endforeach()
 target_link_libraries(fuzz_wire_messages PRIVATE swoop_wire)
 target_link_libraries(fuzz_recordings PRIVATE swoop_recording)
-target_link_libraries(fuzz_ros2_messages PRIVATE swoop_rosmsg)
+target_link_libraries(fuzz_ros2_messages PRIVATE swoop_ros2)
