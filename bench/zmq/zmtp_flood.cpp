@@ -3,12 +3,20 @@
 //   swoop_zmtp_flood flood ENDPOINT MIB        one endless message, 1 MiB parts, up to MIB MiB
 //   swoop_zmtp_flood stall ENDPOINT N MIB      N connections, each stalled half-way through a declared MIB MiB part,
 //   held 7 s (past the gate's 5 s stall timeout)
+//   swoop_zmtp_flood hello ENDPOINT SECONDS THREADS  CURVE handshakes with random keys, one connection each, as
+//   fast as THREADS threads can open them, for SECONDS: the server must open each HELLO's box to refuse it
 // ENDPOINT: tcp://127.0.0.1:PORT or ipc://@NAME.
 
 #include "support/zmtp_flood.h"
 
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -18,6 +26,47 @@ namespace {
 int open_endpoint(const std::string& endpoint) {
   if (endpoint.starts_with("ipc://")) return swoop::test::connect_ipc(endpoint);
   return swoop::test::connect_loopback_tcp(std::stoi(endpoint.substr(endpoint.rfind(':') + 1)));
+}
+
+// A ZMTP 3.0 greeting for CURVE (client) and a HELLO of random keys and box (RFC 26: 200 bytes).
+std::vector<std::uint8_t> random_hello(std::mt19937& random) {
+  std::vector<std::uint8_t> out{0xFF, 0, 0, 0, 0, 0, 0, 0, 1, 0x7F, 3, 0};
+  const std::string mechanism = "CURVE";
+  out.insert(out.end(), mechanism.begin(), mechanism.end());
+  out.resize(64, 0);                   // mechanism padding, as-server 0, filler
+  out.insert(out.end(), {0x04, 200});  // a short command frame
+  const std::string name = "\x05HELLO";
+  out.insert(out.end(), name.begin(), name.end());
+  out.insert(out.end(), {1, 0});
+  out.resize(out.size() + 72, 0);  // anti-amplification padding
+  for (int i = 0; i < 32 + 8 + 80; ++i) out.push_back(static_cast<std::uint8_t>(random()));
+  return out;
+}
+
+int hello_flood(const std::string& endpoint, double seconds, int threads) {
+  std::atomic<std::uint64_t> sent{0}, answered{0};
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back([&, t] {
+      std::mt19937 random(static_cast<std::uint32_t>(t + 1));
+      while (std::chrono::steady_clock::now() < until) {
+        const int fd = open_endpoint(endpoint);
+        if (fd < 0) continue;
+        const auto hello = random_hello(random);
+        if (::send(fd, hello.data(), hello.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(hello.size())) ++sent;
+        std::uint8_t buffer[256];
+        pollfd item{fd, POLLIN, 0};
+        // The server greeting back counts; the gate closing at accept does not.
+        if (::poll(&item, 1, 200) > 0 && ::recv(fd, buffer, sizeof buffer, 0) > 0) ++answered;
+        ::close(fd);
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+  std::printf("hello: %llu handshakes sent, %llu greeted back\n", static_cast<unsigned long long>(sent.load()),
+              static_cast<unsigned long long>(answered.load()));
+  return 0;
 }
 
 }  // namespace
@@ -44,6 +93,7 @@ int main(int argc, char** argv) {
     for (const int fd : fds) ::close(fd);
     return 0;
   }
-  std::fprintf(stderr, "usage: swoop_zmtp_flood flood ENDPOINT MIB | stall ENDPOINT N MIB\n");
+  if (args.size() == 4 && args[0] == "hello") return hello_flood(args[1], std::stod(args[2]), std::stoi(args[3]));
+  std::fprintf(stderr, "usage: swoop_zmtp_flood flood ENDPOINT MIB | stall ENDPOINT N MIB | hello ENDPOINT S N\n");
   return 2;
 }

@@ -89,15 +89,19 @@ std::string unique_name() {
   return "swoop-gate-" + std::to_string(::getpid()) + "-" + std::to_string(next++);
 }
 
+std::string address_text(const in_addr& address) {
+  char text[INET_ADDRSTRLEN] = {};
+  ::inet_ntop(AF_INET, &address, text, sizeof text);
+  return text;
+}
+
 std::string peer_of(int fd) {
   sockaddr_in address{};
   socklen_t size = sizeof address;
   if (::getpeername(fd, reinterpret_cast<sockaddr*>(&address), &size) != 0 || address.sin_family != AF_INET) {
     return "a peer";
   }
-  char text[INET_ADDRSTRLEN] = {};
-  ::inet_ntop(AF_INET, &address.sin_addr, text, sizeof text);
-  return std::string(text) + ":" + std::to_string(ntohs(address.sin_port));
+  return address_text(address.sin_addr) + ":" + std::to_string(ntohs(address.sin_port));
 }
 
 // Bytes on their way from one socket to the other.
@@ -254,9 +258,45 @@ void ZmtpGate::evict_the_idlest() {
   connections_.erase(idlest);
 }
 
+// One token a connection, refilled at connections_per_s up to the burst. A bucket that has refilled holds no
+// state worth keeping: those go when the map grows, so many sources cannot grow it without bound.
+bool ZmtpGate::within_rate(std::uint32_t source) {
+  const auto now = SteadyClock::now();
+  const auto refilled = [&](const SourceBucket& b) {
+    return std::min(config_.connection_burst,
+                    b.tokens + config_.connections_per_s * std::chrono::duration<double>(now - b.at).count());
+  };
+  if (sources_.size() > 4096) {
+    std::erase_if(sources_, [&](const auto& entry) { return refilled(entry.second) >= config_.connection_burst; });
+  }
+  auto [it, fresh] = sources_.try_emplace(source, SourceBucket{config_.connection_burst, now});
+  SourceBucket& b = it->second;
+  b.tokens = fresh ? b.tokens : refilled(b);
+  b.at = now;
+  if (b.tokens < 1.0) return false;
+  b.tokens -= 1.0;
+  return true;
+}
+
 // A new connection on the listening side: paired with its other half, or closed at once.
 void ZmtpGate::admit() {
-  const int fd = ::accept(listener_, nullptr, nullptr);
+  sockaddr_in from{};
+  socklen_t from_size = sizeof from;
+  const int fd = ::accept(listener_, side_ == Side::listen ? reinterpret_cast<sockaddr*>(&from) : nullptr,
+                          side_ == Side::listen ? &from_size : nullptr);
+  if (fd >= 0 && side_ == Side::listen && !within_rate(from.sin_addr.s_addr)) {
+    ::close(fd);
+    // Said once in ten seconds at most, with the count, so a flood cannot flood the log either.
+    if (++over_rate_; SteadyClock::now() - over_rate_said_at_ > std::chrono::seconds(10)) {
+      note("connections from " + address_text(from.sin_addr) + " beyond " +
+           std::to_string(static_cast<int>(config_.connections_per_s)) + " a second refused at accept (" +
+           std::to_string(over_rate_ - over_rate_said_) + " since last said, " + std::to_string(over_rate_) +
+           " in all)");
+      over_rate_said_ = over_rate_;
+      over_rate_said_at_ = SteadyClock::now();
+    }
+    return;
+  }
   if (fd < 0) {
     // Out of descriptors (the process's, not the gate's): the listener stays readable; waiting a poll period
     // keeps this thread from spinning until one frees.

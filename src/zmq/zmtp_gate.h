@@ -14,11 +14,13 @@
 #include <netinet/in.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include "zmq/zmq_socket.h"
@@ -34,6 +36,11 @@ struct GateConfig {
   Milliseconds connect_timeout{3000};             // connect side: a TCP connection not made by then is given up
   // At the limit, a connection without a message for this long is closed to admit a new one.
   Milliseconds idle_before_eviction{1000};
+  // Listen side: new connections one source address may open (a token bucket); beyond, each is closed at accept,
+  // before any handshake costs a cycle (a flood of CURVE HELLOs costs the server a core). A camera reconnects about
+  // once a second at worst.
+  double connections_per_s = 20.0;
+  double connection_burst = 40.0;
 };
 
 class ZmtpGate {
@@ -59,6 +66,7 @@ class ZmtpGate {
   struct Connection;
   void serve();
   void admit();
+  bool within_rate(std::uint32_t source);
   void evict_the_idlest();
   bool pump(Connection& c);
   void drop(Connection& c, const std::string& why);
@@ -72,6 +80,13 @@ class ZmtpGate {
   std::string internal_name_, internal_endpoint_;
   int listener_ = -1;
   std::vector<Connection> connections_;
+  struct SourceBucket {
+    double tokens;
+    std::chrono::steady_clock::time_point at;
+  };
+  std::unordered_map<std::uint32_t, SourceBucket> sources_;  // the gate thread's
+  std::uint64_t over_rate_ = 0, over_rate_said_ = 0;         // connections refused for it; when last said
+  std::chrono::steady_clock::time_point over_rate_said_at_{};
   std::mutex mutex_;  // drops_
   std::vector<std::string> drops_;
   std::atomic<bool> stop_{false};

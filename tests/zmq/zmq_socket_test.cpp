@@ -1,6 +1,7 @@
 // Real ZeroMQ sockets over loopback: bounded waits, signals, lazy-pirate recovery, the gate's connection limit.
 
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <pthread.h>
 
 #include <atomic>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "support/test_data.h"
+#include "support/zmtp_flood.h"
 #include "zmq/lazy_pirate.h"
 #include "zmq/zmtp_gate.h"
 
@@ -178,6 +180,37 @@ TEST(ZmtpGate, IdlePeersAtTheConnectionLimitMakeRoomForANewOne) {
   const auto drops = rep.take_drops();
   ASSERT_FALSE(drops.empty());
   EXPECT_NE(drops.front().find("closed to admit a new connection"), std::string::npos) << drops.front();
+}
+
+// A source that opens connections faster than the gate's rate gets them closed at accept, before any handshake
+// (a flood of CURVE HELLOs cost the server a core); said once, with the count; its bucket refills.
+TEST(ZmtpGate, ConnectionsBeyondASourcesRateAreClosedAtAcceptAndSaidOnce) {
+  GateConfig gate;
+  gate.max_connections = 64;
+  gate.connections_per_s = 5.0;
+  gate.connection_burst = 10.0;
+  GuardedListener rep(SocketType::rep, "tcp://127.0.0.1:*", gate);
+  const int port = std::stoi(rep.endpoint().substr(rep.endpoint().rfind(':') + 1));
+  // Whether the connection is served: libzmq's greeting comes through the gate, or the gate closes it.
+  const auto served = [&](int fd) {
+    pollfd item{fd, POLLIN, 0};
+    char byte = 0;
+    return ::poll(&item, 1, 1000) > 0 && ::recv(fd, &byte, 1, 0) == 1;
+  };
+  std::vector<int> fds;
+  for (int i = 0; i < 30; ++i) fds.push_back(test::connect_loopback_tcp(port));
+  int admitted = 0;
+  for (int fd : fds) admitted += served(fd);
+  EXPECT_GE(admitted, 10);
+  EXPECT_LE(admitted, 14) << "10 at once, and 5 a second";
+  const auto said = rep.take_drops();
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_NE(said[0].find("127.0.0.1 beyond 5 a second refused at accept"), std::string::npos) << said[0];
+  for (int fd : fds) ::close(fd);
+  std::this_thread::sleep_for(1s);
+  const int later = test::connect_loopback_tcp(port);
+  EXPECT_TRUE(served(later)) << "the bucket refilled";
+  ::close(later);
 }
 
 }  // namespace
