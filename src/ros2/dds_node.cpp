@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -16,6 +17,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <iostream>
 #include <map>
 #include <mutex>
 
@@ -31,14 +33,39 @@ namespace {
 
 constexpr std::uint32_t kEncapsulationBytes = 4;
 
+// Samples a reader's fixed pools refused, this process's (Fast DDS says so in its log, naming no reader).
+std::atomic<std::uint64_t> g_refused_by_pools{0};
+
+// Fast DDS's log, through swoop: a sample over a reader's pools is counted, not printed (a peer sending many would
+// fill the log, one line each); anything else is printed as Fast DDS would, on stderr.
+class FastDdsLog : public eprosima::fastdds::dds::LogConsumer {
+ public:
+  void Consume(const eprosima::fastdds::dds::Log::Entry& entry) override {
+    if (entry.message.find("larger than the history payload size") != std::string::npos) {
+      ++g_refused_by_pools;
+      return;
+    }
+    std::cerr << "Fast DDS [" << (entry.context.category ? entry.context.category : "") << "]: " << entry.message
+              << std::endl;
+  }
+};
+
+void take_fast_dds_log() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    eprosima::fastdds::dds::Log::ClearConsumers();
+    eprosima::fastdds::dds::Log::RegisterConsumer(std::make_unique<FastDdsLog>());
+  });
+}
+
 // A message type whose samples are CDR bytes, encapsulation included: Fast DDS carries them as they are, under
 // the type's ROS 2 DDS name, so it matches the rosidl-generated type of a ROS 2 peer.
 class RawCdrType : public dds::TopicDataType {
  public:
-  RawCdrType(const char* dds_name, std::size_t max_bytes, std::atomic<std::uint64_t>* refused)
+  RawCdrType(const char* dds_name, std::size_t max_bytes, std::uint32_t type_bytes, std::atomic<std::uint64_t>* refused)
       : max_bytes_(max_bytes), refused_(refused) {
     setName(dds_name);
-    m_typeSize = 1024;  // a first guess for the pools; larger samples grow them
+    m_typeSize = type_bytes;
     m_isGetKeyDefined = false;
   }
 
@@ -105,6 +132,21 @@ EndpointQos with_ros_qos(EndpointQos q, Qos qos) {
   return q;
 }
 
+// A reader's payloads are fixed at the type's size (the node's cap): Fast DDS refuses a sample that declares more
+// before it reassembles a byte of it (a whole one is said in its log: counted), so no peer can make it hold more.
+// One payload is made at the start, the rest as samples come (calloc'd: untouched pages cost nothing), at most the
+// history's depth and one in reassembly.
+dds::DataReaderQos read_pools(dds::DataReaderQos q, Qos qos) {
+  q.endpoint().history_memory_policy = rtps::PREALLOCATED_MEMORY_MODE;
+  const auto most = static_cast<std::int32_t>(qos.depth) + 1;
+  q.resource_limits().max_samples = most;
+  q.resource_limits().max_samples_per_instance = most;
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().allocated_samples = 1;
+  q.resource_limits().extra_samples = 1;
+  return q;
+}
+
 class Writer : public DdsPublisher {
  public:
   explicit Writer(dds::DataWriter* writer) : writer_(writer) {}
@@ -131,7 +173,11 @@ struct DdsNode::Impl {
   std::atomic<std::uint64_t> received{0}, refused{0};
   std::mutex mutex;
 
-  dds::Topic* topic(const std::string& ros_topic, const RosType& type) {
+  std::map<std::string, bool> reads_type;  // registered for readers (pools at the cap) or for writers
+
+  // A node reads or writes a type, not both: its pools' size is a reader's cap, or a writer's first guess (a
+  // writer's pools grow).
+  dds::Topic* topic(const std::string& ros_topic, const RosType& type, bool reading) {
     const std::string name = dds_topic(ros_topic);
     std::lock_guard lock(mutex);
     if (!participant) throw Error(ErrorCode::socket_error, "the ROS 2 node is closed: no topic " + ros_topic);
@@ -142,7 +188,12 @@ struct DdsNode::Impl {
       }
       return found->second;
     }
-    dds::TypeSupport support(new RawCdrType(type.dds_name, config.max_message_bytes, &refused));
+    if (const auto known = reads_type.find(type.dds_name); known != reads_type.end() && known->second != reading) {
+      throw Error(ErrorCode::invalid_argument, std::string("a ROS 2 node either reads or writes ") + type.ros_name);
+    }
+    reads_type[type.dds_name] = reading;
+    const auto type_bytes = reading ? static_cast<std::uint32_t>(config.max_message_bytes) : 1024u;
+    dds::TypeSupport support(new RawCdrType(type.dds_name, config.max_message_bytes, type_bytes, &refused));
     if (participant->find_type(type.dds_name).empty() &&
         support.register_type(participant) != ReturnCode_t::RETCODE_OK) {
       throw Error(ErrorCode::socket_error, std::string("Fast DDS refused the type ") + type.dds_name);
@@ -219,6 +270,7 @@ std::string describe(const Discovery& discovery) {
 }
 
 DdsNode::DdsNode(DdsNodeConfig config) : impl_(std::make_unique<Impl>()) {
+  take_fast_dds_log();
   impl_->config = std::move(config);
   const dds::DomainParticipantQos qos = participant_qos(impl_->config);
   impl_->participant = dds::DomainParticipantFactory::get_instance()->create_participant(impl_->config.domain_id, qos);
@@ -246,22 +298,24 @@ void DdsNode::close() {
 }
 
 std::unique_ptr<DdsPublisher> DdsNode::publisher(const std::string& ros_topic, const RosType& type, Qos qos) {
-  dds::Topic* topic = impl_->topic(ros_topic, type);
+  dds::Topic* topic = impl_->topic(ros_topic, type, false);
   dds::DataWriter* writer = impl_->publisher->create_datawriter(topic, with_ros_qos(dds::DATAWRITER_QOS_DEFAULT, qos));
   if (!writer) throw Error(ErrorCode::socket_error, "Fast DDS refused a writer on " + ros_topic);
   return std::make_unique<Writer>(writer);
 }
 
 void DdsNode::subscribe(const std::string& ros_topic, const RosType& type, Qos qos, OnMessage on_message) {
-  dds::Topic* topic = impl_->topic(ros_topic, type);
+  dds::Topic* topic = impl_->topic(ros_topic, type, true);
   auto listener = std::make_unique<Listener>(std::move(on_message), &impl_->received);
-  dds::DataReader* reader =
-      impl_->subscriber->create_datareader(topic, with_ros_qos(dds::DATAREADER_QOS_DEFAULT, qos), listener.get());
+  dds::DataReader* reader = impl_->subscriber->create_datareader(
+      topic, read_pools(with_ros_qos(dds::DATAREADER_QOS_DEFAULT, qos), qos), listener.get());
   if (!reader) throw Error(ErrorCode::socket_error, "Fast DDS refused a reader on " + ros_topic);
   std::lock_guard lock(impl_->mutex);
   impl_->listeners.push_back(std::move(listener));
 }
 
-DdsNodeCounters DdsNode::counters() const { return {impl_->received.load(), impl_->refused.load()}; }
+DdsNodeCounters DdsNode::counters() const {
+  return {impl_->received.load(), impl_->refused.load() + g_refused_by_pools.load()};
+}
 
 }  // namespace swoop::ros2

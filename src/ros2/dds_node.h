@@ -39,9 +39,11 @@ Discovery discovery_from_environment();
 std::string describe(const Discovery& discovery);
 
 struct DdsNodeConfig {
-  int domain_id = 0;                          // ROS_DOMAIN_ID
-  std::string name = "swoop";                 // the participant's name, as DDS tools show it
-  std::size_t max_message_bytes = 64u << 20;  // a received message over this is dropped, and counted
+  int domain_id = 0;           // ROS_DOMAIN_ID
+  std::string name = "swoop";  // the participant's name, as DDS tools show it
+  // A received message over this is dropped: never reassembled (a reader's pools are this size), counted when
+  // Fast DDS says so (a whole one; one in fragments goes unsaid). 16 MiB holds a raw 1920 x 1200 rgb8 image.
+  std::size_t max_message_bytes = 16u << 20;
   Discovery discovery = discovery_from_environment();
 };
 
@@ -53,7 +55,8 @@ class DdsPublisher {
 };
 
 struct DdsNodeCounters {
-  std::uint64_t received = 0, refused = 0;  // refused: over max_message_bytes
+  std::uint64_t received = 0;
+  std::uint64_t refused = 0;  // over max_message_bytes: this node's, and the process's that Fast DDS's pools refused
 };
 
 class DdsNode {

@@ -272,5 +272,50 @@ TEST(FromRealsenseRosData, TheRealRecordingsThroughRos2TopicsGiveTheLibrarysTarg
 
 INSTANTIATE_TEST_SUITE_P(RawAndImageTransport, FromRealsenseRos, ::testing::Values(false, true));
 
+// Samples over the cap are never reassembled (a reader's pools are fixed at the cap): three 200 MiB images on the
+// camera's topic leave vision's memory within tens of MiB of where it was (it grew 207 MiB before), and the
+// camera's frames still get in.
+TEST(FromRealsenseRosHostile, SamplesOverTheCapAreNeverReassembled) {
+  const int domain = test::exclusive_domain();
+  System sys("system_ros2_oversize", test::Links::plain);
+  auto vision = sys.vision("replies.csv", {"--ros2-camera", "/camera/camera", "--ros2-domain", std::to_string(domain)});
+  ASSERT_TRUE(test::eventually([&] { return vision->status_kib("VmRSS") > 0; }, 10.0));
+  ros2::DdsNodeConfig node;
+  node.domain_id = domain;
+  node.name = "oversize_sender";
+  ros2::DdsNode sender(node);
+  auto color = sender.publisher("/camera/camera/color/image_raw", ros2::kImageType, ros2::kSensorDataQos);
+  ASSERT_TRUE(test::eventually([&] { return color->matched() > 0; }, 15.0)) << vision->log();
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const long before_kib = vision->status_kib("VmRSS");
+  ros2::Image image;
+  image.header = {now_ns(), "camera_color_optical_frame"};
+  image.width = 640;
+  image.height = 480;
+  image.encoding = "rgb8";
+  image.step = 640 * 3;
+  image.data.assign(200u << 20, 7);
+  const ros2::CdrBytes huge = ros2::encode(image);
+  for (int i = 0; i < 3; ++i) {
+    color->publish(huge);
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const long peak_growth_mib = (vision->status_kib("VmHWM") - before_kib) / 1024;
+  image.data.assign(640u * 480 * 3, 7);  // a frame as a camera sends it
+  for (int i = 0; i < 5; ++i) {
+    color->publish(ros2::encode(image));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  vision->signal(SIGTERM);
+  EXPECT_EQ(vision->wait(10), 0) << vision->log();
+  std::cout << "vision's peak grew " << peak_growth_mib << " MiB under three 200 MiB samples\n";
+  EXPECT_LT(peak_growth_mib, 100) << vision->log();
+  const std::string log = vision->log();
+  const auto summary = log.rfind("ROS 2 camera: ");
+  ASSERT_NE(summary, std::string::npos) << log;
+  EXPECT_NE(log.substr(summary, 20), "ROS 2 camera: 0 colo") << "the camera's frames still get in";
+}
+
 }  // namespace
 }  // namespace swoop
