@@ -104,13 +104,12 @@ FrameMcapWriter::FrameMcapWriter(const std::string& path, RecordProfile profile)
     color_ = add_ros2_channel(*mcap_, ros2::kCompressedImageType, kRos2ColorTopic);
     depth_ = add_ros2_channel(*mcap_, ros2::kImageType, kRos2DepthTopic);
     calibration_ = add_ros2_channel(*mcap_, ros2::kCameraInfoType, kCalibrationTopic);
-    target_ = add_pose_channel(kTargetTopic);
-    return;
+  } else {
+    color_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::compressed_image), kColorTopic);
+    depth_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::raw_image), kDepthTopic);
+    native_ = add_protobuf_channel(*mcap_, schema_of(recording::NativeFrame::descriptor()), kNativeTopic);
+    calibration_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::camera_calibration), kCalibrationTopic);
   }
-  color_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::compressed_image), kColorTopic);
-  depth_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::raw_image), kDepthTopic);
-  native_ = add_protobuf_channel(*mcap_, schema_of(recording::NativeFrame::descriptor()), kNativeTopic);
-  calibration_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::camera_calibration), kCalibrationTopic);
   target_ = add_pose_channel(kTargetTopic);
 }
 

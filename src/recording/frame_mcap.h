@@ -60,7 +60,6 @@ class FrameMcapWriter {
   std::uint16_t add_pose_channel(const std::string& topic);
   void write_pose(std::uint16_t channel, std::uint64_t sequence, std::int64_t capture_ns, std::int64_t log_ns,
                   const Position<WorldFrame>& target, double yaw_rad);
-  RecordProfile profile() const { return profile_; }
   void close();  // the summary and footer; throws swoop::Error(unreadable_file)
   std::size_t frames_written() const { return frames_; }
   McapWriter& mcap() { return *mcap_; }  // for a caller's channels of its own

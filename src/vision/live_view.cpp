@@ -113,11 +113,11 @@ void LiveView::show(const PlanOutcome& v) {
   if (wanted(depth) && !v.frame.depth.empty()) {
     server_.publish(depth, when, depth_image_message(stamp, kCameraFrameId, v.frame.depth));
   }
+  FrameView view(v.frame, v.planned, v.perception, config_.view);
   for (ViewChannel c : kViewChannels) {
     const auto channel = static_cast<Channel>(c);
     if (!wanted(channel)) continue;
-    if (auto m = view_message(c, v.frame, v.planned, v.perception, config_.view))
-      server_.publish(channel, when, std::move(*m));
+    if (auto m = view.message(c)) server_.publish(channel, when, std::move(*m));
   }
   if (wanted(estimate) && v.planned.target_world) {
     server_.publish(estimate, when,

@@ -96,11 +96,15 @@ ImageMarks overlay_marks(const cv::Mat& mask, const GraspPlan& plan, const Camer
   return marks;
 }
 
+cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const ImageMarks& marks) {
+  cv::Mat image = color_bgr.empty() ? depth_picture(depth) : color_bgr.clone();
+  draw(image, marks);
+  return image;
+}
+
 cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const cv::Mat& mask, const GraspPlan& plan,
                      const CameraIntrinsics& k, const std::vector<Instance>& instances) {
-  cv::Mat image = color_bgr.empty() ? depth_picture(depth) : color_bgr.clone();
-  draw(image, overlay_marks(mask, plan, k, instances));
-  return image;
+  return draw_overlay(color_bgr, depth, overlay_marks(mask, plan, k, instances));
 }
 
 PointCloud annotated_cloud(const GraspPlan& plan) {

@@ -17,6 +17,7 @@ ImageMarks overlay_marks(const cv::Mat& mask, const GraspPlan& plan, const Camer
                          const std::vector<Instance>& instances = {});
 
 // Those marks drawn on the colour image (or, without one, a false-colour depth image).
+cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const ImageMarks& marks);
 cv::Mat draw_overlay(const cv::Mat& color_bgr, const cv::Mat& depth, const cv::Mat& mask, const GraspPlan& plan,
                      const CameraIntrinsics& intrinsics, const std::vector<Instance>& instances = {});
 

@@ -43,10 +43,10 @@ class RunRecorder::FoxglovePlanChannels : public PlanChannels {
     const std::string json = plan_json(p).dump();
     McapWriter& mcap = writer_.mcap();
     mcap.write(plan_, sequence, log_ns, capture_ns, {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+    FrameView view(e.frame, p, e.perception, view_);
     for (ViewChannel c : kViewChannels) {
-      if (auto m = view_message(c, e.frame, p, e.perception, view_)) {
+      if (auto m = view.message(c))
         mcap.write(view_channels_[static_cast<std::size_t>(c)], sequence, log_ns, capture_ns, *m);
-      }
     }
   }
 
@@ -74,7 +74,8 @@ class RunRecorder::Ros2PlanChannels : public PlanChannels {
     if (!e.perception) return;
     const ros2::Header header(e.frame.times.capture_ns, kCameraFrameId);
     mcap_.write(overlay_, sequence, log_ns, capture_ns,
-                ros2::encode(ros2::CompressedImage{header, "jpeg", overlay_jpeg(e.frame, *e.perception, view_)}));
+                ros2::encode(ros2::CompressedImage{header, "jpeg",
+                                                   FrameView(e.frame, e.planned, e.perception, view_).overlay_jpeg()}));
   }
 
  private:

@@ -72,15 +72,6 @@ constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{
 
 }  // namespace
 
-cv::Mat target_mask(const FramePerception& p) { return p.target_instance() ? p.target_instance()->mask : cv::Mat(); }
-
-std::vector<std::uint8_t> overlay_jpeg(const DecodedFrame& frame, const FramePerception& p,
-                                       const ViewSettings& settings) {
-  const cv::Mat drawn =
-      draw_overlay(frame.color_bgr, frame.depth, target_mask(p), p.plan, frame.intrinsics, p.instances);
-  return encode_jpeg_bgr(drawn, settings.overlay_jpeg_quality);
-}
-
 const char* topic_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].topic; }
 FoxgloveType type_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].type; }
 
@@ -107,27 +98,38 @@ PointCloud object_cloud_in_world(const FramePerception& perception, const DroneP
   return cloud;
 }
 
-std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame& frame, const PlannedFrame& planned,
-                                         const std::optional<FramePerception>& perception,
-                                         const ViewSettings& settings) {
-  const std::int64_t stamp = frame.times.capture_ns;
-  const T_world_camera world_camera = world_from_camera(planned.pose, settings.mounting, settings.pose_convention);
+const ImageMarks& FrameView::marks() {
+  if (!marks_) {
+    const FramePerception& p = *perception_;
+    const cv::Mat mask = p.target_instance() ? p.target_instance()->mask : cv::Mat();
+    marks_ = overlay_marks(mask, p.plan, frame_.intrinsics, p.instances);
+  }
+  return *marks_;
+}
+
+std::vector<std::uint8_t> FrameView::overlay_jpeg() {
+  return encode_jpeg_bgr(draw_overlay(frame_.color_bgr, frame_.depth, marks()), settings_.overlay_jpeg_quality);
+}
+
+std::optional<MessageBytes> FrameView::message(ViewChannel channel) {
+  const std::int64_t stamp = frame_.times.capture_ns;
   switch (channel) {
     case ViewChannel::overlay:
-      if (!perception) return std::nullopt;
-      return compressed_image_message(stamp, kCameraFrameId, overlay_jpeg(frame, *perception, settings), "jpeg");
+      if (!perception_) return std::nullopt;
+      return compressed_image_message(stamp, kCameraFrameId, overlay_jpeg(), "jpeg");
     case ViewChannel::annotations:
-      if (!perception) return std::nullopt;
-      return image_annotations_message(
-          stamp, overlay_marks(target_mask(*perception), perception->plan, frame.intrinsics, perception->instances));
+      if (!perception_) return std::nullopt;
+      return image_annotations_message(stamp, marks());
     case ViewChannel::cloud:
-      if (!perception || !planned.target_world) return std::nullopt;
-      return point_cloud_message(stamp, kWorldFrameId, object_cloud_in_world(*perception, planned.pose, settings));
+      if (!perception_ || !planned_.target_world) return std::nullopt;
+      return point_cloud_message(stamp, kWorldFrameId, object_cloud_in_world(*perception_, planned_.pose, settings_));
     case ViewChannel::scene:
-      return scene_update_message(stamp, scene_of(planned, perception, world_camera));
+      return scene_update_message(
+          stamp, scene_of(planned_, perception_,
+                          world_from_camera(planned_.pose, settings_.mounting, settings_.pose_convention)));
     case ViewChannel::transforms:
-      if (!perception) return std::nullopt;  // no pose was found for the frame: nothing to place
-      return frame_transforms_message(stamp, world_transforms(planned.pose, settings));
+      if (!perception_) return std::nullopt;  // no pose was found for the frame: nothing to place
+      return frame_transforms_message(stamp, world_transforms(planned_.pose, settings_));
   }
   return std::nullopt;
 }

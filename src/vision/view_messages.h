@@ -38,14 +38,27 @@ std::vector<NamedTransform> world_transforms(const DronePose& pose, const ViewSe
 PointCloud object_cloud_in_world(const FramePerception& perception, const DronePose& pose,
                                  const ViewSettings& settings);
 
-// The overlay picture of a perceived frame (overlay.h), as JPEG.
-std::vector<std::uint8_t> overlay_jpeg(const DecodedFrame& frame, const FramePerception& perception,
-                                       const ViewSettings& settings);
-// The channel's message for the frame stamped with its capture, or nothing when it has none (a frame that was
-// not segmented (no pose for it, or too old) has no overlay and no transforms; one without a target, no cloud;
-// the scene of a frame without a target is empty, so that the last target goes).
-std::optional<MessageBytes> view_message(ViewChannel channel, const DecodedFrame& frame, const PlannedFrame& planned,
-                                         const std::optional<FramePerception>& perception,
-                                         const ViewSettings& settings);
+// One planned frame as the viewers see it: each channel's message, stamped with its capture, or nothing when it
+// has none (a frame that was not segmented (no pose for it, or too old) has no overlay, annotations or transforms;
+// one without a target, no cloud; the scene of a frame without a target is empty, so that the last target goes).
+// The overlay's marks are made once, for both the picture and the annotations. Holds references: use it at once.
+class FrameView {
+ public:
+  FrameView(const DecodedFrame& frame, const PlannedFrame& planned, const std::optional<FramePerception>& perception,
+            const ViewSettings& settings)
+      : frame_(frame), planned_(planned), perception_(perception), settings_(settings) {}
+  std::optional<MessageBytes> message(ViewChannel channel);
+  // The overlay picture (overlay.h) as JPEG; the frame must have been perceived.
+  std::vector<std::uint8_t> overlay_jpeg();
+
+ private:
+  const ImageMarks& marks();
+
+  const DecodedFrame& frame_;
+  const PlannedFrame& planned_;
+  const std::optional<FramePerception>& perception_;
+  const ViewSettings& settings_;
+  std::optional<ImageMarks> marks_;
+};
 
 }  // namespace swoop

@@ -130,40 +130,45 @@ void ZmqSocket::send(const Multipart& parts) {
 // Polling says a message is there, but a REQ may then drop it: a reply that comes late, on the connection of a
 // request it has given up on (after a stall, say), is not an answer to the request it waits on. So the first part
 // is taken without waiting, and the poll goes on until the deadline; a blocking read would wait for ever.
-std::optional<Multipart> ZmqSocket::receive(Milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  zmq_msg_t first;
-  zmq_msg_init(&first);
+namespace {
+
+bool first_part_by(void* socket, zmq_msg_t& part, std::chrono::steady_clock::time_point deadline) {
   while (true) {
     const auto left = std::chrono::duration_cast<Milliseconds>(deadline - std::chrono::steady_clock::now());
-    zmq_pollitem_t item{socket_, 0, ZMQ_POLLIN, 0};
+    zmq_pollitem_t item{socket, 0, ZMQ_POLLIN, 0};
     const int ready = zmq_poll(&item, 1, static_cast<long>(std::max<long>(0, left.count())));
     if (ready < 0 && zmq_errno() != EINTR) fail("zmq_poll");
-    if (ready > 0 && zmq_msg_recv(&first, socket_, ZMQ_DONTWAIT) >= 0) break;
-    if (ready > 0 && zmq_errno() != EAGAIN && zmq_errno() != EINTR) {
-      zmq_msg_close(&first);
-      fail("zmq_msg_recv");
+    if (ready > 0) {
+      if (zmq_msg_recv(&part, socket, ZMQ_DONTWAIT) >= 0) return true;
+      if (zmq_errno() != EAGAIN && zmq_errno() != EINTR) fail("zmq_msg_recv");
     }
-    if (left.count() <= 0) {
-      zmq_msg_close(&first);
+    if (left.count() <= 0) return false;
+  }
+}
+
+}  // namespace
+
+std::optional<Multipart> ZmqSocket::receive(Milliseconds timeout) {
+  zmq_msg_t part;  // each receive replaces what it held
+  zmq_msg_init(&part);
+  try {
+    if (!first_part_by(socket_, part, std::chrono::steady_clock::now() + timeout)) {
+      zmq_msg_close(&part);
       return std::nullopt;
     }
-  }
-  Multipart parts;
-  zmq_msg_t* message = &first;
-  zmq_msg_t next;
-  while (true) {
-    parts.emplace_back(static_cast<const char*>(zmq_msg_data(message)), zmq_msg_size(message));
-    const bool more = zmq_msg_more(message);
-    zmq_msg_close(message);
-    if (!more) return parts;
-    zmq_msg_init(&next);
-    message = &next;
-    while (zmq_msg_recv(message, socket_, 0) < 0) {
-      if (zmq_errno() == EINTR) continue;  // the rest of a message is already here
-      zmq_msg_close(message);
-      fail("zmq_msg_recv");
+    Multipart parts;
+    while (true) {
+      parts.emplace_back(static_cast<const char*>(zmq_msg_data(&part)), zmq_msg_size(&part));
+      if (!zmq_msg_more(&part)) break;
+      while (zmq_msg_recv(&part, socket_, 0) < 0) {
+        if (zmq_errno() != EINTR) fail("zmq_msg_recv");  // else: the rest of a message is already here
+      }
     }
+    zmq_msg_close(&part);
+    return parts;
+  } catch (...) {
+    zmq_msg_close(&part);
+    throw;
   }
 }
 

@@ -278,23 +278,25 @@ bool ZmtpGate::within_rate(std::uint32_t source) {
   return true;
 }
 
+// Said once in ten seconds at most, with the count, so a flood cannot flood the log either.
+void ZmtpGate::note_over_rate(const in_addr& source) {
+  ++over_rate_;
+  if (SteadyClock::now() - over_rate_said_at_ < std::chrono::seconds(10)) return;
+  note("connections from " + address_text(source) + " beyond " +
+       std::to_string(static_cast<int>(config_.connections_per_s)) + " a second refused at accept (" +
+       std::to_string(over_rate_ - over_rate_said_) + " since last said, " + std::to_string(over_rate_) + " in all)");
+  over_rate_said_ = over_rate_;
+  over_rate_said_at_ = SteadyClock::now();
+}
+
 // A new connection on the listening side: paired with its other half, or closed at once.
 void ZmtpGate::admit() {
-  sockaddr_in from{};
+  sockaddr_in from{};  // the connect side's listener is a unix one: its peer is not read
   socklen_t from_size = sizeof from;
-  const int fd = ::accept(listener_, side_ == Side::listen ? reinterpret_cast<sockaddr*>(&from) : nullptr,
-                          side_ == Side::listen ? &from_size : nullptr);
+  const int fd = ::accept(listener_, reinterpret_cast<sockaddr*>(&from), &from_size);
   if (fd >= 0 && side_ == Side::listen && !within_rate(from.sin_addr.s_addr)) {
     ::close(fd);
-    // Said once in ten seconds at most, with the count, so a flood cannot flood the log either.
-    if (++over_rate_; SteadyClock::now() - over_rate_said_at_ > std::chrono::seconds(10)) {
-      note("connections from " + address_text(from.sin_addr) + " beyond " +
-           std::to_string(static_cast<int>(config_.connections_per_s)) + " a second refused at accept (" +
-           std::to_string(over_rate_ - over_rate_said_) + " since last said, " + std::to_string(over_rate_) +
-           " in all)");
-      over_rate_said_ = over_rate_;
-      over_rate_said_at_ = SteadyClock::now();
-    }
+    note_over_rate(from.sin_addr);
     return;
   }
   if (fd < 0) {

@@ -67,6 +67,7 @@ class ZmtpGate {
   void serve();
   void admit();
   bool within_rate(std::uint32_t source);
+  void note_over_rate(const in_addr& source);
   void evict_the_idlest();
   bool pump(Connection& c);
   void drop(Connection& c, const std::string& why);

@@ -118,13 +118,11 @@ class WifiProxy {
   // Reads what `from` has into `d`, each chunk due after the latency; false when `from` closed.
   bool read_into(int from, Direction& d, Clock::time_point now, std::chrono::milliseconds latency) {
     while (d.held < kMostHeld) {
-      std::vector<char> buffer(64 * 1024);
-      const ssize_t n = ::recv(from, buffer.data(), buffer.size(), 0);
+      const ssize_t n = ::recv(from, buffer_.data(), buffer_.size(), 0);
       if (n == 0) return false;
       if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK;
-      buffer.resize(static_cast<std::size_t>(n));
-      d.held += buffer.size();
-      d.queue.push_back({now + latency, std::move(buffer), 0});
+      d.held += static_cast<std::size_t>(n);
+      d.queue.push_back({now + latency, std::vector<char>(buffer_.begin(), buffer_.begin() + n), 0});
     }
     return true;
   }
@@ -193,7 +191,8 @@ class WifiProxy {
   int target_port_;
   int listener_ = -1;
   int port_ = 0;
-  std::list<Pair> pairs_;  // the proxy thread's
+  std::list<Pair> pairs_;                                    // the proxy thread's
+  std::vector<char> buffer_ = std::vector<char>(64 * 1024);  // its reads, before they are queued
   std::mutex mutex_;
   LinkShape shape_;
   Clock::time_point stalled_until_{};
