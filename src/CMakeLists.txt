@@ -109,7 +109,7 @@ swoop_library(bridge bridge/pose_script.cpp bridge/bridge_standin.cpp)
 target_link_libraries(swoop_bridge PUBLIC swoop_transport)
 
 # ROS 2 messages without ROS or DDS: CDR field for field as published, and their definitions as rosbag2 stores them.
-swoop_library(rosmsg rosmsg/cdr.cpp rosmsg/ros_messages.cpp rosmsg/message_definitions.cpp)
+swoop_library(rosmsg rosmsg/cdr.cpp rosmsg/ros_messages.cpp rosmsg/message_definitions.cpp rosmsg/qos.cpp)
 target_link_libraries(swoop_rosmsg PUBLIC swoop_cloud swoop_geometry Eigen3::Eigen PRIVATE swoop_core)
 
 # ROS 2 topics without ROS: those messages with ROS 2's names and QoS over Fast DDS (Debian's libfastrtps-dev).

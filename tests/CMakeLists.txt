@@ -85,7 +85,7 @@ swoop_test(vision_tests SOURCES vision/overlay_test.cpp vision/view_messages_tes
 swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
 swoop_test(camera_tests SOURCES camera/camera_publisher_test.cpp LIBS swoop_camera swoop_transport)
 swoop_test(sources_tests SOURCES sources/open_frame_source_test.cpp LIBS swoop_sources swoop_io swoop_sim)
-swoop_test(rosmsg_tests SOURCES rosmsg/ros_messages_test.cpp rosmsg/message_definitions_test.cpp LIBS swoop_rosmsg swoop_core nlohmann_json::nlohmann_json)
+swoop_test(rosmsg_tests SOURCES rosmsg/ros_messages_test.cpp rosmsg/message_definitions_test.cpp rosmsg/qos_test.cpp LIBS swoop_rosmsg swoop_core nlohmann_json::nlohmann_json)
 swoop_test(ros2_tests SOURCES ros2/dds_node_test.cpp ros2/pose_topic_test.cpp LIBS swoop_ros2 swoop_core nlohmann_json::nlohmann_json)
 swoop_test(eval_tests SOURCES eval/localization_test.cpp LIBS swoop_eval)
 

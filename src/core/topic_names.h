@@ -24,6 +24,7 @@ inline constexpr const char* kAnnotationsTopic = "/swoop/overlay/annotations";  
 inline constexpr const char* kCloudTopic = "/swoop/cloud";
 inline constexpr const char* kSceneTopic = "/swoop/scene";
 inline constexpr const char* kTfTopic = "/tf";
+inline constexpr const char* kTfStaticTopic = "/tf_static";  // ROS 2: the mounting, latched
 // ROS 2's own shapes of the plan.
 inline constexpr const char* kRos2TargetTopic = kTargetTopic;
 inline constexpr const char* kRos2EstimateTopic = kEstimateTopic;

@@ -91,19 +91,21 @@ RecordProfile record_profile_named(const std::string& name) {
   throw Error(ErrorCode::invalid_argument, "record profile '" + name + "': foxglove or ros2");
 }
 
-std::uint16_t add_ros2_channel(McapWriter& mcap, const ros2::RosType& type, const std::string& topic) {
+std::uint16_t add_ros2_channel(McapWriter& mcap, const ros2::RosType& type, const std::string& topic,
+                               const ros2::Qos& qos) {
   const std::string definition = ros2::message_definition(type);
   const std::uint16_t schema = mcap.add_schema(
       type.ros_name, "ros2msg", {reinterpret_cast<const std::uint8_t*>(definition.data()), definition.size()});
-  return mcap.add_channel({schema, topic, "cdr", {}});
+  return mcap.add_channel({schema, topic, "cdr", {{"offered_qos_profiles", ros2::rosbag2_offered_qos_profiles(qos)}}});
 }
 
 FrameMcapWriter::FrameMcapWriter(const std::string& path, RecordProfile profile)
     : profile_(profile), mcap_(std::make_unique<McapWriter>(path, profile == RecordProfile::ros2 ? "ros2" : "")) {
   if (profile_ == RecordProfile::ros2) {
-    color_ = add_ros2_channel(*mcap_, ros2::kCompressedImageType, kRos2ColorTopic);
-    depth_ = add_ros2_channel(*mcap_, ros2::kImageType, kRos2DepthTopic);
-    calibration_ = add_ros2_channel(*mcap_, ros2::kCameraInfoType, kCalibrationTopic);
+    // As realsense-ros offers its camera's topics.
+    color_ = add_ros2_channel(*mcap_, ros2::kCompressedImageType, kRos2ColorTopic, ros2::kSensorDataQos);
+    depth_ = add_ros2_channel(*mcap_, ros2::kImageType, kRos2DepthTopic, ros2::kSensorDataQos);
+    calibration_ = add_ros2_channel(*mcap_, ros2::kCameraInfoType, kCalibrationTopic, ros2::kSensorDataQos);
   } else {
     color_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::compressed_image), kColorTopic);
     depth_ = add_protobuf_channel(*mcap_, schema_of(FoxgloveType::raw_image), kDepthTopic);
@@ -114,7 +116,8 @@ FrameMcapWriter::FrameMcapWriter(const std::string& path, RecordProfile profile)
 }
 
 std::uint16_t FrameMcapWriter::add_pose_channel(const std::string& topic) {
-  if (profile_ == RecordProfile::ros2) return add_ros2_channel(*mcap_, ros2::kPoseStampedType, topic);
+  if (profile_ == RecordProfile::ros2)
+    return add_ros2_channel(*mcap_, ros2::kPoseStampedType, topic, ros2::kDefaultQos);
   return add_protobuf_channel(*mcap_, schema_of(FoxgloveType::pose_in_frame), topic);
 }
 

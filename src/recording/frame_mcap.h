@@ -30,6 +30,7 @@
 #include "core/topic_names.h"  // the topics, also the live view's: a file and a socket look the same
 #include "foxglove/foxglove_messages.h"
 #include "geometry/frames.h"
+#include "rosmsg/qos.h"
 #include "rosmsg/ros_messages.h"
 #include "wire/frame_message.h"
 
@@ -43,8 +44,10 @@ RecordProfile record_profile_named(const std::string& name);
 
 // A channel of protobuf messages of this schema, its schema added with it.
 std::uint16_t add_protobuf_channel(McapWriter& mcap, const MessageSchema& schema, const std::string& topic);
-// A channel of CDR messages of this ROS 2 type, its ros2msg schema added with it.
-std::uint16_t add_ros2_channel(McapWriter& mcap, const ros2::RosType& type, const std::string& topic);
+// A channel of CDR messages of this ROS 2 type, its ros2msg schema added with it, and the QoS its messages were
+// offered with (the profile's required "offered_qos_profiles": what `ros2 bag play` offers again).
+std::uint16_t add_ros2_channel(McapWriter& mcap, const ros2::RosType& type, const std::string& topic,
+                               const ros2::Qos& qos);
 
 class FrameMcapWriter {
  public:

@@ -10,16 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "rosmsg/qos.h"
 #include "rosmsg/ros_messages.h"
 
 namespace swoop::ros2 {
-
-struct Qos {
-  bool reliable = true;
-  std::size_t depth = 10;  // keep last
-};
-inline constexpr Qos kSensorDataQos{false, 5};  // rmw_qos_profile_sensor_data: best effort, volatile, keep last 5
-inline constexpr Qos kDefaultQos{true, 10};     // rmw_qos_profile_default: reliable, volatile, keep last 10
 
 // The receive buffer a participant asks for unless the user's Fast DDS profile sets one: a raw 640 x 480 image's
 // fragments arrive as one burst.

@@ -48,6 +48,8 @@ std::unique_ptr<PlanObserver> open_ros2(const ObserverConfig& config, ServerLog&
   auto opened = std::make_unique<Ros2Outputs>(std::move(r));
   log.say("vision: ROS 2 topics ", kRos2TargetTopic, ", ", kRos2DetectionsTopic, ", ", kRos2ObjectCloudTopic, " and ",
           kTfTopic, " on DDS domain ", config.ros2_domain, " (Fast DDS; ", discovery, ")\n");
+  if (opened->publishes_mounting())
+    log.say("vision: ROS 2: the mounting, body -> camera, latched on ", kTfStaticTopic, "\n");
   return opened;
 }
 

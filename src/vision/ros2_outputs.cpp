@@ -1,5 +1,6 @@
 #include "vision/ros2_outputs.h"
 
+#include "core/clock.h"
 #include "vision/ros2_plan_messages.h"
 
 namespace swoop {
@@ -10,7 +11,12 @@ Ros2Outputs::Ros2Outputs(Ros2OutputsConfig config)
       target_(node_.publisher(kRos2TargetTopic, ros2::kPoseStampedType, ros2::kDefaultQos)) {
   for (std::size_t c = 0; c < kRos2PlanTopics.size(); ++c) {
     const Ros2PlanTopic& t = kRos2PlanTopics[c];
-    plan_[c] = node_.publisher(t.topic, *t.type, t.sensor_data ? ros2::kSensorDataQos : ros2::kDefaultQos);
+    plan_[c] = node_.publisher(t.topic, *t.type, t.qos);
+  }
+  // Once: the writer keeps it for every subscriber that comes later, as tf2_ros's static broadcaster does.
+  if (auto mounting = ros2_static_transforms(config_.view, now_ns())) {
+    static_tf_ = node_.publisher(kTfStaticTopic, ros2::kTfMessageType, ros2::kStaticTransformQos);
+    static_tf_->publish(*mounting);
   }
 }
 

@@ -7,10 +7,11 @@
 //   /swoop/detections    vision_msgs/Detection3DArray: the target's class, score and box in "world";
 //                        empty for a frame without a target
 //   /swoop/object_cloud  sensor_msgs/PointCloud2 in "world": the object cloud (sensor-data QoS)
-//   /tf                  tf2_msgs/TFMessage: world -> body, body -> camera when the mounting is a rotation;
-//                        only for frames a pose was found for
-// Stamped with the frame's capture; reliable, keep last 10, except the cloud. Its own thread publishes the
-// newest planned frame only: a slow network never holds up the planner.
+//   /tf                  tf2_msgs/TFMessage: world -> body, only for frames a pose was found for
+//   /tf_static           tf2_msgs/TFMessage: body -> camera when the mounting is a rotation, sent once at the start
+//                        and kept for late subscribers (reliable, transient local, keep last 1, as tf2_ros)
+// Stamped with the frame's capture; reliable, keep last 10, except the cloud and /tf_static. Its own thread publishes
+// the newest planned frame only: a slow network never holds up the planner.
 
 #include <array>
 #include <memory>
@@ -49,6 +50,7 @@ class Ros2Outputs : public PlanObserver {
     if (carries_target(reply)) replies_.offer(reply);
   }
   void finish(ServerLog& log) override;
+  bool publishes_mounting() const { return static_tf_ != nullptr; }
   std::uint64_t frames_not_published() const { return worker_.failures() + replies_.failures(); }
 
  private:
@@ -58,6 +60,7 @@ class Ros2Outputs : public PlanObserver {
   ros2::DdsNode node_;
   std::unique_ptr<ros2::DdsPublisher> target_;
   std::array<std::unique_ptr<ros2::DdsPublisher>, 4> plan_;  // kRos2PlanTopics' (ros2_plan_messages.h)
+  std::unique_ptr<ros2::DdsPublisher> static_tf_;            // none for a mounting no rotation says
   LatestWorker<PlanOutcome> worker_{[this](const PlanOutcome& f) { publish(f); }};  // stopped first (destructor)
   LatestWorker<Reply> replies_{[this](const Reply& r) { publish_target(r); }};      // so is this
   void publish_target(const Reply& r);

@@ -25,17 +25,25 @@ ros2::Detection3D detection_of(const PlanOutcome& f, const ros2::Header& header,
   return d;
 }
 
+ros2::TransformStamped transform_stamped(const NamedTransform& t, std::int64_t stamp_ns) {
+  return {{stamp_ns, t.parent_frame}, t.child_frame, t.translation_m, t.rotation};
+}
+
 }  // namespace
+
+std::optional<ros2::CdrBytes> ros2_static_transforms(const ViewSettings& view, std::int64_t stamp_ns) {
+  const auto mounting = body_camera_transform(view);
+  if (!mounting) return std::nullopt;
+  return ros2::encode_tf({transform_stamped(*mounting, stamp_ns)});
+}
 
 std::vector<Ros2PlanMessage> ros2_plan_messages(const PlanOutcome& f, const ViewSettings& view) {
   std::vector<Ros2PlanMessage> out;
   const ros2::Header header(f.planned.timeline.captured_ns, kWorldFrameId);
   if (f.perception) {  // perception ran with a pose found for the frame: there is something to place
-    std::vector<ros2::TransformStamped> tf;
-    for (const NamedTransform& t : world_transforms(f.planned.pose, view)) {
-      tf.push_back({{header.stamp_ns, t.parent_frame}, t.child_frame, t.translation_m, t.rotation});
+    if (auto t = world_body_transform(f.planned.pose, view)) {
+      out.push_back({kRos2Tf, ros2::encode_tf({transform_stamped(*t, header.stamp_ns)})});
     }
-    out.push_back({kRos2Tf, ros2::encode_tf(tf)});
   }
   if (!f.perception || !f.planned.target_world) {
     out.push_back({kRos2Detections, ros2::encode_detections(header, {})});

@@ -57,17 +57,27 @@ class RunRecorder::FoxglovePlanChannels : public PlanChannels {
   std::array<std::uint16_t, kViewChannels.size()> view_channels_{};
 };
 
-// ROS 2's messages: what the ROS 2 topics carry of the plan, and the overlay.
+// ROS 2's messages: what the ROS 2 topics carry of the plan, the mounting as /tf_static, and the overlay.
 class RunRecorder::Ros2PlanChannels : public PlanChannels {
  public:
   Ros2PlanChannels(McapWriter& mcap, const ViewSettings& view)
-      : mcap_(mcap), view_(view), overlay_(add_ros2_channel(mcap, ros2::kCompressedImageType, kOverlayTopic)) {
+      : mcap_(mcap),
+        view_(view),
+        overlay_(add_ros2_channel(mcap, ros2::kCompressedImageType, kOverlayTopic, ros2::kSensorDataQos)) {
     for (std::size_t c = 0; c < kRos2PlanTopics.size(); ++c) {
-      channels_[c] = add_ros2_channel(mcap, *kRos2PlanTopics[c].type, kRos2PlanTopics[c].topic);
+      channels_[c] = add_ros2_channel(mcap, *kRos2PlanTopics[c].type, kRos2PlanTopics[c].topic, kRos2PlanTopics[c].qos);
+    }
+    if (body_camera_transform(view_)) {
+      static_tf_ = add_ros2_channel(mcap, ros2::kTfMessageType, kTfStaticTopic, ros2::kStaticTransformQos);
     }
   }
 
   void write(const PlanOutcome& e, std::uint32_t sequence, std::uint64_t log_ns, std::uint64_t capture_ns) override {
+    if (static_tf_ && !static_tf_written_) {  // once, with the first frame: `ros2 bag play` latches it
+      mcap_.write(*static_tf_, sequence, log_ns, capture_ns,
+                  *ros2_static_transforms(view_, static_cast<std::int64_t>(capture_ns)));
+      static_tf_written_ = true;
+    }
     for (const Ros2PlanMessage& m : ros2_plan_messages(e, view_)) {
       mcap_.write(channels_[m.channel], sequence, log_ns, capture_ns, m.cdr);
     }
@@ -83,6 +93,8 @@ class RunRecorder::Ros2PlanChannels : public PlanChannels {
   ViewSettings view_;
   std::uint16_t overlay_;
   std::array<std::uint16_t, kRos2PlanTopics.size()> channels_{};
+  std::optional<std::uint16_t> static_tf_;  // none for a mounting no rotation says
+  bool static_tf_written_ = false;
 };
 
 RunRecorder::RunRecorder(const std::string& path, const ViewSettings& view, RecordProfile profile,

@@ -75,17 +75,24 @@ constexpr std::array<ChannelInfo, kViewChannels.size()> kChannelInfo{
 const char* topic_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].topic; }
 FoxgloveType type_of(ViewChannel channel) { return kChannelInfo[static_cast<std::size_t>(channel)].type; }
 
-std::vector<NamedTransform> world_transforms(const DronePose& pose, const ViewSettings& c) {
-  std::vector<NamedTransform> out;
+std::optional<NamedTransform> world_body_transform(const DronePose& pose, const ViewSettings& c) {
   const T_world_body world_body = world_from_body(pose, c.pose_convention);
-  if (world_body.is_proper_rotation()) {
-    out.push_back({kWorldFrameId, kBodyFrameId, world_body.translation_m(), rotation_of(world_body.linear())});
-  }
+  if (!world_body.is_proper_rotation()) return std::nullopt;
+  return NamedTransform{kWorldFrameId, kBodyFrameId, world_body.translation_m(), rotation_of(world_body.linear())};
+}
+
+std::optional<NamedTransform> body_camera_transform(const ViewSettings& c) {
   // The original mounting maps the camera's axes with a reflection: no rotation can say it, so the viewers get
   // the cloud and the scene in the world frame and no camera frame.
   const T_body_camera body_camera = body_from_camera(c.mounting);
-  if (body_camera.is_proper_rotation()) {
-    out.push_back({kBodyFrameId, kCameraFrameId, body_camera.translation_m(), rotation_of(body_camera.linear())});
+  if (!body_camera.is_proper_rotation()) return std::nullopt;
+  return NamedTransform{kBodyFrameId, kCameraFrameId, body_camera.translation_m(), rotation_of(body_camera.linear())};
+}
+
+std::vector<NamedTransform> world_transforms(const DronePose& pose, const ViewSettings& c) {
+  std::vector<NamedTransform> out;
+  for (auto t : {world_body_transform(pose, c), body_camera_transform(c)}) {
+    if (t) out.push_back(std::move(*t));
   }
   return out;
 }

@@ -31,8 +31,12 @@ struct ViewSettings {
   int overlay_jpeg_quality = 80;
 };
 
-// world -> body from the pose; body -> camera when the mounting is a rotation (the original's axis map is a
-// reflection, which no quaternion can say).
+// world -> body from the pose, when the pose convention makes it a rotation.
+std::optional<NamedTransform> world_body_transform(const DronePose& pose, const ViewSettings& settings);
+// body -> camera, the mounting, when it is a rotation (the original's axis map is a reflection, which no
+// quaternion can say). It never changes: ROS 2 has it on /tf_static.
+std::optional<NamedTransform> body_camera_transform(const ViewSettings& settings);
+// Both, as Foxglove's /tf carries them with every frame.
 std::vector<NamedTransform> world_transforms(const DronePose& pose, const ViewSettings& settings);
 // The object cloud (overlay.h's annotated_cloud) in the world frame, placed with the pose it was planned with.
 PointCloud object_cloud_in_world(const FramePerception& perception, const DronePose& pose,

@@ -4,7 +4,8 @@
 // would between two machines.
 //
 //   swoop-test-cyclone-peer listen DOMAIN SECONDS OUT.jsonl TOPIC=KIND...
-//       one JSON line per sample heard (KIND: pose, detections, cloud, tf, image, compressed, camera_info)
+//       one JSON line per sample heard (KIND: pose, detections, cloud, tf, image, compressed, camera_info; and
+//       tf_static, read as tf2_ros's static listener reads: reliable, transient local, keep last 100)
 //   swoop-test-cyclone-peer camera DOMAIN FRAMES_DIR raw|compressed FRAMES RATE_HZ
 //       realsense-ros's topics (/camera/camera/...) and /drone/pose from the frames a test prepared
 //       (camera.json: the pose and each frame's camera; N.rgb and N.depth, or N.jpg, N.cdepth and
@@ -67,6 +68,14 @@ dds_entity_t participant_on(int domain) {
   const dds_entity_t participant = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
   if (participant < 0) fail(std::string("no participant: ") + dds_strretcode(participant));
   return participant;
+}
+
+dds_qos_t* latched_qos() {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 100);
+  return qos;
 }
 
 dds_qos_t* best_effort_qos(int depth) {
@@ -172,12 +181,14 @@ Json camera_info(const void* s) {
 struct Kind {
   const dds_topic_descriptor_t* descriptor;
   Json (*to_json)(const void*);
+  bool latched = false;
 };
 const std::map<std::string, Kind> kKinds{
     {"pose", {&geometry_msgs_msg_dds__PoseStamped__desc, pose_stamped}},
     {"detections", {&vision_msgs_msg_dds__Detection3DArray__desc, detections}},
     {"cloud", {&sensor_msgs_msg_dds__PointCloud2__desc, cloud}},
     {"tf", {&tf2_msgs_msg_dds__TFMessage__desc, tf}},
+    {"tf_static", {&tf2_msgs_msg_dds__TFMessage__desc, tf, true}},
     {"image", {&sensor_msgs_msg_dds__Image__desc, image}},
     {"compressed", {&sensor_msgs_msg_dds__CompressedImage__desc, compressed}},
     {"camera_info", {&sensor_msgs_msg_dds__CameraInfo__desc, camera_info}},
@@ -200,17 +211,19 @@ int listen(int domain, double seconds, const std::string& out_path, const std::v
   const dds_entity_t participant = participant_on(domain);
   std::vector<Reader> readers;
   dds_qos_t* qos = best_effort_qos(64);  // best effort matches a reliable writer and a best-effort one
+  dds_qos_t* latched = latched_qos();
   for (const std::string& spec : specs) {
     const auto eq = spec.find('=');
     const auto kind = kKinds.find(eq == std::string::npos ? "" : spec.substr(eq + 1));
     if (kind == kKinds.end()) fail("not TOPIC=KIND: " + spec);
     const std::string ros_topic = spec.substr(0, eq);
-    const dds_entity_t r =
-        dds_create_reader(participant, topic_on(participant, kind->second.descriptor, ros_topic), qos, nullptr);
+    const dds_entity_t r = dds_create_reader(participant, topic_on(participant, kind->second.descriptor, ros_topic),
+                                             kind->second.latched ? latched : qos, nullptr);
     if (r < 0) fail("no reader on " + ros_topic);
     readers.push_back({ros_topic, &kind->second, r});
   }
   dds_delete_qos(qos);
+  dds_delete_qos(latched);
   std::ofstream out(out_path);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (!g_stop && std::chrono::steady_clock::now() < deadline) {

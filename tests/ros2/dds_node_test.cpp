@@ -113,6 +113,23 @@ TEST(RealsenseReceiver, SamplesOverTheCapAreSaidAsLinkEvents) {
   EXPECT_NE(said.front().find("over the 1000-byte cap dropped"), std::string::npos) << said.front();
 }
 
+// As tf2_ros's static broadcaster and listener: a subscriber that comes after the message was written still gets
+// it (transient local); a volatile one beside it does not, so the durability is what delivered it.
+TEST(DdsNode, ATransientLocalMessageReachesASubscriberThatJoinsLater) {
+  DdsNode sender(on_domain("swoop_test_static")), late(on_domain("swoop_test_late"));
+  auto publisher = sender.publisher("/tf_static", kTfMessageType, kStaticTransformQos);
+  const CdrBytes message = encode_tf({{{5, "body"}, "camera", {0.1, 0, 0}, Eigen::Quaterniond::Identity()}});
+  publisher->publish(message);
+  std::this_thread::sleep_for(500ms);
+  test::Heard heard;
+  late.subscribe("/tf_static", kTfMessageType, kDefaultQos, heard.on("volatile"));
+  late.subscribe("/tf_static", kTfMessageType, kStaticTransformQos, heard.on("latched"));
+  ASSERT_TRUE(within_10s([&] { return !heard.of("latched").empty(); })) << "the late subscriber got nothing";
+  EXPECT_EQ(heard.of("latched"), std::vector<CdrBytes>{message}) << "once, as written";
+  std::this_thread::sleep_for(500ms);
+  EXPECT_TRUE(heard.of("volatile").empty());
+}
+
 TEST(DdsNode, ATopicKeepsOneTypeAndNamesMustBeRosTopics) {
   DdsNode node(on_domain("swoop_test_types"));
   auto pose = node.publisher("/target", kPoseStampedType, kDefaultQos);

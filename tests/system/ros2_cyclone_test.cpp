@@ -110,6 +110,46 @@ TEST(Ros2WithCyclone, CycloneHearsAndDecodesEveryOutputTopicAndTheTargetsAreTheB
   EXPECT_EQ(tf["child_frame_id"], "body");
 }
 
+// The mounting as ROS 2 tools expect it: a Cyclone node that starts after vision has been planning for a while,
+// reading /tf_static as tf2_ros's static listener does, still gets body -> camera (reliable, transient local),
+// once; /tf has world -> body only. config/ros_flu.json: a mounting a rotation says.
+TEST(Ros2WithCyclone, ANodeThatJoinsLaterGetsTheMountingOnTfStatic) {
+  const int domain = test::exclusive_domain();
+  System sys("system_cyclone_tf_static", test::Links::plain);
+  const std::string config = std::string(SWOOP_SOURCE_DIR) + "/config/ros_flu.json";
+  auto bridge = sys.bridge("bridge.csv");
+  auto vision = sys.vision("replies.csv", {"--ros2", "--ros2-domain", std::to_string(domain), "--config", config});
+  auto camera = sys.camera("camera.log");
+  ASSERT_TRUE(sys.more("replies.csv", "kind", "target", 5)) << vision->log();
+  auto late = cyclone_listener(sys, domain, "late.jsonl", {"/tf_static=tf_static", "/tf=tf"});
+  const fs::path heard = sys.dir / "late.jsonl";
+  ASSERT_TRUE(test::eventually(
+      [&] { return !json_lines(heard, "/tf_static").empty() && json_lines(heard, "/tf").size() >= 3; }, 30.0))
+      << "the late node heard " << json_lines(heard).size() << " samples\n"
+      << vision->log() << late->log();
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  stop({camera.get(), vision.get(), bridge.get(), late.get()});
+  EXPECT_NE(vision->log().find("latched on /tf_static"), std::string::npos) << vision->log();
+
+  const auto statics = json_lines(heard, "/tf_static");
+  ASSERT_EQ(statics.size(), 1u) << "sent once";
+  ASSERT_EQ(statics[0]["transforms"].size(), 1u);
+  const Json& mounting = statics[0]["transforms"][0];
+  EXPECT_EQ(mounting["header"]["frame_id"], "body");
+  EXPECT_EQ(mounting["child_frame_id"], "camera");
+  // ros_flu.json's camera: 0.1267 m forward, 0.01 m left, 0.09 m down, its optical axis 30 degrees below forward.
+  EXPECT_LT((xyz(mounting["translation"]) - Eigen::Vector3d(0.1267, 0.01, -0.09)).norm(), 1e-9);
+  const Json& q = mounting["rotation"];
+  const Eigen::Quaterniond rotation(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(), q[2].get<double>());
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  EXPECT_TRUE((rotation * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d(c, 0, -s), 1e-9));
+  EXPECT_TRUE((rotation * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d(0, -1, 0), 1e-9));
+  for (const Json& tf : json_lines(heard, "/tf")) {
+    ASSERT_EQ(tf["transforms"].size(), 1u) << tf.dump();
+    EXPECT_EQ(tf["transforms"][0]["child_frame_id"], "body");
+  }
+}
+
 // The frames as the Cyclone camera reads them (cyclone_peer.cpp's camera mode).
 void write_frames(const fs::path& dir, const std::vector<SourceFrame>& frames, bool compressed) {
   fs::create_directories(dir);

@@ -9,6 +9,7 @@
 #include "sim/synthetic_scene.h"
 #include "support/npm_tools.h"
 #include "support/test_data.h"
+#include "vision/vision_config.h"
 
 namespace swoop {
 namespace {
@@ -90,6 +91,45 @@ TEST(RunRecorder, TargetsAreWhatTheBridgeWasSentAndEachFramesEstimateIsApart) {
   EXPECT_LT((position(target) - Eigen::Vector3d(0.25, 0.03, 1.0)).norm(), 1e-12);
   ASSERT_EQ(topics["/swoop/estimate"]["messages"].size(), 1u);
   EXPECT_LT((position(topics["/swoop/estimate"]["messages"][0]) - Eigen::Vector3d(0.2, 0.0, 1.0)).norm(), 1e-12);
+}
+
+// A ROS 2 recording with a mounting a rotation says (config/ros_flu.json): body -> camera once on /tf_static, offered
+// reliable and transient local, so that `ros2 bag play` latches it for tf2's late listeners; every channel says its
+// QoS (the ros2 profile requires it). With the original mounting, a reflection, there is no /tf_static.
+TEST(RunRecorder, ARos2RecordingHasTheMountingOnceOnALatchedTfStatic) {
+  SWOOP_SKIP_WITHOUT_NPM_TOOLS();
+  const SwoopConfig ros = load_swoop_config(std::string(SWOOP_SOURCE_DIR) + "/config/ros_flu.json");
+  const ViewSettings flu{ros.planner.mounting, ros.planner.pose_convention};
+  for (const bool rotation : {true, false}) {
+    const ViewSettings view = rotation ? flu : ViewSettings{};
+    const std::string path = (test::temp_dir("run_recorder_ros2") / "run.mcap").string();
+    {
+      RunRecorder recorder(path, view, RecordProfile::ros2, 8);
+      for (std::uint64_t n = 1; n <= 3; ++n) recorder.offer(entry_numbered(n));
+      recorder.close();
+    }
+    const test::CommandResult result = test::run_node("mcap_ros2.mjs", {path});
+    ASSERT_EQ(result.status, 0) << result.output;
+    const nlohmann::json topics = nlohmann::json::parse(result.output)["topics"];
+    EXPECT_EQ(topics["/swoop/object_cloud"]["qos"], ros2::rosbag2_offered_qos_profiles(ros2::kSensorDataQos));
+    EXPECT_EQ(topics["/swoop/target"]["qos"], ros2::rosbag2_offered_qos_profiles(ros2::kDefaultQos));
+    if (!rotation) {
+      EXPECT_FALSE(topics.contains("/tf_static")) << "a reflection has no transform";
+      continue;
+    }
+    ASSERT_TRUE(topics.contains("/tf_static"));
+    EXPECT_EQ(topics["/tf_static"]["qos"], ros2::rosbag2_offered_qos_profiles(ros2::kStaticTransformQos));
+    const auto& messages = topics["/tf_static"]["messages"];
+    ASSERT_EQ(messages.size(), 1u);
+    const auto& t = messages[0]["message"]["transforms"];
+    ASSERT_EQ(t.size(), 1u);
+    EXPECT_EQ(t[0]["header"]["frame_id"], "body");
+    EXPECT_EQ(t[0]["child_frame_id"], "camera");
+    const auto mounting = body_camera_transform(view);
+    EXPECT_LT((test::xyz_of(t[0]["transform"]["translation"]) - mounting->translation_m).norm(), 1e-12);
+    EXPECT_NEAR(t[0]["transform"]["rotation"]["w"].get<double>(), mounting->rotation.w(), 1e-12);
+    EXPECT_NEAR(t[0]["transform"]["rotation"]["y"].get<double>(), mounting->rotation.y(), 1e-12);
+  }
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ TEST(WorldTransforms, TheOriginalMountingGivesNoCameraFrame) {
   const auto tf = world_transforms({{1.0, 2.0, 3.0}, {}}, original);
   ASSERT_NE(find(tf, "body"), nullptr);
   EXPECT_EQ(find(tf, "camera"), nullptr);
+  EXPECT_FALSE(body_camera_transform(original)) << "nothing for ROS 2's /tf_static either";
 }
 
 // config/ros_flu.json: FLU body, active rotations, camera 30 degrees down. A drone at (1, 2, 3) turned 90 degrees
@@ -38,6 +39,8 @@ TEST(WorldTransforms, TheRosFluConfigurationPlacesTheCameraHandComputed) {
   const NamedTransform* camera = find(tf, "camera");
   ASSERT_NE(body, nullptr);
   ASSERT_NE(camera, nullptr) << "FLU is right-handed: body -> camera is a rotation";
+  ASSERT_TRUE(body_camera_transform(view)) << "ROS 2's /tf_static carries the same";
+  EXPECT_TRUE(body_camera_transform(view)->rotation.isApprox(camera->rotation, 1e-15));
   EXPECT_EQ(camera->parent_frame, "body");
   EXPECT_TRUE(camera->translation_m.isApprox(Eigen::Vector3d(0.1267, 0.01, -0.09)));
 
