@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev
   libopencv-dev libjpeg62-turbo-dev libpng-dev libtiff-dev
   libopen3d-dev
-  nlohmann-json3-dev libcli11-dev libzstd-dev libzmq3-dev libboost-dev libfastrtps-dev
+  nlohmann-json3-dev libcli11-dev libzstd-dev libzmq3-dev libsodium-dev libboost-dev libfastrtps-dev
   cyclonedds-dev cyclonedds-tools
   libprotobuf-dev protobuf-compiler libonnx-dev
   libgtest-dev libgmock-dev libbenchmark-dev faketime

@@ -41,9 +41,10 @@ target_link_libraries(swoop_wire PUBLIC swoop_geometry swoop_codec PRIVATE swoop
 # ZeroMQ sockets with every wait bounded, the ZMTP gate in front of them, reconnecting links, lazy pirate.
 find_library(ZMQ_LIBRARY zmq REQUIRED)
 find_package(Threads REQUIRED)
-swoop_library(zmq zmq/zmq_socket.cpp zmq/persistent_connection.cpp zmq/zmtp_inspector.cpp zmq/zmtp_gate.cpp
-              zmq/lazy_pirate.cpp)
-target_link_libraries(swoop_zmq PUBLIC swoop_core PRIVATE ${ZMQ_LIBRARY} Threads::Threads)
+find_library(SODIUM_LIBRARY sodium REQUIRED)
+swoop_library(zmq zmq/zmq_socket.cpp zmq/persistent_connection.cpp zmq/zmtp_inspector.cpp zmq/gate_codec.cpp
+              zmq/curve_server_session.cpp zmq/zmtp_gate.cpp zmq/lazy_pirate.cpp)
+target_link_libraries(swoop_zmq PUBLIC swoop_core PRIVATE ${ZMQ_LIBRARY} ${SODIUM_LIBRARY} Threads::Threads)
 
 # CurveZMQ: certificates, the allow-lists of a server's clients (ZAP), each link's security.
 swoop_library(curve curve/curve_certificate.cpp curve/client_allow_list.cpp curve/link_security.cpp)

@@ -33,7 +33,8 @@ swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/clou
 swoop_test(codec_tests SOURCES codec/compressed_depth_test.cpp codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
 swoop_test(wire_tests SOURCES wire/detection_message_test.cpp wire/frame_message_test.cpp wire/imagezmq_message_test.cpp
            LIBS swoop_wire swoop_wire_proto swoop_sim nlohmann_json::nlohmann_json)
-swoop_test(zmq_tests SOURCES zmq/zmq_socket_test.cpp zmq/zmtp_inspector_test.cpp LIBS swoop_zmq swoop_cloud zmq)
+swoop_test(zmq_tests SOURCES zmq/zmq_socket_test.cpp zmq/zmtp_inspector_test.cpp zmq/curve_server_session_test.cpp
+           LIBS swoop_zmq swoop_cloud zmq sodium)
 swoop_test(curve_tests SOURCES curve/curve_certificate_test.cpp curve/link_security_test.cpp LIBS swoop_curve swoop_cloud zmq)
 swoop_test(transport_tests SOURCES transport/links_test.cpp LIBS swoop_transport swoop_sim zmq)
 swoop_test(foxglove_tests SOURCES foxglove/foxglove_protocol_test.cpp foxglove/foxglove_server_test.cpp

@@ -95,17 +95,26 @@ class ZapHandler {
     if (request.size() < 7 || request[0] != "1.0" || request[5] != "CURVE") {
       return reply("400", "only CURVE clients are admitted");
     }
-    const std::lock_guard lock(mutex_);
-    const auto list = lists_.find(request[2]);
-    if (list == lists_.end()) return reply("400", "no allow-list for this socket");
-    if (list->second.keys.contains(request[6])) return reply("200", "OK");
-    if (list->second.refusals.size() < ClientAllowList::kMaxPendingRefusals) {
-      list->second.refusals.push_back("CURVE client " + z85_of(request[6]) + " refused: not among the " +
-                                      std::to_string(list->second.keys.size()) + " allowed keys");
-    }
-    return reply("400", "key not allowed");
+    const auto known = admits(request[2], request[6]);
+    if (!known) return reply("400", "no allow-list for this socket");
+    return *known ? reply("200", "OK") : reply("400", "key not allowed");
   }
 
+ public:
+  // Nothing for a domain no list owns.
+  std::optional<bool> admits(const std::string& domain, const std::string& key) {
+    const std::lock_guard lock(mutex_);
+    const auto list = lists_.find(domain);
+    if (list == lists_.end()) return std::nullopt;
+    if (list->second.keys.contains(key)) return true;
+    if (list->second.refusals.size() < ClientAllowList::kMaxPendingRefusals) {
+      list->second.refusals.push_back("CURVE client " + z85_of(key) + " refused: not among the " +
+                                      std::to_string(list->second.keys.size()) + " allowed keys");
+    }
+    return false;
+  }
+
+ private:
   ZmqSocket socket_;
   std::mutex mutex_;
   std::map<std::string, List> lists_;
@@ -125,6 +134,10 @@ ClientAllowList::ClientAllowList(const std::vector<std::string>& public_keys) {
 }
 
 ClientAllowList::~ClientAllowList() { ZapHandler::instance().remove(domain_); }
+
+bool ClientAllowList::admits(const std::string& client_key) const {
+  return ZapHandler::instance().admits(domain_, client_key).value_or(false);
+}
 
 std::vector<std::string> ClientAllowList::take_refusals() { return ZapHandler::instance().take_refusals(domain_); }
 

@@ -24,6 +24,9 @@ class ClientAllowList {
 
   const std::string& domain() const { return domain_; }  // what the server socket sets as ZMQ_ZAP_DOMAIN
   std::size_t size() const { return size_; }
+  // Whether a client's permanent public key (32 bytes) is on the list; a refusal is noted, as one libzmq asks
+  // about. For a gate that ends CURVE itself (zmq/curve_server_session.h).
+  bool admits(const std::string& client_key) const;
   // One line per client refused since the last call (at most kMaxPendingRefusals between calls).
   std::vector<std::string> take_refusals();
   static constexpr std::size_t kMaxPendingRefusals = 64;

@@ -2,7 +2,10 @@
 
 #include <zmq.h>
 
+#include <algorithm>
+
 #include "core/error.h"
+#include "zmq/curve_server_session.h"
 
 namespace swoop {
 
@@ -21,6 +24,26 @@ CurveKeys own_keys(const std::string& certificate) {
                 certificate + ": a public certificate; this end needs its secret one (NAME.key_secret)");
   }
   return keys;
+}
+
+CurveKey key_of(const std::string& z85) {
+  const std::optional<std::string> bytes = curve_key_bytes(z85);
+  if (!bytes) throw Error(ErrorCode::invalid_config, "not a Z85 CURVE key");
+  CurveKey key{};
+  std::copy(bytes->begin(), bytes->end(), key.begin());
+  return key;
+}
+
+// What a gate needs to be this server: its keys, and the allow-list to ask.
+std::shared_ptr<const CurveServerEnd> server_end(const CurveServer& server) {
+  if (!server.clients) return nullptr;  // the socket refuses it when made (apply_security)
+  auto end = std::make_shared<CurveServerEnd>();
+  end->public_key = key_of(server.keys.public_key);
+  end->secret_key = key_of(server.keys.secret_key);
+  end->admits = [clients = server.clients](const CurveKey& key) {
+    return clients->admits(std::string(key.begin(), key.end()));
+  };
+  return end;
 }
 
 }  // namespace
@@ -74,6 +97,7 @@ void apply_security(void* zmq_socket, const LinkSecurity& security) {
 SocketOptions secured(SocketOptions options, const LinkSecurity& security) {
   options.mechanism = mechanism_of(security);
   options.apply_security = [security](void* zmq_socket) { apply_security(zmq_socket, security); };
+  if (const auto* server = std::get_if<CurveServer>(&security)) options.curve_server = server_end(*server);
   return options;
 }
 

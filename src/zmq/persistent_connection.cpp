@@ -42,7 +42,7 @@ PersistentConnection::PersistentConnection(SocketType type, std::string endpoint
                                            const std::optional<GateConfig>& gate)
     : type_(type),
       endpoint_(std::move(endpoint)),
-      options_(options),
+      options_(gate && endpoint_.starts_with("tcp://") ? behind_gate(options) : options),
       socket_(type, options),
       reopen_gap_(kFirstReopenGap) {
   if (gate && endpoint_.starts_with("tcp://")) {

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -15,6 +16,8 @@
 #include "zmq/zmtp_inspector.h"
 
 namespace swoop {
+
+struct CurveServerEnd;  // zmq/curve_server_session.h
 
 using Multipart = std::vector<std::string>;
 using Milliseconds = std::chrono::milliseconds;
@@ -34,6 +37,8 @@ struct SocketOptions {
   // sets the socket's options for it (curve/link_security.h's `secured`). Plain text without them.
   ZmtpMechanism mechanism = ZmtpMechanism::null;
   std::function<void(void* zmq_socket)> apply_security;
+  // A CURVE server's end: a gate in front of the socket ends CURVE itself with it (zmtp_gate.h).
+  std::shared_ptr<const CurveServerEnd> curve_server{};
 };
 
 class ZmqSocket {

@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/host_port.h"
+#include "zmq/curve_server_session.h"
 
 namespace swoop {
 
@@ -104,38 +105,33 @@ std::string peer_of(int fd) {
   return address_text(address.sin_addr) + ":" + std::to_string(ntohs(address.sin_port));
 }
 
-// Bytes on their way from one socket to the other.
-struct Buffer {
-  std::vector<std::uint8_t> bytes = std::vector<std::uint8_t>(kBufferBytes);
-  std::size_t begin = 0, end = 0;
-  bool empty() const { return begin == end; }
-  bool has_room() const { return begin == end || end < bytes.size(); }
-  std::span<std::uint8_t> room() {
-    if (begin == end) begin = end = 0;
-    return {bytes.data() + end, bytes.size() - end};
-  }
-};
+enum class Io { ok, ended, broke };
 
-enum class Io { ok, ended };
+bool would_block() { return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR; }
 
-// Reads what `fd` has into the buffer's room; `keep` says how many of the bytes read may stay.
-template <class Keep>
-Io read_into(int fd, Buffer& b, Keep&& keep) {
-  const std::span<std::uint8_t> room = b.room();
-  if (room.empty()) return Io::ok;
-  const ssize_t n = ::recv(fd, room.data(), room.size(), 0);
+// Reads what `fd` has, up to the scratch buffer's size, and hands it to `feed` (false: the bytes broke a rule).
+template <class Feed>
+Io read_into(int fd, std::vector<std::uint8_t>& scratch, Feed&& feed) {
+  const ssize_t n = ::recv(fd, scratch.data(), scratch.size(), 0);
   if (n == 0) return Io::ended;
-  if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR ? Io::ok : Io::ended;
-  b.end += keep(room.first(static_cast<std::size_t>(n)));
+  if (n < 0) return would_block() ? Io::ok : Io::ended;
+  return feed(std::span<const std::uint8_t>(scratch.data(), static_cast<std::size_t>(n))) ? Io::ok : Io::broke;
+}
+
+Io write_from(int fd, ByteQueue& q) {
+  if (q.empty()) return Io::ok;
+  const ssize_t n = ::send(fd, q.front().data(), q.size(), MSG_NOSIGNAL);
+  if (n < 0) return would_block() ? Io::ok : Io::ended;
+  q.consume(static_cast<std::size_t>(n));
   return Io::ok;
 }
 
-Io write_from(int fd, Buffer& b) {
-  if (b.empty()) return Io::ok;
-  const ssize_t n = ::send(fd, b.bytes.data() + b.begin, b.end - b.begin, MSG_NOSIGNAL);
-  if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR ? Io::ok : Io::ended;
-  b.begin += static_cast<std::size_t>(n);
-  return Io::ok;
+// A side is read while what it sent has not piled up for the other: no peer makes the gate hold more.
+bool has_room(const ByteQueue& q) { return q.size() < kBufferBytes; }
+
+std::unique_ptr<GateCodec> codec_for(const GateConfig& config) {
+  if (config.curve_server) return std::make_unique<CurveServerSession>(config.curve_server, config.bounds);
+  return pass_through(config.bounds, config.mechanism);
 }
 
 }  // namespace
@@ -143,8 +139,7 @@ Io write_from(int fd, Buffer& b) {
 struct ZmtpGate::Connection {
   int outside = -1, inside = -1;
   bool reaching_out = false;  // connect side: the TCP connection is still being made
-  Buffer to_inside, to_outside;
-  ZmtpInspector inspector;
+  std::unique_ptr<GateCodec> codec;
   bool in_message = false;
   SteadyClock::time_point message_since;
   SteadyClock::time_point admitted_at = SteadyClock::now();
@@ -152,7 +147,7 @@ struct ZmtpGate::Connection {
   std::string peer;
   bool closed = false;
 
-  explicit Connection(const GateConfig& config) : inspector(config.bounds, config.mechanism) {}
+  explicit Connection(const GateConfig& config) : codec(codec_for(config)) {}
   void close() {
     if (outside >= 0) ::close(outside);
     if (inside >= 0) ::close(inside);
@@ -163,7 +158,7 @@ struct ZmtpGate::Connection {
 
 GuardedListener::GuardedListener(SocketType type, const std::string& endpoint, const GateConfig& gate,
                                  const SocketOptions& options)
-    : socket_(type, options) {
+    : socket_(type, endpoint.starts_with("tcp://") ? behind_gate(options) : options) {
   if (!endpoint.starts_with("tcp://")) {
     socket_.bind(endpoint);
     return;
@@ -175,7 +170,17 @@ GuardedListener::GuardedListener(SocketType type, const std::string& endpoint, c
 GateConfig gate_for(const GateConfig& gate, const SocketOptions& options) {
   GateConfig config = gate;
   config.mechanism = options.mechanism;
+  config.curve_server = options.curve_server;
   return config;
+}
+
+SocketOptions behind_gate(SocketOptions options) {
+  if (options.curve_server) {
+    options.mechanism = ZmtpMechanism::null;
+    options.apply_security = nullptr;
+    options.curve_server = nullptr;
+  }
+  return options;
 }
 
 MessageBounds frame_message_bounds(std::size_t parts, int max_width_px, int max_height_px) {
@@ -361,24 +366,27 @@ bool ZmtpGate::pump(Connection& c) {
     if (::getsockopt(c.outside, SOL_SOCKET, SO_ERROR, &error, &size) != 0 || error != 0) return false;
     c.reaching_out = false;
   }
-  bool broke = false;
-  const Io from_outside = read_into(c.outside, c.to_inside, [&](std::span<std::uint8_t> bytes) {
-    const std::size_t allowed = c.inspector.accept(bytes);
-    broke = allowed < bytes.size();
-    return allowed;
-  });
-  if (broke) {
-    drop(c, c.inspector.violation());
+  GateCodec& codec = *c.codec;
+  const Io from_outside = has_room(codec.to_inside)
+                              ? read_into(c.outside, scratch_, [&](auto b) { return codec.from_outside(b); })
+                              : Io::ok;
+  const Io from_inside = from_outside != Io::broke && has_room(codec.to_outside)
+                             ? read_into(c.inside, scratch_, [&](auto b) { return codec.from_inside(b); })
+                             : Io::ok;
+  if (from_outside == Io::broke || from_inside == Io::broke) {
+    drop(c, codec.violation());
     return false;
   }
-  const Io from_inside = read_into(c.inside, c.to_outside, [](std::span<std::uint8_t> bytes) { return bytes.size(); });
   if (from_inside == Io::ended && c.in_message) {
     drop(c, "ended by the ZeroMQ socket half-way through a message (a peer silent past its heartbeat timeout)");
     return false;
   }
   if (from_outside == Io::ended || from_inside == Io::ended) return false;
-  if (write_from(c.inside, c.to_inside) == Io::ended || write_from(c.outside, c.to_outside) == Io::ended) return false;
-  const bool in_message = c.inspector.mid_message();
+  if (write_from(c.inside, codec.to_inside) == Io::ended || write_from(c.outside, codec.to_outside) == Io::ended) {
+    return false;
+  }
+  if (codec.refused() && codec.to_outside.empty()) return false;  // its refusal said, the peer is let go
+  const bool in_message = codec.mid_message();
   if (in_message && !c.in_message) c.message_since = SteadyClock::now();
   if (!in_message && c.in_message) c.last_message = SteadyClock::now();
   c.in_message = in_message;
@@ -394,10 +402,11 @@ void ZmtpGate::serve() {
   while (!stop_) {
     fds.assign(1, pollfd{listener_, POLLIN, 0});
     for (const Connection& c : connections_) {
-      const short out_events = static_cast<short>((c.to_inside.has_room() ? POLLIN : 0) |
-                                                  (c.to_outside.empty() && !c.reaching_out ? 0 : POLLOUT));
+      const GateCodec& codec = *c.codec;
+      const short out_events = static_cast<short>((has_room(codec.to_inside) ? POLLIN : 0) |
+                                                  (codec.to_outside.empty() && !c.reaching_out ? 0 : POLLOUT));
       const short in_events =
-          static_cast<short>((c.to_outside.has_room() ? POLLIN : 0) | (c.to_inside.empty() ? 0 : POLLOUT));
+          static_cast<short>((has_room(codec.to_outside) ? POLLIN : 0) | (codec.to_inside.empty() ? 0 : POLLOUT));
       fds.push_back({c.outside, out_events, 0});
       fds.push_back({c.inside, in_events, 0});
     }

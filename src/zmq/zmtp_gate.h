@@ -7,9 +7,11 @@
 // private unix socket, only as far as a ZmtpInspector allows; it drops a
 // connection at the first byte over the bounds, when a message has stalled
 // half-way for longer than stall_timeout, and beyond max_connections. The
-// ZeroMQ socket's own bytes pass untouched. One thread, poll(), fixed buffers:
-// a peer can make the process hold at most max_connections x (two buffers +
-// max_message_bytes).
+// ZeroMQ socket's own bytes pass untouched. For a CURVE server the gate ends
+// CURVE itself (curve_server_session.h) and the socket behind it speaks plain
+// ZMTP, so the bounds hold on the plaintext. One thread, poll(), bounded
+// queues: a peer can make the process hold at most max_connections x (two
+// queues of 256 KiB + max_message_bytes), and under CURVE two boxes more.
 
 #include <netinet/in.h>
 
@@ -23,6 +25,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "zmq/curve_server_session.h"
 #include "zmq/zmq_socket.h"
 #include "zmq/zmtp_inspector.h"
 
@@ -41,6 +44,8 @@ struct GateConfig {
   // once a second at worst.
   double connections_per_s = 20.0;
   double connection_burst = 40.0;
+  // The CURVE server's end, when this gate ends CURVE for the socket behind it (which then speaks NULL).
+  std::shared_ptr<const CurveServerEnd> curve_server{};
 };
 
 class ZmtpGate {
@@ -72,6 +77,7 @@ class ZmtpGate {
   bool pump(Connection& c);
   void drop(Connection& c, const std::string& why);
   void note(std::string line);
+  std::vector<std::uint8_t> scratch_ = std::vector<std::uint8_t>(256u << 10);  // one read's bytes, any connection
 
   Side side_;
   GateConfig config_;
@@ -96,6 +102,8 @@ class ZmtpGate {
 
 // The gate's configuration for a socket with these options: its bounds, and the ZMTP mechanism its security speaks.
 GateConfig gate_for(const GateConfig& gate, const SocketOptions& options);
+// The options of a socket a gate fronts: when the gate ends CURVE, the socket speaks NULL to it.
+SocketOptions behind_gate(SocketOptions options);
 
 // A ZeroMQ socket bound behind a gate when its endpoint is TCP; bound directly otherwise (ipc and inproc
 // peers are this machine's own).

@@ -133,9 +133,16 @@ TEST(LinkSecurity, TheGateBoundsWhatAnAdmittedClientSends) {
       curve_client_from_files((dir / "camera.key_secret").string(), (dir / "vision.key").string());
   EXPECT_TRUE(answered(rep, camera, {std::string(60u << 10, 'f')}));
   EXPECT_FALSE(answered(rep, camera, {std::string(65u << 10, 'f')}));
+  // The gate ends CURVE, so a whole message is bounded as on a plain link: a key's holder (stolen from the drone,
+  // say) cannot send one without end. With the REQ's empty delimiter: five parts, then 80 KiB in one message.
+  EXPECT_FALSE(answered(rep, camera, {"a", "b", "c", "d"}));
+  EXPECT_FALSE(answered(rep, camera, {std::string(40u << 10, 'f'), std::string(40u << 10, 'g')}));
+  EXPECT_TRUE(answered(rep, camera, {std::string(60u << 10, 'f')})) << "and it goes on serving";
   const auto drops = rep.listener.take_drops();
-  ASSERT_FALSE(drops.empty());
-  EXPECT_NE(drops.front().find("CURVE message box of"), std::string::npos) << drops.front();
+  ASSERT_EQ(drops.size(), 3u) << testing::PrintToString(drops);
+  EXPECT_NE(drops[0].find("CURVE message box of"), std::string::npos) << drops[0];
+  EXPECT_NE(drops[1].find("message of more than 4 parts"), std::string::npos) << drops[1];
+  EXPECT_NE(drops[2].find("message of more than 65536 bytes"), std::string::npos) << drops[2];
 }
 
 TEST(LinkSecurity, KeysThatCannotServeAreNamedErrors) {
