@@ -11,3 +11,4 @@ target_link_libraries(swoop_microbench PRIVATE swoop_cloud swoop_grasp swoop_sim
 add_executable(swoop_zmtp_flood zmq/zmtp_flood.cpp)
 swoop_warnings(swoop_zmtp_flood)
 target_include_directories(swoop_zmtp_flood PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(swoop_zmtp_flood PRIVATE swoop_curve sodium)

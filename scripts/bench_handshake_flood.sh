@@ -30,7 +30,7 @@ attack() {
   local said; said=$("$flood" hello "$endpoint" "$seconds" "$threads")
   local after; after=$(ticks "$pid")
   kill -TERM "$pid"; wait "$pid" || true
-  local lines; lines=$(grep -c "refused at accept" "$dir/log" || true)
+  local lines; lines=$(grep -c "refused at accept\|dropped:" "$dir/log" || true)
   printf "| %-8s | %5.1f | %3s | %s |\n" "${endpoint%%:*}" "$(echo "($after - $before) / $hz" | bc -l)" "$lines" "$said"
 }
 

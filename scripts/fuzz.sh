@@ -11,8 +11,10 @@ seconds="${FUZZ_SECONDS:-120}"
 seed="${FUZZ_SEED:-1}"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSWOOP_FUZZ=ON -DSWOOP_BUILD_TESTS=OFF -DSWOOP_BUILD_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j "$(nproc)" --target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_recordings fuzz_ros2_messages
-for target in fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_recordings fuzz_ros2_messages; do
+cmake --build build-fuzz -j "$(nproc)" --target fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_recordings fuzz_ros2_messages \
+  fuzz_gate_codecs
+for target in fuzz_depth_decoders fuzz_color_decoder fuzz_wire_messages fuzz_recordings fuzz_ros2_messages \
+  fuzz_gate_codecs; do
   corpus="build-fuzz/corpus/$target"
   log="build-fuzz/$target.log"
   rm -rf "$corpus" && mkdir -p "$corpus"  # a fresh corpus: the run depends on the seed alone

@@ -35,7 +35,7 @@ swoop_test(wire_tests SOURCES wire/detection_message_test.cpp wire/frame_message
            LIBS swoop_wire swoop_wire_proto swoop_sim nlohmann_json::nlohmann_json)
 swoop_test(zmq_tests SOURCES zmq/zmq_socket_test.cpp zmq/zmtp_inspector_test.cpp zmq/curve_server_session_test.cpp
            LIBS swoop_zmq swoop_cloud zmq sodium)
-swoop_test(curve_tests SOURCES curve/curve_certificate_test.cpp curve/link_security_test.cpp LIBS swoop_curve swoop_cloud zmq)
+swoop_test(curve_tests SOURCES curve/curve_certificate_test.cpp curve/link_security_test.cpp LIBS swoop_curve swoop_cloud zmq sodium)
 swoop_test(transport_tests SOURCES transport/links_test.cpp LIBS swoop_transport swoop_sim zmq)
 swoop_test(foxglove_tests SOURCES foxglove/foxglove_protocol_test.cpp foxglove/foxglove_server_test.cpp
            LIBS swoop_foxglove Boost::headers nlohmann_json::nlohmann_json)

@@ -5,6 +5,8 @@
 //   held 7 s (past the gate's 5 s stall timeout)
 //   swoop_zmtp_flood hello ENDPOINT SECONDS THREADS  CURVE handshakes with random keys, one connection each, as
 //   fast as THREADS threads can open them, for SECONDS: the server must open each HELLO's box to refuse it
+//   swoop_zmtp_flood stolen ENDPOINT MIB CLIENT.key_secret SERVER.key  flood's endless message under CURVE, from a
+//   peer holding an admitted client's key
 // ENDPOINT: tcp://127.0.0.1:PORT or ipc://@NAME.
 
 #include "support/zmtp_flood.h"
@@ -13,6 +15,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -20,6 +23,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "curve/curve_certificate.h"
 
 namespace {
 
@@ -69,6 +74,27 @@ int hello_flood(const std::string& endpoint, double seconds, int threads) {
   return 0;
 }
 
+swoop::CurveKey key_of(const std::string& z85) {
+  const auto bytes = swoop::curve_key_bytes(z85);
+  swoop::CurveKey key{};
+  if (bytes) std::copy(bytes->begin(), bytes->end(), key.begin());
+  return key;
+}
+
+int stolen_key_flood(const std::string& endpoint, std::uint64_t mib, const std::string& client_certificate,
+                     const std::string& server_certificate) {
+  const swoop::CurveKeys client = swoop::read_curve_certificate(client_certificate);
+  swoop::test::Rfc26Client peer(key_of(swoop::read_curve_certificate(server_certificate).public_key),
+                                {key_of(client.public_key), key_of(client.secret_key)});
+  const int fd = open_endpoint(endpoint);
+  if (fd < 0) return 2;
+  const std::uint64_t sent = swoop::test::flood_one_curve_message(fd, peer, 1u << 20, mib << 20);
+  std::printf("stolen: %.1f MiB taken under CURVE before the peer closed (or the limit)\n",
+              static_cast<double>(sent) / (1 << 20));
+  ::close(fd);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,6 +120,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (args.size() == 4 && args[0] == "hello") return hello_flood(args[1], std::stod(args[2]), std::stoi(args[3]));
-  std::fprintf(stderr, "usage: swoop_zmtp_flood flood ENDPOINT MIB | stall ENDPOINT N MIB | hello ENDPOINT S N\n");
+  if (args.size() == 5 && args[0] == "stolen") return stolen_key_flood(args[1], std::stoull(args[2]), args[3], args[4]);
+  std::fprintf(stderr,
+               "usage: swoop_zmtp_flood flood ENDPOINT MIB | stall ENDPOINT N MIB | hello ENDPOINT S N | "
+               "stolen ENDPOINT MIB CLIENT.key_secret SERVER.key\n");
   return 2;
 }

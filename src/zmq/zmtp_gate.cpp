@@ -246,8 +246,26 @@ void ZmtpGate::note(std::string line) {
 }
 
 void ZmtpGate::drop(Connection& c, const std::string& why) {
-  note("connection from " + c.peer + " dropped: " + why);
   c.close();
+  if (!drop_lines_.take(kDropLinesPerS, kDropLinesBurst, SteadyClock::now())) {
+    ++drops_unsaid_;
+    return;
+  }
+  std::string line = "connection from " + c.peer + " dropped: " + why;
+  if (drops_unsaid_ > 0) line += " (and " + std::to_string(std::exchange(drops_unsaid_, 0)) + " more since, unsaid)";
+  note(std::move(line));
+}
+
+double ZmtpGate::TokenBucket::level(double rate, double burst, SteadyClock::time_point now) const {
+  return std::min(burst, tokens + rate * std::chrono::duration<double>(now - at).count());
+}
+
+bool ZmtpGate::TokenBucket::take(double rate, double burst, SteadyClock::time_point now) {
+  tokens = level(rate, burst, now);
+  at = now;
+  if (tokens < 1.0) return false;
+  tokens -= 1.0;
+  return true;
 }
 
 // At the limit, the connection whose last message is oldest makes room, if it has been idle for a while: a few
@@ -267,20 +285,11 @@ void ZmtpGate::evict_the_idlest() {
 // state worth keeping: those go when the map grows, so many sources cannot grow it without bound.
 bool ZmtpGate::within_rate(std::uint32_t source) {
   const auto now = SteadyClock::now();
-  const auto refilled = [&](const SourceBucket& b) {
-    return std::min(config_.connection_burst,
-                    b.tokens + config_.connections_per_s * std::chrono::duration<double>(now - b.at).count());
-  };
+  const double rate = config_.connections_per_s, burst = config_.connection_burst;
   if (sources_.size() > 4096) {
-    std::erase_if(sources_, [&](const auto& entry) { return refilled(entry.second) >= config_.connection_burst; });
+    std::erase_if(sources_, [&](const auto& entry) { return entry.second.level(rate, burst, now) >= burst; });
   }
-  auto [it, fresh] = sources_.try_emplace(source, SourceBucket{config_.connection_burst, now});
-  SourceBucket& b = it->second;
-  b.tokens = fresh ? b.tokens : refilled(b);
-  b.at = now;
-  if (b.tokens < 1.0) return false;
-  b.tokens -= 1.0;
-  return true;
+  return sources_.try_emplace(source, TokenBucket{burst, now}).first->second.take(rate, burst, now);
 }
 
 // Said once in ten seconds at most, with the count, so a flood cannot flood the log either.

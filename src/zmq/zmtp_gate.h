@@ -87,12 +87,19 @@ class ZmtpGate {
   std::string internal_name_, internal_endpoint_;
   int listener_ = -1;
   std::vector<Connection> connections_;
-  struct SourceBucket {
+  // Tokens refilled at `rate` a second up to `burst`.
+  struct TokenBucket {
     double tokens;
     std::chrono::steady_clock::time_point at;
+    double level(double rate, double burst, std::chrono::steady_clock::time_point now) const;
+    bool take(double rate, double burst, std::chrono::steady_clock::time_point now);  // one, when there is one
   };
-  std::unordered_map<std::uint32_t, SourceBucket> sources_;  // the gate thread's
-  std::uint64_t over_rate_ = 0, over_rate_said_ = 0;         // connections refused for it; when last said
+  std::unordered_map<std::uint32_t, TokenBucket> sources_;  // the gate thread's
+  // Drops said: a flood of bad handshakes would otherwise write a line each (the rest are counted in the next).
+  TokenBucket drop_lines_{kDropLinesBurst, {}};
+  std::uint64_t drops_unsaid_ = 0;
+  static constexpr double kDropLinesBurst = 10.0, kDropLinesPerS = 1.0;
+  std::uint64_t over_rate_ = 0, over_rate_said_ = 0;  // connections refused for it; when last said
   std::chrono::steady_clock::time_point over_rate_said_at_{};
   std::mutex mutex_;  // drops_
   std::vector<std::string> drops_;

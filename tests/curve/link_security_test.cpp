@@ -12,6 +12,7 @@
 
 #include "support/test_data.h"
 #include "support/zmtp_bytes.h"
+#include "support/zmtp_flood.h"
 #include "zmq/lazy_pirate.h"
 #include "zmq/zmtp_gate.h"
 
@@ -143,6 +144,38 @@ TEST(LinkSecurity, TheGateBoundsWhatAnAdmittedClientSends) {
   EXPECT_NE(drops[0].find("CURVE message box of"), std::string::npos) << drops[0];
   EXPECT_NE(drops[1].find("message of more than 4 parts"), std::string::npos) << drops[1];
   EXPECT_NE(drops[2].find("message of more than 65536 bytes"), std::string::npos) << drops[2];
+}
+
+CurveKey key_of(const std::string& z85) {
+  const auto bytes = curve_key_bytes(z85);
+  CurveKey key{};
+  if (bytes) std::copy(bytes->begin(), bytes->end(), key.begin());
+  return key;
+}
+
+// A peer holding an admitted key (stolen from the drone, say) that sends one message of 1 MiB parts without end:
+// through the gate it is cut off at the message bound, said, and the server goes on serving (libzmq alone, which
+// ends CURVE without the gate, holds every part: 256 MiB in scripts/bench_memory_attacks.sh).
+TEST(LinkSecurity, AnAdmittedKeysEndlessMessageIsCutOffAtTheBound) {
+  const fs::path dir = keys_for("curve_stolen");
+  GateConfig gate;
+  gate.bounds = MessageBounds{100, 4u << 20, 4096};
+  CurveRep rep(dir, gate);
+  const CurveKeys camera = read_curve_certificate((dir / "camera.key_secret").string());
+  test::Rfc26Client thief(key_of(read_curve_certificate((dir / "vision.key").string()).public_key),
+                          {key_of(camera.public_key), key_of(camera.secret_key)});
+  const std::string endpoint = rep.listener.endpoint();
+  const int fd = test::connect_loopback_tcp(std::stoi(endpoint.substr(endpoint.rfind(':') + 1)));
+  ASSERT_GE(fd, 0);
+  const std::uint64_t sent = test::flood_one_curve_message(fd, thief, 1u << 20, 256u << 20);
+  ::close(fd);
+  EXPECT_GT(sent, 2u << 20) << "the handshake held: parts went in";
+  EXPECT_LT(sent, 16u << 20) << "cut off near the 4 MiB bound (what the sockets' buffers hold aside)";
+  const auto drops = rep.listener.take_drops();
+  ASSERT_EQ(drops.size(), 1u) << testing::PrintToString(drops);
+  EXPECT_NE(drops[0].find("message of more than 4194304 bytes"), std::string::npos) << drops[0];
+  EXPECT_TRUE(
+      answered(rep, curve_client_from_files((dir / "camera.key_secret").string(), (dir / "vision.key").string())));
 }
 
 TEST(LinkSecurity, KeysThatCannotServeAreNamedErrors) {

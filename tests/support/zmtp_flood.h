@@ -1,8 +1,8 @@
 #pragma once
 // A hostile ZMTP peer for the memory tests and scripts/bench_memory_attacks.sh:
-// it greets as a REQ (NULL mechanism) and then sends one message whose parts
-// never end, or declares a large part and stalls in it. Raw sockets: libzmq
-// itself would hold an unfinished message back.
+// it greets as a REQ (NULL mechanism, or CURVE with an admitted key) and then
+// sends one message whose parts never end, or declares a large part and stalls
+// in it. Raw sockets: libzmq itself would hold an unfinished message back.
 
 #include <netinet/in.h>
 #include <poll.h>
@@ -13,9 +13,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "support/process.h"
+#include "support/rfc26_client.h"
 #include "support/zmtp_bytes.h"
 
 namespace swoop::test {
@@ -81,6 +83,54 @@ inline std::uint64_t flood_one_message(int fd, std::size_t part_bytes, std::uint
   const Bytes part = zmtp_frame(0x01, std::string(part_bytes, 'x'));
   std::uint64_t sent = 0;
   while (sent < limit_bytes && send_all(fd, part)) sent += part.size();
+  return sent;
+}
+
+// Reads `n` bytes within about two seconds; false when the peer closed or kept silent.
+inline bool receive_exactly(int fd, std::uint8_t* into, std::size_t n) {
+  for (std::size_t got = 0, tries = 0; got < n; ++tries) {
+    pollfd item{fd, POLLIN, 0};
+    if (tries > 100) return false;
+    if (::poll(&item, 1, 20) <= 0) continue;
+    const ssize_t r = ::recv(fd, into + got, n - got, 0);
+    if (r <= 0) return false;
+    got += static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+// One ZMTP frame as its flags byte and body; nothing when it does not come.
+inline std::optional<Bytes> receive_frame(int fd) {
+  std::uint8_t head[9];
+  if (!receive_exactly(fd, head, 2)) return std::nullopt;
+  std::uint64_t size = head[1];
+  if (head[0] & 0x02) {
+    if (!receive_exactly(fd, head + 2, 7)) return std::nullopt;
+    size = 0;
+    for (int i = 1; i < 9; ++i) size = (size << 8) | head[i];
+  }
+  if (size > (1u << 20)) return std::nullopt;
+  Bytes frame(1 + size);
+  frame[0] = head[0];
+  if (!receive_exactly(fd, frame.data() + 1, size)) return std::nullopt;
+  return frame;
+}
+
+// A CURVE handshake as a REQ holding an admitted key (RFC 26, rfc26_client.h), then one message of
+// `part_bytes` parts, all marked MORE, until the peer closes or `limit_bytes` went out. Returns the bytes sent.
+inline std::uint64_t flood_one_curve_message(int fd, Rfc26Client& client, std::size_t part_bytes,
+                                             std::uint64_t limit_bytes) {
+  Bytes greeting(64);
+  if (!send_all(fd, client.greeting()) || !receive_exactly(fd, greeting.data(), greeting.size())) return 0;
+  if (!send_all(fd, client.hello())) return 0;
+  const auto welcome = receive_frame(fd);
+  if (!welcome || !client.take_welcome(*welcome)) return 0;
+  if (!send_all(fd, client.initiate(socket_type_metadata("REQ")))) return 0;
+  const auto ready = receive_frame(fd);
+  if (!ready || !client.open_ready(*ready) || !send_all(fd, client.message(0x01, ""))) return 0;
+  const std::string part(part_bytes, 'x');
+  std::uint64_t sent = 0;
+  while (sent < limit_bytes && send_all(fd, client.message(0x01, part))) sent += part.size();
   return sent;
 }
 

@@ -182,6 +182,42 @@ TEST(ZmtpGate, IdlePeersAtTheConnectionLimitMakeRoomForANewOne) {
   EXPECT_NE(drops.front().find("closed to admit a new connection"), std::string::npos) << drops.front();
 }
 
+// A flood of peers that break the protocol (garbage handshakes, say) is said in ten lines, then a line a second
+// that counts the drops it did not say: a log cannot be flooded through the gate.
+TEST(ZmtpGate, AFloodOfBadPeersIsSaidInAFewLinesAndTheRestCounted) {
+  GateConfig gate;
+  gate.max_connections = 64;
+  gate.connections_per_s = gate.connection_burst = 1000.0;
+  GuardedListener rep(SocketType::rep, "tcp://127.0.0.1:*", gate);
+  const int port = std::stoi(rep.endpoint().substr(rep.endpoint().rfind(':') + 1));
+  const auto bad_peer = [&] {
+    const int fd = test::connect_loopback_tcp(port);
+    test::send_all(fd, test::Bytes{'G', 'E', 'T', ' ', '/'});
+    return fd;
+  };
+  const auto closed_by_the_gate = [](int fd) {
+    pollfd item{fd, POLLIN, 0};
+    char byte = 0;
+    return ::poll(&item, 1, 5000) > 0 && ::recv(fd, &byte, 1, 0) == 0;
+  };
+  std::vector<int> fds;
+  for (int i = 0; i < 30; ++i) fds.push_back(bad_peer());
+  for (int fd : fds) ASSERT_TRUE(closed_by_the_gate(fd));
+  std::vector<std::string> said = rep.take_drops();
+  std::this_thread::sleep_for(1200ms);
+  for (auto& line : rep.take_drops()) said.push_back(line);
+  EXPECT_EQ(said.size(), 10u) << "the burst, then nothing more until a line's worth of time passed";
+  fds.push_back(bad_peer());
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        for (auto& line : rep.take_drops()) said.push_back(line);
+        return said.size() > 10;
+      },
+      5.0));
+  EXPECT_NE(said.back().find("(and 20 more since, unsaid)"), std::string::npos) << said.back();
+  for (int fd : fds) ::close(fd);
+}
+
 // A source that opens connections faster than the gate's rate gets them closed at accept, before any handshake
 // (a flood of CURVE HELLOs cost the server a core); said once, with the count; its bucket refills.
 TEST(ZmtpGate, ConnectionsBeyondASourcesRateAreClosedAtAcceptAndSaidOnce) {
