@@ -43,7 +43,7 @@ PersistentConnection::PersistentConnection(SocketType type, std::string endpoint
     : type_(type),
       endpoint_(std::move(endpoint)),
       options_(gate && endpoint_.starts_with("tcp://") ? behind_gate(options) : options),
-      socket_(type, options),
+      socket_(type, options_),
       reopen_gap_(kFirstReopenGap) {
   if (gate && endpoint_.starts_with("tcp://")) {
     gate_ = std::make_unique<ZmtpGate>(ZmtpGate::Side::connect, endpoint_, gate_for(*gate, options));

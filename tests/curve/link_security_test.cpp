@@ -14,6 +14,7 @@
 #include "support/zmtp_bytes.h"
 #include "support/zmtp_flood.h"
 #include "zmq/lazy_pirate.h"
+#include "zmq/persistent_connection.h"
 #include "zmq/zmtp_gate.h"
 
 namespace swoop {
@@ -176,6 +177,41 @@ TEST(LinkSecurity, AnAdmittedKeysEndlessMessageIsCutOffAtTheBound) {
   EXPECT_NE(drops[0].find("message of more than 4194304 bytes"), std::string::npos) << drops[0];
   EXPECT_TRUE(
       answered(rep, curve_client_from_files((dir / "camera.key_secret").string(), (dir / "vision.key").string())));
+}
+
+// The same on the gate of a socket that connects out (vision's REP to the bridge's bound REQ): the far end, holding
+// an admitted key, is cut off at the bound.
+TEST(LinkSecurity, AConnectingSocketsGateEndsCurveToo) {
+  const fs::path dir = keys_for("curve_stolen_connect");
+  const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address = test::loopback_address(0);
+  socklen_t size = sizeof address;
+  ASSERT_EQ(::bind(listener, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(::listen(listener, 4), 0);
+  ::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &size);
+  const CurveServer server = curve_server_from_files((dir / "vision.key_secret").string(), (dir / "clients").string());
+  PersistentConnection rep(SocketType::rep, "tcp://127.0.0.1:" + std::to_string(ntohs(address.sin_port)),
+                           secured({}, server), GateConfig{MessageBounds{100, 4u << 20, 4096}});
+  pollfd item{listener, POLLIN, 0};
+  ASSERT_GT(::poll(&item, 1, 5000), 0) << "the gate connects out";
+  const int fd = ::accept(listener, nullptr, nullptr);
+  const CurveKeys bridge = read_curve_certificate((dir / "bridge.key_secret").string());
+  test::Rfc26Client thief(key_of(read_curve_certificate((dir / "vision.key").string()).public_key),
+                          {key_of(bridge.public_key), key_of(bridge.secret_key)});
+  const std::uint64_t sent = test::flood_one_curve_message(fd, thief, 1u << 20, 256u << 20);
+  ::close(fd);
+  ::close(listener);
+  EXPECT_GT(sent, 2u << 20) << "the handshake held: parts went in";
+  EXPECT_LT(sent, 16u << 20);
+  std::vector<std::string> said;
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        rep.receive(Milliseconds(10));
+        for (auto& line : rep.take_reopens()) said.push_back(line);
+        return !said.empty();
+      },
+      5.0));
+  EXPECT_NE(said[0].find("message of more than 4194304 bytes"), std::string::npos) << said[0];
 }
 
 TEST(LinkSecurity, KeysThatCannotServeAreNamedErrors) {
