@@ -208,10 +208,11 @@ TEST(LinkSecurity, AConnectingSocketsGateEndsCurveToo) {
       [&] {
         rep.receive(Milliseconds(10));
         for (auto& line : rep.take_reopens()) said.push_back(line);
-        return !said.empty();
+        return std::any_of(said.begin(), said.end(),
+                           [](const std::string& l) { return l.find("message of more than 4194304 bytes") != l.npos; });
       },
-      5.0));
-  EXPECT_NE(said[0].find("message of more than 4194304 bytes"), std::string::npos) << said[0];
+      5.0))
+      << testing::PrintToString(said);
 }
 
 TEST(LinkSecurity, KeysThatCannotServeAreNamedErrors) {

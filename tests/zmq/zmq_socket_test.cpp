@@ -195,10 +195,12 @@ TEST(ZmtpGate, AFloodOfBadPeersIsSaidInAFewLinesAndTheRestCounted) {
     test::send_all(fd, test::Bytes{'G', 'E', 'T', ' ', '/'});
     return fd;
   };
-  const auto closed_by_the_gate = [](int fd) {
-    pollfd item{fd, POLLIN, 0};
-    char byte = 0;
-    return ::poll(&item, 1, 5000) > 0 && ::recv(fd, &byte, 1, 0) == 0;
+  const auto closed_by_the_gate = [](int fd) {  // after what libzmq's greeting got out first, an end or a reset
+    char bytes[64];
+    for (pollfd item{fd, POLLIN, 0}; ::poll(&item, 1, 5000) > 0;) {
+      if (::recv(fd, bytes, sizeof bytes, 0) <= 0) return true;
+    }
+    return false;
   };
   std::vector<int> fds;
   for (int i = 0; i < 30; ++i) fds.push_back(bad_peer());
