@@ -13,22 +13,35 @@ option(SWOOP_WERROR "Treat compiler warnings as errors" OFF)
 option(SWOOP_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(SWOOP_BUILD_BENCH "Build the benchmarks" ON)
 option(SWOOP_FUZZ "Build the libFuzzer targets (needs clang++)" OFF)
+# The drone's build: swoop-camera, the libraries it links and their tests; no Open3D, DNN runtime or DDS.
+option(SWOOP_DRONE_ONLY "Build the drone side only (scripts/cross_build.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn)
-find_package(Open3D REQUIRED)  # 0.16.1 in Debian 12; its config rejects version requests
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenMP REQUIRED)
+if(SWOOP_DRONE_ONLY)
+  include(cmake/opencv_core_only.cmake)
+else()
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn)
+  find_package(Open3D REQUIRED)  # 0.16.1 in Debian 12; its config rejects version requests
+  find_package(OpenMP REQUIRED)
+endif()
 
 include(cmake/warnings.cmake)
 include(cmake/layers.cmake)
-include(cmake/onnxruntime.cmake)
+if(NOT SWOOP_DRONE_ONLY)
+  include(cmake/onnxruntime.cmake)
+endif()
 
 # Real data lives beside the repository; tests and benchmarks read it from there.
 set(SWOOP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Directory of the real RGB-D recordings")
 # Where model weights are looked for when no path is given ($SWOOP_MODEL_DIR overrides it at run time).
 set(SWOOP_MODEL_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH "Directory of the model weights")
+
+# The same floating point on every architecture: aarch64 would fuse multiply-adds (one rounding) where x86-64,
+# whose AVX2 clones have no FMA, rounds twice, and the cloud stage would part by the last bit
+# (tests/system/cross_arch_test.cpp compares the two builds).
+add_compile_options(-ffp-contract=off)
 
 if(SWOOP_FUZZ)
   # The fuzzed libraries carry the sanitizers too, so that a bug inside them is reported.
@@ -43,6 +56,6 @@ endif()
 if(SWOOP_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-if(SWOOP_BUILD_BENCH)
+if(SWOOP_BUILD_BENCH AND NOT SWOOP_DRONE_ONLY)
   add_subdirectory(bench)
 endif()

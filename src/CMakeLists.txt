@@ -19,9 +19,6 @@ swoop_library(cloud cloud/point_cloud.cpp cloud/grid_key.cpp cloud/rgbd_to_cloud
               cloud/principal_axes.cpp cloud/euclidean_clusters.cpp cloud/cloud_pipeline.cpp)
 target_link_libraries(swoop_cloud PUBLIC swoop_geometry opencv_core PRIVATE opencv_imgproc)
 
-swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
-target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
-
 # Lossy colour and lossless depth codecs for the camera -> vision stream.
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
@@ -76,6 +73,41 @@ swoop_library(recording recording/frame_recording.cpp recording/mcap_writer.cpp 
 target_link_libraries(swoop_recording PUBLIC swoop_wire swoop_foxglove swoop_rosmsg swoop_geometry PRIVATE swoop_recording_proto
                       ${ZSTD_LIBRARY} ZLIB::ZLIB)
 
+# The onboard publisher: frame sources, encoding, sending.
+swoop_library(camera camera/camera_publisher.cpp)
+target_link_libraries(swoop_camera PUBLIC swoop_transport swoop_recording)
+
+# What the camera sends when no RealSense is attached: built by the executables, handed to the publisher.
+swoop_library(sources sources/open_frame_source.cpp)
+target_link_libraries(swoop_sources PUBLIC swoop_camera PRIVATE swoop_io swoop_sim)
+
+# A stand-in for the flight-side bridge: scripted poses out, replies logged.
+swoop_library(bridge bridge/pose_script.cpp bridge/bridge_standin.cpp)
+target_link_libraries(swoop_bridge PUBLIC swoop_transport)
+
+# ROS 2 messages without ROS or DDS: CDR field for field as published, and their definitions as rosbag2 stores them.
+swoop_library(rosmsg rosmsg/cdr.cpp rosmsg/ros_messages.cpp rosmsg/message_definitions.cpp rosmsg/qos.cpp)
+target_link_libraries(swoop_rosmsg PUBLIC swoop_cloud swoop_geometry Eigen3::Eigen PRIVATE swoop_core)
+
+swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model.cpp sim/mask_model.cpp
+              sim/synthetic_scene.cpp sim/farther_view.cpp)
+target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core PRIVATE swoop_io opencv_imgproc)
+
+# The camera side alone, for the drone's companion computer: no segmentation, no DNN runtime.
+add_executable(swoop-camera app/camera_main.cpp app/reporting.cpp app/camera_command.cpp app/peer_key_options.cpp
+               app/stop_signal.cpp)
+swoop_warnings(swoop-camera)
+target_include_directories(swoop-camera PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop-camera PRIVATE swoop_camera swoop_sources CLI11::CLI11)
+
+# The drone's build (SWOOP_DRONE_ONLY, scripts/cross_build.sh): the camera side and what it links, nothing else.
+if(SWOOP_DRONE_ONLY)
+  return()
+endif()
+
+swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
+target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
+
 # Neural networks from ONNX files, on ONNX Runtime (loaded when first needed) or OpenCV DNN.
 if(SWOOP_HAVE_ONNXRUNTIME)
   set(ONNXRUNTIME_ENGINE_SRC inference/onnxruntime_network.cpp)
@@ -97,22 +129,6 @@ swoop_library(segmentation segmentation/instance.cpp segmentation/geometric_segm
 target_link_libraries(swoop_segmentation PUBLIC swoop_cloud swoop_geometry swoop_inference opencv_core opencv_dnn
                       PRIVATE opencv_imgproc)
 
-# The onboard publisher: frame sources, encoding, sending.
-swoop_library(camera camera/camera_publisher.cpp)
-target_link_libraries(swoop_camera PUBLIC swoop_transport swoop_recording)
-
-# What the camera sends when no RealSense is attached: built by the executables, handed to the publisher.
-swoop_library(sources sources/open_frame_source.cpp)
-target_link_libraries(swoop_sources PUBLIC swoop_camera PRIVATE swoop_io swoop_sim)
-
-# A stand-in for the flight-side bridge: scripted poses out, replies logged.
-swoop_library(bridge bridge/pose_script.cpp bridge/bridge_standin.cpp)
-target_link_libraries(swoop_bridge PUBLIC swoop_transport)
-
-# ROS 2 messages without ROS or DDS: CDR field for field as published, and their definitions as rosbag2 stores them.
-swoop_library(rosmsg rosmsg/cdr.cpp rosmsg/ros_messages.cpp rosmsg/message_definitions.cpp rosmsg/qos.cpp)
-target_link_libraries(swoop_rosmsg PUBLIC swoop_cloud swoop_geometry Eigen3::Eigen PRIVATE swoop_core)
-
 # ROS 2 topics without ROS: those messages with ROS 2's names and QoS over Fast DDS (Debian's libfastrtps-dev).
 find_package(fastrtps REQUIRED)
 swoop_library(ros2 ros2/dds_node.cpp ros2/realsense_receiver.cpp ros2/pose_topic.cpp)
@@ -127,10 +143,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS vision/view_page.
 target_sources(swoop_vision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp)
 target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_recording swoop_foxglove swoop_io swoop_ros2 PRIVATE swoop_codec
                       opencv_imgproc)
-
-swoop_library(sim sim/shapes.cpp sim/scene.cpp sim/renderer.cpp sim/sensor_model.cpp sim/mask_model.cpp
-              sim/synthetic_scene.cpp sim/farther_view.cpp)
-target_link_libraries(swoop_sim PUBLIC swoop_geometry swoop_cloud opencv_core PRIVATE swoop_io opencv_imgproc)
 
 # The paper's experiments, reproduced in simulation with ground truth.
 swoop_library(eval eval/localization_experiment.cpp eval/localization_report.cpp)
@@ -165,13 +177,6 @@ add_executable(swoop-vision app/vision_main.cpp app/reporting.cpp app/vision_com
 swoop_warnings(swoop-vision)
 target_include_directories(swoop-vision PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-vision PRIVATE swoop_vision swoop_segmentation swoop_io CLI11::CLI11)
-
-# The camera side alone, for the drone's companion computer: no segmentation, no DNN runtime.
-add_executable(swoop-camera app/camera_main.cpp app/reporting.cpp app/camera_command.cpp app/peer_key_options.cpp
-               app/stop_signal.cpp)
-swoop_warnings(swoop-camera)
-target_include_directories(swoop-camera PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swoop-camera PRIVATE swoop_camera swoop_sources CLI11::CLI11)
 
 # The benchmarks time swoop against Open3D: apart, so that no other command loads Open3D.
 add_executable(swoop-bench app/bench_main.cpp app/reporting.cpp app/bench_command.cpp app/bench_codecs.cpp

@@ -19,10 +19,32 @@ function(swoop_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${serial})
 endfunction()
 
+# The drone side's libraries: built and run in the drone's build too (as aarch64 binaries under qemu,
+# scripts/cross_build.sh), with the tool that prints what its codecs and cloud stage make of fixed inputs.
 swoop_test(core_tests SOURCES core/clock_test.cpp core/latest_slot_test.cpp core/config_table_test.cpp core/host_port_test.cpp
            LIBS swoop_core)
 swoop_test(geometry_tests SOURCES geometry/camera_intrinsics_test.cpp geometry/frames_test.cpp
            LIBS swoop_geometry)
+swoop_test(wire_tests SOURCES wire/detection_message_test.cpp wire/frame_message_test.cpp wire/imagezmq_message_test.cpp
+           LIBS swoop_wire swoop_wire_proto swoop_sim nlohmann_json::nlohmann_json)
+swoop_test(zmq_tests SOURCES zmq/zmq_socket_test.cpp zmq/zmtp_inspector_test.cpp zmq/curve_server_session_test.cpp
+           LIBS swoop_zmq swoop_cloud zmq sodium)
+swoop_test(curve_tests SOURCES curve/curve_certificate_test.cpp curve/link_security_test.cpp LIBS swoop_curve swoop_cloud zmq sodium)
+swoop_test(transport_tests SOURCES transport/links_test.cpp LIBS swoop_transport swoop_sim zmq)
+swoop_test(recording_tests SOURCES recording/frame_recording_test.cpp recording/frame_mcap_test.cpp
+           recording/mcap_writer_test.cpp LIBS swoop_recording swoop_io swoop_sim)
+swoop_test(camera_tests SOURCES camera/camera_publisher_test.cpp LIBS swoop_camera swoop_transport)
+swoop_test(sources_tests SOURCES sources/open_frame_source_test.cpp LIBS swoop_sources swoop_io swoop_sim)
+swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
+swoop_test(rosmsg_tests SOURCES rosmsg/ros_messages_test.cpp rosmsg/message_definitions_test.cpp rosmsg/qos_test.cpp LIBS swoop_rosmsg swoop_core nlohmann_json::nlohmann_json)
+add_executable(swoop-test-digests cross/digests.cpp)
+swoop_warnings(swoop-test-digests)
+target_include_directories(swoop-test-digests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop-test-digests PRIVATE swoop_codec swoop_cloud swoop_sim swoop_io)
+if(SWOOP_DRONE_ONLY)
+  return()
+endif()
+
 swoop_test(cloud_tests SOURCES cloud/point_cloud_test.cpp cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
            cloud/radius_outlier_removal_test.cpp cloud/principal_axes_test.cpp cloud/euclidean_clusters_test.cpp cloud/real_data_equivalence_test.cpp
            LIBS swoop_cloud swoop_io swoop_reference)
@@ -31,16 +53,8 @@ swoop_test(grasp_tests SOURCES grasp/centre_estimate_test.cpp grasp/grasp_steps_
 swoop_test(io_tests SOURCES io/json_config_test.cpp io/image_io_test.cpp io/cloud_io_test.cpp
            LIBS swoop_io swoop_sim opencv_imgcodecs Open3D::Open3D)
 swoop_test(codec_tests SOURCES codec/compressed_depth_test.cpp codec/depth_codec_test.cpp codec/image_codec_test.cpp LIBS swoop_codec swoop_io swoop_sim opencv_imgcodecs opencv_imgproc)
-swoop_test(wire_tests SOURCES wire/detection_message_test.cpp wire/frame_message_test.cpp wire/imagezmq_message_test.cpp
-           LIBS swoop_wire swoop_wire_proto swoop_sim nlohmann_json::nlohmann_json)
-swoop_test(zmq_tests SOURCES zmq/zmq_socket_test.cpp zmq/zmtp_inspector_test.cpp zmq/curve_server_session_test.cpp
-           LIBS swoop_zmq swoop_cloud zmq sodium)
-swoop_test(curve_tests SOURCES curve/curve_certificate_test.cpp curve/link_security_test.cpp LIBS swoop_curve swoop_cloud zmq sodium)
-swoop_test(transport_tests SOURCES transport/links_test.cpp LIBS swoop_transport swoop_sim zmq)
 swoop_test(foxglove_tests SOURCES foxglove/foxglove_protocol_test.cpp foxglove/foxglove_server_test.cpp
            LIBS swoop_foxglove Boost::headers nlohmann_json::nlohmann_json)
-swoop_test(recording_tests SOURCES recording/frame_recording_test.cpp recording/frame_mcap_test.cpp
-           recording/mcap_writer_test.cpp LIBS swoop_recording swoop_io swoop_sim)
 swoop_test(inference_tests SOURCES inference/network_test.cpp
            LIBS swoop_inference swoop_io onnx_proto protobuf::libprotobuf)
 target_compile_definitions(inference_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
@@ -73,20 +87,17 @@ target_link_libraries(swoop-test-cyclone-peer PRIVATE swoop_test_ros2_idl Cyclon
 
 # The three processes (camera, vision, bridge) started for real and talking over loopback.
 swoop_test(system_tests SOURCES system/three_process_test.cpp system/live_view_test.cpp system/ros2_topics_test.cpp
-           system/ros2_cyclone_test.cpp system/wifi_links_test.cpp
+           system/ros2_cyclone_test.cpp system/wifi_links_test.cpp system/cross_arch_test.cpp
            LIBS swoop_camera swoop_sources swoop_vision swoop_transport swoop_wire_proto onnx_proto protobuf::libprotobuf)
 target_compile_definitions(system_tests PRIVATE ONNX_ML=1 ONNX_NAMESPACE=onnx)
 target_compile_definitions(system_tests PRIVATE SWOOP_EXE="$<TARGET_FILE:swoop>"
                            SWOOP_CAMERA_EXE="$<TARGET_FILE:swoop-camera>"
-                           SWOOP_CYCLONE_PEER_EXE="$<TARGET_FILE:swoop-test-cyclone-peer>")
-add_dependencies(system_tests swoop swoop-camera swoop-test-cyclone-peer)
+                           SWOOP_CYCLONE_PEER_EXE="$<TARGET_FILE:swoop-test-cyclone-peer>"
+                           SWOOP_DIGESTS_EXE="$<TARGET_FILE:swoop-test-digests>")
+add_dependencies(system_tests swoop swoop-camera swoop-test-cyclone-peer swoop-test-digests)
 swoop_test(vision_tests SOURCES vision/overlay_test.cpp vision/view_messages_test.cpp vision/view_token_test.cpp vision/reply_policy_test.cpp vision/target_smoother_test.cpp vision/pose_history_test.cpp vision/latency_test.cpp vision/vision_config_test.cpp
            vision/support_up_test.cpp vision/workspace_test.cpp vision/run_recorder_test.cpp vision/range_test.cpp vision/server_parts_test.cpp
            LIBS swoop_vision swoop_sim)
-swoop_test(bridge_tests SOURCES bridge/pose_script_test.cpp LIBS swoop_bridge)
-swoop_test(camera_tests SOURCES camera/camera_publisher_test.cpp LIBS swoop_camera swoop_transport)
-swoop_test(sources_tests SOURCES sources/open_frame_source_test.cpp LIBS swoop_sources swoop_io swoop_sim)
-swoop_test(rosmsg_tests SOURCES rosmsg/ros_messages_test.cpp rosmsg/message_definitions_test.cpp rosmsg/qos_test.cpp LIBS swoop_rosmsg swoop_core nlohmann_json::nlohmann_json)
 swoop_test(ros2_tests SOURCES ros2/dds_node_test.cpp ros2/pose_topic_test.cpp LIBS swoop_ros2 swoop_core nlohmann_json::nlohmann_json)
 swoop_test(eval_tests SOURCES eval/localization_test.cpp LIBS swoop_eval)
 

@@ -99,8 +99,8 @@ class ValueReader {
       if (!(in_ >> v)) refuse(path_, "ascii data ends early or is not numbers");
       return v;
     }
-    const std::size_t n = type_bytes(type, path_);
     std::uint8_t b[8] = {};
+    const std::size_t n = std::min(type_bytes(type, path_), sizeof b);  // at most 8: said so the compiler knows
     if (!in_.read(reinterpret_cast<char*>(b), static_cast<std::streamsize>(n))) refuse(path_, "binary data ends early");
     if ((encoding_ == Encoding::big) == (std::endian::native == std::endian::little)) std::reverse(b, b + n);
     return decode(b, type);

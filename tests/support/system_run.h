@@ -106,8 +106,15 @@ struct System {
   std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
                                   const std::string& fps = "15", const std::string& who = "camera") const {
     // The drone's own executable; `swoop camera` is the same command (CamerasWithoutAnAdmittedKeyGetNoFrameIn).
+    return camera_run_by({SWOOP_CAMERA_EXE}, log, std::move(extra), fps, who);
+  }
+  // The camera as `program` (its first word: the executable, or an emulator and the executable) runs it.
+  std::unique_ptr<Process> camera_run_by(const std::vector<std::string>& program, const std::string& log,
+                                         std::vector<std::string> extra = {}, const std::string& fps = "15",
+                                         const std::string& who = "camera") const {
     const std::vector<std::string> args{"--endpoint", loopback(camera_sends_to), "--fps", fps, "--timeout-ms", "300"};
-    return std::make_unique<Process>(SWOOP_CAMERA_EXE, args + client_keys(who) + extra, dir / log);
+    const std::vector<std::string> rest(program.begin() + 1, program.end());
+    return std::make_unique<Process>(program.front(), rest + args + client_keys(who) + extra, dir / log);
   }
   std::vector<CsvRow> rows(const std::string& csv) const { return read_csv(dir / csv); }
   // Waits until a row of the reply CSV gives a reason that contains `text`.

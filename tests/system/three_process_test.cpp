@@ -16,6 +16,7 @@
 #include "segmentation/prompted_fusion.h"
 #include "sources/open_frame_source.h"
 #include "support/csv.h"
+#include "support/library_replies.h"
 #include "support/not_zeromq.h"
 #include "support/npm_tools.h"
 #include "support/process.h"
@@ -32,45 +33,20 @@ namespace swoop {
 namespace {
 
 namespace fs = std::filesystem;
+using test::cell;
+using test::cell_ns;
 using test::CsvRow;
+using test::expect_replies_match_library;
 using test::Links;
+using test::pose_of;
 using test::Process;
 using test::System;
 using test::operator+;
-
-double cell(const CsvRow& row, const std::string& column) { return std::stod(row.at(column)); }
-std::int64_t cell_ns(const CsvRow& row, const std::string& column) { return std::stoll(row.at(column)); }
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
-}
-
-DronePose pose_of(const CsvRow& r) {
-  return {{cell(r, "pose_x_m"), cell(r, "pose_y_m"), cell(r, "pose_z_m")},
-          {cell(r, "pose_roll_rad"), cell(r, "pose_pitch_rad"), cell(r, "pose_yaw_rad")}};
-}
-
-// Every target reply equals the library's plan on the frame it names, with the pose it was given;
-// every reply rests on a frame younger than the maximum age.
-void expect_replies_match_library(const std::vector<CsvRow>& replies, const std::vector<SourceFrame>& frames,
-                                  double max_age_s) {
-  Perception perception(PerceptionConfig{});
-  std::size_t checked = 0;
-  for (const CsvRow& r : replies) {
-    if (r.at("kind") != "target" && r.at("kind") != "repeat") continue;
-    EXPECT_LE(static_cast<double>(cell_ns(r, "replied_ns") - cell_ns(r, "frame_captured_ns")) * 1e-9, max_age_s);
-    if (r.at("kind") != "target") continue;
-    const auto sequence = static_cast<std::size_t>(std::stoull(r.at("frame_sequence")));
-    const SourceFrame& f = frames[(sequence - 1) % frames.size()];
-    const FramePerception want = perception.run(f.color_bgr, f.depth, f.intrinsics, pose_of(r));
-    ASSERT_TRUE(want.usable()) << f.name << ": " << want.reason;
-    const Eigen::Vector3d got{cell(r, "raw_x_m"), cell(r, "raw_y_m"), cell(r, "raw_z_m")};
-    EXPECT_LT((got - want.plan.target_world.metres).norm(), 1e-6) << f.name << " frame " << sequence;
-    ++checked;
-  }
-  EXPECT_GT(checked, 5u);
 }
 
 TEST(ThreeProcesses, SyntheticStreamRepliesAreTheLibrarysPlansAndEndWithClosing) {

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The drone side for the drone's computer (Jetson, Raspberry Pi class: aarch64), built on this x86-64 Debian 12:
+# Debian's cross toolchain and arm64 -dev packages through multiarch, then swoop-camera, the libraries it links
+# and their tests (SWOOP_DRONE_ONLY) into build-aarch64/, and those tests run as aarch64 binaries under
+# qemu-user-static. The cross-architecture tests of the native build (tests/system/cross_arch_test.cpp) use it.
+#   bash scripts/cross_build.sh aarch64 [--no-tests]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ "${1:-}" = aarch64 ] || { echo "usage: bash scripts/cross_build.sh aarch64 [--no-tests]" >&2; exit 2; }
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+
+packages=(
+  crossbuild-essential-arm64 qemu-user-static
+  libzmq3-dev:arm64 libsodium-dev:arm64 libzstd-dev:arm64 zlib1g-dev:arm64 libprotobuf-dev:arm64
+  libjpeg62-turbo-dev:arm64 libpng-dev:arm64 libtiff-dev:arm64 libopencv-core-dev:arm64 libopencv-imgproc-dev:arm64
+  libboost-dev:arm64 libgtest-dev:arm64
+)
+if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  $SUDO dpkg --add-architecture arm64
+  $SUDO apt-get update -qq
+fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "cross_build: installing ${missing[*]}"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cmake -S . -B build-aarch64 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/aarch64-linux-gnu.cmake \
+  -DCMAKE_BUILD_TYPE=Release -DSWOOP_WERROR=ON -DSWOOP_DRONE_ONLY=ON >/dev/null
+cmake --build build-aarch64 -j "$(nproc)"
+file build-aarch64/src/swoop-camera | sed 's/^/cross_build: /'
+[ "${2:-}" = --no-tests ] && exit 0
+# Under emulation: every test of the drone's libraries (ctest runs them through qemu-aarch64-static).
+ctest --test-dir build-aarch64 --output-on-failure -j "$(nproc)"
