@@ -11,7 +11,7 @@ SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 
 packages=(
-  crossbuild-essential-arm64 qemu-user-static
+  crossbuild-essential-arm64 qemu-user-static qemu-user
   libzmq3-dev:arm64 libsodium-dev:arm64 libzstd-dev:arm64 zlib1g-dev:arm64 libprotobuf-dev:arm64
   libjpeg62-turbo-dev:arm64 libpng-dev:arm64 libtiff-dev:arm64 libopencv-core-dev:arm64 libopencv-imgproc-dev:arm64
   libboost-dev:arm64 libgtest-dev:arm64

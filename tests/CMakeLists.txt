@@ -41,9 +41,17 @@ add_executable(swoop-test-digests cross/digests.cpp)
 swoop_warnings(swoop-test-digests)
 target_include_directories(swoop-test-digests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-test-digests PRIVATE swoop_codec swoop_cloud swoop_sim swoop_io)
+# The camera side's work on a frame, whose instructions scripts/bench_camera_work.sh counts on each architecture.
+add_executable(swoop-test-camera-work cross/camera_work.cpp)
+swoop_warnings(swoop-test-camera-work)
+target_include_directories(swoop-test-camera-work PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop-test-camera-work PRIVATE swoop_wire swoop_sim swoop_io)
 if(SWOOP_DRONE_ONLY)
   return()
 endif()
+# The QEMU plugin that counts an emulated program's instructions (for the aarch64 side of that benchmark).
+enable_language(C)
+add_library(swoop-qemu-insn-count MODULE cross/qemu_insn_count.c)
 
 swoop_test(cloud_tests SOURCES cloud/point_cloud_test.cpp cloud/rgbd_to_cloud_test.cpp cloud/voxel_downsample_test.cpp
            cloud/radius_outlier_removal_test.cpp cloud/principal_axes_test.cpp cloud/euclidean_clusters_test.cpp cloud/real_data_equivalence_test.cpp
