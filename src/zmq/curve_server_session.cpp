@@ -95,6 +95,11 @@ std::array<std::uint8_t, kGreetingBytes> greeting(std::string_view mechanism, st
   return g;
 }
 
+// A box of a few megabytes need not stay held between frames (ByteQueue lets its storage go likewise).
+void release_if_large(std::vector<std::uint8_t>& bytes) {
+  if (bytes.capacity() > (1u << 20)) std::vector<std::uint8_t>().swap(bytes);
+}
+
 bool sodium_ready() {
   static const bool ready = sodium_init() >= 0;
   return ready;
@@ -292,7 +297,9 @@ bool CurveServerSession::message(std::span<const std::uint8_t> body) {
   if ((box_flags & ~(kBoxMore | kBoxCommand)) != 0) return refuse("CURVE MESSAGE with unknown flag bits");
   const auto flags =
       static_cast<std::uint8_t>(((box_flags & kBoxMore) ? kMore : 0) | ((box_flags & kBoxCommand) ? kCommand : 0));
-  return to_socket(flags, std::span(plain_).subspan(1));
+  const bool passed = to_socket(flags, std::span(plain_).subspan(1));
+  release_if_large(plain_);
+  return passed;
 }
 
 bool CurveServerSession::to_socket_greeting(std::uint8_t minor_version) {
@@ -340,6 +347,7 @@ bool CurveServerSession::inside_frame(std::uint8_t flags, std::span<const std::u
     return refuse("CURVE MESSAGE could not be sealed");
   }
   append_frame(to_outside, 0, box.bytes);  // a data frame, as libzmq sends it
+  release_if_large(plain_);
   return true;
 }
 
