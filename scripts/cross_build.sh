@@ -16,23 +16,14 @@ packages=(
   libjpeg62-turbo-dev:arm64 libpng-dev:arm64 libtiff-dev:arm64 libopencv-core-dev:arm64 libopencv-imgproc-dev:arm64
   libboost-dev:arm64 libgtest-dev:arm64
 )
-if ! dpkg --print-foreign-architectures | grep -qx arm64; then
-  $SUDO dpkg --add-architecture arm64
-  $SUDO apt-get update -qq
-fi
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "cross_build: installing ${missing[*]}"
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+# arm64 beside amd64; the next install then updates the package lists for it.
+dpkg --print-foreign-architectures | grep -qx arm64 || $SUDO dpkg --add-architecture arm64
+bash scripts/install_packages.sh cross_build "${packages[@]}"
 
 cmake -S . -B build-aarch64 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/aarch64-linux-gnu.cmake \
   -DCMAKE_BUILD_TYPE=Release -DSWOOP_WERROR=ON -DSWOOP_DRONE_ONLY=ON >/dev/null
 cmake --build build-aarch64 -j "$(nproc)"
-file build-aarch64/src/swoop-camera | sed 's/^/cross_build: /'
+aarch64-linux-gnu-readelf -h build-aarch64/src/swoop-camera | sed -n 's/^ *Machine: *\(.*\)/cross_build: swoop-camera for \1/p'
 [ "${2:-}" = --no-tests ] && exit 0
 # Under emulation: every test of the drone's libraries (ctest runs them through qemu-aarch64-static).
 ctest --test-dir build-aarch64 --output-on-failure -j "$(nproc)"

@@ -229,17 +229,7 @@ bool CurveServerSession::initiate(std::span<const std::uint8_t> body) {
   if (sodium_memcmp(body.data() + 9, cookie_.data(), cookie_.size()) != 0) {
     return refuse("CURVE INITIATE with a cookie this server did not give");
   }
-  const auto short_nonce = body.subspan(105, 8);
-  const std::uint64_t nonce = read_big_endian(short_nonce);
-  if (nonce <= peer_nonce_) return refuse("CURVE INITIATE nonce not after HELLO's (a replay)");
-  peer_nonce_ = nonce;
-  const std::size_t box = body.size() - kInitiateHeaderBytes;
-  plain_.resize(box - kMac);
-  const Nonce n = nonce_of("CurveZMQINITIATE", short_nonce);
-  if (crypto_box_open_easy_afternm(plain_.data(), body.data() + kInitiateHeaderBytes, box, n.data(), shared_.data()) !=
-      0) {
-    return refuse("CURVE INITIATE does not open with this connection's keys");
-  }
+  if (!open_from_client(body, kInitiateHeaderBytes, "INITIATE", "CurveZMQINITIATE")) return false;
   CurveKey client{};
   std::copy_n(plain_.begin(), kCurveKeyBytes, client.begin());
   // The vouch: the client's permanent key sealed C' and S for S', which only that key's owner can do.
@@ -265,14 +255,7 @@ bool CurveServerSession::initiate(std::span<const std::uint8_t> body) {
 // READY both ways once the client has proved itself and the socket has said its own metadata.
 bool CurveServerSession::finish_handshake() {
   if (!client_metadata_ || !socket_metadata_ || stage_ == Stage::messages) return true;
-  const auto nonce = big_endian(++own_nonce_);
-  SealedCommand ready = sealed_command("READY", nonce, socket_metadata_->size());
-  const Nonce n = nonce_of("CurveZMQREADY---", nonce);
-  if (crypto_box_easy_afternm(ready.bytes.data() + ready.box_at, socket_metadata_->data(), socket_metadata_->size(),
-                              n.data(), shared_.data()) != 0) {
-    return refuse("CURVE READY could not be sealed");
-  }
-  append_frame(to_outside, kCommand, ready.bytes);
+  if (!seal_to_client("READY", "CurveZMQREADY---", *socket_metadata_, kCommand)) return false;
   const SealedCommand plain_ready = sealed_command("READY", *client_metadata_, 0);  // no box: the MAC's room cut
   stage_ = Stage::messages;
   return to_socket(kCommand, std::span(plain_ready.bytes).first(plain_ready.box_at));
@@ -282,17 +265,7 @@ bool CurveServerSession::message(std::span<const std::uint8_t> body) {
   if (!is_command(body, "MESSAGE") || body.size() < kMessageHeaderBytes + kMac + 1) {
     return refuse("CURVE: not a MESSAGE after the handshake");
   }
-  const auto short_nonce = body.subspan(8, 8);
-  const std::uint64_t nonce = read_big_endian(short_nonce);
-  if (nonce <= peer_nonce_) return refuse("CURVE MESSAGE nonce not after the last one (a replay)");
-  peer_nonce_ = nonce;
-  const std::size_t box = body.size() - kMessageHeaderBytes;
-  plain_.resize(box - kMac);
-  const Nonce n = nonce_of("CurveZMQMESSAGEC", short_nonce);
-  if (crypto_box_open_easy_afternm(plain_.data(), body.data() + kMessageHeaderBytes, box, n.data(), shared_.data()) !=
-      0) {
-    return refuse("CURVE MESSAGE does not open with this connection's keys");
-  }
+  if (!open_from_client(body, kMessageHeaderBytes, "MESSAGE", "CurveZMQMESSAGEC")) return false;
   const std::uint8_t box_flags = plain_[0];
   if ((box_flags & ~(kBoxMore | kBoxCommand)) != 0) return refuse("CURVE MESSAGE with unknown flag bits");
   const auto flags =
@@ -339,15 +312,38 @@ bool CurveServerSession::inside_frame(std::uint8_t flags, std::span<const std::u
   plain_.resize(1 + body.size());
   plain_[0] = static_cast<std::uint8_t>(((flags & kMore) ? kBoxMore : 0) | ((flags & kCommand) ? kBoxCommand : 0));
   std::copy(body.begin(), body.end(), plain_.begin() + 1);
-  const auto nonce = big_endian(++own_nonce_);
-  SealedCommand box = sealed_command("MESSAGE", nonce, plain_.size());
-  const Nonce n = nonce_of("CurveZMQMESSAGES", nonce);
-  if (crypto_box_easy_afternm(box.bytes.data() + box.box_at, plain_.data(), plain_.size(), n.data(), shared_.data()) !=
-      0) {
-    return refuse("CURVE MESSAGE could not be sealed");
-  }
-  append_frame(to_outside, 0, box.bytes);  // a data frame, as libzmq sends it
+  const bool sealed = seal_to_client("MESSAGE", "CurveZMQMESSAGES", plain_, 0);  // a data frame, as libzmq sends it
   release_if_large(plain_);
+  return sealed;
+}
+
+// The box after `header_bytes` of a client's command (its short nonce the header's last 8 bytes, after the last
+// one), opened into plain_.
+bool CurveServerSession::open_from_client(std::span<const std::uint8_t> body, std::size_t header_bytes,
+                                          const char* what, std::string_view nonce_prefix) {
+  const auto short_nonce = body.subspan(header_bytes - 8, 8);
+  const std::uint64_t nonce = read_big_endian(short_nonce);
+  if (nonce <= peer_nonce_) return refuse(std::string("CURVE ") + what + " nonce not after the last one (a replay)");
+  peer_nonce_ = nonce;
+  const std::size_t box = body.size() - header_bytes;
+  plain_.resize(box - kMac);
+  const Nonce n = nonce_of(nonce_prefix, short_nonce);
+  if (crypto_box_open_easy_afternm(plain_.data(), body.data() + header_bytes, box, n.data(), shared_.data()) != 0) {
+    return refuse(std::string("CURVE ") + what + " does not open with this connection's keys");
+  }
+  return true;
+}
+
+// `plain` sealed for the client in a command `name` with the next short nonce, as a frame to it.
+bool CurveServerSession::seal_to_client(std::string_view name, std::string_view nonce_prefix,
+                                        std::span<const std::uint8_t> plain, std::uint8_t frame_flags) {
+  const auto nonce = big_endian(++own_nonce_);
+  SealedCommand c = sealed_command(name, nonce, plain.size());
+  const Nonce n = nonce_of(nonce_prefix, nonce);
+  if (crypto_box_easy_afternm(c.bytes.data() + c.box_at, plain.data(), plain.size(), n.data(), shared_.data()) != 0) {
+    return refuse("CURVE " + std::string(name) + " could not be sealed");
+  }
+  append_frame(to_outside, frame_flags, c.bytes);
   return true;
 }
 

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "zmq/gate_codec.h"
@@ -60,6 +61,10 @@ class CurveServerSession : public GateCodec {
   bool message(std::span<const std::uint8_t> body);
   bool inside_frame(std::uint8_t flags, std::span<const std::uint8_t> body);
   bool finish_handshake();
+  bool open_from_client(std::span<const std::uint8_t> body, std::size_t header_bytes, const char* what,
+                        std::string_view nonce_prefix);
+  bool seal_to_client(std::string_view name, std::string_view nonce_prefix, std::span<const std::uint8_t> plain,
+                      std::uint8_t frame_flags);
   bool to_socket(std::uint8_t flags, std::span<const std::uint8_t> body);
   bool to_socket_greeting(std::uint8_t minor_version);
   bool refuse(std::string why);
