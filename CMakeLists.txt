@@ -13,14 +13,15 @@ option(SWOOP_WERROR "Treat compiler warnings as errors" OFF)
 option(SWOOP_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(SWOOP_BUILD_BENCH "Build the benchmarks" ON)
 option(SWOOP_FUZZ "Build the libFuzzer targets (needs clang++)" OFF)
-# The drone's build: swoop-camera, the libraries it links and their tests; no Open3D, DNN runtime or DDS.
-option(SWOOP_DRONE_ONLY "Build the drone side only (scripts/cross_build.sh)" OFF)
+# The drone's build (scripts/cross_build.sh): swoop-camera and swoop-vision, the libraries they link and the tests
+# chosen to run under emulation; no Open3D, evaluation or benchmarks.
+option(SWOOP_DRONE_BUILD "Build what runs on the drone's computer (scripts/cross_build.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-if(SWOOP_DRONE_ONLY)
-  include(cmake/opencv_core_only.cmake)
+if(SWOOP_DRONE_BUILD)
+  include(cmake/opencv_without_config.cmake)
 else()
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn)
   find_package(Open3D REQUIRED)  # 0.16.1 in Debian 12; its config rejects version requests
@@ -29,9 +30,7 @@ endif()
 
 include(cmake/warnings.cmake)
 include(cmake/layers.cmake)
-if(NOT SWOOP_DRONE_ONLY)
-  include(cmake/onnxruntime.cmake)
-endif()
+include(cmake/onnxruntime.cmake)
 
 # Real data lives beside the repository; tests and benchmarks read it from there.
 set(SWOOP_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Directory of the real RGB-D recordings")
@@ -56,6 +55,6 @@ endif()
 if(SWOOP_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-if(SWOOP_BUILD_BENCH AND NOT SWOOP_DRONE_ONLY)
+if(SWOOP_BUILD_BENCH AND NOT SWOOP_DRONE_BUILD)
   add_subdirectory(bench)
 endif()

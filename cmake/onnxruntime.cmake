@@ -15,7 +15,11 @@ if(SWOOP_ONNXRUNTIME)
             PATHS "${ONNXRUNTIME_ROOT}/include" "${ONNXRUNTIME_ROOT}/include/onnxruntime" NO_DEFAULT_PATH)
   if(ONNXRUNTIME_INCLUDE_DIR)
     set(SWOOP_HAVE_ONNXRUNTIME ON)
-    set(SWOOP_ONNXRUNTIME_LIBRARY "${ONNXRUNTIME_ROOT}/lib/libonnxruntime.so.1")
+    # Where the running program looks: -DSWOOP_ONNXRUNTIME_LIBRARY (a cross build names the drone's path), else
+    # the installation's; $SWOOP_ONNXRUNTIME_LIBRARY overrides either at run time.
+    if(NOT SWOOP_ONNXRUNTIME_LIBRARY)
+      set(SWOOP_ONNXRUNTIME_LIBRARY "${ONNXRUNTIME_ROOT}/lib/libonnxruntime.so.1")
+    endif()
     message(STATUS "ONNX Runtime: headers in ${ONNXRUNTIME_INCLUDE_DIR}, library loaded from ${SWOOP_ONNXRUNTIME_LIBRARY}")
   endif()
 endif()

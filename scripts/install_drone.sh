@@ -1,34 +1,84 @@
 #!/usr/bin/env bash
-# On the drone's computer (Debian 12 arm64, as root): installs swoop-camera built by scripts/cross_build.sh, its
-# key files and a systemd unit that starts it at boot and again whenever it stops, then starts it.
-#   bash install_drone.sh SWOOP_CAMERA KEYS_DIR [--root DIR] -- CAMERA_ARGUMENTS...
-# KEYS_DIR holds camera.key_secret (this end's) and vision.key (the server's public one), as `swoop keys` wrote
-# them. CAMERA_ARGUMENTS are swoop camera's own (--endpoint tcp://GROUND:5555 --source ...). With --root DIR
-# everything goes under DIR and nothing is installed from apt or started (an image being built, or a test).
+# On the drone's computer (Debian 12 arm64, as root): installs swoop-camera or swoop-vision (by the binary's name)
+# built by scripts/cross_build.sh, its key files and a systemd unit that starts it at boot and again whenever it
+# stops, then starts it. Both on one computer is the fully onboard set-up.
+#   bash install_drone.sh SWOOP_CAMERA|SWOOP_VISION KEYS_DIR [--root DIR] [--onnxruntime DIR] -- ARGUMENTS...
+#   bash install_drone.sh SWOOP_CAMERA|SWOOP_VISION --packages    (the Debian packages it would install)
+# KEYS_DIR, as `swoop keys` wrote it: for the camera camera.key_secret (this end's) and vision.key (the server's
+# public one); for vision vision.key_secret and clients/ (the public keys it admits: the camera's, the bridge's).
+# ARGUMENTS are the command's own (camera: --endpoint tcp://VISION:5555 --source ...; vision: --endpoint,
+# --bridge, --segment ...). --onnxruntime DIR (vision): ONNX Runtime's arm64 installation to copy, as
+# scripts/cross_build.sh leaves it in /opt/swoop/onnxruntime-1.30.0-arm64, checked against its manifest; without
+# it networks run on OpenCV DNN. With --root DIR everything goes under DIR and nothing is installed from apt or
+# started (an image being built, or a test).
 set -euo pipefail
-usage() { echo "usage: bash install_drone.sh SWOOP_CAMERA KEYS_DIR [--root DIR] -- CAMERA_ARGUMENTS..." >&2; exit 2; }
+usage() {
+  echo "usage: bash install_drone.sh SWOOP_CAMERA|SWOOP_VISION KEYS_DIR [--root DIR] [--onnxruntime DIR] -- ARGUMENTS..." >&2
+  exit 2
+}
 [ $# -ge 2 ] || usage
 binary=$1 keys=$2
 shift 2
-root=""
-if [ "${1:-}" = --root ]; then root=$2; shift 2; fi
-[ "${1:-}" = -- ] && shift
-for f in "$binary" "$keys/camera.key_secret" "$keys/vision.key"; do
-  [ -f "$f" ] || { echo "install_drone: $f not found" >&2; exit 2; }
+[ "$keys" = --packages ] && keys=""
+root="" onnxruntime=""
+while [ $# -gt 0 ] && [ "$1" != -- ]; do
+  case "$1" in
+    --root) root=$2 ;;
+    --onnxruntime) onnxruntime=$2 ;;
+    *) usage ;;
+  esac
+  shift 2
 done
+[ "${1:-}" = -- ] && shift
 
-# What swoop-camera links (readelf -d), as Debian 12 names the arm64 packages.
+# What each binary links (readelf -d), as Debian 12 names the arm64 packages, and the keys it reads.
 runtime=(libzmq5 libsodium23 libzstd1 zlib1g libjpeg62-turbo libpng16-16 libtiff6 libprotobuf32
   libopencv-core406 libopencv-imgproc406)
+case "$(basename "$binary")" in
+  swoop-camera)
+    name=swoop-camera what="RGB-D frames to the vision server over CurveZMQ"
+    key_files=(camera.key_secret vision.key)
+    key_flags="--curve-key /etc/swoop/keys/camera.key_secret --curve-server /etc/swoop/keys/vision.key" ;;
+  swoop-vision)
+    name=swoop-vision what="targets to the bridge from the camera's frames"
+    runtime+=(libopencv-dnn406 libfastrtps2.9)
+    key_files=(vision.key_secret clients)
+    key_flags="--curve-key /etc/swoop/keys/vision.key_secret --curve-clients /etc/swoop/keys/clients" ;;
+  *) echo "install_drone: $binary is neither swoop-camera nor swoop-vision" >&2; exit 2 ;;
+esac
+[ -z "$keys" ] && { echo "${runtime[*]}"; exit 0; }
+[ -f "$binary" ] || { echo "install_drone: $binary not found" >&2; exit 2; }
+for f in "${key_files[@]}"; do
+  [ -e "$keys/$f" ] || { echo "install_drone: $keys/$f not found" >&2; exit 2; }
+done
+if [ -n "$onnxruntime" ]; then
+  [ "$name" = swoop-vision ] || { echo "install_drone: --onnxruntime is for swoop-vision" >&2; exit 2; }
+  (cd "$onnxruntime" && sha256sum --quiet -c SWOOP_MANIFEST.sha256) ||
+    { echo "install_drone: $onnxruntime does not match its SWOOP_MANIFEST.sha256" >&2; exit 2; }
+fi
+
 if [ -z "$root" ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${runtime[@]}" >/dev/null
   id swoop >/dev/null 2>&1 || useradd --system --no-create-home --shell /usr/sbin/nologin swoop
 fi
-install -D -m 0755 "$binary" "$root/usr/local/bin/swoop-camera"
-install -D -m 0600 "$keys/camera.key_secret" "$root/etc/swoop/keys/camera.key_secret"
-install -D -m 0644 "$keys/vision.key" "$root/etc/swoop/keys/vision.key"
-[ -z "$root" ] && chown swoop "$root/etc/swoop/keys/camera.key_secret"
+install -D -m 0755 "$binary" "$root/usr/local/bin/$name"
+for f in "${key_files[@]}"; do
+  if [ -d "$keys/$f" ]; then
+    install -d -m 0755 "$root/etc/swoop/keys/$f"
+    install -m 0644 "$keys/$f"/* "$root/etc/swoop/keys/$f/"
+  elif [[ "$f" == *_secret ]]; then
+    install -D -m 0600 "$keys/$f" "$root/etc/swoop/keys/$f"
+    [ -z "$root" ] && chown swoop "$root/etc/swoop/keys/$f"
+  else
+    install -D -m 0644 "$keys/$f" "$root/etc/swoop/keys/$f"
+  fi
+done
+if [ -n "$onnxruntime" ]; then  # where swoop-vision looks for it (cross_build.sh builds it so)
+  rm -rf "$root/opt/swoop/onnxruntime-1.30.0"
+  mkdir -p "$root/opt/swoop"
+  cp -a "$onnxruntime" "$root/opt/swoop/onnxruntime-1.30.0"
+fi
 
 # Each argument in double quotes, as systemd reads ExecStart: \ and " escaped, % and $ doubled.
 systemd_quoted() {
@@ -41,24 +91,24 @@ systemd_quoted() {
 quoted=""
 for a in "$@"; do quoted+=$(systemd_quoted "$a"); done
 install -d "$root/etc/systemd/system"
-cat >"$root/etc/systemd/system/swoop-camera.service" <<UNIT
+cat >"$root/etc/systemd/system/$name.service" <<UNIT
 [Unit]
-Description=swoop camera: RGB-D frames to the vision server over CurveZMQ
+Description=$name: $what
 After=network-online.target
 Wants=network-online.target
 
 [Service]
 User=swoop
-ExecStart=/usr/local/bin/swoop-camera --curve-key /etc/swoop/keys/camera.key_secret --curve-server /etc/swoop/keys/vision.key$quoted
+ExecStart=/usr/local/bin/$name $key_flags$quoted
 Restart=always
 RestartSec=1
 
 [Install]
 WantedBy=multi-user.target
 UNIT
-echo "install_drone: swoop-camera, its keys and swoop-camera.service under ${root:-/}"
+echo "install_drone: $name, its keys and $name.service under ${root:-/}"
 if [ -z "$root" ]; then
   systemctl daemon-reload
-  systemctl enable --now swoop-camera.service
-  systemctl --no-pager status swoop-camera.service | head -5
+  systemctl enable --now "$name.service"
+  systemctl --no-pager status "$name.service" | head -5
 fi

@@ -23,10 +23,11 @@ headers_dir='package/Plugins/iOS~/onnxruntime.xcframework/ios-arm64/onnxruntime.
 headers=(onnxruntime_c_api.h onnxruntime_cxx_api.h onnxruntime_cxx_inline.h onnxruntime_float16.h
          onnxruntime_session_options_config_keys.h onnxruntime_run_options_config_keys.h
          onnxruntime_ep_c_api.h onnxruntime_error_code.h cpu_provider_factory.h)
-case "$(uname -m)" in
+# ONNXRUNTIME_ARCH=aarch64 fetches the drone's library on this machine (scripts/cross_build.sh).
+case "${ONNXRUNTIME_ARCH:-$(uname -m)}" in
   x86_64) arch=x64; lib_sha256=ffb75a925ba05e47b235bb66e3e3911714a80b328a9c9425539feb204aa32a23 ;;
   aarch64) arch=arm64; lib_sha256=1f549d46250b005580b597f4164984aaf75b3bcb9f3aeb07c7f8a8fe60b23c76 ;;
-  *) echo "onnxruntime: no official binary for $(uname -m); swoop runs its networks on OpenCV DNN"; exit 0 ;;
+  *) echo "onnxruntime: no official binary for ${ONNXRUNTIME_ARCH:-$(uname -m)}; swoop runs its networks on OpenCV DNN"; exit 0 ;;
 esac
 manifest="$root/SWOOP_MANIFEST.sha256"
 

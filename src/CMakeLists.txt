@@ -100,11 +100,6 @@ swoop_warnings(swoop-camera)
 target_include_directories(swoop-camera PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swoop-camera PRIVATE swoop_camera swoop_sources CLI11::CLI11)
 
-# The drone's build (SWOOP_DRONE_ONLY, scripts/cross_build.sh): the camera side and what it links, nothing else.
-if(SWOOP_DRONE_ONLY)
-  return()
-endif()
-
 swoop_library(grasp grasp/centre_estimate.cpp grasp/mirror.cpp grasp/grasp_json.cpp grasp/slab.cpp grasp/contact_pair.cpp grasp/grasp_planner.cpp)
 target_link_libraries(swoop_grasp PUBLIC swoop_cloud swoop_geometry nlohmann_json::nlohmann_json)
 
@@ -144,6 +139,19 @@ target_sources(swoop_vision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_page.cpp)
 target_link_libraries(swoop_vision PUBLIC swoop_segmentation swoop_grasp swoop_transport swoop_recording swoop_foxglove swoop_io swoop_ros2 PRIVATE swoop_codec
                       opencv_imgproc)
 
+# The vision server alone: the one command that loads Fast DDS (ROS 2 topics).
+add_executable(swoop-vision app/vision_main.cpp app/reporting.cpp app/vision_command.cpp app/segmenter_options.cpp
+               app/server_key_options.cpp app/stop_signal.cpp app/config_options.cpp)
+swoop_warnings(swoop-vision)
+target_include_directories(swoop-vision PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swoop-vision PRIVATE swoop_vision swoop_segmentation swoop_io CLI11::CLI11)
+
+# The drone's build (SWOOP_DRONE_BUILD, scripts/cross_build.sh) ends here: what runs on the drone, no Open3D,
+# no evaluation, no benchmarks.
+if(SWOOP_DRONE_BUILD)
+  return()
+endif()
+
 # The paper's experiments, reproduced in simulation with ground truth.
 swoop_library(eval eval/localization_experiment.cpp eval/localization_report.cpp)
 target_link_libraries(swoop_eval PUBLIC swoop_sim swoop_grasp swoop_segmentation nlohmann_json::nlohmann_json
@@ -170,13 +178,6 @@ target_link_libraries(swoop-full PRIVATE swoop_io swoop_grasp swoop_segmentation
                       opencv_imgproc)
 # It uses the vision library's configuration and overlay, not its server: no Fast DDS, no TLS libraries at start.
 target_link_options(swoop-full PRIVATE -Wl,--as-needed)
-
-# The vision server alone: the one command that loads Fast DDS (ROS 2 topics).
-add_executable(swoop-vision app/vision_main.cpp app/reporting.cpp app/vision_command.cpp app/segmenter_options.cpp
-               app/server_key_options.cpp app/stop_signal.cpp app/config_options.cpp)
-swoop_warnings(swoop-vision)
-target_include_directories(swoop-vision PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swoop-vision PRIVATE swoop_vision swoop_segmentation swoop_io CLI11::CLI11)
 
 # The benchmarks time swoop against Open3D: apart, so that no other command loads Open3D.
 add_executable(swoop-bench app/bench_main.cpp app/reporting.cpp app/bench_command.cpp app/bench_codecs.cpp

@@ -1,10 +1,15 @@
-// swoop-test-digests [DATA_DIR]: one line per result, "name digest", of what the drone side's codecs and the
-// cloud stage make of fixed inputs: an integer test pattern, the synthetic scene, and the real masked frames of
-// DATA_DIR when it has them. Built for x86-64 and for aarch64 (scripts/cross_build.sh), so that a test can
-// compare the two builds line by line (tests/system/cross_arch_test.cpp): bit for bit, or where they part.
+// swoop-test-digests [DATA_DIR]: one line per result, "name digest", of what the drone side's codecs, the cloud
+// stage and the vision server's perception make of fixed inputs: an integer test pattern, the synthetic scene, and
+// the real masked frames of DATA_DIR when it has them. Built for x86-64 and for aarch64 (scripts/cross_build.sh),
+// so that a test can compare the two builds line by line (tests/system/cross_arch_test.cpp): bit for bit, or where
+// they part. Where they part by design, lines give numbers, "name = v ...", each name ending in its unit, to compare
+// within a tolerance: a network's outputs (ONNX Runtime's kernels are AVX2 on one, NEON on the other), and the
+// target (Eigen's NEON packets fuse multiply-adds in the camera -> body transform, where SSE2 has none: the last
+// bit of a coordinate may differ).
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <span>
 #include <string>
 
@@ -13,7 +18,10 @@
 #include "codec/depth_codec.h"
 #include "codec/jpeg_codec.h"
 #include "io/real_data.h"
+#include "onboard_yolox.h"
+#include "segmentation/yolox_detector.h"
 #include "sim/synthetic_scene.h"
+#include "vision/perception.h"
 
 namespace swoop {
 namespace {
@@ -89,6 +97,52 @@ void digest_input(const Input& in) {
                                     a.extents_m.y(), a.extents_m.z()}));
 }
 
+void say_values(const std::string& input, const char* what, const std::vector<double>& values) {
+  std::printf("%s/%s =", input.c_str(), what);
+  for (const double v : values) std::printf(" %.17g", v);
+  std::printf("\n");
+}
+
+// The target in the world and the object's extents, in metres (times `scale`); none without a usable plan.
+std::vector<double> target_numbers(const FramePerception& p, double scale) {
+  if (!p.usable()) return {};
+  const Eigen::Vector3d& t = p.plan.target_world.metres;
+  const Eigen::Vector3d& e = p.plan.visible_axes.extents_m;
+  std::vector<double> v{t.x(), t.y(), t.z(), e.x(), e.y(), e.z()};
+  for (double& x : v) x *= scale;
+  return v;
+}
+
+// The geometric segmenter and the grasp plan, as the vision server runs them on a frame: bit for bit.
+void digest_geometric_perception(const Input& in) {
+  const PerceptionConfig config;
+  Perception perception(config);
+  const FramePerception p = perception.run(in.color_bgr, in.depth, in.intrinsics, DronePose{});
+  std::vector<std::uint64_t> masks;
+  for (const Instance& instance : p.instances) masks.push_back(digest_of(instance.mask));
+  say(in.name, "geometric_masks", digest_of(masks));
+  say_values(in.name, "geometric_target_m", target_numbers(p, 1.0));
+  say(in.name, "geometric_cloud", digest_of(p.plan.object_cloud.points_m));
+}
+
+// YOLOX-Nano on ONNX Runtime (the shared models' weights, one thread) with depth masks, and the plan on its target.
+void say_yolox_perception(const Input& in) {
+  const PerceptionConfig config = test::onboard_yolox();
+  Perception perception(config);
+  const FramePerception p = perception.run(in.color_bgr, in.depth, in.intrinsics, DronePose{});
+  std::vector<double> classes, scores, boxes;
+  for (const Instance& instance : p.instances) {
+    classes.push_back(instance.class_id);
+    scores.push_back(instance.score);
+    const cv::Rect& b = instance.box_px;
+    boxes.insert(boxes.end(), {double(b.x), double(b.y), double(b.x + b.width), double(b.y + b.height)});
+  }
+  say_values(in.name, "yolox_classes_id", classes);
+  say_values(in.name, "yolox_scores_1", scores);
+  say_values(in.name, "yolox_mask_boxes_px", boxes);
+  say_values(in.name, "yolox_target_mm", target_numbers(p, 1000.0));
+}
+
 }  // namespace
 }  // namespace swoop
 
@@ -96,12 +150,19 @@ int main(int argc, char** argv) {
   using namespace swoop;
   digest_input(test_pattern());
   const SyntheticFrame scene = render_bottle_scene();
-  digest_input({"synthetic", scene.color_bgr, scene.depth, scene.mask, scene.intrinsics});
+  std::vector<Input> frames{{"synthetic", scene.color_bgr, scene.depth, scene.mask, scene.intrinsics}};
   const std::string data = argc > 1 ? argv[1] : default_data_dir();
-  const auto frames = real_masked_frames(data);
-  for (std::size_t i = 0; i < frames.size() && i < 3; ++i) {
-    const RealFrame f = load_real_frame(frames[i]);
-    digest_input({"real_" + f.files.name, f.color_bgr, f.depth, f.mask, f.files.intrinsics});
+  const auto real = real_masked_frames(data);
+  for (std::size_t i = 0; i < real.size() && i < 3; ++i) {
+    const RealFrame f = load_real_frame(real[i]);
+    frames.push_back({"real_" + f.files.name, f.color_bgr, f.depth, f.mask, f.files.intrinsics});
   }
+  const bool yolox = std::filesystem::exists(yolox_model_path({}));
+  for (const Input& in : frames) {
+    digest_input(in);
+    digest_geometric_perception(in);
+    if (yolox) say_yolox_perception(in);
+  }
+  if (!yolox) std::printf("yolox skipped: no %s\n", yolox_model_path({}).c_str());
   return 0;
 }

@@ -98,10 +98,18 @@ struct System {
   }
   std::unique_ptr<Process> vision(const std::string& csv, std::vector<std::string> extra = {},
                                   const std::string& who = "vision", const std::vector<std::string>& env = {}) const {
+    return vision_run_by({SWOOP_EXE, "vision"}, csv, std::move(extra), who, env);
+  }
+  // The vision server as `program` runs it: `swoop vision`, `swoop-vision`, or an emulator and the executable.
+  std::unique_ptr<Process> vision_run_by(const std::vector<std::string>& program, const std::string& csv,
+                                         std::vector<std::string> extra = {}, const std::string& who = "vision",
+                                         const std::vector<std::string>& env = {}) const {
     const std::vector<std::string> args{
-        "vision",      "--endpoint",         loopback(frame_port), "--bridge", loopback(vision_reaches_bridge_at),
-        "--reply-csv", (dir / csv).string(), "--summary-every",    "0"};
-    return start(csv + ".log", args + server_keys(who) + extra, env);
+        "--endpoint",  loopback(frame_port), "--bridge",        loopback(vision_reaches_bridge_at),
+        "--reply-csv", (dir / csv).string(), "--summary-every", "0"};
+    const std::vector<std::string> rest(program.begin() + 1, program.end());
+    return std::make_unique<Process>(program.front(), rest + args + server_keys(who) + extra, dir / (csv + ".log"),
+                                     env);
   }
   std::unique_ptr<Process> camera(const std::string& log, std::vector<std::string> extra = {},
                                   const std::string& fps = "15", const std::string& who = "camera") const {

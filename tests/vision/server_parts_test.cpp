@@ -86,8 +86,11 @@ class ScriptedReceiver : public FrameReceiver {
   std::vector<std::string> take_link_resets() override { return std::exchange(resets, {}); }
 };
 
-ReceivedFrame frame_captured(std::uint64_t sequence, std::int64_t capture_wall_ns) {
+// Stamped as captured now (plus `lead_ns`) once rendered: rendering is slow under emulation, and an old frame is
+// never planned on.
+ReceivedFrame frame_captured(std::uint64_t sequence, std::int64_t lead_ns = 0) {
   const SyntheticFrame s = render_bottle_scene();
+  const std::int64_t capture_wall_ns = now_ns() + lead_ns;
   ReceivedFrame f;
   f.frame = {sequence, {capture_wall_ns, capture_wall_ns}, s.intrinsics, DepthCodec::rvl_zstd, s.color_bgr, s.depth};
   f.received = Instant::now();
@@ -102,12 +105,12 @@ TEST(FrameIntake, FramesGoIntoTheSlotBadOnesAndFramesFromTheFutureAreRefusedAndC
   const ServingConfig serving;
   FrameIntake intake(
       receiver, serving, [] { return std::vector<std::string>{"a stranger's key"}; }, frames, log);
-  receiver.script.push_back([] { return frame_captured(1, now_ns()); });
-  receiver.script.push_back([] { return frame_captured(2, now_ns()); });
+  receiver.script.push_back([] { return frame_captured(1); });
+  receiver.script.push_back([] { return frame_captured(2); });
   receiver.script.push_back(
       []() -> std::optional<ReceivedFrame> { throw Error(ErrorCode::corrupt_payload, "not a frame"); });
-  receiver.script.push_back([] { return frame_captured(3, now_ns() + 2'000'000'000); });  // 2 s ahead
-  receiver.script.push_back([] { return frame_captured(4, now_ns() + 2'000'000'000); });
+  receiver.script.push_back([] { return frame_captured(3, 2'000'000'000); });  // 2 s ahead
+  receiver.script.push_back([] { return frame_captured(4, 2'000'000'000); });
   receiver.resets = {"reopened"};
   for (int i = 0; i < 5; ++i) intake.step(Milliseconds(0));
   const VisionCounters c = log.counters();
@@ -157,17 +160,17 @@ struct PlannerRig {
 
 TEST(FramePlanner, TheNewestFrameIsPlannedWithThePoseAtItsCaptureAndOfferedToEveryObserver) {
   PlannerRig rig;
-  ReceivedFrame f = frame_captured(7, now_ns());
+  const SyntheticFrame s = render_bottle_scene();  // before the capture: the frame must be fresh when planned
+  ReceivedFrame f = frame_captured(7);
   const std::int64_t captured = reference_steady_ns(f, rig.serving);
-  rig.poses.add(render_bottle_scene().pose, captured - 10'000'000);
-  rig.poses.add(render_bottle_scene().pose, captured + 10'000'000);
+  rig.poses.add(s.pose, captured - 10'000'000);
+  rig.poses.add(s.pose, captured + 10'000'000);
   rig.frames.put(std::move(f));
   rig.planner.step(Milliseconds(0));
   const auto plan = rig.plans.take();
   ASSERT_TRUE(plan);
   EXPECT_EQ(plan->timeline.sequence, 7u);
   ASSERT_TRUE(plan->target_world) << plan->reason;
-  const SyntheticFrame s = render_bottle_scene();
   const PerceptionConfig defaults;
   const FramePerception library = Perception(defaults).run(s.color_bgr, s.depth, s.intrinsics, s.pose);
   EXPECT_LT((plan->target_world->metres - library.plan.target_world.metres).norm(), 1e-9);  // the library's plan
@@ -180,13 +183,13 @@ TEST(FramePlanner, TheNewestFrameIsPlannedWithThePoseAtItsCaptureAndOfferedToEve
 
 TEST(FramePlanner, NoPoseNearTheCaptureAStaleFrameAndAnUnwatchedObserver) {
   PlannerRig rig;
-  rig.frames.put(frame_captured(1, now_ns()));
+  rig.frames.put(frame_captured(1));
   rig.planner.step(Milliseconds(0));
   const auto without_pose = rig.plans.take();
   ASSERT_TRUE(without_pose);
   EXPECT_FALSE(without_pose->target_world);
   EXPECT_EQ(without_pose->reason.rfind("no drone pose within 100 ms", 0), 0u) << without_pose->reason;
-  rig.frames.put(frame_captured(2, now_ns() - 2'000'000'000));  // 2 s old
+  rig.frames.put(frame_captured(2, -2'000'000'000));  // 2 s old
   rig.planner.step(Milliseconds(0));
   EXPECT_FALSE(rig.plans.take());  // never planned
   EXPECT_EQ(rig.log.counters().frames_stale, 1u);
@@ -194,7 +197,7 @@ TEST(FramePlanner, NoPoseNearTheCaptureAStaleFrameAndAnUnwatchedObserver) {
   EXPECT_TRUE(rig.keeper->outcomes[1].stale);
   EXPECT_EQ(rig.keeper->outcomes[1].planned.reason, "frame too old when the planner took it");
   rig.keeper->wants = false;
-  rig.frames.put(frame_captured(3, now_ns()));
+  rig.frames.put(frame_captured(3));
   rig.planner.step(Milliseconds(0));
   EXPECT_EQ(rig.keeper->outcomes.size(), 2u);  // nothing built for it
 }
