@@ -207,7 +207,7 @@ TEST(DroneInstall, TheBinaryTheKeysAndAUnitThatStartsTheCamera) {
 }
 
 // Vision on the drone (fully onboard): its secret key, the clients it admits, ONNX Runtime's arm64 installation
-// where the aarch64 build looks for it, its manifest still true, and the unit.
+// where the aarch64 build looks for it, its manifest still true, the models where the unit says, and the unit.
 TEST(DroneInstall, TheVisionServerItsClientsAndOnnxRuntime) {
   const fs::path& onnxruntime = kOnnxRuntimeArm64;
   if (!fs::exists(onnxruntime / "SWOOP_MANIFEST.sha256")) {
@@ -218,17 +218,23 @@ TEST(DroneInstall, TheVisionServerItsClientsAndOnnxRuntime) {
   fs::create_directories(keys / "clients");
   fs::copy_file(sys.dir / "keys" / "vision.key_secret", keys / "vision.key_secret");
   fs::copy_file(sys.dir / "keys" / "camera.key", keys / "clients" / "camera.key");
-  const std::string text = staged_unit(sys, root, "swoop-vision",
-                                       {SWOOP_VISION_EXE, keys.string(), "--onnxruntime", onnxruntime.string(), "--",
-                                        "--endpoint", "tcp://127.0.0.1:5555", "--segment", "geometric"});
+  const fs::path models = sys.dir / "models";
+  fs::create_directories(models / "yolox_nano");
+  std::ofstream(models / "yolox_nano" / "yolox_nano.onnx") << "weights";
+  const std::string text =
+      staged_unit(sys, root, "swoop-vision",
+                  {SWOOP_VISION_EXE, keys.string(), "--onnxruntime", onnxruntime.string(), "--models", models.string(),
+                   "--", "--endpoint", "tcp://127.0.0.1:5555", "--segment", "yolox"});
   EXPECT_EQ(permissions_of(root / "etc/swoop/keys/vision.key_secret"), fs::perms::owner_read | fs::perms::owner_write);
   EXPECT_TRUE(fs::exists(root / "etc/swoop/keys/clients/camera.key"));
   EXPECT_NE(text.find(R"(ExecStart=/usr/local/bin/swoop-vision --curve-key /etc/swoop/keys/vision.key_secret )"
                       R"(--curve-clients /etc/swoop/keys/clients "--endpoint" "tcp://127.0.0.1:5555" )"
-                      R"("--segment" "geometric")"
+                      R"("--segment" "yolox")"
                       "\n"),
             std::string::npos)
       << text;
+  EXPECT_NE(text.find("\nEnvironment=SWOOP_MODEL_DIR=/usr/local/share/swoop/models\n"), std::string::npos) << text;
+  EXPECT_TRUE(fs::exists(root / "usr/local/share/swoop/models/yolox_nano/yolox_nano.onnx"));
   const fs::path installed = root / "opt/swoop/onnxruntime-1.30.0";
   EXPECT_EQ(lines_of("cd '" + installed.string() + "' && sha256sum --quiet -c SWOOP_MANIFEST.sha256 && echo ok"),
             std::vector<std::string>{"ok"});
