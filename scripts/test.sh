@@ -19,8 +19,8 @@ if ! command -v chromium >/dev/null; then
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium >/dev/null
 fi
-# The drone side built for aarch64 and its tests run under qemu (about 5 minutes); the tests below then compare
-# the two builds and run the aarch64 camera against this build's vision server.
+# What runs on the drone (the camera and the vision server) built for aarch64 and its tests run under qemu (about
+# 11 minutes); the tests below then compare the two builds and run the aarch64 processes with this build's.
 bash scripts/cross_build.sh aarch64
 data_dir="$(realpath -m "${SWOOP_DATA_DIR:-../shared/data}")"
 [ -d "$data_dir" ] || echo "swoop tests: real data not found at $data_dir; the tests on it report themselves skipped"
