@@ -55,6 +55,10 @@ esac
 for f in "${key_files[@]}"; do
   [ -e "$keys/$f" ] || { echo "install_drone: $keys/$f not found" >&2; exit 2; }
 done
+if [ "$name" = swoop-vision ] && ! compgen -G "$keys/clients/*.key" >/dev/null; then
+  echo "install_drone: $keys/clients holds no public key (*.key): the server would admit no one" >&2
+  exit 2
+fi
 if [ -n "$onnxruntime$models" ] && [ "$name" != swoop-vision ]; then
   echo "install_drone: --onnxruntime and --models are for swoop-vision" >&2
   exit 2
@@ -74,7 +78,7 @@ install -D -m 0755 "$binary" "$root/usr/local/bin/$name"
 for f in "${key_files[@]}"; do
   if [ -d "$keys/$f" ]; then
     install -d -m 0755 "$root/etc/swoop/keys/$f"
-    install -m 0644 "$keys/$f"/* "$root/etc/swoop/keys/$f/"
+    install -m 0644 "$keys/$f"/*.key "$root/etc/swoop/keys/$f/"
   elif [[ "$f" == *_secret ]]; then
     install -D -m 0600 "$keys/$f" "$root/etc/swoop/keys/$f"
     [ -z "$root" ] && chown swoop "$root/etc/swoop/keys/$f"

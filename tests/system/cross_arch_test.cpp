@@ -260,7 +260,8 @@ TEST(DroneInstall, InstallsThePackageOfEveryLibraryTheBinariesLink) {
   }
 }
 
-// A binary of another name, or keys missing: refused, saying which, nothing staged.
+// A binary of another name, keys missing, or a server that would admit no one: refused, saying which, nothing
+// staged.
 TEST(DroneInstall, RefusesAnotherBinaryOrMissingKeys) {
   const System sys("drone_install_refused");
   const fs::path root = sys.dir / "root";
@@ -273,6 +274,10 @@ TEST(DroneInstall, RefusesAnotherBinaryOrMissingKeys) {
   const auto missing = install_drone({SWOOP_VISION_EXE, partial.string()}, root);
   EXPECT_NE(missing.front().find("partial_keys/clients not found"), std::string::npos) << missing.front();
   EXPECT_EQ(missing.back(), "rc=2");
+  fs::create_directories(partial / "clients");
+  const auto nobody = install_drone({SWOOP_VISION_EXE, partial.string()}, root);
+  EXPECT_NE(nobody.front().find("holds no public key"), std::string::npos) << nobody.front();
+  EXPECT_EQ(nobody.back(), "rc=2");
   EXPECT_FALSE(fs::exists(root));
 }
 
