@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -114,9 +115,7 @@ std::vector<double> target_numbers(const FramePerception& p, double scale) {
 }
 
 // The geometric segmenter and the grasp plan, as the vision server runs them on a frame: bit for bit.
-void digest_geometric_perception(const Input& in) {
-  const PerceptionConfig config;
-  Perception perception(config);
+void digest_geometric_perception(Perception& perception, const Input& in) {
   const FramePerception p = perception.run(in.color_bgr, in.depth, in.intrinsics, DronePose{});
   std::vector<std::uint64_t> masks;
   for (const Instance& instance : p.instances) masks.push_back(digest_of(instance.mask));
@@ -126,9 +125,7 @@ void digest_geometric_perception(const Input& in) {
 }
 
 // YOLOX-Nano on ONNX Runtime (the shared models' weights, one thread) with depth masks, and the plan on its target.
-void say_yolox_perception(const Input& in) {
-  const PerceptionConfig config = test::onboard_yolox();
-  Perception perception(config);
+void say_yolox_perception(Perception& perception, const Input& in) {
   const FramePerception p = perception.run(in.color_bgr, in.depth, in.intrinsics, DronePose{});
   std::vector<double> classes, scores, boxes;
   for (const Instance& instance : p.instances) {
@@ -157,11 +154,16 @@ int main(int argc, char** argv) {
     const RealFrame f = load_real_frame(real[i]);
     frames.push_back({"real_" + f.files.name, f.color_bgr, f.depth, f.mask, f.files.intrinsics});
   }
+  // One of each, as the server keeps one: a network's session is made once, not for every frame.
+  const PerceptionConfig geometric_config;
+  Perception geometric(geometric_config);
   const bool yolox = std::filesystem::exists(yolox_model_path({}));
+  std::optional<Perception> detector;
+  if (yolox) detector.emplace(test::onboard_yolox());
   for (const Input& in : frames) {
     digest_input(in);
-    digest_geometric_perception(in);
-    if (yolox) say_yolox_perception(in);
+    digest_geometric_perception(geometric, in);
+    if (detector) say_yolox_perception(*detector, in);
   }
   if (!yolox) std::printf("yolox skipped: no %s\n", yolox_model_path({}).c_str());
   return 0;

@@ -86,10 +86,15 @@ class ScriptedReceiver : public FrameReceiver {
   std::vector<std::string> take_link_resets() override { return std::exchange(resets, {}); }
 };
 
-// Stamped as captured now (plus `lead_ns`) once rendered: rendering is slow under emulation, and an old frame is
-// never planned on.
+// Rendered once: slow under emulation, and a frame stamped before a render may be too old to plan when taken.
+const SyntheticFrame& bottle_scene() {
+  static const SyntheticFrame scene = render_bottle_scene();
+  return scene;
+}
+
+// Stamped as captured now (plus `lead_ns`).
 ReceivedFrame frame_captured(std::uint64_t sequence, std::int64_t lead_ns = 0) {
-  const SyntheticFrame s = render_bottle_scene();
+  const SyntheticFrame& s = bottle_scene();
   const std::int64_t capture_wall_ns = now_ns() + lead_ns;
   ReceivedFrame f;
   f.frame = {sequence, {capture_wall_ns, capture_wall_ns}, s.intrinsics, DepthCodec::rvl_zstd, s.color_bgr, s.depth};
@@ -160,7 +165,7 @@ struct PlannerRig {
 
 TEST(FramePlanner, TheNewestFrameIsPlannedWithThePoseAtItsCaptureAndOfferedToEveryObserver) {
   PlannerRig rig;
-  const SyntheticFrame s = render_bottle_scene();  // before the capture: the frame must be fresh when planned
+  const SyntheticFrame& s = bottle_scene();
   ReceivedFrame f = frame_captured(7);
   const std::int64_t captured = reference_steady_ns(f, rig.serving);
   rig.poses.add(s.pose, captured - 10'000'000);
